@@ -1,0 +1,24 @@
+# Compiler settings shared by every target of ours: warnings as errors, ccache, sanitizers.
+find_program(LOONG_CCACHE ccache)
+if(LOONG_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${LOONG_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${LOONG_CCACHE})
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+if(LOONG_SANITIZE)
+  # -O1 keeps numerical test suites (CVODE, Ipopt) fast enough under ASan.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Applied per target (not globally) so third-party code never sees -Werror.
+function(loong_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
+                         $<$<COMPILE_LANGUAGE:CXX>:-Wno-missing-field-initializers>)
+endfunction()

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The main job: installs dependencies, builds Release, runs the default demo.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build/release -j2 --target loong
+./build/release/cli/loong demo --out out/demo "$@"

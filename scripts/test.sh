@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Builds the tests (Debug, AddressSanitizer + UBSan) and runs them all with CTest on 2 cores.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build/test -DCMAKE_BUILD_TYPE=Debug -DLOONG_SANITIZE=ON >/dev/null
+cmake --build build/test -j2
+ctest --test-dir build/test -j2 --output-on-failure --timeout 900

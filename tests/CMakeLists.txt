@@ -1,0 +1,21 @@
+# Test suites: one subfolder per module, each with its own CMakeLists.txt using loong_add_test().
+include(GoogleTest)
+
+# loong_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
+function(loong_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LOONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             LOONG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  loong_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+file(GLOB _test_children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _test_children)
+foreach(_child IN LISTS _test_children)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_child}/CMakeLists.txt)
+    add_subdirectory(${_child})
+  endif()
+endforeach()
