@@ -1,0 +1,27 @@
+#include "commands.hpp"
+
+#include <exception>
+#include <iostream>
+
+namespace loong::cli {
+
+void register_all(CLI::App& app, CommandList& commands) {
+  (void)app;
+  (void)commands;
+}
+
+int run_selected(CLI::App& app, const CommandList& commands) {
+  for (const auto& [sub, run] : commands) {
+    if (!sub->parsed()) continue;
+    try {
+      return run();
+    } catch (const std::exception& e) {
+      std::cerr << "loong " << sub->get_name() << ": error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cerr << app.help();
+  return 1;
+}
+
+}  // namespace loong::cli

@@ -1,0 +1,21 @@
+#pragma once
+// Subcommand registry: each cli/cmd_<name>.cpp defines register_<name>(), which adds its
+// subcommand to the app and a runner that returns the process exit code.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace loong::cli {
+
+using Runner = std::function<int()>;
+using CommandList = std::vector<std::pair<CLI::App*, Runner>>;
+
+// One line per subcommand; add yours here and in cli/CMakeLists.txt.
+void register_all(CLI::App& app, CommandList& commands);
+
+// Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
+int run_selected(CLI::App& app, const CommandList& commands);
+
+}  // namespace loong::cli
