@@ -6,8 +6,7 @@
 namespace loong::cli {
 
 void register_all(CLI::App& app, CommandList& commands) {
-  (void)app;
-  (void)commands;
+  register_generate(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

@@ -15,6 +15,8 @@ using CommandList = std::vector<std::pair<CLI::App*, Runner>>;
 // One line per subcommand; add yours here and in cli/CMakeLists.txt.
 void register_all(CLI::App& app, CommandList& commands);
 
+void register_generate(CLI::App& app, CommandList& commands);
+
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
 int run_selected(CLI::App& app, const CommandList& commands);
 
