@@ -4,3 +4,9 @@ add_executable(loong main.cpp commands.cpp
 )
 target_link_libraries(loong PRIVATE loong_generator CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)
+
+# Rewrites the checked-in generated code of the default airframe (the tests diff against it).
+add_custom_target(regenerate
+  COMMAND loong generate --out ${PROJECT_SOURCE_DIR}/generated/loong_default
+  DEPENDS loong
+  COMMENT "Regenerating generated/loong_default")

@@ -27,6 +27,18 @@ bool is_c_identifier(const std::string& s) {
   });
 }
 
+// Names of <math.h> and other C library functions an emitted function must not take.
+bool clashes_with_libc(const std::string& s) {
+  static const char* const reserved[] = {
+      "sin",  "cos",    "tan",  "asin",   "acos",   "atan",   "atan2", "sinh", "cosh",
+      "tanh", "exp",    "exp2", "log",    "log2",   "log10",  "pow",   "sqrt", "cbrt",
+      "fabs", "abs",    "fmin", "fmax",   "floor",  "ceil",   "round", "fmod", "hypot",
+      "main", "malloc", "free", "memcpy", "memset", "printf", "exit"};
+  for (const char* r : reserved)
+    if (s == r) return true;
+  return false;
+}
+
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
@@ -76,7 +88,7 @@ class FunctionPlan {
       if (work_array_) {
         s += fmt::format("  work[{}] = {};\n", slot_.at(id), render_definition(id));
       } else {
-        s += fmt::format("  const double t{} = {};\n", id, render_definition(id));
+        s += fmt::format("  const double t{} = {};\n", local_.at(id), render_definition(id));
       }
     }
     for (std::size_t k = 0; k < outputs_.size(); ++k) {
@@ -129,7 +141,10 @@ class FunctionPlan {
       }
     }
     for (std::uint32_t id : order_)
-      if (named.count(id)) named_.push_back(id);  // topological order
+      if (named.count(id)) {
+        local_[id] = static_cast<int>(named_.size());  // names independent of pool history
+        named_.push_back(id);                          // topological order
+      }
     named_set_ = std::move(named);
   }
 
@@ -188,7 +203,8 @@ class FunctionPlan {
     if (n.is_const()) return c_literal(n.value());
     if (n.is_symbol()) return symbol_name(id);
     if (named_set_.count(id))
-      return work_array_ ? fmt::format("work[{}]", slot_.at(id)) : fmt::format("t{}", id);
+      return work_array_ ? fmt::format("work[{}]", slot_.at(id))
+                         : fmt::format("t{}", local_.at(id));
     return render_definition(id);
   }
 
@@ -260,6 +276,7 @@ class FunctionPlan {
   std::vector<std::uint32_t> named_;
   std::unordered_set<std::uint32_t> named_set_;
   std::unordered_map<std::uint32_t, int> slot_;
+  std::unordered_map<std::uint32_t, int> local_;
   int work_size_ = 0;
 };
 
@@ -320,6 +337,9 @@ const CFunctionInfo& CModule::add(const sym::Function& f, const CFunctionOptions
   if (!is_c_identifier(f.name()))
     throw sym::SymbolicError(
         fmt::format("emit: function name '{}' is not a C identifier", f.name()));
+  if (clashes_with_libc(f.name()))
+    throw sym::SymbolicError(
+        fmt::format("emit: function name '{}' clashes with the C library", f.name()));
   for (const auto& i : infos_)
     if (i.name == f.name())
       throw sym::SymbolicError(fmt::format("emit: function '{}' added twice", f.name()));

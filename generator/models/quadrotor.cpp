@@ -47,7 +47,15 @@ Mat constant(const Eigen::MatrixXd& m) {
 }  // namespace
 
 QuadrotorModel build_quadrotor(const QuadrotorParams& params) {
-  QuadrotorModel m{params, Mat::symbols("x", params.nx()), Mat::symbols("u", params.nu()), Mat()};
+  return build_quadrotor(params, Mat::symbols("x", params.nx()), Mat::symbols("u", params.nu()));
+}
+
+QuadrotorModel build_quadrotor(const QuadrotorParams& params, const Mat& x, const Mat& u) {
+  if (x.size() != params.nx() || u.size() != params.nu()) {
+    throw sym::SymbolicError("build_quadrotor: x needs " + std::to_string(params.nx()) + " and u " +
+                             std::to_string(params.nu()) + " symbols");
+  }
+  QuadrotorModel m{params, x, u, Mat()};
   const int nr = params.n_rotors();
   StateLayout L(nr);
   Mat p = m.x.segment(L.p, 3), q = m.x.segment(L.q, 4), v = m.x.segment(L.v, 3),

@@ -60,6 +60,8 @@ struct QuadrotorModel {
 };
 
 QuadrotorModel build_quadrotor(const QuadrotorParams& params);
+// The same with caller-given symbols for x (nx) and u (nu).
+QuadrotorModel build_quadrotor(const QuadrotorParams& params, const sym::Mat& x, const sym::Mat& u);
 
 // The continuous dynamics and its Jacobians as Functions named <prefix>_f, <prefix>_jac_x,
 // <prefix>_jac_u (inputs x, u) and <prefix>_f_jac with all three outputs at once.
