@@ -1,6 +1,7 @@
 # The one `loong` executable; each subcommand is one file cmd_<name>.cpp.
 add_executable(loong main.cpp commands.cpp
   cmd_generate.cpp
+  cmd_demo.cpp
 )
 target_link_libraries(loong PRIVATE loong_generator CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)

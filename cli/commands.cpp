@@ -7,6 +7,7 @@ namespace loong::cli {
 
 void register_all(CLI::App& app, CommandList& commands) {
   register_generate(app, commands);
+  register_demo(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

@@ -16,6 +16,7 @@ using CommandList = std::vector<std::pair<CLI::App*, Runner>>;
 void register_all(CLI::App& app, CommandList& commands);
 
 void register_generate(CLI::App& app, CommandList& commands);
+void register_demo(CLI::App& app, CommandList& commands);
 
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
 int run_selected(CLI::App& app, const CommandList& commands);
