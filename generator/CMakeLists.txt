@@ -23,3 +23,9 @@ add_library(loong_generator model_codegen.cpp)
 target_include_directories(loong_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loong_generator PUBLIC loong_codegen loong_models)
 loong_warnings(loong_generator)
+
+# Airframe files (YAML) -> model parameters, limits, MPCC settings.
+add_library(loong_airframe airframe/airframe.cpp)
+target_link_libraries(loong_airframe PUBLIC loong_models yaml-cpp PRIVATE fmt::fmt)
+loong_warnings(loong_airframe)
+target_link_libraries(loong_generator PUBLIC loong_airframe)

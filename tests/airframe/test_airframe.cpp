@@ -1,0 +1,140 @@
+// Airframe files: the shipped ones load and are physically sound; every kind of bad input is
+// rejected with the file, the key and the reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "airframe/airframe.hpp"
+
+namespace loong::airframe {
+namespace {
+
+const std::filesystem::path kDir = std::filesystem::path(LOONG_SOURCE_DIR) / "airframes";
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  return s;
+}
+
+// Loads `text` and expects an AirframeError whose message has every one of `needles`.
+void expect_rejected(const std::string& text, std::initializer_list<std::string> needles) {
+  try {
+    parse_airframe(text, "bad.yaml");
+    ADD_FAILURE() << "accepted, expected an error mentioning " << *needles.begin();
+  } catch (const AirframeError& e) {
+    std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
+    for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << "'" << n << "' not in: " << msg;
+  }
+}
+
+// The default file with one textual replacement.
+std::string default_with(const std::string& from, const std::string& to) {
+  std::string s = read(kDir / "default.yaml");
+  auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(Airframe, DefaultFileEqualsThePapersPlatform) {
+  Airframe a = load_airframe((kDir / "default.yaml").string());
+  Airframe p = Airframe::paper_default();
+  EXPECT_EQ(a.params.name, "loong_default");
+  EXPECT_DOUBLE_EQ(a.params.mass, 1.55);
+  EXPECT_LE((a.params.inertia - p.params.inertia).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LE((a.params.drag - p.params.drag).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LE((a.params.torque_map() - p.params.torque_map()).cwiseAbs().maxCoeff(), 1e-15);
+  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(a.params.rotors[i].thrust_max, p.params.rotors[i].thrust_max);
+  EXPECT_EQ(a.mpcc.horizon, 20);
+  EXPECT_EQ(a.mpcc.corridor_stages, 10);
+  EXPECT_DOUBLE_EQ(a.mpcc.dt, 0.03);
+  EXPECT_DOUBLE_EQ(a.mpcc.weights.contour, 30000);
+  EXPECT_DOUBLE_EQ(a.mpcc.weights.progress, 500);
+  EXPECT_DOUBLE_EQ(a.limits.body_rate_max.z(), 0.3);
+}
+
+TEST(Airframe, EveryShippedFileLoadsAndCanHover) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kDir)) {
+    if (e.path().extension() != ".yaml") continue;
+    Airframe a = load_airframe(e.path().string());
+    double lift = 0;
+    for (const auto& r : a.params.rotors) lift += r.thrust_max;
+    EXPECT_GT(lift, 1.2 * a.params.mass * a.params.gravity) << e.path();
+    EXPECT_EQ(a.params.nx(), 15 + a.params.n_rotors());
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
+
+TEST(Airframe, HexarotorHasSixRotorsAndFullTorqueAuthority) {
+  Airframe a = load_airframe((kDir / "hexa_heavy.yaml").string());
+  EXPECT_EQ(a.params.n_rotors(), 6);
+  Eigen::MatrixXd G(4, 6);
+  G.row(0).setOnes();
+  G.bottomRows(3) = a.params.torque_map();
+  EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(G).rank(), 4);
+}
+
+TEST(AirframeErrors, MissingKey) {
+  expect_rejected(default_with("mass: 1.55", "# no mass"), {"'mass'", "missing"});
+}
+
+TEST(AirframeErrors, WrongType) {
+  expect_rejected(default_with("mass: 1.55", "mass: heavy"), {"'mass'", "expected a number", "heavy"});
+  expect_rejected(default_with("drag: [0.3, 0.3, 0.5]", "drag: [0.3, 0.3]"), {"'drag'", "3 numbers"});
+  expect_rejected(default_with("horizon: 20", "horizon: 20.5"), {"'mpcc.horizon'", "integer"});
+}
+
+TEST(AirframeErrors, NegativeMassNamesLine) {
+  expect_rejected(default_with("mass: 1.55", "mass: -1.0"), {"bad.yaml:3", "'mass'", "must be > 0"});
+}
+
+TEST(AirframeErrors, InertiaNotPositiveDefinite) {
+  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [0.050, -0.053, 0.062]"), {"'inertia'", "positive definite"});
+  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [[0.05, 0.1, 0], [0.1, 0.05, 0], [0, 0, 0.06]]"),
+                  {"'inertia'", "positive definite"});
+  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [[0.05, 0.01, 0], [0.0, 0.05, 0], [0, 0, 0.06]]"),
+                  {"'inertia'", "symmetric"});
+}
+
+TEST(AirframeErrors, RotorsThatCannotYaw) {
+  std::string s = read(kDir / "default.yaml");
+  s = replace_all(s, "spin: ccw", "spin: cw");  // all spin one way: yaw = c * total thrust
+  expect_rejected(s, {"'rotors'", "yaw"});
+}
+
+TEST(AirframeErrors, RotorsThatCannotLift) {
+  std::string s = read(kDir / "default.yaml");
+  s = replace_all(s, "thrust_max: 12.7875", "thrust_max: 3.0");
+  expect_rejected(s, {"'rotors'", "cannot lift"});
+}
+
+TEST(AirframeErrors, CorridorStagesBeyondHorizon) {
+  expect_rejected(default_with("corridor_stages: 10", "corridor_stages: 25"), {"'mpcc.corridor_stages'", "G = 25", "N = 20"});
+}
+
+TEST(AirframeErrors, UnknownKeyAndBadEnum) {
+  expect_rejected(default_with("gravity: 9.81", "gravity: 9.81\nmasss: 2"), {"'masss'", "unknown key"});
+  expect_rejected(default_with("integrator: euler", "integrator: midpoint"), {"'mpcc.integrator'", "euler or rk4"});
+  expect_rejected(default_with("spin: cw,  thrust_min", "spin: left, thrust_min"), {"'rotors[0].spin'", "cw or ccw"});
+  expect_rejected(default_with("name: loong_default", "name: 2fast"), {"'name'", "C identifier"});
+}
+
+TEST(AirframeErrors, NotYamlOrEmptyOrMissingFile) {
+  expect_rejected("mass: [1, 2", {"not valid YAML"});
+  expect_rejected("", {"empty"});
+  EXPECT_THROW(load_airframe("/nonexistent/x.yaml"), AirframeError);
+}
+
+}  // namespace
+}  // namespace loong::airframe
