@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "airframe/airframe.hpp"
 #include "commands.hpp"
 #include "model_codegen.hpp"
 
@@ -37,10 +38,15 @@ void register_generate(CLI::App& app, CommandList& commands) {
       app.add_subcommand("generate", "emit the C code of an airframe's model and derivatives");
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<std::string>();
+  auto airframe_file = std::make_shared<std::string>();
+  sub->add_option("--airframe", *airframe_file,
+                  "airframe file (YAML); default: the built-in paper platform");
   sub->add_option("--out", *out, "output folder")->required();
   sub->add_option("--json", *json, "write a machine-readable summary here");
-  commands.emplace_back(sub, [out, json] {
-    ModelCodegenResult r = generate_model_code(models::QuadrotorParams::paper_default());
+  commands.emplace_back(sub, [out, json, airframe_file] {
+    airframe::Airframe a = airframe_file->empty() ? airframe::Airframe::paper_default()
+                                                  : airframe::load_airframe(*airframe_file);
+    ModelCodegenResult r = generate_model_code(a.params);
     r.module.write(*out);
     print_codegen_table(r, std::cout);
     std::cout << fmt::format(

@@ -17,7 +17,8 @@ class Reader {
  public:
   explicit Reader(std::string origin) : origin_(std::move(origin)) {}
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& why) const {
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
+                         const std::string& why) const {
     std::string where = origin_;
     if (at && at.Mark().line >= 0) where += fmt::format(":{}", at.Mark().line + 1);
     throw AirframeError(fmt::format("{}: key '{}': {}", where, key, why));
@@ -31,14 +32,16 @@ class Reader {
     return c;
   }
 
-  void only_keys(const YAML::Node& m, const std::set<std::string>& allowed, const std::string& path) const {
+  void only_keys(const YAML::Node& m, const std::set<std::string>& allowed,
+                 const std::string& path) const {
     if (!m.IsMap()) fail(m, path.empty() ? "<top level>" : path, "expected a mapping");
     for (const auto& kv : m) {
       auto k = kv.first.as<std::string>();
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, path.empty() ? k : path + "." + k, fmt::format("unknown key (allowed here: {})", list));
+        fail(kv.first, path.empty() ? k : path + "." + k,
+             fmt::format("unknown key (allowed here: {})", list));
       }
     }
   }
@@ -57,7 +60,8 @@ class Reader {
 
   int integer(const YAML::Node& n, const std::string& path) const {
     double v = number(n, path);
-    if (v != std::trunc(v) || std::fabs(v) > 1e6) fail(n, path, fmt::format("expected an integer, got {}", v));
+    if (v != std::trunc(v) || std::fabs(v) > 1e6)
+      fail(n, path, fmt::format("expected an integer, got {}", v));
     return static_cast<int>(v);
   }
 
@@ -108,12 +112,16 @@ models::Rotor read_rotor(const Reader& r, const YAML::Node& n, const std::string
   } else {
     r.fail(n["spin"], path + ".spin", fmt::format("expected cw or ccw, got '{}'", spin));
   }
-  rotor.thrust_min = r.nonnegative(r.child(n, "thrust_min", path + ".thrust_min"), path + ".thrust_min");
-  rotor.thrust_max = r.positive(r.child(n, "thrust_max", path + ".thrust_max"), path + ".thrust_max");
+  rotor.thrust_min =
+      r.nonnegative(r.child(n, "thrust_min", path + ".thrust_min"), path + ".thrust_min");
+  rotor.thrust_max =
+      r.positive(r.child(n, "thrust_max", path + ".thrust_max"), path + ".thrust_max");
   if (rotor.thrust_max <= rotor.thrust_min) {
-    r.fail(n["thrust_max"], path + ".thrust_max", fmt::format("must exceed thrust_min ({} <= {})", rotor.thrust_max, rotor.thrust_min));
+    r.fail(n["thrust_max"], path + ".thrust_max",
+           fmt::format("must exceed thrust_min ({} <= {})", rotor.thrust_max, rotor.thrust_min));
   }
-  rotor.torque_coeff = r.positive(r.child(n, "torque_coeff", path + ".torque_coeff"), path + ".torque_coeff");
+  rotor.torque_coeff =
+      r.positive(r.child(n, "torque_coeff", path + ".torque_coeff"), path + ".torque_coeff");
   return rotor;
 }
 
@@ -149,58 +157,83 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
   a.source = origin;
   auto& P = a.params;
   P.name = r.text(r.child(root, "name", "name"), "name");
-  if (!is_c_identifier(P.name)) r.fail(root["name"], "name", fmt::format("'{}' is not a C identifier (it prefixes every generated symbol)", P.name));
+  if (!is_c_identifier(P.name))
+    r.fail(root["name"], "name",
+           fmt::format("'{}' is not a C identifier (it prefixes every generated symbol)", P.name));
   P.mass = r.positive(r.child(root, "mass", "mass"), "mass");
   P.inertia = read_inertia(r, r.child(root, "inertia", "inertia"));
   P.drag = r.vec3(r.child(root, "drag", "drag"), "drag");
   for (int i = 0; i < 3; ++i)
-    if (P.drag[i] < 0) r.fail(root["drag"], "drag", fmt::format("coefficient {} is negative ({})", i, P.drag[i]));
+    if (P.drag[i] < 0)
+      r.fail(root["drag"], "drag", fmt::format("coefficient {} is negative ({})", i, P.drag[i]));
   P.gravity = r.positive(r.child(root, "gravity", "gravity"), "gravity");
 
   YAML::Node rotors = r.child(root, "rotors", "rotors");
-  if (!rotors.IsSequence() || rotors.size() == 0) r.fail(rotors, "rotors", "expected a non-empty list of rotors");
+  if (!rotors.IsSequence() || rotors.size() == 0)
+    r.fail(rotors, "rotors", "expected a non-empty list of rotors");
   P.rotors.clear();
-  for (std::size_t i = 0; i < rotors.size(); ++i) P.rotors.push_back(read_rotor(r, rotors[i], fmt::format("rotors[{}]", i)));
+  for (std::size_t i = 0; i < rotors.size(); ++i)
+    P.rotors.push_back(read_rotor(r, rotors[i], fmt::format("rotors[{}]", i)));
 
   YAML::Node lim = r.child(root, "limits", "limits");
-  r.only_keys(lim, {"body_rate_max", "thrust_rate_max", "progress_speed_max", "progress_accel_max"}, "limits");
-  a.limits.body_rate_max = r.vec3(r.child(lim, "body_rate_max", "limits.body_rate_max"), "limits.body_rate_max");
+  r.only_keys(lim, {"body_rate_max", "thrust_rate_max", "progress_speed_max", "progress_accel_max"},
+              "limits");
+  a.limits.body_rate_max =
+      r.vec3(r.child(lim, "body_rate_max", "limits.body_rate_max"), "limits.body_rate_max");
   for (int i = 0; i < 3; ++i)
-    if (!(a.limits.body_rate_max[i] > 0)) r.fail(lim["body_rate_max"], "limits.body_rate_max", "every entry must be > 0");
-  a.limits.thrust_rate_max = r.positive(r.child(lim, "thrust_rate_max", "limits.thrust_rate_max"), "limits.thrust_rate_max");
-  a.limits.progress_speed_max = r.positive(r.child(lim, "progress_speed_max", "limits.progress_speed_max"), "limits.progress_speed_max");
-  a.limits.progress_accel_max = r.positive(r.child(lim, "progress_accel_max", "limits.progress_accel_max"), "limits.progress_accel_max");
+    if (!(a.limits.body_rate_max[i] > 0))
+      r.fail(lim["body_rate_max"], "limits.body_rate_max", "every entry must be > 0");
+  a.limits.thrust_rate_max = r.positive(r.child(lim, "thrust_rate_max", "limits.thrust_rate_max"),
+                                        "limits.thrust_rate_max");
+  a.limits.progress_speed_max = r.positive(
+      r.child(lim, "progress_speed_max", "limits.progress_speed_max"), "limits.progress_speed_max");
+  a.limits.progress_accel_max = r.positive(
+      r.child(lim, "progress_accel_max", "limits.progress_accel_max"), "limits.progress_accel_max");
 
   YAML::Node mp = r.child(root, "mpcc", "mpcc");
-  r.only_keys(mp, {"horizon", "dt", "corridor_stages", "corridor_rows", "integrator", "weights"}, "mpcc");
+  r.only_keys(mp, {"horizon", "dt", "corridor_stages", "corridor_rows", "integrator", "weights"},
+              "mpcc");
   auto& M = a.mpcc;
   M.horizon = r.integer(r.child(mp, "horizon", "mpcc.horizon"), "mpcc.horizon");
-  if (M.horizon < 1 || M.horizon > 200) r.fail(mp["horizon"], "mpcc.horizon", fmt::format("must be in 1..200, got {}", M.horizon));
+  if (M.horizon < 1 || M.horizon > 200)
+    r.fail(mp["horizon"], "mpcc.horizon", fmt::format("must be in 1..200, got {}", M.horizon));
   M.dt = r.positive(r.child(mp, "dt", "mpcc.dt"), "mpcc.dt");
-  M.corridor_stages = r.integer(r.child(mp, "corridor_stages", "mpcc.corridor_stages"), "mpcc.corridor_stages");
+  M.corridor_stages =
+      r.integer(r.child(mp, "corridor_stages", "mpcc.corridor_stages"), "mpcc.corridor_stages");
   if (M.corridor_stages < 0 || M.corridor_stages > M.horizon) {
-    r.fail(mp["corridor_stages"], "mpcc.corridor_stages", fmt::format("G = {} must be in 0..N = {}", M.corridor_stages, M.horizon));
+    r.fail(mp["corridor_stages"], "mpcc.corridor_stages",
+           fmt::format("G = {} must be in 0..N = {}", M.corridor_stages, M.horizon));
   }
-  M.corridor_rows = r.integer(r.child(mp, "corridor_rows", "mpcc.corridor_rows"), "mpcc.corridor_rows");
-  if (M.corridor_rows < 0 || M.corridor_rows > 64) r.fail(mp["corridor_rows"], "mpcc.corridor_rows", "must be in 0..64");
+  M.corridor_rows =
+      r.integer(r.child(mp, "corridor_rows", "mpcc.corridor_rows"), "mpcc.corridor_rows");
+  if (M.corridor_rows < 0 || M.corridor_rows > 64)
+    r.fail(mp["corridor_rows"], "mpcc.corridor_rows", "must be in 0..64");
   std::string integ = r.text(r.child(mp, "integrator", "mpcc.integrator"), "mpcc.integrator");
   if (integ == "euler") {
     M.integrator = Integrator::Euler;
   } else if (integ == "rk4") {
     M.integrator = Integrator::RK4;
   } else {
-    r.fail(mp["integrator"], "mpcc.integrator", fmt::format("expected euler or rk4, got '{}'", integ));
+    r.fail(mp["integrator"], "mpcc.integrator",
+           fmt::format("expected euler or rk4, got '{}'", integ));
   }
   YAML::Node w = r.child(mp, "weights", "mpcc.weights");
-  r.only_keys(w, {"contour", "lag", "progress", "body_rate", "thrust_rate", "progress_accel"}, "mpcc.weights");
-  M.weights.contour = r.positive(r.child(w, "contour", "mpcc.weights.contour"), "mpcc.weights.contour");
+  r.only_keys(w, {"contour", "lag", "progress", "body_rate", "thrust_rate", "progress_accel"},
+              "mpcc.weights");
+  M.weights.contour =
+      r.positive(r.child(w, "contour", "mpcc.weights.contour"), "mpcc.weights.contour");
   M.weights.lag = r.positive(r.child(w, "lag", "mpcc.weights.lag"), "mpcc.weights.lag");
-  M.weights.progress = r.nonnegative(r.child(w, "progress", "mpcc.weights.progress"), "mpcc.weights.progress");
-  M.weights.body_rate = r.vec3(r.child(w, "body_rate", "mpcc.weights.body_rate"), "mpcc.weights.body_rate");
+  M.weights.progress =
+      r.nonnegative(r.child(w, "progress", "mpcc.weights.progress"), "mpcc.weights.progress");
+  M.weights.body_rate =
+      r.vec3(r.child(w, "body_rate", "mpcc.weights.body_rate"), "mpcc.weights.body_rate");
   for (int i = 0; i < 3; ++i)
-    if (M.weights.body_rate[i] < 0) r.fail(w["body_rate"], "mpcc.weights.body_rate", "every entry must be >= 0");
-  M.weights.thrust_rate = r.positive(r.child(w, "thrust_rate", "mpcc.weights.thrust_rate"), "mpcc.weights.thrust_rate");
-  M.weights.progress_accel = r.positive(r.child(w, "progress_accel", "mpcc.weights.progress_accel"), "mpcc.weights.progress_accel");
+    if (M.weights.body_rate[i] < 0)
+      r.fail(w["body_rate"], "mpcc.weights.body_rate", "every entry must be >= 0");
+  M.weights.thrust_rate =
+      r.positive(r.child(w, "thrust_rate", "mpcc.weights.thrust_rate"), "mpcc.weights.thrust_rate");
+  M.weights.progress_accel = r.positive(r.child(w, "progress_accel", "mpcc.weights.progress_accel"),
+                                        "mpcc.weights.progress_accel");
 
   try {
     validate(a);
@@ -213,17 +246,20 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
 void validate(const Airframe& a) {
   const auto& P = a.params;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (P.inertia + P.inertia.transpose()));
-  if ((P.inertia - P.inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * P.inertia.cwiseAbs().maxCoeff()) {
+  if ((P.inertia - P.inertia.transpose()).cwiseAbs().maxCoeff() >
+      1e-12 * P.inertia.cwiseAbs().maxCoeff()) {
     throw AirframeError("key 'inertia': must be symmetric");
   }
   if (!(eig.eigenvalues().minCoeff() > 0)) {
-    throw AirframeError(fmt::format("key 'inertia': not positive definite (smallest eigenvalue {})", eig.eigenvalues().minCoeff()));
+    throw AirframeError(fmt::format("key 'inertia': not positive definite (smallest eigenvalue {})",
+                                    eig.eigenvalues().minCoeff()));
   }
   double lift = 0;
   for (const auto& r : P.rotors) lift += r.thrust_max;
   if (lift <= P.mass * P.gravity) {
-    throw AirframeError(fmt::format("key 'rotors': cannot lift the vehicle (total thrust_max {:.3f} N <= weight {:.3f} N)", lift,
-                                    P.mass * P.gravity));
+    throw AirframeError(fmt::format(
+        "key 'rotors': cannot lift the vehicle (total thrust_max {:.3f} N <= weight {:.3f} N)",
+        lift, P.mass * P.gravity));
   }
   // Allocation [collective thrust; torque] = G f must reach every direction around hover.
   Eigen::MatrixXd G(4, P.n_rotors());
@@ -242,13 +278,16 @@ void validate(const Airframe& a) {
       Eigen::FullPivLU<Eigen::MatrixXd> lo(others);
       lo.setThreshold(1e-9);
       if (lo.rank() == lu.rank()) {
-        throw AirframeError(fmt::format("key 'rotors': the rotor set cannot produce {} torque independently of the others", axes[k]));
+        throw AirframeError(fmt::format(
+            "key 'rotors': the rotor set cannot produce {} torque independently of the others",
+            axes[k]));
       }
     }
     throw AirframeError("key 'rotors': the thrust/torque map has rank < 4 (not fully actuated)");
   }
   if (a.mpcc.corridor_stages > a.mpcc.horizon) {
-    throw AirframeError(fmt::format("key 'mpcc.corridor_stages': G = {} > N = {}", a.mpcc.corridor_stages, a.mpcc.horizon));
+    throw AirframeError(fmt::format("key 'mpcc.corridor_stages': G = {} > N = {}",
+                                    a.mpcc.corridor_stages, a.mpcc.horizon));
   }
 }
 

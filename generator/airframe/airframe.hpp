@@ -28,12 +28,12 @@ struct Limits {
 };
 
 struct Weights {
-  double contour = 30000.0;                     // q_c, 1/m^2
-  double lag = 1000.0;                          // q_l, 1/m^2
-  double progress = 500.0;                      // mu, s/m (reward on v_theta)
-  Eigen::Vector3d body_rate{1.0, 1.0, 1.0};     // Q_w, s^2/rad^2
-  double thrust_rate = 0.01;                    // R_df, s^2/N^2
-  double progress_accel = 0.01;                 // R_dv, s^4/m^2
+  double contour = 30000.0;                  // q_c, 1/m^2
+  double lag = 1000.0;                       // q_l, 1/m^2
+  double progress = 500.0;                   // mu, s/m (reward on v_theta)
+  Eigen::Vector3d body_rate{1.0, 1.0, 1.0};  // Q_w, s^2/rad^2
+  double thrust_rate = 0.01;                 // R_df, s^2/N^2
+  double progress_accel = 0.01;              // R_dv, s^4/m^2
 };
 
 struct MpccSettings {

@@ -21,7 +21,8 @@ std::string read(const std::filesystem::path& p) {
 }
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -33,7 +34,8 @@ void expect_rejected(const std::string& text, std::initializer_list<std::string>
   } catch (const AirframeError& e) {
     std::string msg = e.what();
     EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
-    for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << "'" << n << "' not in: " << msg;
+    for (const auto& n : needles)
+      EXPECT_NE(msg.find(n), std::string::npos) << "'" << n << "' not in: " << msg;
   }
 }
 
@@ -53,7 +55,8 @@ TEST(Airframe, DefaultFileEqualsThePapersPlatform) {
   EXPECT_LE((a.params.inertia - p.params.inertia).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LE((a.params.drag - p.params.drag).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LE((a.params.torque_map() - p.params.torque_map()).cwiseAbs().maxCoeff(), 1e-15);
-  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(a.params.rotors[i].thrust_max, p.params.rotors[i].thrust_max);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_DOUBLE_EQ(a.params.rotors[i].thrust_max, p.params.rotors[i].thrust_max);
   EXPECT_EQ(a.mpcc.horizon, 20);
   EXPECT_EQ(a.mpcc.corridor_stages, 10);
   EXPECT_DOUBLE_EQ(a.mpcc.dt, 0.03);
@@ -90,20 +93,26 @@ TEST(AirframeErrors, MissingKey) {
 }
 
 TEST(AirframeErrors, WrongType) {
-  expect_rejected(default_with("mass: 1.55", "mass: heavy"), {"'mass'", "expected a number", "heavy"});
-  expect_rejected(default_with("drag: [0.3, 0.3, 0.5]", "drag: [0.3, 0.3]"), {"'drag'", "3 numbers"});
+  expect_rejected(default_with("mass: 1.55", "mass: heavy"),
+                  {"'mass'", "expected a number", "heavy"});
+  expect_rejected(default_with("drag: [0.3, 0.3, 0.5]", "drag: [0.3, 0.3]"),
+                  {"'drag'", "3 numbers"});
   expect_rejected(default_with("horizon: 20", "horizon: 20.5"), {"'mpcc.horizon'", "integer"});
 }
 
 TEST(AirframeErrors, NegativeMassNamesLine) {
-  expect_rejected(default_with("mass: 1.55", "mass: -1.0"), {"bad.yaml:3", "'mass'", "must be > 0"});
+  expect_rejected(default_with("mass: 1.55", "mass: -1.0"),
+                  {"bad.yaml:3", "'mass'", "must be > 0"});
 }
 
 TEST(AirframeErrors, InertiaNotPositiveDefinite) {
-  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [0.050, -0.053, 0.062]"), {"'inertia'", "positive definite"});
-  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [[0.05, 0.1, 0], [0.1, 0.05, 0], [0, 0, 0.06]]"),
+  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [0.050, -0.053, 0.062]"),
                   {"'inertia'", "positive definite"});
-  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]", "inertia: [[0.05, 0.01, 0], [0.0, 0.05, 0], [0, 0, 0.06]]"),
+  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]",
+                               "inertia: [[0.05, 0.1, 0], [0.1, 0.05, 0], [0, 0, 0.06]]"),
+                  {"'inertia'", "positive definite"});
+  expect_rejected(default_with("inertia: [0.050, 0.053, 0.062]",
+                               "inertia: [[0.05, 0.01, 0], [0.0, 0.05, 0], [0, 0, 0.06]]"),
                   {"'inertia'", "symmetric"});
 }
 
@@ -120,13 +129,17 @@ TEST(AirframeErrors, RotorsThatCannotLift) {
 }
 
 TEST(AirframeErrors, CorridorStagesBeyondHorizon) {
-  expect_rejected(default_with("corridor_stages: 10", "corridor_stages: 25"), {"'mpcc.corridor_stages'", "G = 25", "N = 20"});
+  expect_rejected(default_with("corridor_stages: 10", "corridor_stages: 25"),
+                  {"'mpcc.corridor_stages'", "G = 25", "N = 20"});
 }
 
 TEST(AirframeErrors, UnknownKeyAndBadEnum) {
-  expect_rejected(default_with("gravity: 9.81", "gravity: 9.81\nmasss: 2"), {"'masss'", "unknown key"});
-  expect_rejected(default_with("integrator: euler", "integrator: midpoint"), {"'mpcc.integrator'", "euler or rk4"});
-  expect_rejected(default_with("spin: cw,  thrust_min", "spin: left, thrust_min"), {"'rotors[0].spin'", "cw or ccw"});
+  expect_rejected(default_with("gravity: 9.81", "gravity: 9.81\nmasss: 2"),
+                  {"'masss'", "unknown key"});
+  expect_rejected(default_with("integrator: euler", "integrator: midpoint"),
+                  {"'mpcc.integrator'", "euler or rk4"});
+  expect_rejected(default_with("spin: cw,  thrust_min", "spin: left, thrust_min"),
+                  {"'rotors[0].spin'", "cw or ccw"});
   expect_rejected(default_with("name: loong_default", "name: 2fast"), {"'name'", "C identifier"});
 }
 
