@@ -5,3 +5,11 @@ loong_add_test(reference_cvode_test
           c_model_adapter_test.cpp
   LIBS loong_reference
   LABELS reference)
+loong_add_test(reference_ipopt_test
+  SOURCES ipopt_nlp_test.cpp ipopt_failure_test.cpp
+  LIBS loong_reference
+  LABELS reference)
+loong_add_test(reference_umfpack_test
+  SOURCES umfpack_solver_test.cpp sparse_csc_test.cpp
+  LIBS loong_reference
+  LABELS reference)
