@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "reference/cvode_integrator.hpp"
 #include "test_ode_problems.hpp"
@@ -201,6 +202,40 @@ TEST(CvodeMethods, BdfHandlesAStiffDecayInFarFewerStepsThanAdams) {
   expectNear(r_adams.state, exact, kAccuracy, "Adams");
   EXPECT_LT(3 * r_bdf.stats.steps, r_adams.stats.steps)
       << "BDF " << r_bdf.stats.steps << " steps, Adams " << r_adams.stats.steps;
+}
+
+TEST(CvodeKlu, StiffHeatEquationEigenmodeDecaysExactly) {
+  // Semi-discrete heat equation u_i' = (u_{i-1} - 2 u_i + u_{i+1}) / h^2 with zero boundaries:
+  // the eigenvector sin(k pi i h) decays exactly like exp(-lambda_k t), lambda_k =
+  // 4 / h^2 sin^2(k pi h / 2). Tridiagonal (sparse) and stiff (lambda_max / lambda_1 ~ 1e3),
+  // so this is the case KLU with BDF is meant for.
+  const int n = 40;
+  const double h = 1.0 / (n + 1);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    a(i, i) = -2.0 / (h * h);
+    if (i > 0) a(i, i - 1) = 1.0 / (h * h);
+    if (i + 1 < n) a(i, i + 1) = 1.0 / (h * h);
+  }
+  LinearOde ode{a, Eigen::MatrixXd(n, 0)};
+  const int k = 3;
+  Eigen::VectorXd x0(n);
+  for (int i = 0; i < n; ++i) x0(i) = std::sin(k * std::numbers::pi * (i + 1) * h);
+  const double lambda = 4.0 / (h * h) * std::pow(std::sin(k * std::numbers::pi * h / 2.0), 2);
+  const double t = 0.02;  // decays by exp(-lambda t) ~ 0.17
+  CvodeOptions bdf;
+  bdf.method = MultistepMethod::kBdf;
+  int sparse_calls = 0, dense_calls = 0;
+  const auto r_sparse =
+      integrateLinear(ode, Setup::kSparse, x0, Eigen::VectorXd(0), t, &sparse_calls, bdf);
+  const auto r_dense =
+      integrateLinear(ode, Setup::kDense, x0, Eigen::VectorXd(0), t, &dense_calls, bdf);
+  ASSERT_TRUE(r_sparse.success) << r_sparse.message;
+  ASSERT_TRUE(r_dense.success) << r_dense.message;
+  expectNear(r_sparse.state, x0 * std::exp(-lambda * t), kAccuracy, "KLU heat");
+  expectNear(r_sparse.state, r_dense.state, 1e-11, "KLU vs dense heat");
+  EXPECT_EQ(ode.pattern().nonZeros(), 3 * n - 2);
+  EXPECT_GT(sparse_calls, 0);
 }
 
 TEST(CvodeTolerances, LooserToleranceGivesLargerButBoundedError) {
