@@ -75,6 +75,20 @@ TEST(IpoptFailure, ThrowingCallbackIsCaughtAndReported) {
   EXPECT_LE(calls, 6);  // stopped promptly instead of retrying forever
 }
 
+TEST(IpoptFailure, ConstraintCallbackThrowingAtTheStartIsReported) {
+  NlpProblem p = test::hs071(true);
+  p.constraints = [](const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd>) {
+    throw std::out_of_range("table lookup failed");
+  };
+  const IpoptResult r = solveWithIpopt(p);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.status, IpoptStatus::kCallbackFailed);
+  EXPECT_NE(r.callback_error.find("constraints threw: table lookup failed"), std::string::npos)
+      << r.callback_error;
+  EXPECT_EQ(r.x, p.x0);  // nothing better than the start is known
+  EXPECT_EQ(r.iterations, 0);
+}
+
 TEST(IpoptFailure, InvalidProblemsThrowNamingTheDefect) {
   auto expectThrowMentioning = [](NlpProblem p, const std::string& word) {
     try {
