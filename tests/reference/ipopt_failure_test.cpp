@@ -127,6 +127,15 @@ TEST(IpoptFailure, InvalidProblemsThrowNamingTheDefect) {
   IpoptOptions bad;
   bad.string_options = {{"no_such_option", "yes"}};
   EXPECT_THROW(solveWithIpopt(test::rosenbrock(), bad), std::invalid_argument);
+  IpoptOptions bad_solver;
+  bad_solver.linear_solver = "not_a_solver";
+  try {
+    solveWithIpopt(test::rosenbrock(), bad_solver);
+    ADD_FAILURE() << "unknown linear solver accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("linear_solver = not_a_solver"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
