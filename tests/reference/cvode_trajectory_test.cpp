@@ -65,5 +65,22 @@ TEST(CvodeTrajectory, DoubleIntegratorMatchesPiecewiseParabola) {
   }
 }
 
+TEST(CvodeTrajectory, NonAutonomousRhsSeesAbsoluteTime) {
+  // x' = t u on a grid that does not start at 0: x_{k+1} = x_k + u_k (t_{k+1}^2 - t_k^2) / 2.
+  auto rhs = [](double t, const Eigen::VectorXd&, const Eigen::VectorXd& u,
+                Eigen::Ref<Eigen::VectorXd> xdot) { xdot(0) = t * u(0); };
+  const std::vector<double> grid = {1.0, 1.5, 2.5, 4.0};
+  Eigen::MatrixXd inputs(1, 3);
+  inputs << 2.0, -1.0, 0.5;
+  CvodeIntegrator integrator(1, 1, rhs);
+  const auto r = integrator.integrateTrajectory(Eigen::VectorXd::Constant(1, 0.3), grid, inputs);
+  ASSERT_TRUE(r.success) << r.message;
+  double x = 0.3;
+  for (int k = 0; k < 3; ++k) {
+    x += inputs(0, k) * (grid[k + 1] * grid[k + 1] - grid[k] * grid[k]) / 2.0;
+    EXPECT_NEAR(r.states(0, k + 1), x, 1e-9) << k;
+  }
+}
+
 }  // namespace
 }  // namespace loong::reference
