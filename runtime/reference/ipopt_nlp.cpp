@@ -152,11 +152,20 @@ IpoptResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& option
                    result.status == IpoptStatus::kSolvedToAcceptableLevel;
   // An aborted solve may never reach finalize_solution, or leave non-finite iterates there;
   // keep the starting point rather than hand NaN to the caller.
-  if (!adapter->finalized() || !result.x.allFinite()) {
+  const bool finite_iterate =
+      result.x.allFinite() && std::isfinite(result.objective) &&
+      result.constraint_multipliers.allFinite() && result.lower_bound_multipliers.allFinite() &&
+      result.upper_bound_multipliers.allFinite() && result.constraint_values.allFinite();
+  if (!adapter->finalized() || !finite_iterate) {
+    if (adapter->finalized()) result.status_text += " (non-finite final iterate discarded)";
+    result.success = false;
     result.x = problem.x0;
     result.objective = 0.0;
+    result.constraint_multipliers.setZero(problem.m);
+    result.lower_bound_multipliers.setZero(problem.n);
+    result.upper_bound_multipliers.setZero(problem.n);
+    result.constraint_values.setZero(problem.m);
   }
-  if (!std::isfinite(result.objective)) result.objective = 0.0;
   return result;
 }
 

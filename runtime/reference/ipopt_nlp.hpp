@@ -85,6 +85,8 @@ enum class IpoptStatus {
 // "Maximum Number of Iterations Exceeded.".
 std::string ipoptStatusText(IpoptStatus status);
 
+// If Ipopt stops before producing an iterate (invalid option, callback failure at the start)
+// x is x0, objective 0 and the multipliers zero, so no field ever holds NaN.
 struct IpoptResult {
   IpoptStatus status = IpoptStatus::kUnknown;
   std::string status_text;
