@@ -1,0 +1,745 @@
+/*
+ * ocp_qp.c -- primal-dual interior point (Mehrotra predictor-corrector) for the stage-wise OCP
+ * QP of ocp_qp.h. Each Newton system is solved by a Riccati recursion over the stages, so one
+ * iteration costs O(N (NX+NU)^3): one factorisation, two back/forward substitutions.
+ *
+ * Compile either with -DLQP_CONFIG_HEADER='"my_config.h"' or #include it from a file that has
+ * defined the LQP_* macros first.
+ *
+ * Notation. Every inequality i is written c_i(z) >= 0 with a slack t_i >= 0 and a multiplier
+ * lam_i >= 0 (the soft-row slack s >= 0 is its own "slack"). The Newton step eliminates
+ * dt = rp + grad(c)'dz and dlam = rc/t - W dt, W = lam/t, which leaves an equality-constrained
+ * QP in dz with the barrier terms W added to the Hessian: that QP is what the Riccati recursion
+ * solves. The soft slack ds is eliminated in closed form per row (no extra stage variables).
+ * Disabled entries have lam = 0, t = 1 and every contribution multiplied by the mask 0.0, so
+ * they change no number in the recursion.
+ */
+#ifdef LQP_CONFIG_HEADER
+#include LQP_CONFIG_HEADER
+#endif
+#include "ocp_qp.h"
+
+#include <math.h>
+#include <string.h>
+#ifdef LQP_DEBUG
+#include <stdio.h>
+#endif
+
+#define NX LQP_NX
+#define NU LQP_NU
+#define NN LQP_N
+#define NZ LQP_NZ
+#define NI LQP_NI
+#define NBX LQP_NBX
+#define NG LQP_NG
+#define NGC LQP_NG_COLS
+#define GF LQP_G_FIRST
+#define GL LQP_G_LAST
+#define OFF_LBU 0
+#define OFF_UBU (NU)
+#define OFF_LBX (2 * NU)
+#define OFF_UBX (2 * NU + LQP_NBX_A)
+#define OFF_G (2 * NU + 2 * LQP_NBX_A)
+#define OFF_S (2 * NU + 2 * LQP_NBX_A + LQP_NG_A)
+
+/* Compile-time sanity of the configuration (negative array size = error). */
+typedef char LQP_FN(config_check_g_range)[(GF >= 1 && GF <= GL && GL <= NN) ? 1 : -1];
+typedef char LQP_FN(config_check_ng_cols)[(NGC >= 0 && NGC <= NX && NX >= 1 && NU >= 1) ? 1 : -1];
+
+#ifndef LQP_REFINE_STEPS
+#define LQP_REFINE_STEPS 2 /* iterative refinement of the corrector step, when needed */
+#endif
+
+static const int lqp_idxbx[LQP_NBX_A] = LQP_IDXBX;
+
+static int lqp_finite(double v) {
+  return v == v && v - v == 0.0;
+}
+static int lqp_in_g(int k) {
+  return NG > 0 && k >= GF && k <= GL;
+}
+static double lqp_max(double a, double b) {
+  return a > b ? a : b;
+}
+
+void LQP_FN(default_options)(LQP_FN(options) * opts) {
+  opts->max_iter = LQP_DEFAULT_MAX_ITER;
+  opts->tol_stat = LQP_DEFAULT_TOL;
+  opts->tol_eq = LQP_DEFAULT_TOL;
+  opts->tol_ineq = LQP_DEFAULT_TOL;
+  opts->tol_comp = LQP_DEFAULT_TOL;
+  opts->warm_start = 0;
+  opts->warm_start_min = 1e-6;
+  opts->tau_min = 0.995;
+}
+
+void LQP_FN(init)(LQP_FN(solver) * qp) {
+  memset(qp, 0, sizeof(*qp));
+  LQP_FN(default_options)(&qp->opts);
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Data checks: NaN/Inf anywhere that is read, inconsistent bounds, negative slack weights. */
+static int lqp_check_data(const LQP_FN(data) * d) {
+  int bad = 0, k, i, j;
+  for (i = 0; i < NX; ++i) bad |= !lqp_finite(d->x0[i]);
+  for (k = 0; k < NN; ++k) {
+    for (i = 0; i < NX; ++i) {
+      for (j = 0; j < NX; ++j) bad |= !lqp_finite(d->A[k][i][j]);
+      for (j = 0; j < NU; ++j) bad |= !lqp_finite(d->B[k][i][j]);
+      bad |= !lqp_finite(d->c[k][i]);
+    }
+    for (i = 0; i < NU; ++i) {
+      for (j = 0; j <= i; ++j) bad |= !lqp_finite(d->R[k][i][j]);
+      for (j = 0; j < NX; ++j) bad |= !lqp_finite(d->S[k][i][j]);
+      bad |= !lqp_finite(d->r[k][i]);
+      if (d->mask_lbu[k][i]) bad |= !lqp_finite(d->lbu[k][i]);
+      if (d->mask_ubu[k][i]) bad |= !lqp_finite(d->ubu[k][i]);
+    }
+  }
+  for (k = 1; k <= NN; ++k) {
+    for (i = 0; i < NX; ++i) {
+      for (j = 0; j <= i; ++j) bad |= !lqp_finite(d->Q[k][i][j]);
+      bad |= !lqp_finite(d->q[k][i]);
+    }
+    for (i = 0; i < NBX; ++i) {
+      if (d->mask_lbx[k][i]) bad |= !lqp_finite(d->lbx[k][i]);
+      if (d->mask_ubx[k][i]) bad |= !lqp_finite(d->ubx[k][i]);
+    }
+  }
+  for (k = 0; k < LQP_NGS; ++k)
+    for (i = 0; i < NG; ++i) {
+      if (!d->mask_g[k][i]) continue;
+      for (j = 0; j < NGC; ++j) bad |= !lqp_finite(d->D[k][i][j]);
+      bad |= !lqp_finite(d->d[k][i]) | !lqp_finite(d->zl[k][i]) | !lqp_finite(d->Zl[k][i]);
+    }
+  if (bad) return LQP_STATUS_NAN_DATA;
+
+  for (k = 0; k < NN; ++k)
+    for (i = 0; i < NU; ++i)
+      if (d->mask_lbu[k][i] && d->mask_ubu[k][i] && d->lbu[k][i] > d->ubu[k][i])
+        return LQP_STATUS_INVALID_DATA;
+  for (k = 1; k <= NN; ++k)
+    for (i = 0; i < NBX; ++i)
+      if (d->mask_lbx[k][i] && d->mask_ubx[k][i] && d->lbx[k][i] > d->ubx[k][i])
+        return LQP_STATUS_INVALID_DATA;
+  for (k = 0; k < LQP_NGS; ++k)
+    for (i = 0; i < NG; ++i)
+      if (d->mask_g[k][i] && (d->zl[k][i] < 0.0 || d->Zl[k][i] < 0.0))
+        return LQP_STATUS_INVALID_DATA;
+  return LQP_STATUS_SOLVED;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Pack the data into the stage layout z = [u; x]: symmetric H from lower triangles, [B A],
+ * the masks as 0.0/1.0 and the constant part of each constraint value. Done once per solve. */
+static void lqp_setup(LQP_FN(solver) * qp) {
+  const LQP_FN(data)* d = &qp->data;
+  LQP_FN(workspace)* w = &qp->ws;
+  int k, i, j;
+  memset(w->H, 0, sizeof(w->H));
+  memset(w->h, 0, sizeof(w->h));
+  memset(w->m, 0, sizeof(w->m));
+  memset(w->cst, 0, sizeof(w->cst));
+  for (k = 0; k <= NN; ++k) {
+    if (k < NN) {
+      for (i = 0; i < NU; ++i) {
+        for (j = 0; j <= i; ++j) w->H[k][i][j] = w->H[k][j][i] = d->R[k][i][j];
+        for (j = 0; j < NX; ++j) w->H[k][NU + j][i] = w->H[k][i][NU + j] = d->S[k][i][j];
+        w->h[k][i] = d->r[k][i];
+      }
+      for (i = 0; i < NX; ++i) {
+        for (j = 0; j < NU; ++j) w->BA[k][i][j] = d->B[k][i][j];
+        for (j = 0; j < NX; ++j) w->BA[k][i][NU + j] = d->A[k][i][j];
+      }
+      for (i = 0; i < NU; ++i) {
+        w->m[k][OFF_LBU + i] = d->mask_lbu[k][i] ? 1.0 : 0.0;
+        w->m[k][OFF_UBU + i] = d->mask_ubu[k][i] ? 1.0 : 0.0;
+        w->cst[k][OFF_LBU + i] = d->mask_lbu[k][i] ? -d->lbu[k][i] : 0.0;
+        w->cst[k][OFF_UBU + i] = d->mask_ubu[k][i] ? d->ubu[k][i] : 0.0;
+      }
+    }
+    if (k >= 1) { /* x_0 is fixed: Q_0, q_0 and state bounds of stage 0 do not exist */
+      for (i = 0; i < NX; ++i) {
+        for (j = 0; j <= i; ++j) w->H[k][NU + i][NU + j] = w->H[k][NU + j][NU + i] = d->Q[k][i][j];
+        w->h[k][NU + i] = d->q[k][i];
+      }
+      for (i = 0; i < NBX; ++i) {
+        w->m[k][OFF_LBX + i] = d->mask_lbx[k][i] ? 1.0 : 0.0;
+        w->m[k][OFF_UBX + i] = d->mask_ubx[k][i] ? 1.0 : 0.0;
+        w->cst[k][OFF_LBX + i] = d->mask_lbx[k][i] ? -d->lbx[k][i] : 0.0;
+        w->cst[k][OFF_UBX + i] = d->mask_ubx[k][i] ? d->ubx[k][i] : 0.0;
+      }
+    }
+    if (lqp_in_g(k)) {
+      for (i = 0; i < NG; ++i) {
+        const double mg = d->mask_g[k - GF][i] ? 1.0 : 0.0;
+        w->m[k][OFF_G + i] = mg;
+        w->m[k][OFF_S + i] = mg;
+        w->cst[k][OFF_G + i] = mg > 0.0 ? d->d[k - GF][i] : 0.0;
+      }
+    }
+  }
+  w->n_active = 0.0;
+  for (k = 0; k <= NN; ++k)
+    for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
+}
+
+/* Constraint values c_i(z) of stage k (masked); s is read from t[OFF_S..]. */
+static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) {
+  const LQP_FN(workspace)* w = &qp->ws;
+  const double* z = w->z[k];
+  int i, j;
+  for (i = 0; i < NU; ++i) {
+    cv[OFF_LBU + i] = z[i] + w->cst[k][OFF_LBU + i];
+    cv[OFF_UBU + i] = -z[i] + w->cst[k][OFF_UBU + i];
+  }
+  for (i = 0; i < NBX; ++i) {
+    cv[OFF_LBX + i] = z[NU + lqp_idxbx[i]] + w->cst[k][OFF_LBX + i];
+    cv[OFF_UBX + i] = -z[NU + lqp_idxbx[i]] + w->cst[k][OFF_UBX + i];
+  }
+  for (i = 0; i < NG; ++i) {
+    double v = w->cst[k][OFF_G + i] + w->t[k][OFF_S + i];
+    if (lqp_in_g(k) && w->m[k][OFF_G + i] > 0.0)
+      for (j = 0; j < NGC; ++j) v -= qp->data.D[k - GF][i][j] * z[NU + j];
+    cv[OFF_G + i] = v;
+    cv[OFF_S + i] = w->t[k][OFF_S + i];
+  }
+  for (i = NBX; i < LQP_NBX_A; ++i) cv[OFF_LBX + i] = cv[OFF_UBX + i] = 0.0;
+  for (i = NG; i < LQP_NG_A; ++i) cv[OFF_G + i] = cv[OFF_S + i] = 0.0;
+  for (i = 0; i < NI; ++i) cv[i] *= w->m[k][i];
+}
+
+/* Starting point: cold (u at box midpoints, x by simulation, unit slacks/multipliers) or warm
+ * (previous solution, slacks and multipliers pushed to >= warm_start_min). */
+static void lqp_initial_point(LQP_FN(solver) * qp) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  const LQP_FN(solution)* sol = &qp->sol;
+  const int warm = qp->opts.warm_start;
+  const double floor_v = warm ? lqp_max(qp->opts.warm_start_min, 1e-14) : 1.0;
+  double cv[NI];
+  int k, i, j;
+  memset(w->z, 0, sizeof(w->z));
+  memset(w->pi, 0, sizeof(w->pi));
+  for (i = 0; i < NX; ++i) w->z[0][NU + i] = d->x0[i];
+  if (warm) {
+    for (k = 0; k < NN; ++k)
+      for (i = 0; i < NU; ++i) w->z[k][i] = sol->u[k][i];
+    for (k = 1; k <= NN; ++k)
+      for (i = 0; i < NX; ++i) w->z[k][NU + i] = sol->x[k][i];
+    memcpy(w->pi, sol->pi, sizeof(w->pi));
+  } else {
+    for (k = 0; k < NN; ++k) {
+      for (i = 0; i < NU; ++i) {
+        const double ml = w->m[k][OFF_LBU + i], mu = w->m[k][OFF_UBU + i];
+        if (ml > 0.0 && mu > 0.0) w->z[k][i] = 0.5 * (d->ubu[k][i] + d->lbu[k][i]);
+      }
+      for (i = 0; i < NX; ++i) {
+        double v = d->c[k][i];
+        for (j = 0; j < NZ; ++j) v += w->BA[k][i][j] * w->z[k][j];
+        w->z[k + 1][NU + i] = v;
+      }
+    }
+  }
+  for (k = 0; k <= NN; ++k) {
+    for (i = 0; i < NI; ++i) {
+      w->t[k][i] = 1.0;
+      w->lam[k][i] = 0.0;
+    }
+    if (lqp_in_g(k))
+      for (i = 0; i < NG; ++i)
+        if (w->m[k][OFF_S + i] > 0.0)
+          w->t[k][OFF_S + i] = warm ? lqp_max(sol->s[k - GF][i], floor_v) : 1.0;
+    lqp_constraint_values(qp, k, cv);
+    for (i = 0; i < NI; ++i) {
+      if (w->m[k][i] == 0.0) continue;
+      if (i >= OFF_S) continue; /* s already set */
+      w->t[k][i] = lqp_max(cv[i], floor_v);
+    }
+    for (i = 0; i < NI; ++i) {
+      double l = 1.0;
+      if (w->m[k][i] == 0.0) continue;
+      if (warm) {
+        if (i < OFF_UBU)
+          l = sol->lam_lbu[k][i - OFF_LBU];
+        else if (i < OFF_LBX)
+          l = sol->lam_ubu[k][i - OFF_UBU];
+        else if (i < OFF_UBX)
+          l = sol->lam_lbx[k][i - OFF_LBX];
+        else if (i < OFF_G)
+          l = sol->lam_ubx[k][i - OFF_UBX];
+        else if (i < OFF_S)
+          l = sol->lam_g[k - GF][i - OFF_G];
+        else
+          l = sol->lam_s[k - GF][i - OFF_S];
+        l = lqp_max(l, floor_v);
+      }
+      w->lam[k][i] = l;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Residuals at the current iterate. Fills hx = Hz + h, e (dynamics), rp (inequalities).
+ * Returns the inf-norms and the average complementarity mu. */
+typedef struct {
+  double stat, eq, ineq, comp, mu;
+} lqp_residuals;
+
+static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  lqp_residuals res = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double rd[NZ], cv[NI], sum_comp = 0.0;
+  int k, i, j;
+  for (k = 0; k <= NN; ++k) {
+    const double* z = w->z[k];
+    for (i = 0; i < NZ; ++i) {
+      double v = w->h[k][i];
+      for (j = 0; j < NZ; ++j) v += w->H[k][i][j] * z[j];
+      w->hx[k][i] = v;
+    }
+    if (k < NN) {
+      for (i = 0; i < NX; ++i) {
+        double v = d->c[k][i] - w->z[k + 1][NU + i];
+        for (j = 0; j < NZ; ++j) v += w->BA[k][i][j] * z[j];
+        w->e[k][i] = v;
+        res.eq = lqp_max(res.eq, fabs(v));
+      }
+    }
+    /* Stationarity w.r.t. z_k = [u_k; x_k]. */
+    for (i = 0; i < NZ; ++i) rd[i] = w->hx[k][i];
+    if (k < NN)
+      for (j = 0; j < NX; ++j)
+        for (i = 0; i < NZ; ++i) rd[i] += w->BA[k][j][i] * w->pi[k][j];
+    if (k >= 1)
+      for (i = 0; i < NX; ++i) rd[NU + i] -= w->pi[k - 1][i];
+    for (i = 0; i < NU; ++i) rd[i] += w->lam[k][OFF_UBU + i] - w->lam[k][OFF_LBU + i];
+    for (i = 0; i < NBX; ++i)
+      rd[NU + lqp_idxbx[i]] += w->lam[k][OFF_UBX + i] - w->lam[k][OFF_LBX + i];
+    if (lqp_in_g(k))
+      for (i = 0; i < NG; ++i) {
+        const double lg = w->lam[k][OFF_G + i] * w->m[k][OFF_G + i];
+        for (j = 0; j < NGC; ++j) rd[NU + j] += d->D[k - GF][i][j] * lg;
+        if (w->m[k][OFF_S + i] > 0.0) {
+          const double rs = d->zl[k - GF][i] + d->Zl[k - GF][i] * w->t[k][OFF_S + i] -
+                            w->lam[k][OFF_G + i] - w->lam[k][OFF_S + i];
+          res.stat = lqp_max(res.stat, fabs(rs));
+        }
+      }
+    if (k < NN)
+      for (i = 0; i < NU; ++i) res.stat = lqp_max(res.stat, fabs(rd[i]));
+    if (k >= 1)
+      for (i = 0; i < NX; ++i) res.stat = lqp_max(res.stat, fabs(rd[NU + i]));
+    /* Inequalities and complementarity. */
+    lqp_constraint_values(qp, k, cv);
+    for (i = 0; i < NI; ++i) {
+      const double c = w->lam[k][i] * w->t[k][i] * w->m[k][i];
+      w->rp[k][i] = (cv[i] - w->t[k][i]) * w->m[k][i];
+      res.ineq = lqp_max(res.ineq, fabs(w->rp[k][i]));
+      res.comp = lqp_max(res.comp, fabs(c));
+      sum_comp += c;
+    }
+  }
+  res.mu = w->n_active > 0.0 ? sum_comp / w->n_active : 0.0;
+  return res;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Riccati factorisation of the barrier-augmented KKT matrix. For each stage, backwards:
+ *   M_k = Hbar_k + [B A]' P_{k+1} [B A]   (NZ x NZ, z = [u; x])
+ * then a partial Cholesky of the first NU columns: L11, L21 and, in the trailing block, the
+ * Schur complement P_k = M_xx - L21 L21'. Returns 0 on success. */
+static void lqp_add_barrier_hessian(LQP_FN(solver) * qp, int k, double (*Mk)[NZ]) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  int i, a, b;
+  for (i = 0; i < NU; ++i) Mk[i][i] += w->W[k][OFF_LBU + i] + w->W[k][OFF_UBU + i];
+  for (i = 0; i < NBX; ++i) {
+    const int ix = NU + lqp_idxbx[i];
+    Mk[ix][ix] += w->W[k][OFF_LBX + i] + w->W[k][OFF_UBX + i];
+  }
+  if (lqp_in_g(k))
+    for (i = 0; i < NG; ++i) {
+      const double wg = w->W[k][OFF_G + i], ws = w->W[k][OFF_S + i];
+      const double mg = w->m[k][OFF_G + i];
+      const double aa = d->Zl[k - GF][i] * mg + wg + ws + (1.0 - mg);
+      /* Eliminating ds leaves the effective weight W_g (Zl + W_s) / a on D'D. */
+      const double weff = mg * wg * (d->Zl[k - GF][i] * mg + ws) / aa;
+      const double* Dr = d->D[k - GF][i];
+      w->ga[k - GF][i] = aa;
+      w->gw[k - GF][i] = weff;
+      for (a = 0; a < NGC; ++a)
+        for (b = 0; b < NGC; ++b) Mk[NU + a][NU + b] += weff * Dr[a] * Dr[b];
+    }
+}
+
+static int lqp_factorize(LQP_FN(solver) * qp) {
+  LQP_FN(workspace)* w = &qp->ws;
+  int k, i, j, l, c;
+  for (k = 0; k <= NN; ++k)
+    for (i = 0; i < NI; ++i) w->W[k][i] = w->m[k][i] * w->lam[k][i] / w->t[k][i];
+
+  memcpy(w->M[NN], w->H[NN], sizeof(w->M[NN]));
+  lqp_add_barrier_hessian(qp, NN, w->M[NN]);
+  for (k = NN - 1; k >= 0; --k) {
+    double(*Mk)[NZ] = w->M[k];
+    double(*Mn)[NZ] = w->M[k + 1]; /* P_{k+1} = trailing block of M_{k+1} */
+    double(*BA)[NZ] = w->BA[k];
+    double(*F)[NZ] = w->F;
+    /* F = P_{k+1} [B A]; rows contiguous so the inner loop vectorises over NZ. */
+    for (i = 0; i < NX; ++i) {
+      for (j = 0; j < NZ; ++j) F[i][j] = 0.0;
+      for (l = 0; l < NX; ++l) {
+        const double p = Mn[NU + i][NU + l];
+        for (j = 0; j < NZ; ++j) F[i][j] += p * BA[l][j];
+      }
+    }
+    memcpy(Mk, w->H[k], sizeof(w->M[k]));
+    for (l = 0; l < NX; ++l)
+      for (i = 0; i < NZ; ++i) {
+        const double b = BA[l][i];
+        for (j = 0; j < NZ; ++j) Mk[i][j] += b * F[l][j];
+      }
+    lqp_add_barrier_hessian(qp, k, Mk);
+    /* Partial Cholesky on the first NU columns (lower triangle). */
+    for (c = 0; c < NU; ++c) {
+      const double piv = Mk[c][c];
+      double lc, inv;
+      if (!(piv > 0.0) || !lqp_finite(piv)) return 1;
+      lc = sqrt(piv);
+      inv = 1.0 / lc;
+      Mk[c][c] = lc;
+      for (i = c + 1; i < NZ; ++i) Mk[i][c] *= inv;
+      for (i = c + 1; i < NZ; ++i) {
+        const double lic = Mk[i][c];
+        for (j = c + 1; j <= i; ++j) Mk[i][j] -= lic * Mk[j][c];
+      }
+    }
+    /* P_k must be full (symmetric) for the next stage's row-wise product. */
+    for (i = NU; i < NZ; ++i)
+      for (j = NU; j < i; ++j) Mk[j][i] = Mk[i][j];
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Backward/forward substitution with the factorisation in M for the equality-constrained QP
+ *   Hbar dz + G' pi = -g,   dx_{k+1} = [B A] dz_k + e_k,   dx_0 = 0,
+ * i.e. the Newton system after eliminating the inequalities. pi is the dynamics multiplier. */
+static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e)[NX],
+                              double (*dz)[NZ], double (*pi)[NX]) {
+  int k, i, j;
+  for (i = 0; i < NX; ++i) w->pv[NN][i] = g[NN][NU + i];
+  for (k = NN - 1; k >= 0; --k) {
+    double(*Mn)[NZ] = w->M[k + 1]; /* P_{k+1} = trailing block of M_{k+1} */
+    double(*L)[NZ] = w->M[k];
+    double v[NX], mv[NZ];
+    for (i = 0; i < NX; ++i) {
+      double s = w->pv[k + 1][i];
+      for (j = 0; j < NX; ++j) s += Mn[NU + i][NU + j] * e[k][j];
+      v[i] = s;
+    }
+    for (i = 0; i < NZ; ++i) mv[i] = g[k][i];
+    for (j = 0; j < NX; ++j)
+      for (i = 0; i < NZ; ++i) mv[i] += w->BA[k][j][i] * v[j];
+    for (i = 0; i < NU; ++i) { /* lt = L11^{-1} m_u */
+      double s = mv[i];
+      for (j = 0; j < i; ++j) s -= L[i][j] * w->lt[k][j];
+      w->lt[k][i] = s / L[i][i];
+    }
+    for (i = 0; i < NX; ++i) {
+      double s = mv[NU + i];
+      for (j = 0; j < NU; ++j) s -= L[NU + i][j] * w->lt[k][j];
+      w->pv[k][i] = s;
+    }
+  }
+  /* du_k = -L11^{-T} (L21' dx_k + lt_k), dx_{k+1} = [B A] dz_k + e_k, pi_k = P dx_{k+1} + p. */
+  memset(dz[0], 0, sizeof(dz[0]));
+  for (k = 0; k < NN; ++k) {
+    double(*L)[NZ] = w->M[k];
+    double(*Mn)[NZ] = w->M[k + 1];
+    double *z = dz[k], *zn = dz[k + 1];
+    for (i = NU - 1; i >= 0; --i) {
+      double s = w->lt[k][i];
+      for (j = 0; j < NX; ++j) s += L[NU + j][i] * z[NU + j];
+      for (j = i + 1; j < NU; ++j) s += L[j][i] * z[j];
+      z[i] = -s / L[i][i];
+    }
+    for (i = 0; i < NU; ++i) zn[i] = 0.0;
+    for (i = 0; i < NX; ++i) {
+      double s = e[k][i];
+      for (j = 0; j < NZ; ++j) s += w->BA[k][i][j] * z[j];
+      zn[NU + i] = s;
+    }
+    for (i = 0; i < NX; ++i) {
+      double s = w->pv[k + 1][i];
+      for (j = 0; j < NX; ++j) s += Mn[NU + i][NU + j] * zn[NU + j];
+      pi[k][i] = s;
+    }
+  }
+}
+
+/* Residual of that linear system at (dz, pi), computed from the unfactored stage matrices.
+ * With large barrier weights the Riccati recursion loses digits to cancellation; this residual
+ * does not, so one refinement step restores the accuracy. Returns its inf-norm. */
+static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double (*e)[NX],
+                                   double (*dz)[NZ], double (*pi)[NX]) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  double nrm = 0.0;
+  int k, i, j;
+  for (k = 0; k <= NN; ++k) {
+    double* r = w->rg[k];
+    const double *z = dz[k], *W = w->W[k];
+    for (i = 0; i < NZ; ++i) {
+      double v = g[k][i];
+      for (j = 0; j < NZ; ++j) v += w->H[k][i][j] * z[j];
+      r[i] = v;
+    }
+    for (i = 0; i < NU; ++i) r[i] += (W[OFF_LBU + i] + W[OFF_UBU + i]) * z[i];
+    for (i = 0; i < NBX; ++i) {
+      const int ix = NU + lqp_idxbx[i];
+      r[ix] += (W[OFF_LBX + i] + W[OFF_UBX + i]) * z[ix];
+    }
+    if (lqp_in_g(k))
+      for (i = 0; i < NG; ++i) {
+        double ddx = 0.0;
+        for (j = 0; j < NGC; ++j) ddx += d->D[k - GF][i][j] * z[NU + j];
+        ddx *= w->gw[k - GF][i];
+        for (j = 0; j < NGC; ++j) r[NU + j] += d->D[k - GF][i][j] * ddx;
+      }
+    if (k < NN) {
+      for (j = 0; j < NX; ++j)
+        for (i = 0; i < NZ; ++i) r[i] += w->BA[k][j][i] * pi[k][j];
+      for (i = 0; i < NX; ++i) {
+        double v = e[k][i] - dz[k + 1][NU + i];
+        for (j = 0; j < NZ; ++j) v += w->BA[k][i][j] * z[j];
+        w->re[k][i] = v;
+        nrm = lqp_max(nrm, fabs(v));
+      }
+    }
+    if (k >= 1)
+      for (i = 0; i < NX; ++i) r[NU + i] -= pi[k - 1][i];
+    if (k == 0)
+      for (i = 0; i < NX; ++i) r[NU + i] = 0.0; /* x_0 is not a variable */
+    if (k == NN)
+      for (i = 0; i < NU; ++i) r[i] = 0.0; /* nor is u_N */
+    for (i = 0; i < NZ; ++i) nrm = lqp_max(nrm, fabs(r[i]));
+  }
+  return nrm;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * One Newton solve with the current factorisation and complementarity target rc:
+ * fills dz, pi_new, dt, dlam. refine > 0 allows that many iterative-refinement steps. */
+static void lqp_newton_solve(LQP_FN(solver) * qp, int refine) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  int k, i, j;
+  /* Gradient of the Newton QP: H z + h - sum grad(c_i) (lam + rc/t - W rp). */
+  for (k = 0; k <= NN; ++k) {
+    double* g = w->grad[k];
+    const double *lam = w->lam[k], *t = w->t[k], *rc = w->rc[k], *rp = w->rp[k];
+    const double *W = w->W[k], *m = w->m[k];
+    double y[NI];
+    for (i = 0; i < NI; ++i) y[i] = m[i] * (lam[i] + rc[i] / t[i] - W[i] * rp[i]);
+    for (i = 0; i < NZ; ++i) g[i] = w->hx[k][i];
+    for (i = 0; i < NU; ++i) g[i] += y[OFF_UBU + i] - y[OFF_LBU + i];
+    for (i = 0; i < NBX; ++i) g[NU + lqp_idxbx[i]] += y[OFF_UBX + i] - y[OFF_LBX + i];
+    if (lqp_in_g(k))
+      for (i = 0; i < NG; ++i) {
+        const int ig = OFF_G + i, is = OFF_S + i;
+        const double s = t[is], rs = d->Zl[k - GF][i] * s + d->zl[k - GF][i] - lam[ig] - lam[is];
+        const double b = m[ig] * (-rs + rc[ig] / t[ig] - W[ig] * rp[ig] + rc[is] / s);
+        const double gam =
+            m[ig] * (lam[ig] + rc[ig] / t[ig] - W[ig] * rp[ig] - W[ig] * b / w->ga[k - GF][i]);
+        w->gb[k - GF][i] = b;
+        for (j = 0; j < NGC; ++j) g[NU + j] += d->D[k - GF][i][j] * gam;
+      }
+  }
+  lqp_riccati_solve(w, w->grad, w->e, w->dz, w->pi_new);
+  for (; refine > 0; --refine) {
+    const double r = lqp_reduced_residual(qp, w->grad, w->e, w->dz, w->pi_new);
+    if (!(r > 1e-3 * qp->opts.tol_stat)) break;
+    lqp_riccati_solve(w, w->rg, w->re, w->ddz, w->dpi);
+    for (k = 0; k <= NN; ++k)
+      for (i = 0; i < NZ; ++i) w->dz[k][i] += w->ddz[k][i];
+    for (k = 0; k < NN; ++k)
+      for (i = 0; i < NX; ++i) w->pi_new[k][i] += w->dpi[k][i];
+  }
+  /* Recover the slack and multiplier steps. */
+  for (k = 0; k <= NN; ++k) {
+    const double *dz = w->dz[k], *rp = w->rp[k], *m = w->m[k];
+    double* dt = w->dt[k];
+    for (i = 0; i < NU; ++i) {
+      dt[OFF_LBU + i] = m[OFF_LBU + i] * (rp[OFF_LBU + i] + dz[i]);
+      dt[OFF_UBU + i] = m[OFF_UBU + i] * (rp[OFF_UBU + i] - dz[i]);
+    }
+    for (i = 0; i < LQP_NBX_A; ++i) {
+      const double dv = i < NBX ? dz[NU + lqp_idxbx[i]] : 0.0;
+      dt[OFF_LBX + i] = m[OFF_LBX + i] * (rp[OFF_LBX + i] + dv);
+      dt[OFF_UBX + i] = m[OFF_UBX + i] * (rp[OFF_UBX + i] - dv);
+    }
+    for (i = 0; i < LQP_NG_A; ++i) {
+      double ds = 0.0, ddx = 0.0;
+      if (lqp_in_g(k) && i < NG && m[OFF_G + i] > 0.0) {
+        for (j = 0; j < NGC; ++j) ddx += d->D[k - GF][i][j] * dz[NU + j];
+        ds = (w->gb[k - GF][i] + w->W[k][OFF_G + i] * ddx) / w->ga[k - GF][i];
+      }
+      dt[OFF_G + i] = m[OFF_G + i] * (rp[OFF_G + i] - ddx + ds);
+      dt[OFF_S + i] = m[OFF_S + i] * ds;
+    }
+    for (i = 0; i < NI; ++i) w->dlam[k][i] = m[i] * (w->rc[k][i] / w->t[k][i] - w->W[k][i] * dt[i]);
+  }
+}
+
+/* Largest alpha in (0, 1] keeping t + alpha dt >= 0 and lam + alpha dlam >= 0. */
+static double lqp_max_step(const LQP_FN(workspace) * w) {
+  double alpha = 1.0;
+  int k, i;
+  for (k = 0; k <= NN; ++k)
+    for (i = 0; i < NI; ++i) {
+      if (w->dt[k][i] < 0.0 && -w->t[k][i] > alpha * w->dt[k][i]) alpha = -w->t[k][i] / w->dt[k][i];
+      if (w->dlam[k][i] < 0.0 && -w->lam[k][i] > alpha * w->dlam[k][i])
+        alpha = -w->lam[k][i] / w->dlam[k][i];
+    }
+  return alpha;
+}
+
+static void lqp_write_solution(LQP_FN(solver) * qp) {
+  const LQP_FN(workspace)* w = &qp->ws;
+  LQP_FN(solution)* sol = &qp->sol;
+  int k, i;
+  memset(sol, 0, sizeof(*sol));
+  for (k = 0; k <= NN; ++k) {
+    const double *lam = w->lam[k], *m = w->m[k];
+    for (i = 0; i < NX; ++i) sol->x[k][i] = w->z[k][NU + i];
+    if (k < NN) {
+      for (i = 0; i < NU; ++i) {
+        sol->u[k][i] = w->z[k][i];
+        sol->lam_lbu[k][i] = m[OFF_LBU + i] * lam[OFF_LBU + i];
+        sol->lam_ubu[k][i] = m[OFF_UBU + i] * lam[OFF_UBU + i];
+      }
+      for (i = 0; i < NX; ++i) sol->pi[k][i] = w->pi[k][i];
+    }
+    for (i = 0; i < NBX; ++i) {
+      sol->lam_lbx[k][i] = m[OFF_LBX + i] * lam[OFF_LBX + i];
+      sol->lam_ubx[k][i] = m[OFF_UBX + i] * lam[OFF_UBX + i];
+    }
+    if (lqp_in_g(k))
+      for (i = 0; i < NG; ++i) {
+        sol->lam_g[k - GF][i] = m[OFF_G + i] * lam[OFF_G + i];
+        sol->s[k - GF][i] = m[OFF_S + i] * w->t[k][OFF_S + i];
+        sol->lam_s[k - GF][i] = m[OFF_S + i] * lam[OFF_S + i];
+      }
+  }
+}
+
+int LQP_FN(solve)(LQP_FN(solver) * qp) {
+  LQP_FN(workspace)* w = &qp->ws;
+  LQP_FN(stats)* st = &qp->stats;
+  const LQP_FN(options)* o = &qp->opts;
+  int status = lqp_check_data(&qp->data);
+  int iter = 0, k, i;
+  lqp_residuals res;
+  st->iter = 0;
+  if (status != LQP_STATUS_SOLVED) {
+    st->status = status;
+    return status;
+  }
+  lqp_setup(qp);
+  lqp_initial_point(qp);
+  status = LQP_STATUS_MAX_ITER;
+  for (;;) {
+    double alpha, mu_aff, sigma, tau, target, sum = 0.0;
+    res = lqp_compute_residuals(qp);
+#ifdef LQP_DEBUG
+    printf("it %d stat %.3e eq %.3e ineq %.3e comp %.3e mu %.3e\n", iter, res.stat, res.eq,
+           res.ineq, res.comp, res.mu);
+#endif
+    if (!lqp_finite(res.stat + res.eq + res.ineq + res.comp)) {
+      status = LQP_STATUS_FACTORIZATION_FAILED;
+      break;
+    }
+    if (res.stat <= o->tol_stat && res.eq <= o->tol_eq && res.ineq <= o->tol_ineq &&
+        res.comp <= o->tol_comp) {
+      status = LQP_STATUS_SOLVED;
+      break;
+    }
+    if (iter >= o->max_iter) break;
+    if (lqp_factorize(qp) != 0) {
+      status = LQP_STATUS_FACTORIZATION_FAILED;
+      break;
+    }
+    /* Predictor (affine scaling): rc = -lam t. */
+    for (k = 0; k <= NN; ++k)
+      for (i = 0; i < NI; ++i) w->rc[k][i] = -w->m[k][i] * w->lam[k][i] * w->t[k][i];
+    lqp_newton_solve(qp, 0);
+    alpha = lqp_max_step(w);
+    for (k = 0; k <= NN; ++k)
+      for (i = 0; i < NI; ++i)
+        sum += w->m[k][i] * (w->lam[k][i] + alpha * w->dlam[k][i]) *
+               (w->t[k][i] + alpha * w->dt[k][i]);
+    mu_aff = w->n_active > 0.0 ? sum / w->n_active : 0.0;
+    sigma = res.mu > 0.0 ? mu_aff / res.mu : 0.0;
+    sigma = sigma * sigma * sigma;
+    if (sigma > 1.0) sigma = 1.0;
+    /* Corrector: rc = sigma mu - lam t - dlam_aff dt_aff. The centring target is kept above
+     * a tenth of the complementarity tolerance: driving lam t far below it gains nothing and
+     * makes W = lam/t so large that the Riccati recursion loses the stationarity accuracy. */
+    target = sigma * res.mu;
+    if (target < 0.1 * o->tol_comp && res.mu > 0.1 * o->tol_comp) target = 0.1 * o->tol_comp;
+    for (k = 0; k <= NN; ++k)
+      for (i = 0; i < NI; ++i)
+        w->rc[k][i] =
+            w->m[k][i] * (target - w->lam[k][i] * w->t[k][i] - w->dlam[k][i] * w->dt[k][i]);
+    lqp_newton_solve(qp, LQP_REFINE_STEPS);
+    /* tau -> 1 as mu -> 0 for fast local convergence, but never so close to 1 that one step
+     * can collapse a slack by more than 1e4 (which would blow up W in the next iteration). */
+    tau = 1.0 - res.mu;
+    if (tau < o->tau_min) tau = o->tau_min;
+    if (tau > 0.9999) tau = 0.9999;
+    alpha = tau * lqp_max_step(w);
+    if (alpha > 1.0) alpha = 1.0;
+    for (k = 0; k <= NN; ++k) {
+      for (i = 0; i < NZ; ++i) w->z[k][i] += alpha * w->dz[k][i];
+      for (i = 0; i < NI; ++i) {
+        w->t[k][i] += alpha * w->dt[k][i];
+        w->lam[k][i] += alpha * w->dlam[k][i];
+      }
+      if (k < NN)
+        for (i = 0; i < NX; ++i) w->pi[k][i] += alpha * (w->pi_new[k][i] - w->pi[k][i]);
+    }
+    ++iter;
+  }
+  st->iter = iter;
+  st->status = status;
+  if (status == LQP_STATUS_SOLVED || status == LQP_STATUS_MAX_ITER) {
+    st->res_stat = res.stat;
+    st->res_eq = res.eq;
+    st->res_ineq = res.ineq;
+    st->res_comp = res.comp;
+    st->mu = res.mu;
+    lqp_write_solution(qp);
+  }
+  return status;
+}
+
+#undef NX
+#undef NU
+#undef NN
+#undef NZ
+#undef NI
+#undef NBX
+#undef NG
+#undef NGC
+#undef GF
+#undef GL
+#undef OFF_LBU
+#undef OFF_UBU
+#undef OFF_LBX
+#undef OFF_UBX
+#undef OFF_G
+#undef OFF_S
