@@ -21,9 +21,6 @@
 
 #include <math.h>
 #include <string.h>
-#ifdef LQP_DEBUG
-#include <stdio.h>
-#endif
 
 #define NX LQP_NX
 #define NU LQP_NU
@@ -69,7 +66,7 @@ void LQP_FN(default_options)(LQP_FN(options) * opts) {
   opts->tol_ineq = LQP_DEFAULT_TOL;
   opts->tol_comp = LQP_DEFAULT_TOL;
   opts->warm_start = 0;
-  opts->warm_start_min = 1e-6;
+  opts->warm_start_min = 1e-8;
   opts->tau_min = 0.995;
 }
 
@@ -212,11 +209,10 @@ static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) 
 
 /* Starting point: cold (u at box midpoints, x by simulation, unit slacks/multipliers) or warm
  * (previous solution, slacks and multipliers pushed to >= warm_start_min). */
-static void lqp_initial_point(LQP_FN(solver) * qp) {
+static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   const LQP_FN(solution)* sol = &qp->sol;
-  const int warm = qp->opts.warm_start;
   const double floor_v = warm ? lqp_max(qp->opts.warm_start_min, 1e-14) : 1.0;
   double cv[NI];
   int k, i, j;
@@ -637,28 +633,32 @@ static void lqp_write_solution(LQP_FN(solver) * qp) {
   }
 }
 
-int LQP_FN(solve)(LQP_FN(solver) * qp) {
+/* Push every enabled slack and multiplier to at least the size of the residuals at a warm
+ * point: a warm point of a changed QP sits on the boundary of the old active set, and this
+ * gives the Newton steps room to change it, while a warm start from an optimum stays put. */
+static void lqp_shift_warm_point(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
-  LQP_FN(stats)* st = &qp->stats;
+  const lqp_residuals res = lqp_compute_residuals(qp);
+  double shift = lqp_max(lqp_max(res.stat, res.eq), res.ineq);
+  int k, i;
+  if (!(shift < 1.0)) shift = 1.0;
+  for (k = 0; k <= NN; ++k)
+    for (i = 0; i < NI; ++i)
+      if (w->m[k][i] > 0.0) {
+        w->t[k][i] = lqp_max(w->t[k][i], shift);
+        w->lam[k][i] = lqp_max(w->lam[k][i], shift);
+      }
+}
+
+/* Interior-point iterations from the current point; returns the status, *iter the count. */
+static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out) {
+  LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(options)* o = &qp->opts;
-  int status = lqp_check_data(&qp->data);
-  int iter = 0, k, i;
+  int status = LQP_STATUS_MAX_ITER, iter = 0, k, i;
   lqp_residuals res;
-  st->iter = 0;
-  if (status != LQP_STATUS_SOLVED) {
-    st->status = status;
-    return status;
-  }
-  lqp_setup(qp);
-  lqp_initial_point(qp);
-  status = LQP_STATUS_MAX_ITER;
   for (;;) {
-    double alpha, mu_aff, sigma, tau, target, sum = 0.0;
+    double alpha, alpha_aff, mu_aff, sigma, tau, target, sum = 0.0;
     res = lqp_compute_residuals(qp);
-#ifdef LQP_DEBUG
-    printf("it %d stat %.3e eq %.3e ineq %.3e comp %.3e mu %.3e\n", iter, res.stat, res.eq,
-           res.ineq, res.comp, res.mu);
-#endif
     if (!lqp_finite(res.stat + res.eq + res.ineq + res.comp)) {
       status = LQP_STATUS_FACTORIZATION_FAILED;
       break;
@@ -668,7 +668,7 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
       status = LQP_STATUS_SOLVED;
       break;
     }
-    if (iter >= o->max_iter) break;
+    if (iter >= max_iter) break;
     if (lqp_factorize(qp) != 0) {
       status = LQP_STATUS_FACTORIZATION_FAILED;
       break;
@@ -701,7 +701,19 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
     tau = 1.0 - res.mu;
     if (tau < o->tau_min) tau = o->tau_min;
     if (tau > 0.9999) tau = 0.9999;
-    alpha = tau * lqp_max_step(w);
+    alpha_aff = alpha;
+    alpha = lqp_max_step(w);
+    if (alpha < 0.5 * alpha_aff) {
+      /* Safeguard: when the active set changes (typically after a warm start) Mehrotra's
+       * second-order term can point into the boundary and the iterates cycle with tiny steps.
+       * Take a plain centred Newton step instead. */
+      target = lqp_max(sigma, 0.1) * res.mu;
+      for (k = 0; k <= NN; ++k)
+        for (i = 0; i < NI; ++i) w->rc[k][i] = w->m[k][i] * (target - w->lam[k][i] * w->t[k][i]);
+      lqp_newton_solve(qp, LQP_REFINE_STEPS);
+      alpha = lqp_max_step(w);
+    }
+    alpha *= tau;
     if (alpha > 1.0) alpha = 1.0;
     for (k = 0; k <= NN; ++k) {
       for (i = 0; i < NZ; ++i) w->z[k][i] += alpha * w->dz[k][i];
@@ -713,6 +725,41 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
         for (i = 0; i < NX; ++i) w->pi[k][i] += alpha * (w->pi_new[k][i] - w->pi[k][i]);
     }
     ++iter;
+  }
+  *iter_out = iter;
+  *res_out = res;
+  return status;
+}
+
+int LQP_FN(solve)(LQP_FN(solver) * qp) {
+  LQP_FN(stats)* st = &qp->stats;
+  const int max_iter = qp->opts.max_iter;
+  int status = lqp_check_data(&qp->data);
+  int iter = 0;
+  lqp_residuals res = {0.0, 0.0, 0.0, 0.0, 0.0};
+  st->iter = 0;
+  if (status != LQP_STATUS_SOLVED) {
+    st->status = status;
+    return status;
+  }
+  lqp_setup(qp);
+  if (qp->opts.warm_start) {
+    /* Mehrotra's method can cycle from a warm point when the active set changes; after half
+     * the iteration budget without convergence, restart cold with the rest of it. */
+    int warm_iter = 0;
+    lqp_initial_point(qp, 1);
+    lqp_shift_warm_point(qp);
+    status = lqp_iterate(qp, max_iter / 2 > 0 ? max_iter / 2 : 1, &warm_iter, &res);
+    if (status == LQP_STATUS_SOLVED) {
+      iter = warm_iter;
+    } else {
+      lqp_initial_point(qp, 0);
+      status = lqp_iterate(qp, max_iter - warm_iter, &iter, &res);
+      iter += warm_iter;
+    }
+  } else {
+    lqp_initial_point(qp, 0);
+    status = lqp_iterate(qp, max_iter, &iter, &res);
   }
   st->iter = iter;
   st->status = status;
