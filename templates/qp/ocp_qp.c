@@ -316,7 +316,8 @@ static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
       rd[NU + lqp_idxbx[i]] += w->lam[k][OFF_UBX + i] - w->lam[k][OFF_LBX + i];
     if (lqp_in_g(k))
       for (i = 0; i < NG; ++i) {
-        const double lg = w->lam[k][OFF_G + i] * w->m[k][OFF_G + i];
+        const double lg = w->lam[k][OFF_G + i];
+        if (w->m[k][OFF_G + i] == 0.0) continue;
         for (j = 0; j < NGC; ++j) rd[NU + j] += d->D[k - GF][i][j] * lg;
         if (w->m[k][OFF_S + i] > 0.0) {
           const double rs = d->zl[k - GF][i] + d->Zl[k - GF][i] * w->t[k][OFF_S + i] -
@@ -360,6 +361,11 @@ static void lqp_add_barrier_hessian(LQP_FN(solver) * qp, int k, double (*Mk)[NZ]
     for (i = 0; i < NG; ++i) {
       const double wg = w->W[k][OFF_G + i], ws = w->W[k][OFF_S + i];
       const double mg = w->m[k][OFF_G + i];
+      if (mg == 0.0) { /* disabled: its data (maybe Inf/NaN) must not be touched */
+        w->ga[k - GF][i] = 1.0;
+        w->gw[k - GF][i] = 0.0;
+        continue;
+      }
       const double aa = d->Zl[k - GF][i] * mg + wg + ws + (1.0 - mg);
       /* Eliminating ds leaves the effective weight W_g (Zl + W_s) / a on D'D. */
       const double weff = mg * wg * (d->Zl[k - GF][i] * mg + ws) / aa;
@@ -502,6 +508,7 @@ static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double 
     if (lqp_in_g(k))
       for (i = 0; i < NG; ++i) {
         double ddx = 0.0;
+        if (w->m[k][OFF_G + i] == 0.0) continue;
         for (j = 0; j < NGC; ++j) ddx += d->D[k - GF][i][j] * z[NU + j];
         ddx *= w->gw[k - GF][i];
         for (j = 0; j < NGC; ++j) r[NU + j] += d->D[k - GF][i][j] * ddx;
@@ -547,6 +554,10 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine) {
     if (lqp_in_g(k))
       for (i = 0; i < NG; ++i) {
         const int ig = OFF_G + i, is = OFF_S + i;
+        if (m[ig] == 0.0) {
+          w->gb[k - GF][i] = 0.0;
+          continue;
+        }
         const double s = t[is], rs = d->Zl[k - GF][i] * s + d->zl[k - GF][i] - lam[ig] - lam[is];
         const double b = m[ig] * (-rs + rc[ig] / t[ig] - W[ig] * rp[ig] + rc[is] / s);
         const double gam =

@@ -14,6 +14,6 @@ target_link_libraries(loong_qp_test_support PUBLIC loong_qp_test_instances Suite
 loong_warnings(loong_qp_test_support)
 
 loong_add_test(test_ocp_qp
-  SOURCES test_ocp_qp_oracle.cpp
+  SOURCES test_ocp_qp_oracle.cpp test_ocp_qp_properties.cpp test_ocp_qp_compile.cpp
   LIBS loong_qp_test_support
   LABELS qp)

@@ -1,0 +1,67 @@
+// The solver source must be plain C99 that also compiles as C++, with no heap allocation.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+const std::string kSrc = std::string(LOONG_SOURCE_DIR) + "/templates/qp/ocp_qp.c";
+const std::string kOut = std::string(LOONG_BINARY_DIR) + "/tests/qp/compile_check";
+
+int run(const std::string& cmd) {
+  return std::system(cmd.c_str());
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+void compile_and_check(const std::string& config, const std::string& opt) {
+  SCOPED_TRACE(config);
+  const std::string cfg =
+      "-DLQP_CONFIG_HEADER='\"" + std::string(LOONG_SOURCE_DIR) + "/tests/qp/" + config + "\"'";
+  const std::string c_obj = kOut + "_" + config + "_c.o";
+  const std::string cxx_obj = kOut + "_" + config + "_cxx.o";
+  ASSERT_EQ(run("cc -std=c99 -Wall -Wextra -pedantic -Werror " + opt + " " + cfg + " -c " + kSrc +
+                " -o " + c_obj),
+            0);
+  ASSERT_EQ(run("c++ -x c++ -Wall -Wextra -pedantic -Werror " + opt + " " + cfg + " -c " + kSrc +
+                " -o " + cxx_obj),
+            0);
+  for (const std::string& obj : {c_obj, cxx_obj}) {
+    const std::string syms = obj + ".nm";
+    ASSERT_EQ(run("nm " + obj + " > " + syms), 0);
+    std::istringstream in(read_file(syms));
+    std::string line;
+    int defined = 0;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::string a, b, c;
+      ls >> a >> b;
+      if (!(ls >> c)) {  // undefined symbols have no address: "U name"
+        c = b;
+        b = a;
+      }
+      EXPECT_NE(c, "malloc") << obj;
+      EXPECT_NE(c, "calloc") << obj;
+      EXPECT_NE(c, "realloc") << obj;
+      EXPECT_NE(c, "free") << obj;
+      if (b == "T" && c.find("_solve") != std::string::npos) ++defined;
+    }
+    EXPECT_EQ(defined, 1) << "the prefixed solve function must be defined in " << obj;
+  }
+}
+
+TEST(OcpQpCompile, C99AndCxxCleanWithoutHeapAllocation) {
+  compile_and_check("cfg_real.h", "-O2");  // -O2 enables the flow-based warnings
+  compile_and_check("cfg_tiny.h", "-O0");  // LQP_NBX = 0
+  compile_and_check("cfg_nog.h", "-O0");   // LQP_NG = 0
+}
+
+}  // namespace
