@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <random>
 #include <vector>
@@ -120,7 +121,14 @@ void report(const char* name, std::vector<Sample> s) {
       pct(per, 0.5), pct(per, 0.99));
 }
 
+// Thread CPU time, not wall time: on a shared, overloaded machine the wall clock mostly measures
+// the scheduler. (Both are printed; the CPU-time figures are the solver's cost.)
 double now_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+double wall_us() {
   return std::chrono::duration<double, std::micro>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -135,6 +143,7 @@ int main(int argc, char** argv) {
   std::normal_distribution<double> n01(0.0, 1.0);
   int failures = 0;
   const double tols[2] = {1e-10, 1e-6};
+  const double wall0 = wall_us();
   for (double tol : tols) {
     std::vector<Sample> cold, warm;
     for (int trial = 0; trial < solves; ++trial) {
@@ -163,6 +172,7 @@ int main(int argc, char** argv) {
     std::snprintf(name, sizeof(name), "warm solve (perturbed), tol %.0e", tol);
     report(name, warm);
   }
-  std::printf("sizeof(solver) = %zu bytes, failed solves: %d\n", sizeof(Solver), failures);
+  std::printf("sizeof(solver) = %zu bytes, failed solves: %d, wall time %.2f s\n", sizeof(Solver),
+              failures, 1e-6 * (wall_us() - wall0));
   return failures == 0 ? 0 : 1;
 }

@@ -47,6 +47,12 @@ typedef char LQP_FN(config_check_ng_cols)[(NGC >= 0 && NGC <= NX && NX >= 1 && N
 #define LQP_REFINE_STEPS 2 /* iterative refinement of the corrector step, when needed */
 #endif
 
+#ifdef __cplusplus
+#define LQP_RESTRICT __restrict__
+#else
+#define LQP_RESTRICT restrict
+#endif
+
 static const int lqp_idxbx[LQP_NBX_A] = LQP_IDXBX;
 
 static int lqp_finite(double v) {
@@ -377,9 +383,29 @@ static void lqp_add_barrier_hessian(LQP_FN(solver) * qp, int k, double (*Mk)[NZ]
     }
 }
 
+/* Lower triangle of Mk += [B A]' P [B A] over the first nc columns of [B A], with
+ * P = trailing block of Mn. F = P [B A] first (rows contiguous: the inner loops vectorise). */
+static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRICT Mn)[NZ],
+                                     double (*LQP_RESTRICT BA)[NZ], double (*LQP_RESTRICT F)[NZ],
+                                     int nc) {
+  int i, j, l;
+  for (i = 0; i < NX; ++i) {
+    for (j = 0; j < nc; ++j) F[i][j] = 0.0;
+    for (l = 0; l < NX; ++l) {
+      const double p = Mn[NU + i][NU + l];
+      for (j = 0; j < nc; ++j) F[i][j] += p * BA[l][j];
+    }
+  }
+  for (l = 0; l < NX; ++l)
+    for (i = 0; i < nc; ++i) {
+      const double b = BA[l][i];
+      for (j = 0; j <= i; ++j) Mk[i][j] += b * F[l][j];
+    }
+}
+
 static int lqp_factorize(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
-  int k, i, j, l, c;
+  int k, i, j, c;
   for (k = 0; k <= NN; ++k)
     for (i = 0; i < NI; ++i) w->W[k][i] = w->m[k][i] * w->lam[k][i] / w->t[k][i];
 
@@ -390,20 +416,12 @@ static int lqp_factorize(LQP_FN(solver) * qp) {
     double(*Mn)[NZ] = w->M[k + 1]; /* P_{k+1} = trailing block of M_{k+1} */
     double(*BA)[NZ] = w->BA[k];
     double(*F)[NZ] = w->F;
-    /* F = P_{k+1} [B A]; rows contiguous so the inner loop vectorises over NZ. */
-    for (i = 0; i < NX; ++i) {
-      for (j = 0; j < NZ; ++j) F[i][j] = 0.0;
-      for (l = 0; l < NX; ++l) {
-        const double p = Mn[NU + i][NU + l];
-        for (j = 0; j < NZ; ++j) F[i][j] += p * BA[l][j];
-      }
-    }
     memcpy(Mk, w->H[k], sizeof(w->M[k]));
-    for (l = 0; l < NX; ++l)
-      for (i = 0; i < NZ; ++i) {
-        const double b = BA[l][i];
-        for (j = 0; j < NZ; ++j) Mk[i][j] += b * F[l][j];
-      }
+    /* x_0 is fixed, so stage 0 needs only the input block B' P B. */
+    if (k == 0) /* two call sites with constant widths, so each loop nest is specialised */
+      lqp_stage_product(Mk, Mn, BA, F, NU);
+    else
+      lqp_stage_product(Mk, Mn, BA, F, NZ);
     lqp_add_barrier_hessian(qp, k, Mk);
     /* Partial Cholesky on the first NU columns (lower triangle). */
     for (c = 0; c < NU; ++c) {
@@ -536,8 +554,9 @@ static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double 
 
 /* ---------------------------------------------------------------------------------------------
  * One Newton solve with the current factorisation and complementarity target rc:
- * fills dz, pi_new, dt, dlam. refine > 0 allows that many iterative-refinement steps. */
-static void lqp_newton_solve(LQP_FN(solver) * qp, int refine) {
+ * fills dz, pi_new, dt, dlam. Up to `refine` iterative-refinement steps while the residual of
+ * the linear system exceeds refine_tol. */
+static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   int k, i, j;
@@ -569,7 +588,7 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine) {
   lqp_riccati_solve(w, w->grad, w->e, w->dz, w->pi_new);
   for (; refine > 0; --refine) {
     const double r = lqp_reduced_residual(qp, w->grad, w->e, w->dz, w->pi_new);
-    if (!(r > 1e-3 * qp->opts.tol_stat)) break;
+    if (!(r > refine_tol)) break;
     lqp_riccati_solve(w, w->rg, w->re, w->ddz, w->dpi);
     for (k = 0; k <= NN; ++k)
       for (i = 0; i < NZ; ++i) w->dz[k][i] += w->ddz[k][i];
@@ -668,7 +687,7 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
   int status = LQP_STATUS_MAX_ITER, iter = 0, k, i;
   lqp_residuals res;
   for (;;) {
-    double alpha, alpha_aff, mu_aff, sigma, tau, target, sum = 0.0;
+    double alpha, alpha_aff, mu_aff, sigma, tau, target, refine_tol, sum = 0.0;
     res = lqp_compute_residuals(qp);
     if (!lqp_finite(res.stat + res.eq + res.ineq + res.comp)) {
       status = LQP_STATUS_FACTORIZATION_FAILED;
@@ -687,7 +706,7 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
     /* Predictor (affine scaling): rc = -lam t. */
     for (k = 0; k <= NN; ++k)
       for (i = 0; i < NI; ++i) w->rc[k][i] = -w->m[k][i] * w->lam[k][i] * w->t[k][i];
-    lqp_newton_solve(qp, 0);
+    lqp_newton_solve(qp, 0, 0.0);
     alpha = lqp_max_step(w);
     for (k = 0; k <= NN; ++k)
       for (i = 0; i < NI; ++i)
@@ -700,13 +719,16 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
     /* Corrector: rc = sigma mu - lam t - dlam_aff dt_aff. The centring target is kept above
      * a tenth of the complementarity tolerance: driving lam t far below it gains nothing and
      * makes W = lam/t so large that the Riccati recursion loses the stationarity accuracy. */
+    /* Refine only when the linear-solve error could matter against the residual to be
+     * removed (in practice: in the last iterations, where W = lam/t is large). */
+    refine_tol = 1e-2 * lqp_max(res.stat, o->tol_stat);
     target = sigma * res.mu;
     if (target < 0.1 * o->tol_comp && res.mu > 0.1 * o->tol_comp) target = 0.1 * o->tol_comp;
     for (k = 0; k <= NN; ++k)
       for (i = 0; i < NI; ++i)
         w->rc[k][i] =
             w->m[k][i] * (target - w->lam[k][i] * w->t[k][i] - w->dlam[k][i] * w->dt[k][i]);
-    lqp_newton_solve(qp, LQP_REFINE_STEPS);
+    lqp_newton_solve(qp, LQP_REFINE_STEPS, refine_tol);
     /* tau -> 1 as mu -> 0 for fast local convergence, but never so close to 1 that one step
      * can collapse a slack by more than 1e4 (which would blow up W in the next iteration). */
     tau = 1.0 - res.mu;
@@ -721,7 +743,7 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
       target = lqp_max(sigma, 0.1) * res.mu;
       for (k = 0; k <= NN; ++k)
         for (i = 0; i < NI; ++i) w->rc[k][i] = w->m[k][i] * (target - w->lam[k][i] * w->t[k][i]);
-      lqp_newton_solve(qp, LQP_REFINE_STEPS);
+      lqp_newton_solve(qp, LQP_REFINE_STEPS, refine_tol);
       alpha = lqp_max_step(w);
     }
     alpha *= tau;
@@ -801,3 +823,4 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
 #undef OFF_UBX
 #undef OFF_G
 #undef OFF_S
+#undef LQP_RESTRICT
