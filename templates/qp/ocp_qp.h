@@ -42,9 +42,15 @@
  *   int status = mysolver_qp_solve(&qp);  // LQP_STATUS_*
  *   qp.sol.u[0][i], qp.sol.x[k][i], qp.sol.pi[k][i], qp.sol.lam_g[..][..], qp.stats.iter ...
  *
- * Disabled bounds/rows cost nothing numerically (their data, even Inf/NaN, is never read).
+ * Disabled bounds/rows cost nothing numerically (their data, even Inf/NaN, is never used).
+ * Warm start: qp.sol of the previous solve is the starting point; slacks and multipliers are
+ * pushed into the interior by the size of the new residuals, and if the warm run has not
+ * converged after max_iter/2 iterations the solver restarts cold (stats.iter counts both).
+ * Tolerances: inf-norms of stationarity, dynamics, inequality residual and max lam*t; the
+ * default 1e-10 is for validation, an RTI loop typically runs with 1e-6..1e-8.
  * On LQP_STATUS_NAN_DATA / _INVALID_DATA / _FACTORIZATION_FAILED, qp.sol is left untouched.
- * On LQP_STATUS_MAX_ITER, qp.sol holds the last iterate (feasible w.r.t. the bounds' interior).
+ * On LQP_STATUS_MAX_ITER, qp.sol holds the last iterate (constraints violated by up to
+ * stats.res_ineq, dynamics by stats.res_eq).
  */
 
 #if !defined(LQP_NX) || !defined(LQP_NU) || !defined(LQP_N) || !defined(LQP_NBX) ||              \
@@ -156,7 +162,7 @@ typedef struct {
   double lt[LQP_N][LQP_NU];
   double pv[LQP_N + 1][LQP_NX];
   double e[LQP_N][LQP_NX];      /* dynamics residual */
-  double h[LQP_N + 1][LQP_NZ];  /* linear cost [r; q] (k = 0: r_0 + S_0 x_0) */
+  double h[LQP_N + 1][LQP_NZ];  /* linear cost [r; q]; S_0 x_0 enters via H z_0 */
   double hx[LQP_N + 1][LQP_NZ]; /* H z + h */
   double t[LQP_N + 1][LQP_NI];  /* slacks (s for the s>=0 block) */
   double lam[LQP_N + 1][LQP_NI];
