@@ -155,6 +155,8 @@ static void lqp_setup(LQP_FN(solver) * qp) {
         for (j = 0; j < NU; ++j) w->BA[k][i][j] = d->B[k][i][j];
         for (j = 0; j < NX; ++j) w->BA[k][i][NU + j] = d->A[k][i][j];
       }
+      for (i = 0; i < NX; ++i)
+        for (j = 0; j < NZ; ++j) w->BAt[k][j][i] = w->BA[k][i][j];
       for (i = 0; i < NU; ++i) {
         w->m[k][OFF_LBU + i] = d->mask_lbu[k][i] ? 1.0 : 0.0;
         w->m[k][OFF_UBU + i] = d->mask_ubu[k][i] ? 1.0 : 0.0;
@@ -186,6 +188,33 @@ static void lqp_setup(LQP_FN(solver) * qp) {
   w->n_active = 0.0;
   for (k = 0; k <= NN; ++k)
     for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
+}
+
+/* Matrix-vector kernels written as row updates (y += row * scalar): with strict IEEE
+ * semantics (no reassociation) the compiler vectorises these, not dot-product loops. */
+static inline void lqp_symv_add(double (*LQP_RESTRICT H)[NZ], const double* LQP_RESTRICT z,
+                                double* LQP_RESTRICT y) { /* y += H z, H symmetric */
+  int i, j;
+  for (j = 0; j < NZ; ++j) {
+    const double zj = z[j];
+    for (i = 0; i < NZ; ++i) y[i] += H[j][i] * zj;
+  }
+}
+static inline void lqp_ba_mv_add(double (*LQP_RESTRICT BAt)[NX], const double* LQP_RESTRICT z,
+                                 double* LQP_RESTRICT y) { /* y += [B A] z via [B A]' rows */
+  int i, j;
+  for (j = 0; j < NZ; ++j) {
+    const double zj = z[j];
+    for (i = 0; i < NX; ++i) y[i] += BAt[j][i] * zj;
+  }
+}
+static inline void lqp_pv_add(double (*LQP_RESTRICT Mn)[NZ], const double* LQP_RESTRICT x,
+                              double* LQP_RESTRICT y) { /* y += P x, P = trailing block of Mn */
+  int i, j;
+  for (j = 0; j < NX; ++j) {
+    const double xj = x[j];
+    for (i = 0; i < NX; ++i) y[i] += Mn[NU + j][NU + i] * xj;
+  }
 }
 
 /* Constraint values c_i(z) of stage k (masked); s is read from t[OFF_S..]. */
@@ -297,18 +326,12 @@ static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
   int k, i, j;
   for (k = 0; k <= NN; ++k) {
     const double* z = w->z[k];
-    for (i = 0; i < NZ; ++i) {
-      double v = w->h[k][i];
-      for (j = 0; j < NZ; ++j) v += w->H[k][i][j] * z[j];
-      w->hx[k][i] = v;
-    }
+    for (i = 0; i < NZ; ++i) w->hx[k][i] = w->h[k][i];
+    lqp_symv_add(w->H[k], z, w->hx[k]);
     if (k < NN) {
-      for (i = 0; i < NX; ++i) {
-        double v = d->c[k][i] - w->z[k + 1][NU + i];
-        for (j = 0; j < NZ; ++j) v += w->BA[k][i][j] * z[j];
-        w->e[k][i] = v;
-        res.eq = lqp_max(res.eq, fabs(v));
-      }
+      for (i = 0; i < NX; ++i) w->e[k][i] = d->c[k][i] - w->z[k + 1][NU + i];
+      lqp_ba_mv_add(w->BAt[k], z, w->e[k]);
+      for (i = 0; i < NX; ++i) res.eq = lqp_max(res.eq, fabs(w->e[k][i]));
     }
     /* Stationarity w.r.t. z_k = [u_k; x_k]. */
     for (i = 0; i < NZ; ++i) rd[i] = w->hx[k][i];
@@ -383,7 +406,7 @@ static void lqp_add_barrier_hessian(LQP_FN(solver) * qp, int k, double (*Mk)[NZ]
     }
 }
 
-/* Lower triangle of Mk += [B A]' P [B A] over the first nc columns of [B A], with
+/* Mk += [B A]' P [B A] over the first nc columns of [B A], with
  * P = trailing block of Mn. F = P [B A] first (rows contiguous: the inner loops vectorise). */
 static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRICT Mn)[NZ],
                                      double (*LQP_RESTRICT BA)[NZ], double (*LQP_RESTRICT F)[NZ],
@@ -396,11 +419,17 @@ static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP
       for (j = 0; j < nc; ++j) F[i][j] += p * BA[l][j];
     }
   }
-  for (l = 0; l < NX; ++l)
-    for (i = 0; i < nc; ++i) {
+  /* Full rows (not just the lower triangle): each row of Mk stays in registers over l and the
+   * fixed-length inner loop vectorises, which beats halving the flops with ragged rows. */
+  for (i = 0; i < nc; ++i) {
+    double acc[NZ];
+    for (j = 0; j < nc; ++j) acc[j] = Mk[i][j];
+    for (l = 0; l < NX; ++l) {
       const double b = BA[l][i];
-      for (j = 0; j <= i; ++j) Mk[i][j] += b * F[l][j];
+      for (j = 0; j < nc; ++j) acc[j] += b * F[l][j];
     }
+    for (j = 0; j < nc; ++j) Mk[i][j] = acc[j];
+  }
 }
 
 static int lqp_factorize(LQP_FN(solver) * qp) {
@@ -456,11 +485,8 @@ static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e
     double(*Mn)[NZ] = w->M[k + 1]; /* P_{k+1} = trailing block of M_{k+1} */
     double(*L)[NZ] = w->M[k];
     double v[NX], mv[NZ];
-    for (i = 0; i < NX; ++i) {
-      double s = w->pv[k + 1][i];
-      for (j = 0; j < NX; ++j) s += Mn[NU + i][NU + j] * e[k][j];
-      v[i] = s;
-    }
+    for (i = 0; i < NX; ++i) v[i] = w->pv[k + 1][i];
+    lqp_pv_add(Mn, e[k], v);
     for (i = 0; i < NZ; ++i) mv[i] = g[k][i];
     for (j = 0; j < NX; ++j)
       for (i = 0; i < NZ; ++i) mv[i] += w->BA[k][j][i] * v[j];
@@ -481,23 +507,20 @@ static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e
     double(*L)[NZ] = w->M[k];
     double(*Mn)[NZ] = w->M[k + 1];
     double *z = dz[k], *zn = dz[k + 1];
+    double tu[NU];
+    for (i = 0; i < NU; ++i) tu[i] = w->lt[k][i];
+    for (j = 0; j < NX; ++j) /* tu += L21' dx_k, row-wise so it vectorises */
+      for (i = 0; i < NU; ++i) tu[i] += L[NU + j][i] * z[NU + j];
     for (i = NU - 1; i >= 0; --i) {
-      double s = w->lt[k][i];
-      for (j = 0; j < NX; ++j) s += L[NU + j][i] * z[NU + j];
+      double s = tu[i];
       for (j = i + 1; j < NU; ++j) s += L[j][i] * z[j];
       z[i] = -s / L[i][i];
     }
     for (i = 0; i < NU; ++i) zn[i] = 0.0;
-    for (i = 0; i < NX; ++i) {
-      double s = e[k][i];
-      for (j = 0; j < NZ; ++j) s += w->BA[k][i][j] * z[j];
-      zn[NU + i] = s;
-    }
-    for (i = 0; i < NX; ++i) {
-      double s = w->pv[k + 1][i];
-      for (j = 0; j < NX; ++j) s += Mn[NU + i][NU + j] * zn[NU + j];
-      pi[k][i] = s;
-    }
+    for (i = 0; i < NX; ++i) zn[NU + i] = e[k][i];
+    lqp_ba_mv_add(w->BAt[k], z, zn + NU);
+    for (i = 0; i < NX; ++i) pi[k][i] = w->pv[k + 1][i];
+    lqp_pv_add(Mn, zn + NU, pi[k]);
   }
 }
 
@@ -513,11 +536,8 @@ static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double 
   for (k = 0; k <= NN; ++k) {
     double* r = w->rg[k];
     const double *z = dz[k], *W = w->W[k];
-    for (i = 0; i < NZ; ++i) {
-      double v = g[k][i];
-      for (j = 0; j < NZ; ++j) v += w->H[k][i][j] * z[j];
-      r[i] = v;
-    }
+    for (i = 0; i < NZ; ++i) r[i] = g[k][i];
+    lqp_symv_add(w->H[k], z, r);
     for (i = 0; i < NU; ++i) r[i] += (W[OFF_LBU + i] + W[OFF_UBU + i]) * z[i];
     for (i = 0; i < NBX; ++i) {
       const int ix = NU + lqp_idxbx[i];
@@ -534,12 +554,9 @@ static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double 
     if (k < NN) {
       for (j = 0; j < NX; ++j)
         for (i = 0; i < NZ; ++i) r[i] += w->BA[k][j][i] * pi[k][j];
-      for (i = 0; i < NX; ++i) {
-        double v = e[k][i] - dz[k + 1][NU + i];
-        for (j = 0; j < NZ; ++j) v += w->BA[k][i][j] * z[j];
-        w->re[k][i] = v;
-        nrm = lqp_max(nrm, fabs(v));
-      }
+      for (i = 0; i < NX; ++i) w->re[k][i] = e[k][i] - dz[k + 1][NU + i];
+      lqp_ba_mv_add(w->BAt[k], z, w->re[k]);
+      for (i = 0; i < NX; ++i) nrm = lqp_max(nrm, fabs(w->re[k][i]));
     }
     if (k >= 1)
       for (i = 0; i < NX; ++i) r[NU + i] -= pi[k - 1][i];

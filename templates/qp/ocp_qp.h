@@ -152,6 +152,7 @@ typedef struct {
 typedef struct {
   double H[LQP_N + 1][LQP_NZ][LQP_NZ]; /* symmetric stage Hessian, z = [u; x] */
   double BA[LQP_N][LQP_NX][LQP_NZ];    /* [B A] */
+  double BAt[LQP_N][LQP_NZ][LQP_NX];   /* [B A]' (for vectorised [B A] z) */
   double M[LQP_N + 1][LQP_NZ][LQP_NZ]; /* Riccati factors; trailing block = P_k */
   double F[LQP_NX][LQP_NZ];            /* scratch P_{k+1} [B A] */
   double z[LQP_N + 1][LQP_NZ];         /* primal iterate (u_N part unused) */
