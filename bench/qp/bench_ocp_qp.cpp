@@ -1,7 +1,8 @@
 // Timing of the OCP QP interior-point solver at the real dimensions (NX=19, NU=5, N=20, 5 state
 // boxes, 16 soft corridor rows on stages 1..10): cold solves of random QPs and warm-started
 // solves of the QP sequence an RTI loop sees (x0 and the linear costs drift a little between
-// solves). Prints median and p99 over the solves, iterations and time per iteration.
+// solves). Prints median and p99 (thread CPU time) over the solves, iterations and time per
+// iteration.
 //
 //   bench_ocp_qp [solves=2000]
 #include <algorithm>
@@ -115,7 +116,7 @@ void report(const char* name, std::vector<Sample> s) {
     return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
   };
   std::printf(
-      "%-34s n=%zu  median %8.1f us  p99 %8.1f us  | iterations mean %.2f max %d  |"
+      "%-34s n=%zu  CPU median %8.1f us  p99 %8.1f us  | iterations mean %.2f max %d  |"
       "  per iteration median %.2f us  p99 %.2f us\n",
       name, s.size(), pct(t, 0.5), pct(t, 0.99), iters / static_cast<double>(s.size()), max_iter,
       pct(per, 0.5), pct(per, 0.99));
