@@ -14,7 +14,10 @@
  *   #define LQP_G_LAST 10
  *   #define LQP_FN(name) mysolver_qp_##name   prefix of every public type and function
  *
- * Optional: LQP_DEFAULT_TOL (default 1e-10), LQP_DEFAULT_MAX_ITER (default 50).
+ * Build one instance: either a C file `#include "my_config.h"` then `#include "ocp_qp.c"`, or
+ * `cc -std=c99 -DLQP_CONFIG_HEADER='"my_config.h"' -c ocp_qp.c`; link with -lm.
+ * Optional: LQP_DEFAULT_TOL (default 1e-10), LQP_DEFAULT_MAX_ITER (default 50),
+ * LQP_REFINE_STEPS (iterative-refinement steps of the corrector, default 2).
  * The header may be included once per translation unit; different prefixes let several solvers
  * be linked into one program.
  *
