@@ -638,16 +638,19 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
   }
 }
 
-/* Largest alpha in (0, 1] keeping t + alpha dt >= 0 and lam + alpha dlam >= 0. */
+/* Largest alpha in (0, 1] keeping t + alpha dt >= 0 and lam + alpha dlam >= 0. One flat,
+ * branch-free loop over all stages so that it vectorises. */
 static double lqp_max_step(const LQP_FN(workspace) * w) {
+  const double *t = &w->t[0][0], *dt = &w->dt[0][0];
+  const double *l = &w->lam[0][0], *dl = &w->dlam[0][0];
   double alpha = 1.0;
-  int k, i;
-  for (k = 0; k <= NN; ++k)
-    for (i = 0; i < NI; ++i) {
-      if (w->dt[k][i] < 0.0 && -w->t[k][i] > alpha * w->dt[k][i]) alpha = -w->t[k][i] / w->dt[k][i];
-      if (w->dlam[k][i] < 0.0 && -w->lam[k][i] > alpha * w->dlam[k][i])
-        alpha = -w->lam[k][i] / w->dlam[k][i];
-    }
+  int i;
+  for (i = 0; i < (NN + 1) * NI; ++i) {
+    const double at = dt[i] < 0.0 ? -t[i] / dt[i] : 1.0;
+    const double al = dl[i] < 0.0 ? -l[i] / dl[i] : 1.0;
+    const double a = at < al ? at : al;
+    alpha = a < alpha ? a : alpha;
+  }
   return alpha;
 }
 
