@@ -1,0 +1,59 @@
+// A world made from a point cloud (e.g. a PCD map). Obstacle model: every point marks the
+// axis-aligned voxel (cube of side `resolution`, grid aligned to multiples of the resolution)
+// that contains it; the obstacle is the union of those solid cubes. This matches how the
+// SUPER maps were made (surfaces sampled every 0.1 m) and makes both queries exact:
+//  - ray casting walks the voxel grid with a 3-D DDA (Amanatides & Woo) and returns the
+//    entry distance into the first occupied cube; a coarse occupancy level (blocks of 8^3
+//    voxels) lets rays skip empty space;
+//  - distance uses a KD-tree (nanoflann) over occupied voxel centres: the nearest centre at
+//    distance d bounds the answer, then every centre within d + half the cube diagonal is
+//    checked with the exact point-to-cube distance.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/world.hpp"
+
+namespace loong::sim {
+
+class PointCloudWorld final : public World {
+ public:
+  // Throws std::invalid_argument for a non-positive resolution, non-finite points, or a grid
+  // with more than 2^31 voxels (use a coarser resolution).
+  PointCloudWorld(const std::vector<Eigen::Vector3d>& points, double resolution);
+  ~PointCloudWorld() override;
+
+  double resolution() const { return res_; }
+  std::size_t occupied_count() const { return centres_.size(); }
+  // Centres of the occupied voxels (each the obstacle cube [c - res/2, c + res/2]^3).
+  const std::vector<Eigen::Vector3d>& occupied_centres() const { return centres_; }
+  Eigen::AlignedBox3d bounds() const override { return bounds_; }
+  std::string describe() const override;
+
+ protected:
+  std::optional<double> raycast_unchecked(const Eigen::Vector3d& origin,
+                                          const Eigen::Vector3d& direction,
+                                          double max_range) const override;
+  double distance_unchecked(const Eigen::Vector3d& p) const override;
+
+ private:
+  struct KdTree;
+  bool occupied(int i, int j, int k) const {
+    return fine_[(static_cast<std::size_t>(k) * ny_ + static_cast<std::size_t>(j)) * nx_ +
+                 static_cast<std::size_t>(i)] != 0;
+  }
+
+  double res_;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // corner of voxel (0, 0, 0)
+  std::size_t nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<std::uint8_t> fine_;
+  std::size_t bx_ = 0, by_ = 0, bz_ = 0;  // coarse block counts
+  std::vector<std::uint8_t> coarse_;
+  std::vector<Eigen::Vector3d> centres_;
+  Eigen::AlignedBox3d bounds_;
+  std::unique_ptr<KdTree> tree_;
+};
+
+}  // namespace loong::sim
