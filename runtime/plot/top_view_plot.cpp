@@ -1,0 +1,114 @@
+#include "plot/top_view_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "plot/axes.hpp"
+#include "plot/colormap.hpp"
+#include "plot/ticks.hpp"
+
+namespace loong::plot {
+namespace {
+
+void require_finite(Point2 p, const std::string& what) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y))
+    throw std::invalid_argument("TopViewPlot: " + what + " has a non-finite coordinate");
+}
+
+}  // namespace
+
+SvgDocument TopViewPlot::render() const {
+  const double inf = std::numeric_limits<double>::infinity();
+  Range2 r{inf, -inf, inf, -inf};
+  auto extend = [&r](Point2 p) {
+    r.x_lo = std::min(r.x_lo, p.x), r.x_hi = std::max(r.x_hi, p.x);
+    r.y_lo = std::min(r.y_lo, p.y), r.y_hi = std::max(r.y_hi, p.y);
+  };
+  for (std::size_t i = 0; i < scatter.size(); ++i) {
+    require_finite(scatter[i], "scatter point " + std::to_string(i));
+    extend(scatter[i]);
+  }
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    if (polygons[k].size() < 3)
+      throw std::invalid_argument("TopViewPlot: polygon " + std::to_string(k) + " has fewer than 3 vertices");
+    for (Point2 p : polygons[k]) {
+      require_finite(p, "polygon " + std::to_string(k));
+      extend(p);
+    }
+  }
+  double v_lo = inf, v_hi = -inf;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    if (paths[k].points.size() != paths[k].values.size())
+      throw std::invalid_argument("TopViewPlot: path " + std::to_string(k) + " has " +
+                                  std::to_string(paths[k].points.size()) + " points but " +
+                                  std::to_string(paths[k].values.size()) + " values");
+    for (std::size_t i = 0; i < paths[k].points.size(); ++i) {
+      require_finite(paths[k].points[i], "path " + std::to_string(k));
+      if (!std::isfinite(paths[k].values[i]))
+        throw std::invalid_argument("TopViewPlot: path " + std::to_string(k) +
+                                    " has a non-finite value at index " + std::to_string(i));
+      extend(paths[k].points[i]);
+      v_lo = std::min(v_lo, paths[k].values[i]);
+      v_hi = std::max(v_hi, paths[k].values[i]);
+    }
+  }
+  if (!(r.x_lo <= r.x_hi)) r = Range2{};
+  const bool has_bar = v_lo <= v_hi;
+  SvgDocument doc(width, height);
+  const Axes axes(doc, r, true, 70, has_bar ? 110 : 30, 40, 55);
+  axes.draw(doc, title, x_label, y_label);
+
+  doc.begin_group("id=\"corridors\" clip-path=\"url(#plot-area)\"");
+  for (const auto& poly : polygons) {
+    std::vector<Point2> px;
+    for (Point2 p : poly) px.push_back(axes.to_pixel(p.x, p.y));
+    doc.polygon(px, "fill=\"#4e79a7\" fill-opacity=\"0.15\" stroke=\"#4e79a7\" stroke-width=\"0.8\"");
+  }
+  doc.end_group();
+
+  doc.begin_group("id=\"scatter\" clip-path=\"url(#plot-area)\" fill=\"#555555\"");
+  for (Point2 p : scatter) doc.circle(axes.to_pixel(p.x, p.y), scatter_radius_px, "");
+  doc.end_group();
+
+  // A path is drawn as one short line per segment so each can carry its own colour (SVG has no
+  // per-vertex colour); the segment takes the mean of its end values.
+  const Ticks vt = has_bar ? nice_ticks(v_lo, v_hi, 5) : Ticks{};
+  auto unit = [&](double v) { return (v - vt.lo) / (vt.hi - vt.lo); };
+  doc.begin_group("id=\"paths\" clip-path=\"url(#plot-area)\" stroke-width=\"2.5\" stroke-linecap=\"round\"");
+  for (const auto& path : paths) {
+    for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+      const double v = 0.5 * (path.values[i] + path.values[i + 1]);
+      doc.line(axes.to_pixel(path.points[i].x, path.points[i].y),
+               axes.to_pixel(path.points[i + 1].x, path.points[i + 1].y),
+               "stroke=\"" + viridis(unit(v)) + "\"");
+    }
+  }
+  doc.end_group();
+
+  if (has_bar) {
+    doc.begin_group("id=\"colour-bar\"");
+    const double x = axes.right() + 20, w = 18, top = axes.top(), h = axes.bottom() - axes.top();
+    const int steps = 64;
+    for (int s = 0; s < steps; ++s) {
+      const double u0 = static_cast<double>(s) / steps;
+      doc.rect({x, top + h * (1.0 - u0 - 1.0 / steps)}, w, h / steps + 0.5,
+               "fill=\"" + viridis(u0 + 0.5 / steps) + "\" stroke=\"none\"");
+    }
+    doc.rect({x, top}, w, h, "fill=\"none\" stroke=\"#000\"");
+    for (double v : vt.values) {
+      const double y = top + h * (1.0 - unit(v));
+      doc.line({x + w, y}, {x + w + 4, y}, "stroke=\"#000\"");
+      doc.text({x + w + 7, y + 4}, tick_label(v, vt.step), "font-size=\"11\" class=\"bar-tick\"");
+    }
+    const Point2 lp{x + w + 48, top + 0.5 * h};
+    doc.text(lp, colour_bar_label,
+             "font-size=\"13\" text-anchor=\"middle\" transform=\"rotate(-90 " +
+                 SvgDocument::number(lp.x) + " " + SvgDocument::number(lp.y) + ")\"");
+    doc.end_group();
+  }
+  return doc;
+}
+
+}  // namespace loong::plot
