@@ -39,7 +39,8 @@ TEST(RayCylinder, TopCapFromAbove) {
   const auto t = intersect_ray(kC, {5.3, 0.2, 10}, {0, 0, -1});
   ASSERT_TRUE(t);
   EXPECT_NEAR(*t, 7.0, 1e-12);
-  // Slanted onto the cap: from (5, 0, 5) towards (5.5, 0, 3) hits the cap at distance |(0.5, 0, -2)|.
+  // Slanted onto the cap: from (5, 0, 5) towards (5.5, 0, 3) hits the cap at distance |(0.5, 0,
+  // -2)|.
   const Eigen::Vector3d d = Eigen::Vector3d(0.5, 0, -2).normalized();
   const auto t2 = intersect_ray(kC, {5, 0, 5}, d);
   ASSERT_TRUE(t2);
@@ -47,10 +48,10 @@ TEST(RayCylinder, TopCapFromAbove) {
 }
 
 TEST(RayCylinder, MissesAboveAndBeside) {
-  EXPECT_FALSE(intersect_ray(kC, {0, 0, 3.5}, {1, 0, 0}));    // over the top
-  EXPECT_FALSE(intersect_ray(kC, {0, 1.01, 1}, {1, 0, 0}));   // beside
-  EXPECT_FALSE(intersect_ray(kC, {0, 0, 1}, {-1, 0, 0}));     // pointing away
-  EXPECT_FALSE(intersect_ray(kC, {5, 0, 4}, {0, 0, 1}));      // above, going up
+  EXPECT_FALSE(intersect_ray(kC, {0, 0, 3.5}, {1, 0, 0}));   // over the top
+  EXPECT_FALSE(intersect_ray(kC, {0, 1.01, 1}, {1, 0, 0}));  // beside
+  EXPECT_FALSE(intersect_ray(kC, {0, 0, 1}, {-1, 0, 0}));    // pointing away
+  EXPECT_FALSE(intersect_ray(kC, {5, 0, 4}, {0, 0, 1}));     // above, going up
 }
 
 TEST(RayCylinder, InsideHitsAtZero) {
@@ -60,10 +61,10 @@ TEST(RayCylinder, InsideHitsAtZero) {
 }
 
 TEST(RayCylinder, DistanceClosedForms) {
-  EXPECT_NEAR(distance_to(kC, {0, 0, 1}), 4.0, 1e-12);                    // side
-  EXPECT_NEAR(distance_to(kC, {5.2, 0, 5}), 2.0, 1e-12);                  // above cap
-  EXPECT_NEAR(distance_to(kC, {9, 0, 6}), std::hypot(3.0, 3.0), 1e-12);   // rim corner
-  EXPECT_EQ(distance_to(kC, {5, 0.5, 1}), 0.0);                           // inside
+  EXPECT_NEAR(distance_to(kC, {0, 0, 1}), 4.0, 1e-12);                   // side
+  EXPECT_NEAR(distance_to(kC, {5.2, 0, 5}), 2.0, 1e-12);                 // above cap
+  EXPECT_NEAR(distance_to(kC, {9, 0, 6}), std::hypot(3.0, 3.0), 1e-12);  // rim corner
+  EXPECT_EQ(distance_to(kC, {5, 0.5, 1}), 0.0);                          // inside
 }
 
 // Membership oracle: for random rays, every point before the reported hit is outside the

@@ -26,7 +26,8 @@ std::optional<double> brute_ray(const CylinderWorld& w, const Eigen::Vector3d& o
 }
 
 double brute_distance(const CylinderWorld& w, const Eigen::Vector3d& p) {
-  double best = w.has_ground_plane() ? std::max(p.z(), 0.0) : std::numeric_limits<double>::infinity();
+  double best =
+      w.has_ground_plane() ? std::max(p.z(), 0.0) : std::numeric_limits<double>::infinity();
   for (const auto& c : w.cylinders()) best = std::min(best, distance_to(c, p));
   return best;
 }
@@ -109,7 +110,8 @@ TEST(Forest, RespectsParametersAndSeed) {
     EXPECT_LE(std::abs(c.center.x()) + c.radius, 0.5 * p.size_x + 1e-12);
     EXPECT_LE(std::abs(c.center.y()) + c.radius, 0.5 * p.size_y + 1e-12);
     for (std::size_t j = 0; j < i; ++j)
-      EXPECT_GE((c.center - trees[j].center).norm(), c.radius + trees[j].radius + p.min_gap - 1e-12);
+      EXPECT_GE((c.center - trees[j].center).norm(),
+                c.radius + trees[j].radius + p.min_gap - 1e-12);
   }
   const auto again = generate_forest(p);
   ASSERT_EQ(again.size(), trees.size());

@@ -21,8 +21,8 @@ using loong::sim::save_pcd;
 std::string temp_path(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "loong_test_pcd";
   std::filesystem::create_directories(dir);
-  return (dir / (name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                 ".pcd"))
+  return (dir /
+          (name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".pcd"))
       .string();
 }
 
@@ -47,7 +47,8 @@ void expect_error(const std::string& path, std::initializer_list<std::string> fr
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
-    for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
   }
 }
 
@@ -77,7 +78,8 @@ TEST_P(PcdRoundTrip, IsBitExact) {
   EXPECT_EQ(rep.encoding, GetParam());
   for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(back[i], pts[i]) << "point " << i;
   // No temporary file of this target left behind.
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
     EXPECT_NE(entry.path().string().rfind(path + ".tmp", 0), 0u) << entry.path();
 }
 
@@ -97,7 +99,8 @@ TEST(Pcd, BinaryFloatWithExtraFieldsIsSkippedBySizeAndCount) {
                              "1 1 3 1 4 1 1", n, "binary");
   std::vector<Eigen::Vector3d> expect;
   for (std::size_t i = 0; i < n; ++i) {
-    const float x = 0.1f * static_cast<float>(i), y = -2.5f + static_cast<float>(i), z = 1e-3f * static_cast<float>(i * i);
+    const float x = 0.1f * static_cast<float>(i), y = -2.5f + static_cast<float>(i),
+                z = 1e-3f * static_cast<float>(i * i);
     const float intensity = 99.f, normal[3] = {7.f, 8.f, 9.f};
     const unsigned char rgb[4] = {1, 2, 3, 4};
     const double t = 1234.5;
@@ -118,7 +121,8 @@ TEST(Pcd, BinaryFloatWithExtraFieldsIsSkippedBySizeAndCount) {
 }
 
 TEST(Pcd, AsciiWithExtraFieldsAndCrLf) {
-  const std::string body = header("rgb x y normal z", "4 8 8 4 8", "U F F F F", "1 1 1 3 1", 2, "ascii");
+  const std::string body =
+      header("rgb x y normal z", "4 8 8 4 8", "U F F F F", "1 1 1 3 1", 2, "ascii");
   std::string crlf;
   for (char c : body) {
     if (c == '\n') crlf += '\r';
@@ -144,7 +148,8 @@ TEST(Pcd, NonFinitePointsAreDroppedAndCounted) {
   EXPECT_EQ(rep.declared_points, 4u);
   EXPECT_EQ(pts[1], Eigen::Vector3d(7, 8, 9));
 
-  std::vector<Eigen::Vector3d> with_nan = {{1, 2, 3}, {std::numeric_limits<double>::quiet_NaN(), 0, 0}};
+  std::vector<Eigen::Vector3d> with_nan = {{1, 2, 3},
+                                           {std::numeric_limits<double>::quiet_NaN(), 0, 0}};
   const std::string bpath = temp_path("nan_binary");
   save_pcd(bpath, with_nan, PcdEncoding::binary);
   const auto b = load_pcd(bpath, rep);
@@ -152,7 +157,9 @@ TEST(Pcd, NonFinitePointsAreDroppedAndCounted) {
   EXPECT_EQ(rep.dropped_non_finite, 1u);
 }
 
-TEST(PcdErrors, MissingFile) { expect_error(temp_path("does_not_exist_xyz"), {"cannot open"}); }
+TEST(PcdErrors, MissingFile) {
+  expect_error(temp_path("does_not_exist_xyz"), {"cannot open"});
+}
 
 TEST(PcdErrors, TruncatedAsciiNamesTheLastLine) {
   const std::string path = temp_path("trunc_ascii");
@@ -168,7 +175,8 @@ TEST(PcdErrors, TruncatedBinaryNamesTheByteOffset) {
   const auto full = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, full - 30);  // cuts into point 1 (24 bytes per point)
   const std::size_t data_start = full - 72;
-  expect_error(path, {"byte " + std::to_string(data_start + 24), "truncated binary", "point 1 of 3"});
+  expect_error(path,
+               {"byte " + std::to_string(data_start + 24), "truncated binary", "point 1 of 3"});
 }
 
 TEST(PcdErrors, BadNumberNamesLineAndToken) {
@@ -222,7 +230,8 @@ TEST(PcdErrors, WrongFieldLayout) {
 TEST(PcdErrors, PointsDisagreesWithWidthTimesHeight) {
   const std::string path = temp_path("points_mismatch");
   write(path,
-        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4\nHEIGHT 2\nPOINTS 7\nDATA ascii\n");
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4\nHEIGHT 2\nPOINTS 7\nDATA "
+        "ascii\n");
   expect_error(path, {"POINTS 7", "WIDTH*HEIGHT = 4*2"});
 }
 

@@ -62,7 +62,8 @@ std::vector<Eigen::Vector3d> clutter(unsigned seed) {
 }
 
 TEST(PointCloudWorld, VoxelisationAndBounds) {
-  const std::vector<Eigen::Vector3d> pts = {{0.05, 0.05, 0.05}, {0.06, 0.01, 0.09}, {1.01, -0.3, 0.5}};
+  const std::vector<Eigen::Vector3d> pts = {
+      {0.05, 0.05, 0.05}, {0.06, 0.01, 0.09}, {1.01, -0.3, 0.5}};
   const PointCloudWorld w(pts, 0.1);
   EXPECT_EQ(w.occupied_count(), 2u);  // the first two share a voxel
   EXPECT_NEAR(w.bounds().min().x(), 0.0, 1e-12);

@@ -24,7 +24,8 @@ void expect_error(const std::string& spec, const std::string& fragment) {
 }
 
 TEST(WorldSpec, ParsesForestKeys) {
-  const WorldSpec s = parse_world_spec("forest:seed=42,density=0.08,radius=0.3-0.7,height=2-6,size=40x25");
+  const WorldSpec s =
+      parse_world_spec("forest:seed=42,density=0.08,radius=0.3-0.7,height=2-6,size=40x25");
   EXPECT_EQ(s.kind, WorldSpec::Kind::forest);
   EXPECT_EQ(s.forest.seed, 42u);
   EXPECT_EQ(s.forest.density, 0.08);
