@@ -11,9 +11,9 @@
 namespace loong::plot {
 
 const std::string& palette_colour(std::size_t i) {
-  static const std::array<std::string, 10> kPalette = {
-      "#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-      "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
+  static const std::array<std::string, 10> kPalette = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2",
+                                                       "#59a14f", "#edc948", "#b07aa1", "#ff9da7",
+                                                       "#9c755f", "#bab0ac"};
   return kPalette[i % kPalette.size()];
 }
 
@@ -27,8 +27,8 @@ SvgDocument LinePlot::render() const {
                                   std::to_string(s.y.size()) + " y values");
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
-        throw std::invalid_argument("LinePlot: series '" + s.name + "' has a non-finite value at index " +
-                                    std::to_string(i));
+        throw std::invalid_argument("LinePlot: series '" + s.name +
+                                    "' has a non-finite value at index " + std::to_string(i));
       r.x_lo = std::min(r.x_lo, s.x[i]);
       r.x_hi = std::max(r.x_hi, s.x[i]);
       r.y_lo = std::min(r.y_lo, s.y[i]);
@@ -60,7 +60,8 @@ SvgDocument LinePlot::render() const {
   for (std::size_t k = 0; k < series.size(); ++k) {
     const double y = y0 + 3.0 + row * (static_cast<double>(k) + 0.5);
     const std::string& c = series[k].colour.empty() ? palette_colour(k) : series[k].colour;
-    doc.line({x0 + 6, y}, {x0 + 30, y}, "stroke=\"" + SvgDocument::escape(c) + "\" stroke-width=\"2\"");
+    doc.line({x0 + 6, y}, {x0 + 30, y},
+             "stroke=\"" + SvgDocument::escape(c) + "\" stroke-width=\"2\"");
     doc.text({x0 + 36, y + 4}, series[k].name, "font-size=\"12\" class=\"legend\"");
   }
   doc.end_group();

@@ -37,12 +37,23 @@ std::string SvgDocument::escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -125,7 +136,9 @@ std::string SvgDocument::str() const {
          "\" fill=\"#ffffff\"/>\n" + body_ + "</svg>\n";
 }
 
-void SvgDocument::save(const std::string& path) const { write_file_atomically(path, str()); }
+void SvgDocument::save(const std::string& path) const {
+  write_file_atomically(path, str());
+}
 
 std::string rgb_hex(double r, double g, double b) {
   auto byte = [](double v) {

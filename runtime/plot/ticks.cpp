@@ -34,7 +34,10 @@ Ticks nice_ticks(double lo, double hi, int target) {
 }
 
 std::string tick_label(double value, double step) {
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 10);
+  // Fewest decimals that represent multiples of the step exactly (0.25 -> 2, 0.5 -> 1, 10 -> 0).
+  int decimals = 0;
+  for (double scaled = std::abs(step); decimals < 10; ++decimals, scaled *= 10.0)
+    if (std::abs(scaled - std::round(scaled)) < 1e-9 * std::max(1.0, scaled)) break;
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
   std::string s(buf);

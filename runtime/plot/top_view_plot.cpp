@@ -32,7 +32,8 @@ SvgDocument TopViewPlot::render() const {
   }
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     if (polygons[k].size() < 3)
-      throw std::invalid_argument("TopViewPlot: polygon " + std::to_string(k) + " has fewer than 3 vertices");
+      throw std::invalid_argument("TopViewPlot: polygon " + std::to_string(k) +
+                                  " has fewer than 3 vertices");
     for (Point2 p : polygons[k]) {
       require_finite(p, "polygon " + std::to_string(k));
       extend(p);
@@ -64,7 +65,8 @@ SvgDocument TopViewPlot::render() const {
   for (const auto& poly : polygons) {
     std::vector<Point2> px;
     for (Point2 p : poly) px.push_back(axes.to_pixel(p.x, p.y));
-    doc.polygon(px, "fill=\"#4e79a7\" fill-opacity=\"0.15\" stroke=\"#4e79a7\" stroke-width=\"0.8\"");
+    doc.polygon(px,
+                "fill=\"#4e79a7\" fill-opacity=\"0.15\" stroke=\"#4e79a7\" stroke-width=\"0.8\"");
   }
   doc.end_group();
 
@@ -76,7 +78,8 @@ SvgDocument TopViewPlot::render() const {
   // per-vertex colour); the segment takes the mean of its end values.
   const Ticks vt = has_bar ? nice_ticks(v_lo, v_hi, 5) : Ticks{};
   auto unit = [&](double v) { return (v - vt.lo) / (vt.hi - vt.lo); };
-  doc.begin_group("id=\"paths\" clip-path=\"url(#plot-area)\" stroke-width=\"2.5\" stroke-linecap=\"round\"");
+  doc.begin_group(
+      "id=\"paths\" clip-path=\"url(#plot-area)\" stroke-width=\"2.5\" stroke-linecap=\"round\"");
   for (const auto& path : paths) {
     for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
       const double v = 0.5 * (path.values[i] + path.values[i + 1]);

@@ -17,7 +17,7 @@ struct ScalarPath {
 
 struct TopViewPlot {
   std::string title, x_label = "x [m]", y_label = "y [m]", colour_bar_label;
-  std::vector<Point2> scatter;          // obstacles, drawn as small grey dots
+  std::vector<Point2> scatter;  // obstacles, drawn as small grey dots
   double scatter_radius_px = 1.0;
   std::vector<std::vector<Point2>> polygons;  // corridor slices (at least 3 vertices each)
   std::vector<ScalarPath> paths;

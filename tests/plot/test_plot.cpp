@@ -1,0 +1,263 @@
+// SVG plots: documents parse back as well-formed XML with the expected elements, data map to
+// the right pixels, bad data is rejected, files are written atomically.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "mini_xml.hpp"
+#include "plot/colormap.hpp"
+#include "plot/line_plot.hpp"
+#include "plot/ticks.hpp"
+#include "plot/top_view_plot.hpp"
+
+namespace {
+
+using namespace loong::plot;
+using loong::plot::testing::elements_named;
+using loong::plot::testing::parse_points;
+using loong::plot::testing::parse_xml;
+
+TEST(MiniXml, RejectsMalformedDocuments) {
+  // The checker itself must be able to fail.
+  EXPECT_THROW(parse_xml("<svg><g></svg>"), std::runtime_error);
+  EXPECT_THROW(parse_xml("<svg a=\"1\" a=\"2\"/>"), std::runtime_error);
+  EXPECT_THROW(parse_xml("<svg>a & b</svg>"), std::runtime_error);
+  EXPECT_THROW(parse_xml("<svg/><svg/>"), std::runtime_error);
+  EXPECT_NO_THROW(parse_xml("<svg><g x=\"&lt;\">t</g></svg>"));
+}
+
+TEST(Ticks, NiceSteps) {
+  const Ticks a = nice_ticks(0, 10);
+  EXPECT_DOUBLE_EQ(a.step, 2.0);
+  EXPECT_EQ(a.values, (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  const Ticks b = nice_ticks(0.13, 0.87);
+  EXPECT_NEAR(b.step, 0.1, 1e-15);
+  EXPECT_NEAR(b.lo, 0.1, 1e-12);
+  EXPECT_NEAR(b.hi, 0.9, 1e-12);
+  EXPECT_EQ(b.values.size(), 9u);
+  const Ticks c = nice_ticks(-3, 47);  // raw step 10 -> 10
+  EXPECT_DOUBLE_EQ(c.step, 10.0);
+  EXPECT_DOUBLE_EQ(c.lo, -10.0);
+  EXPECT_DOUBLE_EQ(c.hi, 50.0);
+  const Ticks d = nice_ticks(5, 5);  // degenerate: widened, still covers the value
+  EXPECT_LT(d.lo, 5.0);
+  EXPECT_GT(d.hi, 5.0);
+  EXPECT_THROW(nice_ticks(1, 0), std::invalid_argument);
+  EXPECT_THROW(nice_ticks(0, std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_EQ(tick_label(1.25, 0.25), "1.25");
+  EXPECT_EQ(tick_label(20, 10), "20");
+  EXPECT_EQ(tick_label(-1e-17, 0.1), "0.0");
+}
+
+TEST(Colormap, ViridisEnds) {
+  EXPECT_EQ(viridis(0.0), "#440154");
+  EXPECT_EQ(viridis(1.0), "#fde725");
+  EXPECT_EQ(viridis(0.5), "#21918c");
+  EXPECT_EQ(viridis(-3.0), viridis(0.0));
+  EXPECT_EQ(viridis(std::numeric_limits<double>::quiet_NaN()), viridis(0.0));
+}
+
+LinePlot three_series() {
+  LinePlot p;
+  p.title = "speed & thrust <test>";
+  p.x_label = "t [s]";
+  p.y_label = "v [m/s]";
+  for (int s = 0; s < 3; ++s) {
+    Series ser;
+    ser.name = s == 1 ? "a<b" : "series " + std::to_string(s);
+    for (int i = 0; i <= 20 + 10 * s; ++i) {
+      ser.x.push_back(0.1 * i);
+      ser.y.push_back(std::sin(0.3 * i + s) * (s + 1));
+    }
+    p.series.push_back(ser);
+  }
+  return p;
+}
+
+TEST(LinePlot, ParsesBackWithOnePolylinePerSeriesInsideThePlotArea) {
+  const LinePlot p = three_series();
+  const auto xml = parse_xml(p.render().str());
+  const auto svg = elements_named(xml, "svg");
+  ASSERT_EQ(svg.size(), 1u);
+  EXPECT_EQ(svg[0].attributes.at("width"), "800");
+  std::vector<loong::plot::testing::XmlElement> polylines;
+  for (const auto& e : elements_named(xml, "polyline"))
+    if (e.attributes.count("class") && e.attributes.at("class") == "series") polylines.push_back(e);
+  ASSERT_EQ(polylines.size(), 3u);
+  // Plot area from the clip path.
+  const auto clip = elements_named(xml, "rect");
+  double left = 0, top = 0, w = 0, h = 0;
+  for (const auto& r : clip)
+    if (!r.ancestors.empty() && r.ancestors.back() == "clipPath") {
+      left = std::stod(r.attributes.at("x"));
+      top = std::stod(r.attributes.at("y"));
+      w = std::stod(r.attributes.at("width"));
+      h = std::stod(r.attributes.at("height"));
+    }
+  ASSERT_GT(w, 0);
+  for (std::size_t s = 0; s < 3; ++s) {
+    const auto pts = parse_points(polylines[s].attributes.at("points"));
+    EXPECT_EQ(pts.size(), p.series[s].x.size());
+    EXPECT_EQ(polylines[s].attributes.at("data-name"), p.series[s].name);  // escaped and back
+    for (const auto& [x, y] : pts) {
+      EXPECT_GE(x, left - 0.01);
+      EXPECT_LE(x, left + w + 0.01);
+      EXPECT_GE(y, top - 0.01);
+      EXPECT_LE(y, top + h + 0.01);
+    }
+    // x is linear in data: equal time steps give equal pixel steps (2-decimal rounding).
+    const double dx = pts[1].first - pts[0].first;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      EXPECT_NEAR(pts[i].first - pts[i - 1].first, dx, 0.011);
+  }
+  // Legend lists the three names; the title survived escaping.
+  std::vector<std::string> legend, titles;
+  for (const auto& t : elements_named(xml, "text")) {
+    if (t.attributes.count("class") && t.attributes.at("class") == "legend")
+      legend.push_back(t.text);
+    if (t.attributes.count("class") && t.attributes.at("class") == "title")
+      titles.push_back(t.text);
+  }
+  EXPECT_EQ(legend, (std::vector<std::string>{"series 0", "a<b", "series 2"}));
+  ASSERT_EQ(titles.size(), 1u);
+  EXPECT_EQ(titles[0], p.title);
+}
+
+TEST(LinePlot, TickLabelsAreEvenlySpacedNumbersCoveringTheData) {
+  const auto xml = parse_xml(three_series().render().str());
+  std::vector<std::pair<double, double>> xticks;  // (value, pixel x)
+  for (const auto& t : elements_named(xml, "text"))
+    if (t.attributes.count("class") && t.attributes.at("class") == "tick" &&
+        t.attributes.at("text-anchor") == "middle")
+      xticks.emplace_back(std::stod(t.text), std::stod(t.attributes.at("x")));
+  ASSERT_GE(xticks.size(), 3u);
+  EXPECT_LE(xticks.front().first, 0.0);
+  EXPECT_GE(xticks.back().first, 4.0);  // longest series ends at t = 4
+  const double dv = xticks[1].first - xticks[0].first, dp = xticks[1].second - xticks[0].second;
+  for (std::size_t i = 1; i < xticks.size(); ++i) {
+    EXPECT_NEAR(xticks[i].first - xticks[i - 1].first, dv, 1e-9);
+    EXPECT_NEAR(xticks[i].second - xticks[i - 1].second, dp, 0.011);
+  }
+}
+
+TEST(LinePlot, BadDataIsRejectedWithTheSeriesName) {
+  LinePlot p = three_series();
+  p.series[2].y[5] = std::numeric_limits<double>::quiet_NaN();
+  try {
+    p.render();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'series 2'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("index 5"), std::string::npos) << e.what();
+  }
+  p = three_series();
+  p.series[0].y.pop_back();
+  EXPECT_THROW(p.render(), std::invalid_argument);
+  LinePlot empty;  // no data at all still gives a valid document
+  EXPECT_NO_THROW(parse_xml(empty.render().str()));
+}
+
+TEST(TopViewPlot, ElementsCountsColoursAndEqualScale) {
+  TopViewPlot p;
+  p.title = "flight";
+  p.colour_bar_label = "speed [m/s]";
+  p.scatter = {{0, 0}, {10, 0}, {0, 10}, {3, 7}};
+  p.polygons = {{{1, 1}, {4, 1}, {4, 3}, {1, 3}}, {{5, 5}, {8, 5}, {6, 9}}};
+  ScalarPath path;
+  for (int i = 0; i <= 50; ++i) {
+    path.points.push_back({0.2 * i, 0.1 * i});
+    path.values.push_back(0.2 * i);  // 0..10
+  }
+  p.paths.push_back(path);
+  const auto xml = parse_xml(p.render().str());
+  std::size_t circles = 0, path_lines = 0, polys = 0;
+  std::vector<std::string> seg_colours;
+  std::vector<std::pair<double, double>> scatter_px;
+  // Walk groups by id: elements follow their <g> start in document order.
+  std::string group;
+  for (const auto& e : xml) {
+    if (e.name == "g") {
+      group = e.attributes.count("id") ? e.attributes.at("id") : "";
+      continue;
+    }
+    if (group == "scatter" && e.name == "circle") {
+      ++circles;
+      scatter_px.emplace_back(std::stod(e.attributes.at("cx")), std::stod(e.attributes.at("cy")));
+    }
+    if (group == "paths" && e.name == "line") {
+      ++path_lines;
+      seg_colours.push_back(e.attributes.at("stroke"));
+    }
+    if (group == "corridors" && e.name == "polygon") {
+      ++polys;
+      EXPECT_GE(parse_points(e.attributes.at("points")).size(), 3u);
+    }
+  }
+  EXPECT_EQ(circles, 4u);
+  EXPECT_EQ(polys, 2u);
+  ASSERT_EQ(path_lines, 50u);
+  // Colours follow the scalar: first segment (mean value 0.1 of 0..10) and last (9.9).
+  EXPECT_EQ(seg_colours.front(), viridis(0.01));
+  EXPECT_EQ(seg_colours.back(), viridis(0.99));
+  // Equal aspect: 10 m along x and 10 m along y have the same pixel length; y points up.
+  const double lx = scatter_px[1].first - scatter_px[0].first;
+  const double ly = scatter_px[0].second - scatter_px[2].second;
+  EXPECT_GT(lx, 100.0);
+  EXPECT_NEAR(lx, ly, 0.02);
+  // Colour bar with its label.
+  bool bar_label = false;
+  for (const auto& t : elements_named(xml, "text")) bar_label |= t.text == "speed [m/s]";
+  EXPECT_TRUE(bar_label);
+}
+
+TEST(TopViewPlot, BadInputIsRejected) {
+  TopViewPlot p;
+  p.polygons = {{{0, 0}, {1, 1}}};
+  EXPECT_THROW(p.render(), std::invalid_argument);
+  p.polygons.clear();
+  p.paths = {ScalarPath{{{0, 0}, {1, 1}}, {1.0}}};
+  EXPECT_THROW(p.render(), std::invalid_argument);
+  p.paths = {ScalarPath{{{0, 0}, {1, 1}}, {1.0, std::numeric_limits<double>::infinity()}}};
+  EXPECT_THROW(p.render(), std::invalid_argument);
+  p.paths.clear();
+  p.scatter = {{std::numeric_limits<double>::quiet_NaN(), 0}};
+  EXPECT_THROW(p.render(), std::invalid_argument);
+}
+
+TEST(SvgFile, SavedAtomicallyAndReadable) {
+  const auto dir = std::filesystem::temp_directory_path() / "loong_test_plot";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "line.svg").string();
+  three_series().save(path);
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  EXPECT_EQ(elements_named(parse_xml(ss.str()), "polyline").size(), 3u);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_NE(e.path().string().rfind(path + ".tmp", 0), 0u) << e.path();
+  try {
+    three_series().save("/nonexistent_dir_loong/x.svg");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_loong/x.svg"), std::string::npos);
+  }
+}
+
+TEST(SvgDocument, RejectsNonFiniteCoordinatesAndBadSize) {
+  SvgDocument d(100, 100);
+  EXPECT_THROW(d.line({0, 0}, {std::numeric_limits<double>::quiet_NaN(), 1}, ""),
+               std::invalid_argument);
+  EXPECT_THROW(d.polyline({{0, 0}, {1, std::numeric_limits<double>::infinity()}}, ""),
+               std::invalid_argument);
+  EXPECT_THROW(SvgDocument(0, 10), std::invalid_argument);
+  d.begin_group("");
+  EXPECT_THROW((void)d.str(), std::logic_error);
+  EXPECT_EQ(SvgDocument::number(-0.001), "0");
+  EXPECT_EQ(SvgDocument::number(12.5), "12.5");
+}
+
+}  // namespace
