@@ -25,11 +25,11 @@ CylinderWorld::CylinderWorld(std::vector<Cylinder> cylinders, bool ground_plane,
     max_radius = std::max(max_radius, c.radius);
   }
   if (cylinders_.empty()) return;
-  // Cells of a few tree diameters keep the per-cell lists short without making rays walk
-  // through many empty cells.
+  // About one cylinder per cell (and at least one diameter): short per-cell lists, and a cell
+  // step costs less than an intersection test, so smaller cells pay until they are mostly empty.
   const Eigen::Vector2d lo = bounds_.min().head<2>(), hi = bounds_.max().head<2>();
   const double area = std::max((hi - lo).prod(), 1e-6);
-  cell_ = std::max({4.0 * max_radius, std::sqrt(4.0 * area / double(cylinders_.size())), 0.25});
+  cell_ = std::max({2.0 * max_radius, std::sqrt(area / double(cylinders_.size())), 0.25});
   grid_min_ = lo;
   nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_)));

@@ -70,9 +70,11 @@ std::vector<Eigen::Vector3d> Lidar::pattern(std::uint64_t frame) const {
   // Phases are kept in "frames" units and reduced with frac() each step so that large frame
   // numbers do not lose precision.
   const double frame_phase_el = frac(static_cast<double>(frame % 1000000007ULL) * f_el_per_frame);
-  for (std::size_t i = 0; i < per_emitter; ++i) {
-    const double s = static_cast<double>(i) / static_cast<double>(per_emitter);  // in [0, 1)
-    for (int e = 0; e < 4; ++e) {
+  // Emitter-major order: consecutive rays are neighbours in space, which keeps the world's
+  // acceleration structures in cache (casting in firing order is about 2x slower).
+  for (int e = 0; e < 4; ++e) {
+    for (std::size_t i = 0; i < per_emitter; ++i) {
+      const double s = static_cast<double>(i) / static_cast<double>(per_emitter);  // in [0, 1)
       const double az = 2.0 * pi * s + 0.5 * pi * e;
       const double u = frac(frame_phase_el + s * f_el_per_frame + 0.25 * e);
       const double tri = 1.0 - std::abs(2.0 * u - 1.0);

@@ -12,7 +12,6 @@ namespace loong::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kBlock = 8;  // voxels per coarse block side
 
 // nanoflann's dataset interface over the voxel centres.
 struct CentreCloud {
@@ -29,50 +28,6 @@ struct CentreCloud {
 
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CentreCloud>,
                                                  CentreCloud, 3, std::uint32_t>;
-
-// One walk of a uniform grid along a ray between parameters t0 and t1 (Amanatides & Woo).
-// visit(idx, t_enter, t_exit) returns true to stop; walk returns whether a visit stopped it.
-struct GridRange {
-  Eigen::Vector3d origin;
-  double cell;
-  std::array<long, 3> lo, hi;  // inclusive cell index range to walk in
-};
-
-template <class Visit>
-bool walk(const GridRange& g, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0,
-          double t1, Visit&& visit) {
-  std::array<long, 3> idx, step;
-  std::array<double, 3> tmax, tdelta;
-  for (int k = 0; k < 3; ++k) {
-    const double s = o[k] + t0 * d[k];
-    idx[k] =
-        std::clamp(static_cast<long>(std::floor((s - g.origin[k]) / g.cell)), g.lo[k], g.hi[k]);
-    if (d[k] > 0.0) {
-      step[k] = 1;
-      tmax[k] = (g.origin[k] + static_cast<double>(idx[k] + 1) * g.cell - o[k]) / d[k];
-      tdelta[k] = g.cell / d[k];
-    } else if (d[k] < 0.0) {
-      step[k] = -1;
-      tmax[k] = (g.origin[k] + static_cast<double>(idx[k]) * g.cell - o[k]) / d[k];
-      tdelta[k] = -g.cell / d[k];
-    } else {
-      step[k] = 0;
-      tmax[k] = kInf;
-      tdelta[k] = kInf;
-    }
-  }
-  double t = t0;
-  while (true) {
-    const int axis = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
-    const double t_exit = std::min(tmax[axis], t1);
-    if (visit(idx, t, t_exit)) return true;
-    if (tmax[axis] >= t1) return false;
-    idx[axis] += step[axis];
-    if (idx[axis] < g.lo[axis] || idx[axis] > g.hi[axis]) return false;
-    t = std::max(t, tmax[axis]);
-    tmax[axis] += tdelta[axis];
-  }
-}
 
 }  // namespace
 
@@ -109,11 +64,7 @@ PointCloudWorld::PointCloudWorld(const std::vector<Eigen::Vector3d>& points, dou
   nx_ = static_cast<std::size_t>(cells[0]);
   ny_ = static_cast<std::size_t>(cells[1]);
   nz_ = static_cast<std::size_t>(cells[2]);
-  fine_.assign(nx_ * ny_ * nz_, 0);
-  bx_ = (nx_ + kBlock - 1) / kBlock;
-  by_ = (ny_ + kBlock - 1) / kBlock;
-  bz_ = (nz_ + kBlock - 1) / kBlock;
-  coarse_.assign(bx_ * by_ * bz_, 0);
+  cheb_.assign(nx_ * ny_ * nz_, 255);
   const std::size_t n[3] = {nx_, ny_, nz_};
   for (const auto& p : points) {
     std::size_t v[3];
@@ -121,10 +72,9 @@ PointCloudWorld::PointCloudWorld(const std::vector<Eigen::Vector3d>& points, dou
       const double f = std::floor((p[k] - origin_[k]) / res_);
       v[k] = static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(n[k] - 1)));
     }
-    std::uint8_t& cell = fine_[(v[2] * ny_ + v[1]) * nx_ + v[0]];
-    if (cell) continue;
-    cell = 1;
-    coarse_[((v[2] / kBlock) * by_ + v[1] / kBlock) * bx_ + v[0] / kBlock] = 1;
+    std::uint8_t& cell = cheb_[index(v[0], v[1], v[2])];
+    if (cell == 0) continue;
+    cell = 0;
     const Eigen::Vector3d c =
         origin_ + (Eigen::Vector3d(static_cast<double>(v[0]), static_cast<double>(v[1]),
                                    static_cast<double>(v[2])) +
@@ -135,6 +85,41 @@ PointCloudWorld::PointCloudWorld(const std::vector<Eigen::Vector3d>& points, dou
     bounds_.extend(c + Eigen::Vector3d::Constant(0.5 * res_));
   }
   tree_ = std::make_unique<KdTree>(&centres_);
+  compute_chessboard_distance();
+}
+
+void PointCloudWorld::compute_chessboard_distance() {
+  // Two raster passes with the half-neighbourhoods of the 26-neighbourhood (unit weights) give
+  // the exact chessboard distance transform (Rosenfeld & Pfaltz).
+  auto pass = [this](int dir) {
+    const long n[3] = {long(nx_), long(ny_), long(nz_)};
+    for (long kk = 0; kk < n[2]; ++kk) {
+      const long k = dir > 0 ? kk : n[2] - 1 - kk;
+      for (long jj = 0; jj < n[1]; ++jj) {
+        const long j = dir > 0 ? jj : n[1] - 1 - jj;
+        for (long ii = 0; ii < n[0]; ++ii) {
+          const long i = dir > 0 ? ii : n[0] - 1 - ii;
+          std::uint8_t& c = cheb_[index(std::size_t(i), std::size_t(j), std::size_t(k))];
+          if (c == 0) continue;
+          int best = c;
+          // Neighbours already visited in this pass: previous slice (9), previous row of
+          // this slice (3), previous voxel of this row (1).
+          for (long dk = -1; dk <= 0; ++dk)
+            for (long dj = -1; dj <= 1; ++dj)
+              for (long di = -1; di <= 1; ++di) {
+                if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue;
+                const long a = i + dir * di, b = j + dir * dj, cz = k + dir * dk;
+                if (a < 0 || b < 0 || cz < 0 || a >= n[0] || b >= n[1] || cz >= n[2]) continue;
+                best = std::min(best,
+                                cheb_[index(std::size_t(a), std::size_t(b), std::size_t(cz))] + 1);
+              }
+          c = static_cast<std::uint8_t>(std::min(best, 255));
+        }
+      }
+    }
+  };
+  pass(+1);
+  pass(-1);
 }
 
 PointCloudWorld::~PointCloudWorld() = default;
@@ -169,24 +154,52 @@ std::optional<double> PointCloudWorld::raycast_unchecked(const Eigen::Vector3d& 
   }
   if (t0 > t1) return std::nullopt;
 
-  const GridRange coarse{
-      origin_, kBlock * res_, {0, 0, 0}, {long(bx_) - 1, long(by_) - 1, long(bz_) - 1}};
+  // Walk: jump through provably free space, DDA-step next to obstacles.
+  const double max_component = d.cwiseAbs().maxCoeff();
+  const long n[3] = {long(nx_), long(ny_), long(nz_)};
+  long idx[3];
+  auto locate = [&](double t) {
+    for (int k = 0; k < 3; ++k)
+      idx[k] = static_cast<long>(std::floor((o[k] + t * d[k] - origin_[k]) / res_));
+  };
+  auto inside = [&] {
+    return idx[0] >= 0 && idx[1] >= 0 && idx[2] >= 0 && idx[0] < n[0] && idx[1] < n[1] &&
+           idx[2] < n[2];
+  };
+  double t = t0;
+  locate(t);
+  // The grid entry point can round to just outside the box.
+  for (int k = 0; k < 3; ++k) idx[k] = std::clamp(idx[k], 0L, n[k] - 1);
   double hit = kInf;
-  walk(coarse, o, d, t0, t1, [&](const std::array<long, 3>& b, double te, double tx) {
-    if (!coarse_[(std::size_t(b[2]) * by_ + std::size_t(b[1])) * bx_ + std::size_t(b[0])])
-      return false;
-    GridRange fine{origin_, res_, {}, {}};
-    const std::size_t n[3] = {nx_, ny_, nz_};
-    for (int k = 0; k < 3; ++k) {
-      fine.lo[k] = b[k] * kBlock;
-      fine.hi[k] = std::min<long>(fine.lo[k] + kBlock - 1, long(n[k]) - 1);
+  while (true) {
+    const std::uint8_t c =
+        cheb_[index(std::size_t(idx[0]), std::size_t(idx[1]), std::size_t(idx[2]))];
+    if (c == 0) {
+      hit = t;
+      break;
     }
-    return walk(fine, o, d, te, tx, [&](const std::array<long, 3>& v, double ve, double) {
-      if (!occupied(int(v[0]), int(v[1]), int(v[2]))) return false;
-      hit = ve;
-      return true;
-    });
-  });
+    if (c >= 2) {
+      // Slightly short of the free box's face so rounding never lands past it.
+      t += (c - 1) * res_ * (1.0 - 1e-9) / max_component;
+      if (t > t1) break;
+      locate(t);
+      if (!inside()) break;
+      continue;
+    }
+    // Next to an obstacle: one exact DDA step to the neighbouring voxel.
+    int axis = -1;
+    double t_next = kInf;
+    for (int k = 0; k < 3; ++k) {
+      if (d[k] == 0.0) continue;
+      const double plane = origin_[k] + static_cast<double>(idx[k] + (d[k] > 0 ? 1 : 0)) * res_;
+      const double tk = (plane - o[k]) / d[k];
+      if (tk < t_next) t_next = tk, axis = k;
+    }
+    t = std::max(t, t_next);
+    if (t > t1) break;
+    idx[axis] += d[axis] > 0 ? 1 : -1;
+    if (idx[axis] < 0 || idx[axis] >= n[axis]) break;
+  }
   if (hit <= max_range) return hit;
   return std::nullopt;
 }

@@ -3,8 +3,11 @@
 // that contains it; the obstacle is the union of those solid cubes. This matches how the
 // SUPER maps were made (surfaces sampled every 0.1 m) and makes both queries exact:
 //  - ray casting walks the voxel grid with a 3-D DDA (Amanatides & Woo) and returns the
-//    entry distance into the first occupied cube; a coarse occupancy level (blocks of 8^3
-//    voxels) lets rays skip empty space;
+//    entry distance into the first occupied cube. To skip empty space, every voxel stores its
+//    chessboard (L-infinity) distance c to the nearest occupied voxel, computed once by the
+//    exact two-pass 26-neighbour chamfer transform: the (2c-1)^3 voxels around it are free, so
+//    the ray may jump (c-1) voxels along its dominant axis; DDA steps are only taken next to
+//    obstacles, which keeps the answer exact;
 //  - distance uses a KD-tree (nanoflann) over occupied voxel centres: the nearest centre at
 //    distance d bounds the answer, then every centre within d + half the cube diagonal is
 //    checked with the exact point-to-cube distance.
@@ -40,17 +43,16 @@ class PointCloudWorld final : public World {
 
  private:
   struct KdTree;
-  bool occupied(int i, int j, int k) const {
-    return fine_[(static_cast<std::size_t>(k) * ny_ + static_cast<std::size_t>(j)) * nx_ +
-                 static_cast<std::size_t>(i)] != 0;
+  std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
+    return (k * ny_ + j) * nx_ + i;
   }
+  void compute_chessboard_distance();
 
   double res_;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // corner of voxel (0, 0, 0)
   std::size_t nx_ = 0, ny_ = 0, nz_ = 0;
-  std::vector<std::uint8_t> fine_;
-  std::size_t bx_ = 0, by_ = 0, bz_ = 0;  // coarse block counts
-  std::vector<std::uint8_t> coarse_;
+  // Chessboard distance (voxels) to the nearest occupied voxel, 0 = occupied, capped at 255.
+  std::vector<std::uint8_t> cheb_;
   std::vector<Eigen::Vector3d> centres_;
   Eigen::AlignedBox3d bounds_;
   std::unique_ptr<KdTree> tree_;

@@ -1,0 +1,4 @@
+# LiDAR / world timing; prints medians (run the Release build).
+add_executable(bench_sim_lidar bench_lidar.cpp)
+target_link_libraries(bench_sim_lidar PRIVATE loong_sim)
+loong_warnings(bench_sim_lidar)
