@@ -64,7 +64,10 @@ PointCloudWorld::PointCloudWorld(const std::vector<Eigen::Vector3d>& points, dou
   nx_ = static_cast<std::size_t>(cells[0]);
   ny_ = static_cast<std::size_t>(cells[1]);
   nz_ = static_cast<std::size_t>(cells[2]);
-  cheb_.assign(nx_ * ny_ * nz_, 255);
+  bricks_x_ = (nx_ + 7) / 8;
+  bricks_y_ = (ny_ + 7) / 8;
+  bricks_z_ = (nz_ + 7) / 8;
+  cheb_.assign(bricks_x_ * bricks_y_ * bricks_z_ * 512, 255);
   const std::size_t n[3] = {nx_, ny_, nz_};
   for (const auto& p : points) {
     std::size_t v[3];
@@ -158,9 +161,14 @@ std::optional<double> PointCloudWorld::raycast_unchecked(const Eigen::Vector3d& 
   const double max_component = d.cwiseAbs().maxCoeff();
   const long n[3] = {long(nx_), long(ny_), long(nz_)};
   long idx[3];
+  const double inv_res = 1.0 / res_;
   auto locate = [&](double t) {
-    for (int k = 0; k < 3; ++k)
-      idx[k] = static_cast<long>(std::floor((o[k] + t * d[k] - origin_[k]) / res_));
+    for (int k = 0; k < 3; ++k) {
+      // Inline floor: std::floor is a libm call without SSE4.1 and sat on the hot path.
+      const double v = (o[k] + t * d[k] - origin_[k]) * inv_res;
+      const long i = static_cast<long>(v);
+      idx[k] = i - (v < static_cast<double>(i) ? 1 : 0);
+    }
   };
   auto inside = [&] {
     return idx[0] >= 0 && idx[1] >= 0 && idx[2] >= 0 && idx[0] < n[0] && idx[1] < n[1] &&

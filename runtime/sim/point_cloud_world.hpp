@@ -43,14 +43,19 @@ class PointCloudWorld final : public World {
 
  private:
   struct KdTree;
+  // Bricked layout: 8 x 8 x 8 voxels (512 bytes) stored contiguously, so a ray's next voxels
+  // are usually in the same few cache lines and pages whichever axis it moves along (row-major
+  // order made every z step a cache and TLB miss; ray casting was memory bound).
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
-    return (k * ny_ + j) * nx_ + i;
+    const std::size_t brick = ((k >> 3) * bricks_y_ + (j >> 3)) * bricks_x_ + (i >> 3);
+    return (brick << 9) | ((k & 7) << 6) | ((j & 7) << 3) | (i & 7);
   }
   void compute_chessboard_distance();
 
   double res_;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // corner of voxel (0, 0, 0)
   std::size_t nx_ = 0, ny_ = 0, nz_ = 0;
+  std::size_t bricks_x_ = 0, bricks_y_ = 0, bricks_z_ = 0;
   // Chessboard distance (voxels) to the nearest occupied voxel, 0 = occupied, capped at 255.
   std::vector<std::uint8_t> cheb_;
   std::vector<Eigen::Vector3d> centres_;
