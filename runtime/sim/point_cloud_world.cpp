@@ -29,6 +29,40 @@ struct CentreCloud {
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CentreCloud>,
                                                  CentreCloud, 3, std::uint32_t>;
 
+// Exact chessboard (L-infinity) distance transform in place: 0 marks occupied cells, every
+// other cell must start at 255. Two raster passes with the half-neighbourhoods of the
+// 26-neighbourhood and unit weights (Rosenfeld & Pfaltz); values saturate at 255.
+template <class Index>
+void chessboard_transform(std::vector<std::uint8_t>& g, const long n[3], Index index) {
+  auto pass = [&](long dir) {
+    for (long kk = 0; kk < n[2]; ++kk) {
+      const long k = dir > 0 ? kk : n[2] - 1 - kk;
+      for (long jj = 0; jj < n[1]; ++jj) {
+        const long j = dir > 0 ? jj : n[1] - 1 - jj;
+        for (long ii = 0; ii < n[0]; ++ii) {
+          const long i = dir > 0 ? ii : n[0] - 1 - ii;
+          std::uint8_t& c = g[index(i, j, k)];
+          if (c == 0) continue;
+          int best = c;
+          // Neighbours already visited in this pass: previous slice (9), previous row of
+          // this slice (3), previous cell of this row (1).
+          for (long dk = -1; dk <= 0; ++dk)
+            for (long dj = -1; dj <= 1; ++dj)
+              for (long di = -1; di <= 1; ++di) {
+                if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue;
+                const long a = i + dir * di, b = j + dir * dj, cz = k + dir * dk;
+                if (a < 0 || b < 0 || cz < 0 || a >= n[0] || b >= n[1] || cz >= n[2]) continue;
+                best = std::min(best, g[index(a, b, cz)] + 1);
+              }
+          c = static_cast<std::uint8_t>(std::min(best, 255));
+        }
+      }
+    }
+  };
+  pass(+1);
+  pass(-1);
+}
+
 }  // namespace
 
 struct PointCloudWorld::KdTree {
@@ -92,37 +126,22 @@ PointCloudWorld::PointCloudWorld(const std::vector<Eigen::Vector3d>& points, dou
 }
 
 void PointCloudWorld::compute_chessboard_distance() {
-  // Two raster passes with the half-neighbourhoods of the 26-neighbourhood (unit weights) give
-  // the exact chessboard distance transform (Rosenfeld & Pfaltz).
-  auto pass = [this](int dir) {
-    const long n[3] = {long(nx_), long(ny_), long(nz_)};
-    for (long kk = 0; kk < n[2]; ++kk) {
-      const long k = dir > 0 ? kk : n[2] - 1 - kk;
-      for (long jj = 0; jj < n[1]; ++jj) {
-        const long j = dir > 0 ? jj : n[1] - 1 - jj;
-        for (long ii = 0; ii < n[0]; ++ii) {
-          const long i = dir > 0 ? ii : n[0] - 1 - ii;
-          std::uint8_t& c = cheb_[index(std::size_t(i), std::size_t(j), std::size_t(k))];
-          if (c == 0) continue;
-          int best = c;
-          // Neighbours already visited in this pass: previous slice (9), previous row of
-          // this slice (3), previous voxel of this row (1).
-          for (long dk = -1; dk <= 0; ++dk)
-            for (long dj = -1; dj <= 1; ++dj)
-              for (long di = -1; di <= 1; ++di) {
-                if (dk == 0 && (dj > 0 || (dj == 0 && di >= 0))) continue;
-                const long a = i + dir * di, b = j + dir * dj, cz = k + dir * dk;
-                if (a < 0 || b < 0 || cz < 0 || a >= n[0] || b >= n[1] || cz >= n[2]) continue;
-                best = std::min(best,
-                                cheb_[index(std::size_t(a), std::size_t(b), std::size_t(cz))] + 1);
-              }
-          c = static_cast<std::uint8_t>(std::min(best, 255));
-        }
-      }
-    }
-  };
-  pass(+1);
-  pass(-1);
+  const long n[3] = {long(nx_), long(ny_), long(nz_)};
+  chessboard_transform(cheb_, n, [this](long i, long j, long k) {
+    return index(std::size_t(i), std::size_t(j), std::size_t(k));
+  });
+  // Coarse level: a coarse cell is "occupied" if any of its voxels is.
+  for (int k = 0; k < 3; ++k) coarse_n_[k] = (n[k] + kCoarse - 1) / kCoarse;
+  coarse_.assign(std::size_t(coarse_n_[0] * coarse_n_[1] * coarse_n_[2]), 255);
+  for (const auto& c : centres_) {
+    long v[3];
+    for (int k = 0; k < 3; ++k)
+      v[k] = std::clamp(static_cast<long>(std::floor((c[k] - origin_[k]) / res_)), 0L, n[k] - 1) /
+             kCoarse;
+    coarse_[coarse_index(v[0], v[1], v[2])] = 0;
+  }
+  chessboard_transform(coarse_, coarse_n_,
+                       [this](long i, long j, long k) { return coarse_index(i, j, k); });
 }
 
 PointCloudWorld::~PointCloudWorld() = default;
@@ -180,6 +199,17 @@ std::optional<double> PointCloudWorld::raycast_unchecked(const Eigen::Vector3d& 
   for (int k = 0; k < 3; ++k) idx[k] = std::clamp(idx[k], 0L, n[k] - 1);
   double hit = kInf;
   while (true) {
+    // Coarse level first: it stays in cache, and cc >= 2 proves this voxel free, so the large
+    // fine grid is only read near obstacles (its loads dominated the cost before).
+    const std::uint8_t cc =
+        coarse_[coarse_index(idx[0] / kCoarse, idx[1] / kCoarse, idx[2] / kCoarse)];
+    if (cc >= 2) {
+      t += (cc - 1) * kCoarse * res_ * (1.0 - 1e-9) / max_component;
+      if (t > t1) break;
+      locate(t);
+      if (!inside()) break;
+      continue;
+    }
     const std::uint8_t c =
         cheb_[index(std::size_t(idx[0]), std::size_t(idx[1]), std::size_t(idx[2]))];
     if (c == 0) {

@@ -6,8 +6,9 @@
 //    entry distance into the first occupied cube. To skip empty space, every voxel stores its
 //    chessboard (L-infinity) distance c to the nearest occupied voxel, computed once by the
 //    exact two-pass 26-neighbour chamfer transform: the (2c-1)^3 voxels around it are free, so
-//    the ray may jump (c-1) voxels along its dominant axis; DDA steps are only taken next to
-//    obstacles, which keeps the answer exact;
+//    the ray may jump (c-1) voxels along its dominant axis; a second, 4x coarser copy of the
+//    transform gives long jumps in open space from a cache-resident array; DDA steps are only
+//    taken next to obstacles, which keeps the answer exact;
 //  - distance uses a KD-tree (nanoflann) over occupied voxel centres: the nearest centre at
 //    distance d bounds the answer, then every centre within d + half the cube diagonal is
 //    checked with the exact point-to-cube distance.
@@ -50,7 +51,11 @@ class PointCloudWorld final : public World {
     const std::size_t brick = ((k >> 3) * bricks_y_ + (j >> 3)) * bricks_x_ + (i >> 3);
     return (brick << 9) | ((k & 7) << 6) | ((j & 7) << 3) | (i & 7);
   }
+  std::size_t coarse_index(long i, long j, long k) const {
+    return std::size_t((k * coarse_n_[1] + j) * coarse_n_[0] + i);
+  }
   void compute_chessboard_distance();
+  static constexpr long kCoarse = 4;  // voxels per coarse cell side
 
   double res_;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  // corner of voxel (0, 0, 0)
@@ -58,6 +63,9 @@ class PointCloudWorld final : public World {
   std::size_t bricks_x_ = 0, bricks_y_ = 0, bricks_z_ = 0;
   // Chessboard distance (voxels) to the nearest occupied voxel, 0 = occupied, capped at 255.
   std::vector<std::uint8_t> cheb_;
+  // The same transform on cells of kCoarse^3 voxels (64x smaller, stays in cache).
+  long coarse_n_[3] = {0, 0, 0};
+  std::vector<std::uint8_t> coarse_;
   std::vector<Eigen::Vector3d> centres_;
   Eigen::AlignedBox3d bounds_;
   std::unique_ptr<KdTree> tree_;
