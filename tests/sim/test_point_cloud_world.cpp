@@ -76,6 +76,12 @@ TEST(PointCloudWorld, VoxelisationAndBounds) {
   EXPECT_NEAR(*t, 2.0, 1e-12);
   EXPECT_NEAR(w.distance({0.05, 0.05, 1.1}), 1.0, 1e-12);
   EXPECT_EQ(w.distance({0.05, 0.05, 0.05}), 0.0);
+  // A ray starting inside an occupied cube hits at 0, whatever its direction.
+  const auto inside = w.raycast({0.02, 0.07, 0.03}, Eigen::Vector3d(-1, 2, 0.5).normalized(), 10);
+  ASSERT_TRUE(inside);
+  EXPECT_EQ(*inside, 0.0);
+  // Range limit: the cube 2 m ahead is not reported with a 1.9 m range.
+  EXPECT_FALSE(w.raycast({-2.0, 0.05, 0.05}, {1, 0, 0}, 1.9));
 }
 
 TEST(PointCloudWorld, RaycastEqualsBruteForce) {
