@@ -1,0 +1,110 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "loong/mapping/sliding_voxel_map.hpp"
+
+namespace loong::mapping {
+
+enum class SearchStatus {
+  kFound,            // path from the start voxel to the goal voxel
+  kStartOccupied,    // start was inside an inflated obstacle: path starts at the nearest free voxel
+  kGoalOccupied,     // goal was inside an inflated obstacle: path ends at the nearest free voxel
+  kNoPath,           // the goal voxel is unreachable inside the search region (empty path)
+  kBudgetExhausted,  // node budget used up: path leads to the expanded voxel closest to the goal
+  kStartBlocked,     // start occupied and no free voxel within relocation_radius (empty path)
+  kGoalBlocked,      // goal occupied and no free voxel within relocation_radius (empty path)
+  kStartOutsideWindow,  // start is not inside the local window (empty path)
+  kInvalidInput,        // NaN / Inf in start or goal (empty path)
+};
+
+const char* toString(SearchStatus status);
+
+struct AStarConfig {
+  // Maximum number of search nodes created per query; the node pool, open list, hash table and
+  // path buffer are sized from it once, in the constructor.
+  std::size_t node_budget = 200000;
+  // The search is confined to the bounding box of start and goal grown by this margin [m] and
+  // clipped to the window: bounds the work when the goal is unreachable.
+  double search_margin = 3.0;
+  // An occupied start/goal is moved to the nearest free voxel within this radius [m].
+  double relocation_radius = 0.6;
+};
+
+struct AStarResult {
+  SearchStatus status = SearchStatus::kInvalidInput;
+  // Voxel centres from start to goal (26-connected steps). Points into the planner's buffer:
+  // valid until the next search().
+  std::span<const Eigen::Vector3d> path;
+  double length = 0.0;  // sum of the segment lengths of `path` [m]
+  std::size_t expansions = 0;
+  std::size_t nodes_created = 0;
+  bool start_relocated = false;
+  bool goal_relocated = false;
+  bool goal_projected = false;  // goal was outside the window: replaced by a voxel on the segment
+  Voxel start_voxel = Voxel::Zero();  // voxels actually searched between
+  Voxel goal_voxel = Voxel::Zero();
+};
+
+// A* on the inflated occupancy of a SlidingVoxelMap: 26-connected moves with their Euclidean
+// lengths as costs and the Euclidean distance as heuristic (admissible and consistent, so the
+// result is a shortest grid path and no node is re-opened). Moves between any two free voxels
+// are allowed, including diagonals that pass an edge or corner shared with blocked voxels.
+//
+// All memory is allocated in the constructor; search() does not allocate.
+class AStarPlanner {
+ public:
+  // Keeps a reference to `map` (it must outlive the planner). Throws std::invalid_argument on a
+  // bad config.
+  AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config);
+
+  // Start: any point (e.g. p_G of the previous MPCC plan). Goal: any point; one outside the
+  // window is projected to the free voxel closest to it on the segment start -> goal inside the
+  // window. Never throws.
+  AStarResult search(const Eigen::Vector3d& start, const Eigen::Vector3d& goal);
+
+  const AStarConfig& config() const { return config_; }
+
+ private:
+  struct Node {
+    Voxel v;
+    double g;
+    double f;
+    std::int32_t parent;
+    std::int32_t heap_index;  // position in heap_, or kClosed
+  };
+  struct Slot {
+    std::int32_t key;
+    std::int32_t node;
+    std::uint32_t stamp;  // slot is live only when stamp == stamp_ (no clearing per search)
+  };
+
+  bool relocate(const Voxel& from, Voxel& to) const;
+  bool projectGoal(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Voxel& to) const;
+  std::int32_t* findSlot(std::int32_t key);
+  void heapPush(std::int32_t n);
+  std::int32_t heapPop();
+  void siftUp(std::size_t i);
+  void siftDown(std::size_t i);
+  bool heapLess(std::int32_t a, std::int32_t b) const;
+  void buildPath(std::int32_t last, AStarResult& result);
+
+  const SlidingVoxelMap& map_;
+  AStarConfig config_;
+  std::vector<Node> nodes_;
+  std::vector<std::int32_t> heap_;
+  std::vector<Slot> table_;
+  std::uint64_t table_mask_ = 0;
+  int table_shift_ = 0;
+  std::uint32_t stamp_ = 0;
+  std::vector<Eigen::Vector3d> path_;
+  std::vector<Voxel> relocation_offsets_;  // sorted by distance
+  Voxel neighbour_[26];
+  double step_cost_[26];
+};
+
+}  // namespace loong::mapping

@@ -1,0 +1,128 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "loong/mapping/local_map_config.hpp"
+
+namespace loong::mapping {
+
+using Voxel = Eigen::Vector3i;  // global integer voxel coordinates: floor(p / resolution)
+
+// Outcome of one insert() call. Points outside the window or non-finite are not errors of the
+// sensor pipeline, so they are counted and skipped instead of throwing.
+struct InsertStats {
+  std::size_t inserted = 0;        // finite points inside the window (new or already occupied)
+  std::size_t new_voxels = 0;      // voxels that became occupied by this call
+  std::size_t outside_window = 0;  // finite points outside the window, ignored
+  std::size_t non_finite = 0;      // NaN / Inf points, dropped
+};
+
+// Occupancy grid of a fixed-size window that slides with the vehicle.
+//
+// Storage is a 3-D ring buffer: global voxel g lives at (g mod n) on each axis, so moving the
+// window never copies cells; only the slabs that leave the window are cleared. Each voxel keeps
+// - occupied flag,
+// - an inflation counter = number of occupied voxels of the window whose centre lies within
+//   inflation_radius of this voxel's centre (counter > 0 means blocked for search). A counter,
+//   not a flag, so that forgetting an occupied voxel can undo exactly its contribution;
+// - one raw point (the latest one that fell into the voxel), quantised to 1/255 of a voxel
+//   relative to the voxel's corner, for the corridor generator.
+// All memory is allocated in the constructor; insert/recenter/queries never allocate.
+class SlidingVoxelMap {
+ public:
+  // Window centred on `centre`. Throws std::invalid_argument on a bad config or centre.
+  explicit SlidingVoxelMap(const LocalMapConfig& config,
+                           const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
+
+  // Slides the window so that it is centred on `centre` (to the voxel). Voxels that leave are
+  // forgotten; voxels that stay keep their state. Throws std::invalid_argument on a non-finite
+  // or absurdly large centre.
+  void recenter(const Eigen::Vector3d& centre);
+
+  // Inserts world-frame points. Never throws; see InsertStats.
+  InsertStats insert(std::span<const Eigen::Vector3d> points);
+
+  // Empties the window (keeps its position).
+  void clear();
+
+  // --- geometry -------------------------------------------------------------------------------
+  double resolution() const { return resolution_; }
+  const Eigen::Vector3i& dims() const { return dims_; }                // voxels per axis
+  const Voxel& windowOrigin() const { return origin_; }                // lowest voxel of the window
+  Voxel windowMax() const { return origin_ + dims_ - Voxel::Ones(); }  // highest voxel
+  Eigen::Vector3d windowMinCorner() const { return origin_.cast<double>() * resolution_; }
+  Eigen::Vector3d windowMaxCorner() const { return (origin_ + dims_).cast<double>() * resolution_; }
+  // Voxel containing p, or false when p is non-finite or outside the window.
+  bool voxelOf(const Eigen::Vector3d& p, Voxel& v) const;
+  Eigen::Vector3d voxelCentre(const Voxel& v) const {
+    return (v.cast<double>() + Eigen::Vector3d::Constant(0.5)) * resolution_;
+  }
+  bool inWindow(const Voxel& v) const {
+    return (v.array() >= origin_.array()).all() && (v.array() < (origin_ + dims_).array()).all();
+  }
+  // Dense index of an in-window voxel relative to the window origin (x fastest); unique within
+  // the current window, used by A* as a hash key.
+  std::int32_t windowKey(const Voxel& v) const {
+    const Voxel l = v - origin_;
+    return l.x() + dims_.x() * (l.y() + dims_.y() * l.z());
+  }
+
+  // --- queries (voxels outside the window are free / not occupied) -----------------------------
+  bool occupied(const Voxel& v) const { return inWindow(v) && occupied_[storageIndex(v)] != 0; }
+  bool inflated(const Voxel& v) const { return inWindow(v) && inflation_[storageIndex(v)] != 0; }
+  bool occupiedAt(const Eigen::Vector3d& p) const;
+  bool inflatedAt(const Eigen::Vector3d& p) const;
+  // Inflation counter of an in-window voxel (0 outside); exposed for tests and diagnostics.
+  std::uint16_t inflationCount(const Voxel& v) const {
+    return inWindow(v) ? inflation_[storageIndex(v)] : 0;
+  }
+  // The raw point kept for an occupied voxel (voxel centre if not occupied).
+  Eigen::Vector3d storedPoint(const Voxel& v) const;
+
+  // Clears `out` and appends every stored point that lies inside the axis-aligned box [lo, hi]
+  // (only voxels of the box clipped to the window are visited). Returns the number. Does not
+  // allocate when out.capacity() suffices. Throws std::invalid_argument on a non-finite box.
+  std::size_t queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                       std::vector<Eigen::Vector3d>& out) const;
+
+  std::size_t occupiedCount() const { return occupied_count_; }
+  // Cumulative counters since construction (sum of all InsertStats).
+  const InsertStats& totals() const { return totals_; }
+  // Neighbour offsets (in voxels) covered by inflation, including (0,0,0).
+  std::span<const Voxel> inflationOffsets() const { return inflation_offsets_; }
+
+ private:
+  std::size_t storageIndex(const Voxel& v) const {
+    std::size_t s[3];
+    for (int a = 0; a < 3; ++a) {
+      int m = v[a] % dims_[a];
+      s[a] = static_cast<std::size_t>(m < 0 ? m + dims_[a] : m);
+    }
+    return s[0] + sx_ * (s[1] + sy_ * s[2]);
+  }
+  Voxel originFor(const Eigen::Vector3d& centre) const;
+  void markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p);
+  // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
+  void shiftAxis(int axis, int shift);
+  // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
+  template <class F>
+  void forEachInSlab(int axis, int lo, int hi, F&& f) const;
+
+  double resolution_;
+  Eigen::Vector3i dims_;
+  std::size_t sx_, sy_;
+  Voxel origin_;
+  std::vector<std::uint8_t> occupied_;
+  std::vector<std::uint16_t> inflation_;
+  std::vector<std::array<std::uint8_t, 3>> point_offset_;
+  std::vector<Voxel> inflation_offsets_;
+  std::size_t occupied_count_ = 0;
+  InsertStats totals_;
+};
+
+}  // namespace loong::mapping

@@ -1,0 +1,314 @@
+#include "loong/mapping/astar_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "loong/mapping/voxel_traversal.hpp"
+
+namespace loong::mapping {
+
+namespace {
+
+constexpr std::int32_t kClosed = -1;
+constexpr std::int32_t kNone = -1;
+
+}  // namespace
+
+const char* toString(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kFound:
+      return "found";
+    case SearchStatus::kStartOccupied:
+      return "start-occupied";
+    case SearchStatus::kGoalOccupied:
+      return "goal-occupied";
+    case SearchStatus::kNoPath:
+      return "no-path";
+    case SearchStatus::kBudgetExhausted:
+      return "budget-exhausted";
+    case SearchStatus::kStartBlocked:
+      return "start-blocked";
+    case SearchStatus::kGoalBlocked:
+      return "goal-blocked";
+    case SearchStatus::kStartOutsideWindow:
+      return "start-outside-window";
+    case SearchStatus::kInvalidInput:
+      return "invalid-input";
+  }
+  return "unknown";
+}
+
+AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config)
+    : map_(map), config_(config) {
+  if (config.node_budget < 1 || config.node_budget > (std::size_t{1} << 28)) {
+    throw std::invalid_argument("AStarConfig.node_budget must be in [1, 2^28], got " +
+                                std::to_string(config.node_budget));
+  }
+  if (!std::isfinite(config.search_margin) || config.search_margin < 0.0) {
+    throw std::invalid_argument("AStarConfig.search_margin must be finite and >= 0");
+  }
+  const double rr = config.relocation_radius / map.resolution();
+  if (!std::isfinite(rr) || rr < 0.0 || rr > 20.0) {
+    throw std::invalid_argument(
+        "AStarConfig.relocation_radius must be finite, >= 0 and at most 20 voxels, got " +
+        std::to_string(config.relocation_radius));
+  }
+  nodes_.resize(config.node_budget);
+  heap_.reserve(config.node_budget);
+  path_.reserve(config.node_budget);
+  // Open addressing at load factor <= 1/2 keeps probe sequences short.
+  std::size_t cap = 2;
+  table_shift_ = 63;
+  while (cap < 2 * config.node_budget) {
+    cap *= 2;
+    --table_shift_;
+  }
+  table_.assign(cap, Slot{0, kNone, 0});
+  table_mask_ = cap - 1;
+
+  int k = 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        neighbour_[k] = Voxel(dx, dy, dz);
+        step_cost_[k] =
+            std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)) * map.resolution();
+        ++k;
+      }
+    }
+  }
+  const int r = static_cast<int>(std::floor(rr + 1e-9));
+  for (int dz = -r; dz <= r; ++dz) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (dx * dx + dy * dy + dz * dz <= rr * rr * (1.0 + 1e-9) + 1e-12) {
+          relocation_offsets_.emplace_back(dx, dy, dz);
+        }
+      }
+    }
+  }
+  std::stable_sort(
+      relocation_offsets_.begin(), relocation_offsets_.end(),
+      [](const Voxel& a, const Voxel& b) { return a.squaredNorm() < b.squaredNorm(); });
+}
+
+bool AStarPlanner::relocate(const Voxel& from, Voxel& to) const {
+  for (const Voxel& d : relocation_offsets_) {
+    const Voxel u = from + d;
+    if (map_.inWindow(u) && !map_.inflated(u)) {
+      to = u;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool AStarPlanner::projectGoal(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                               Voxel& to) const {
+  // Walk the segment from the start until it leaves the window; the last free voxel seen is the
+  // free voxel on the segment closest to the goal.
+  bool found = false;
+  traverseVoxels(start, goal, map_.resolution(), [&](const Voxel& v) {
+    if (!map_.inWindow(v)) return false;
+    if (!map_.inflated(v)) {
+      to = v;
+      found = true;
+    }
+    return true;
+  });
+  return found;
+}
+
+std::int32_t* AStarPlanner::findSlot(std::int32_t key) {
+  const std::uint64_t h =
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(key)) * 0x9E3779B97F4A7C15ULL) >>
+      table_shift_;
+  for (std::uint64_t i = h & table_mask_;; i = (i + 1) & table_mask_) {
+    Slot& s = table_[i];
+    if (s.stamp != stamp_) {  // free slot: claim it for this key
+      s.stamp = stamp_;
+      s.key = key;
+      s.node = kNone;
+      return &s.node;
+    }
+    if (s.key == key) return &s.node;
+  }
+}
+
+bool AStarPlanner::heapLess(std::int32_t a, std::int32_t b) const {
+  const Node& na = nodes_[a];
+  const Node& nb = nodes_[b];
+  if (na.f != nb.f) return na.f < nb.f;
+  return na.g > nb.g;  // equal f: prefer the deeper node, it is closer to the goal
+}
+
+void AStarPlanner::siftUp(std::size_t i) {
+  const std::int32_t n = heap_[i];
+  while (i > 0) {
+    const std::size_t p = (i - 1) / 2;
+    if (!heapLess(n, heap_[p])) break;
+    heap_[i] = heap_[p];
+    nodes_[heap_[i]].heap_index = static_cast<std::int32_t>(i);
+    i = p;
+  }
+  heap_[i] = n;
+  nodes_[n].heap_index = static_cast<std::int32_t>(i);
+}
+
+void AStarPlanner::siftDown(std::size_t i) {
+  const std::int32_t n = heap_[i];
+  const std::size_t size = heap_.size();
+  while (true) {
+    std::size_t c = 2 * i + 1;
+    if (c >= size) break;
+    if (c + 1 < size && heapLess(heap_[c + 1], heap_[c])) ++c;
+    if (!heapLess(heap_[c], n)) break;
+    heap_[i] = heap_[c];
+    nodes_[heap_[i]].heap_index = static_cast<std::int32_t>(i);
+    i = c;
+  }
+  heap_[i] = n;
+  nodes_[n].heap_index = static_cast<std::int32_t>(i);
+}
+
+void AStarPlanner::heapPush(std::int32_t n) {
+  heap_.push_back(n);  // capacity == node_budget >= number of nodes: never reallocates
+  siftUp(heap_.size() - 1);
+}
+
+std::int32_t AStarPlanner::heapPop() {
+  const std::int32_t top = heap_.front();
+  heap_.front() = heap_.back();
+  heap_.pop_back();
+  if (!heap_.empty()) siftDown(0);
+  nodes_[top].heap_index = kClosed;
+  return top;
+}
+
+void AStarPlanner::buildPath(std::int32_t last, AStarResult& result) {
+  path_.clear();
+  for (std::int32_t n = last; n != kNone; n = nodes_[n].parent) {
+    path_.push_back(map_.voxelCentre(nodes_[n].v));
+  }
+  std::reverse(path_.begin(), path_.end());
+  double len = 0.0;
+  for (std::size_t i = 1; i < path_.size(); ++i) len += (path_[i] - path_[i - 1]).norm();
+  result.path = std::span<const Eigen::Vector3d>(path_.data(), path_.size());
+  result.length = len;
+}
+
+AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+  AStarResult result;
+  path_.clear();
+  if (!start.allFinite() || !goal.allFinite()) {
+    result.status = SearchStatus::kInvalidInput;
+    return result;
+  }
+  Voxel s;
+  if (!map_.voxelOf(start, s)) {
+    result.status = SearchStatus::kStartOutsideWindow;
+    return result;
+  }
+  if (map_.inflated(s)) {
+    if (!relocate(s, s)) {
+      result.status = SearchStatus::kStartBlocked;
+      return result;
+    }
+    result.start_relocated = true;
+  }
+  Voxel g;
+  if (!map_.voxelOf(goal, g)) {
+    // The start voxel is free and on the segment, so projection always finds a voxel.
+    if (!projectGoal(map_.voxelCentre(s), goal, g)) g = s;
+    result.goal_projected = true;
+  } else if (map_.inflated(g)) {
+    if (!relocate(g, g)) {
+      result.status = SearchStatus::kGoalBlocked;
+      return result;
+    }
+    result.goal_relocated = true;
+  }
+  result.start_voxel = s;
+  result.goal_voxel = g;
+
+  // Search region: bounding box of start and goal plus the margin, clipped to the window.
+  const int margin = static_cast<int>(std::ceil(config_.search_margin / map_.resolution()));
+  const Voxel lo = s.cwiseMin(g).array() - margin;
+  const Voxel hi = s.cwiseMax(g).array() + margin;
+  const Voxel region_lo = lo.cwiseMax(map_.windowOrigin());
+  const Voxel region_hi = hi.cwiseMin(map_.windowMax());
+
+  if (++stamp_ == 0) {  // stamp wrapped: invalidate every slot once
+    for (Slot& slot : table_) slot.stamp = 0;
+    stamp_ = 1;
+  }
+  heap_.clear();
+  const double res = map_.resolution();
+  auto heuristic = [&](const Voxel& v) { return (v - g).cast<double>().norm() * res; };
+
+  std::int32_t used = 0;
+  nodes_[0] = Node{s, 0.0, heuristic(s), kNone, 0};
+  *findSlot(map_.windowKey(s)) = 0;
+  used = 1;
+  heapPush(0);
+  std::int32_t best = 0;
+  double best_h = nodes_[0].f;
+  bool exhausted = false;
+  const auto budget = static_cast<std::int32_t>(config_.node_budget);
+
+  while (!heap_.empty() && !exhausted) {
+    const std::int32_t cur = heapPop();
+    ++result.expansions;
+    const Node node = nodes_[cur];
+    const double h = node.f - node.g;
+    if (h < best_h) {
+      best_h = h;
+      best = cur;
+    }
+    if (node.v == g) {
+      buildPath(cur, result);
+      result.nodes_created = static_cast<std::size_t>(used);
+      result.status = result.start_relocated  ? SearchStatus::kStartOccupied
+                      : result.goal_relocated ? SearchStatus::kGoalOccupied
+                                              : SearchStatus::kFound;
+      return result;
+    }
+    for (int k = 0; k < 26; ++k) {
+      const Voxel u = node.v + neighbour_[k];
+      if ((u.array() < region_lo.array()).any() || (u.array() > region_hi.array()).any()) continue;
+      if (map_.inflated(u)) continue;
+      const double ng = node.g + step_cost_[k];
+      std::int32_t* slot = findSlot(map_.windowKey(u));
+      if (*slot == kNone) {
+        if (used == budget) {
+          exhausted = true;
+          break;
+        }
+        const std::int32_t n = used++;
+        nodes_[n] = Node{u, ng, ng + heuristic(u), cur, 0};
+        *slot = n;
+        heapPush(n);
+      } else {
+        Node& other = nodes_[*slot];
+        if (other.heap_index == kClosed || ng >= other.g) continue;
+        other.f += ng - other.g;
+        other.g = ng;
+        other.parent = cur;
+        siftUp(static_cast<std::size_t>(other.heap_index));
+      }
+    }
+  }
+  result.nodes_created = static_cast<std::size_t>(used);
+  if (exhausted) {
+    buildPath(best, result);
+    result.status = SearchStatus::kBudgetExhausted;
+  } else {
+    result.status = SearchStatus::kNoPath;
+  }
+  return result;
+}
+
+}  // namespace loong::mapping

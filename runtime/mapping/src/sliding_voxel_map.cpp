@@ -1,0 +1,234 @@
+#include "loong/mapping/sliding_voxel_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace loong::mapping {
+
+namespace {
+
+// Keeps voxel arithmetic far from int32 overflow even for the largest allowed window.
+constexpr double kMaxAbsVoxel = 1.0e8;
+
+bool allFinite(const Eigen::Vector3d& p) {
+  return p.allFinite();
+}
+
+}  // namespace
+
+SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vector3d& centre) {
+  validate(config);
+  resolution_ = config.resolution;
+  for (int a = 0; a < 3; ++a) {
+    dims_[a] = static_cast<int>(std::round(config.window_size[a] / resolution_));
+  }
+  sx_ = static_cast<std::size_t>(dims_.x());
+  sy_ = static_cast<std::size_t>(dims_.y());
+  const std::size_t cells = sx_ * sy_ * static_cast<std::size_t>(dims_.z());
+  occupied_.assign(cells, 0);
+  inflation_.assign(cells, 0);
+  point_offset_.assign(cells, {0, 0, 0});
+
+  // Sphere of voxel offsets whose centres are within the inflation radius. The relative
+  // tolerance makes a radius of exactly k voxels include the voxels at distance k.
+  const double rv = config.inflation_radius / resolution_;
+  const int r = static_cast<int>(std::floor(rv + 1e-9));
+  const double r2 = rv * rv * (1.0 + 1e-9) + 1e-12;
+  for (int dz = -r; dz <= r; ++dz) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (dx * dx + dy * dy + dz * dz <= r2) inflation_offsets_.emplace_back(dx, dy, dz);
+      }
+    }
+  }
+  origin_ = originFor(centre);
+}
+
+Voxel SlidingVoxelMap::originFor(const Eigen::Vector3d& centre) const {
+  if (!allFinite(centre)) {
+    throw std::invalid_argument("SlidingVoxelMap: window centre must be finite");
+  }
+  Voxel o;
+  for (int a = 0; a < 3; ++a) {
+    const double c = std::floor(centre[a] / resolution_);
+    if (std::abs(c) > kMaxAbsVoxel) {
+      throw std::invalid_argument("SlidingVoxelMap: window centre coordinate " +
+                                  std::to_string(centre[a]) + " is too far from the origin");
+    }
+    o[a] = static_cast<int>(c) - dims_[a] / 2;
+  }
+  return o;
+}
+
+void SlidingVoxelMap::recenter(const Eigen::Vector3d& centre) {
+  const Voxel target = originFor(centre);
+  for (int a = 0; a < 3; ++a) {
+    if (target[a] != origin_[a]) shiftAxis(a, target[a] - origin_[a]);
+  }
+}
+
+template <class F>
+void SlidingVoxelMap::forEachInSlab(int axis, int lo, int hi, F&& f) const {
+  Voxel begin = origin_;
+  Voxel end = origin_ + dims_;
+  begin[axis] = std::max(lo, origin_[axis]);
+  end[axis] = std::min(hi, origin_[axis] + dims_[axis]);
+  Voxel v;
+  for (v.z() = begin.z(); v.z() < end.z(); ++v.z()) {
+    for (v.y() = begin.y(); v.y() < end.y(); ++v.y()) {
+      for (v.x() = begin.x(); v.x() < end.x(); ++v.x()) f(v);
+    }
+  }
+}
+
+void SlidingVoxelMap::shiftAxis(int axis, int shift) {
+  const int n = dims_[axis];
+  if (std::abs(shift) >= n) {  // nothing survives
+    clear();
+    origin_[axis] += shift;
+    return;
+  }
+  const int o = origin_[axis];
+  const int leave_lo = shift > 0 ? o : o + n + shift;
+  const int leave_hi = shift > 0 ? o + shift : o + n;
+  const int enter_lo = shift > 0 ? o + n : o + shift;
+  const int enter_hi = shift > 0 ? o + n + shift : o;
+
+  // 1. Forget the occupied voxels that leave, undoing their inflation inside the old window.
+  forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) {
+    const std::size_t s = storageIndex(v);
+    if (occupied_[s] == 0) return;
+    occupied_[s] = 0;
+    --occupied_count_;
+    for (const Voxel& d : inflation_offsets_) {
+      const Voxel u = v + d;
+      if (inWindow(u)) --inflation_[storageIndex(u)];
+    }
+  });
+  // 2. The leaving storage is reused for the entering voxels: start them empty.
+  forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) { inflation_[storageIndex(v)] = 0; });
+  origin_[axis] += shift;
+
+  // 3. Entering voxels get inflation only from surviving occupied voxels within reach, which lie
+  //    in a band of `reach` voxels next to the entering slab.
+  int reach = 0;
+  for (const Voxel& d : inflation_offsets_) reach = std::max(reach, std::abs(d[axis]));
+  const int band_lo = shift > 0 ? enter_lo - reach : enter_hi;
+  const int band_hi = shift > 0 ? enter_lo : enter_hi + reach;
+  forEachInSlab(axis, band_lo, band_hi, [&](const Voxel& v) {
+    if (occupied_[storageIndex(v)] == 0) return;
+    for (const Voxel& d : inflation_offsets_) {
+      const Voxel u = v + d;
+      if (u[axis] >= enter_lo && u[axis] < enter_hi && inWindow(u)) ++inflation_[storageIndex(u)];
+    }
+  });
+}
+
+void SlidingVoxelMap::clear() {
+  std::fill(occupied_.begin(), occupied_.end(), 0);
+  std::fill(inflation_.begin(), inflation_.end(), 0);
+  occupied_count_ = 0;
+}
+
+bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
+  if (!allFinite(p)) return false;
+  for (int a = 0; a < 3; ++a) {
+    // Compare in double before converting so that huge coordinates cannot overflow an int.
+    const double q = std::floor(p[a] / resolution_);
+    if (q < origin_[a] || q >= static_cast<double>(origin_[a]) + dims_[a]) return false;
+    v[a] = static_cast<int>(q);
+  }
+  return true;
+}
+
+void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p) {
+  if (occupied_[s] == 0) {
+    occupied_[s] = 1;
+    ++occupied_count_;
+    for (const Voxel& d : inflation_offsets_) {
+      const Voxel u = v + d;
+      if (inWindow(u)) ++inflation_[storageIndex(u)];
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double f = (p[a] / resolution_ - v[a]) * 255.0;
+    point_offset_[s][a] = static_cast<std::uint8_t>(std::clamp(std::lround(f), 0L, 255L));
+  }
+}
+
+InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
+  InsertStats st;
+  Voxel v;
+  for (const Eigen::Vector3d& p : points) {
+    if (!allFinite(p)) {
+      ++st.non_finite;
+      continue;
+    }
+    if (!voxelOf(p, v)) {
+      ++st.outside_window;
+      continue;
+    }
+    const std::size_t s = storageIndex(v);
+    if (occupied_[s] == 0) ++st.new_voxels;
+    markOccupied(v, s, p);
+    ++st.inserted;
+  }
+  totals_.inserted += st.inserted;
+  totals_.new_voxels += st.new_voxels;
+  totals_.outside_window += st.outside_window;
+  totals_.non_finite += st.non_finite;
+  return st;
+}
+
+bool SlidingVoxelMap::occupiedAt(const Eigen::Vector3d& p) const {
+  Voxel v;
+  return voxelOf(p, v) && occupied_[storageIndex(v)] != 0;
+}
+
+bool SlidingVoxelMap::inflatedAt(const Eigen::Vector3d& p) const {
+  Voxel v;
+  return voxelOf(p, v) && inflation_[storageIndex(v)] != 0;
+}
+
+Eigen::Vector3d SlidingVoxelMap::storedPoint(const Voxel& v) const {
+  if (!occupied(v)) return voxelCentre(v);
+  const auto& q = point_offset_[storageIndex(v)];
+  Eigen::Vector3d p;
+  for (int a = 0; a < 3; ++a) p[a] = (v[a] + q[a] / 255.0) * resolution_;
+  return p;
+}
+
+std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                      std::vector<Eigen::Vector3d>& out) const {
+  if (!allFinite(lo) || !allFinite(hi)) {
+    throw std::invalid_argument("SlidingVoxelMap::queryBox: box corners must be finite");
+  }
+  out.clear();
+  Voxel b, e;  // inclusive voxel range, clipped to the window in double to avoid overflow
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::max(std::floor(lo[a] / resolution_), static_cast<double>(origin_[a]));
+    const double h =
+        std::min(std::floor(hi[a] / resolution_), static_cast<double>(origin_[a]) + dims_[a] - 1.0);
+    if (l > h) return 0;
+    b[a] = static_cast<int>(l);
+    e[a] = static_cast<int>(h);
+  }
+  Voxel v;
+  for (v.z() = b.z(); v.z() <= e.z(); ++v.z()) {
+    for (v.y() = b.y(); v.y() <= e.y(); ++v.y()) {
+      for (v.x() = b.x(); v.x() <= e.x(); ++v.x()) {
+        const std::size_t s = storageIndex(v);
+        if (occupied_[s] == 0) continue;
+        Eigen::Vector3d p;
+        for (int a = 0; a < 3; ++a) p[a] = (v[a] + point_offset_[s][a] / 255.0) * resolution_;
+        // Border voxels may hold points just outside the box: return only points inside it.
+        if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
+      }
+    }
+  }
+  return out.size();
+}
+
+}  // namespace loong::mapping
