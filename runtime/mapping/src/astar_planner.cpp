@@ -55,7 +55,7 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
         "AStarConfig.relocation_radius must be finite, >= 0 and at most 20 voxels, got " +
         std::to_string(config.relocation_radius));
   }
-  nodes_.resize(config.node_budget);
+  nodes_.reset(new Node[config.node_budget]);
   heap_.reserve(config.node_budget);
   path_.reserve(config.node_budget);
   // Open addressing at load factor <= 1/2 keeps probe sequences short.

@@ -153,8 +153,10 @@ void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::V
     }
   }
   for (int a = 0; a < 3; ++a) {
-    const double f = (p[a] / resolution_ - v[a]) * 255.0;
-    point_offset_[s][a] = static_cast<std::uint8_t>(std::clamp(std::lround(f), 0L, 255L));
+    // 256 bins per voxel edge, reconstructed at the bin centre: error <= res/512 per axis and
+    // the reconstructed point always lies strictly inside its voxel.
+    const double f = std::floor((p[a] / resolution_ - v[a]) * 256.0);
+    point_offset_[s][a] = static_cast<std::uint8_t>(std::clamp(f, 0.0, 255.0));
   }
 }
 
@@ -196,7 +198,7 @@ Eigen::Vector3d SlidingVoxelMap::storedPoint(const Voxel& v) const {
   if (!occupied(v)) return voxelCentre(v);
   const auto& q = point_offset_[storageIndex(v)];
   Eigen::Vector3d p;
-  for (int a = 0; a < 3; ++a) p[a] = (v[a] + q[a] / 255.0) * resolution_;
+  for (int a = 0; a < 3; ++a) p[a] = (v[a] + (q[a] + 0.5) / 256.0) * resolution_;
   return p;
 }
 
@@ -222,7 +224,9 @@ std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Ve
         const std::size_t s = storageIndex(v);
         if (occupied_[s] == 0) continue;
         Eigen::Vector3d p;
-        for (int a = 0; a < 3; ++a) p[a] = (v[a] + point_offset_[s][a] / 255.0) * resolution_;
+        for (int a = 0; a < 3; ++a) {
+          p[a] = (v[a] + (point_offset_[s][a] + 0.5) / 256.0) * resolution_;
+        }
         // Border voxels may hold points just outside the box: return only points inside it.
         if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
       }

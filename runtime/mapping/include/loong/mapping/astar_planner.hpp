@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -95,7 +96,7 @@ class AStarPlanner {
 
   const SlidingVoxelMap& map_;
   AStarConfig config_;
-  std::vector<Node> nodes_;
+  std::unique_ptr<Node[]> nodes_;  // default-initialised: pages are touched only when used
   std::vector<std::int32_t> heap_;
   std::vector<Slot> table_;
   std::uint64_t table_mask_ = 0;

@@ -30,8 +30,9 @@ struct InsertStats {
 // - an inflation counter = number of occupied voxels of the window whose centre lies within
 //   inflation_radius of this voxel's centre (counter > 0 means blocked for search). A counter,
 //   not a flag, so that forgetting an occupied voxel can undo exactly its contribution;
-// - one raw point (the latest one that fell into the voxel), quantised to 1/255 of a voxel
-//   relative to the voxel's corner, for the corridor generator.
+// - one raw point (the latest one that fell into the voxel), quantised to 1/256 of the voxel
+//   edge (error <= resolution/512 per axis, always inside its voxel), for the corridor
+//   generator: 3 bytes instead of 12 keeps a 9.6M-voxel window at ~58 MB.
 // All memory is allocated in the constructor; insert/recenter/queries never allocate.
 class SlidingVoxelMap {
  public:

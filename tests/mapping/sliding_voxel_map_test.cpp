@@ -1,0 +1,220 @@
+#include "loong/mapping/sliding_voxel_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "mapping_test_oracles.hpp"
+
+namespace loong::mapping {
+namespace {
+
+struct VoxelLess {
+  bool operator()(const Voxel& a, const Voxel& b) const {
+    if (a.x() != b.x()) return a.x() < b.x();
+    if (a.y() != b.y()) return a.y() < b.y();
+    return a.z() < b.z();
+  }
+};
+// Expected contents: occupied voxel -> latest point inserted into it.
+using Expected = std::map<Voxel, Eigen::Vector3d, VoxelLess>;
+
+Voxel floorVoxel(const Eigen::Vector3d& p, double res) {
+  return Voxel(static_cast<int>(std::floor(p.x() / res)), static_cast<int>(std::floor(p.y() / res)),
+               static_cast<int>(std::floor(p.z() / res)));
+}
+
+// Checks occupancy, stored points and the inflation counter of every window voxel against a
+// brute-force recomputation from the expected occupied set.
+void expectMatchesBruteForce(const SlidingVoxelMap& map, const Expected& expected, double radius) {
+  const double res = map.resolution();
+  std::size_t mismatches = 0;
+  EXPECT_EQ(map.occupiedCount(), expected.size());
+  Voxel v;
+  const Voxel lo = map.windowOrigin(), hi = map.windowMax();
+  for (v.z() = lo.z(); v.z() <= hi.z(); ++v.z()) {
+    for (v.y() = lo.y(); v.y() <= hi.y(); ++v.y()) {
+      for (v.x() = lo.x(); v.x() <= hi.x(); ++v.x()) {
+        const auto it = expected.find(v);
+        const bool occ = it != expected.end();
+        if (map.occupied(v) != occ) ++mismatches;
+        if (occ) {
+          const double err = (map.storedPoint(v) - it->second).cwiseAbs().maxCoeff();
+          if (err > res / 512.0 + 1e-15) ++mismatches;
+        }
+        int count = 0;
+        const Eigen::Vector3d c = map.voxelCentre(v);
+        for (const auto& [o, p] : expected) {
+          if ((map.voxelCentre(o) - c).norm() <= radius + 1e-9) ++count;
+        }
+        if (map.inflationCount(v) != count) ++mismatches;
+        if (map.inflated(v) != (count > 0)) ++mismatches;
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+}
+
+LocalMapConfig smallConfig(double radius) {
+  LocalMapConfig cfg;
+  cfg.resolution = 0.1;
+  cfg.window_size = Eigen::Vector3d(2.4, 2.0, 0.8);
+  cfg.inflation_radius = radius;
+  return cfg;
+}
+
+TEST(SlidingVoxelMap, DimensionsAndWindowFollowConfig) {
+  SlidingVoxelMap map(smallConfig(0.2), Eigen::Vector3d(1.05, -0.35, 0.0));
+  EXPECT_EQ(map.dims(), Eigen::Vector3i(24, 20, 8));
+  // Centre voxel (10, -4, 0) minus half the dims.
+  EXPECT_EQ(map.windowOrigin(), Voxel(10 - 12, -4 - 10, 0 - 4));
+  EXPECT_EQ(map.occupiedCount(), 0u);
+  // Empty map: nothing occupied or inflated anywhere, queries return nothing.
+  EXPECT_FALSE(map.inflatedAt(Eigen::Vector3d(1.0, -0.3, 0.0)));
+  std::vector<Eigen::Vector3d> out;
+  EXPECT_EQ(map.queryBox(Eigen::Vector3d::Constant(-10), Eigen::Vector3d::Constant(10), out), 0u);
+}
+
+TEST(SlidingVoxelMap, InflationSphereMatchesAnalyticCount) {
+  // Number of integer points with x^2+y^2+z^2 <= 4 is 33; <= 1 is 7; radius 0 only the voxel.
+  EXPECT_EQ(SlidingVoxelMap(smallConfig(0.2)).inflationOffsets().size(), 33u);
+  EXPECT_EQ(SlidingVoxelMap(smallConfig(0.1)).inflationOffsets().size(), 7u);
+  EXPECT_EQ(SlidingVoxelMap(smallConfig(0.0)).inflationOffsets().size(), 1u);
+  EXPECT_EQ(SlidingVoxelMap(smallConfig(0.15)).inflationOffsets().size(), 19u);  // <= 2.25
+}
+
+TEST(SlidingVoxelMap, InflationMatchesBruteForceDistance) {
+  std::mt19937 rng(7);
+  for (double radius : {0.0, 0.1, 0.17, 0.25, 0.3}) {
+    SlidingVoxelMap map(smallConfig(radius), Eigen::Vector3d(0.3, 0.2, 1.0));
+    const auto pts = testing::randomPointsInWindow(map, 120, rng);
+    const InsertStats st = map.insert(pts);
+    Expected expected;
+    for (const auto& p : pts) expected[floorVoxel(p, 0.1)] = p;
+    EXPECT_EQ(st.inserted, pts.size());
+    EXPECT_EQ(st.new_voxels, expected.size());
+    expectMatchesBruteForce(map, expected, radius);
+  }
+}
+
+TEST(SlidingVoxelMap, SlidingKeepsVoxelsThatStayAndForgetsOnesThatLeave) {
+  std::mt19937 rng(11);
+  const double radius = 0.2;
+  SlidingVoxelMap map(smallConfig(radius));
+  Expected expected;
+  std::uniform_real_distribution<double> step(-0.45, 0.45);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int round = 0; round < 12; ++round) {
+    const auto pts = testing::randomPointsInWindow(map, 60, rng);
+    map.insert(pts);
+    for (const auto& p : pts) expected[floorVoxel(p, 0.1)] = p;
+    // Mostly small moves (partial slabs), one jump larger than the window (everything leaves).
+    if (round == 6) {
+      centre += Eigen::Vector3d(5.0, 0.0, 0.0);
+    } else {
+      centre += Eigen::Vector3d(step(rng), step(rng), 0.5 * step(rng));
+    }
+    map.recenter(centre);
+    for (auto it = expected.begin(); it != expected.end();) {
+      it = map.inWindow(it->first) ? std::next(it) : expected.erase(it);
+    }
+    expectMatchesBruteForce(map, expected, radius);
+  }
+}
+
+TEST(SlidingVoxelMap, VoxelThatLeftStaysForgottenWhenWindowReturns) {
+  SlidingVoxelMap map(smallConfig(0.2));
+  const Eigen::Vector3d p(0.95, 0.05, 0.05);  // near the +x face of the window
+  map.insert(std::span<const Eigen::Vector3d>(&p, 1));
+  ASSERT_TRUE(map.occupiedAt(p));
+  map.recenter(Eigen::Vector3d(-0.5, 0.0, 0.0));  // p leaves
+  EXPECT_FALSE(map.occupiedAt(p));
+  map.recenter(Eigen::Vector3d(0.0, 0.0, 0.0));  // p's voxel is back in the window, but empty
+  EXPECT_FALSE(map.occupiedAt(p));
+  EXPECT_FALSE(map.inflatedAt(p));
+  EXPECT_EQ(map.occupiedCount(), 0u);
+}
+
+TEST(SlidingVoxelMap, NonFiniteAndOutsidePointsAreCountedAndDropped) {
+  SlidingVoxelMap map(smallConfig(0.2));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Eigen::Vector3d> pts = {{0.05, 0.05, 0.05}, {nan, 0.0, 0.0}, {0.0, inf, 0.0},
+                                            {0.0, 0.0, -inf},   {5.0, 0.0, 0.0}, {1e300, 0.0, 0.0},
+                                            {0.07, 0.02, 0.01},  // same voxel as the first
+                                            {-0.55, 0.3, 0.2}};
+  const InsertStats st = map.insert(pts);
+  EXPECT_EQ(st.non_finite, 3u);
+  EXPECT_EQ(st.outside_window, 2u);
+  EXPECT_EQ(st.inserted, 3u);
+  EXPECT_EQ(st.new_voxels, 2u);
+  EXPECT_EQ(map.occupiedCount(), 2u);
+  EXPECT_EQ(map.totals().non_finite, 3u);
+  map.insert(pts);
+  EXPECT_EQ(map.totals().non_finite, 6u);
+  EXPECT_EQ(map.totals().outside_window, 4u);
+  EXPECT_EQ(map.occupiedCount(), 2u);
+  // The latest point of a voxel is kept.
+  EXPECT_LE((map.storedPoint(Voxel(0, 0, 0)) - pts[6]).cwiseAbs().maxCoeff(), 0.1 / 512.0);
+}
+
+TEST(SlidingVoxelMap, BoxQueryReturnsExactlyThePointsInTheBox) {
+  std::mt19937 rng(3);
+  SlidingVoxelMap map(smallConfig(0.2));
+  const auto pts = testing::randomPointsInWindow(map, 400, rng);
+  map.insert(pts);
+  Expected expected;
+  for (const auto& p : pts) expected[floorVoxel(p, 0.1)] = p;
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(expected.size());
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Vector3d a(u(rng), u(rng), 0.5 * u(rng)), b(u(rng), u(rng), 0.5 * u(rng));
+    const Eigen::Vector3d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    const std::size_t n = map.queryBox(lo, hi, out);
+    ASSERT_EQ(n, out.size());
+    // Brute force over the stored points (the map's point is the quantised latest point).
+    std::size_t want = 0;
+    for (const auto& [v, p] : expected) {
+      const Eigen::Vector3d q = map.storedPoint(v);
+      if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) ++want;
+    }
+    EXPECT_EQ(n, want);
+    for (const auto& q : out) {
+      EXPECT_TRUE((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all());
+      EXPECT_TRUE(map.occupiedAt(q));
+    }
+  }
+  EXPECT_THROW(map.queryBox(Eigen::Vector3d::Constant(std::nan("")), Eigen::Vector3d::Ones(), out),
+               std::invalid_argument);
+}
+
+TEST(SlidingVoxelMap, BadConfigAndCentreThrowWithMessage) {
+  LocalMapConfig cfg = smallConfig(0.2);
+  cfg.resolution = 0.0;
+  EXPECT_THROW(SlidingVoxelMap{cfg}, std::invalid_argument);
+  cfg = smallConfig(0.2);
+  cfg.window_size.x() = std::nan("");
+  EXPECT_THROW(SlidingVoxelMap{cfg}, std::invalid_argument);
+  cfg = smallConfig(-0.1);
+  EXPECT_THROW(SlidingVoxelMap{cfg}, std::invalid_argument);
+  cfg = smallConfig(0.2);
+  cfg.window_size = Eigen::Vector3d(1e4, 1e4, 1e4);
+  try {
+    SlidingVoxelMap m(cfg);
+    FAIL() << "expected invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("window_size"), std::string::npos);
+  }
+  SlidingVoxelMap map(smallConfig(0.2));
+  EXPECT_THROW(map.recenter(Eigen::Vector3d(std::nan(""), 0, 0)), std::invalid_argument);
+  EXPECT_THROW(map.recenter(Eigen::Vector3d(1e300, 0, 0)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace loong::mapping
