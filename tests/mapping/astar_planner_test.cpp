@@ -133,6 +133,33 @@ TEST(AStarPlanner, PathLengthEqualsReferenceDijkstraOn240RandomGrids) {
   EXPECT_GE(unreachable, 5);
 }
 
+TEST(AStarPlanner, WeightedSearchStaysWithinItsSuboptimalityBound) {
+  std::mt19937 rng(99);
+  AStarConfig exact, weighted;
+  exact.search_margin = weighted.search_margin = 10.0;
+  exact.node_budget = weighted.node_budget = 5000;
+  weighted.heuristic_weight = 1.5;
+  int compared = 0, fewer = 0;
+  for (int grid = 0; grid < 60; ++grid) {
+    SlidingVoxelMap map(gridConfig(0.1));
+    map.insert(testing::randomPointsInWindow(map, 150, rng));
+    const auto ends = testing::randomPointsInWindow(map, 2, rng);
+    if (map.inflatedAt(ends[0]) || map.inflatedAt(ends[1])) continue;
+    AStarPlanner exact_planner(map, exact), weighted_planner(map, weighted);
+    const AStarResult a = exact_planner.search(ends[0], ends[1]);
+    const AStarResult w = weighted_planner.search(ends[0], ends[1]);
+    ASSERT_EQ(a.status, w.status);
+    if (a.status != SearchStatus::kFound) continue;
+    expectValidGridPath(map, w);
+    EXPECT_GE(w.length, a.length - 1e-9);
+    EXPECT_LE(w.length, 1.5 * a.length + 1e-9);
+    ++compared;
+    if (w.expansions < a.expansions) ++fewer;
+  }
+  EXPECT_GE(compared, 30);
+  EXPECT_GE(fewer, compared / 2);
+}
+
 TEST(AStarPlanner, EnclosedGoalGivesNoPath) {
   SlidingVoxelMap map(gridConfig(0.0));
   // Hollow cube shell of voxels around the goal voxel (5,5,2).
@@ -266,6 +293,9 @@ TEST(AStarPlanner, InvalidInputAndStartOutsideWindow) {
   bad = AStarConfig{};
   bad.search_margin = nan;
   EXPECT_THROW(AStarPlanner(map, bad), std::invalid_argument);
+  bad = AStarConfig{};
+  bad.heuristic_weight = 0.5;
+  EXPECT_THROW(AStarPlanner(map, bad), std::invalid_argument);
   EXPECT_STREQ(toString(SearchStatus::kBudgetExhausted), "budget-exhausted");
 }
 
@@ -283,7 +313,8 @@ TEST(AStarPlanner, SearchRegionMarginBoundsTheSearch) {
   EXPECT_EQ(AStarPlanner(map, small).search(s, g).status, SearchStatus::kNoPath);
   AStarConfig large;
   large.search_margin = 2.0;
-  const AStarResult r = AStarPlanner(map, large).search(s, g);
+  AStarPlanner planner(map, large);
+  const AStarResult r = planner.search(s, g);
   EXPECT_EQ(r.status, SearchStatus::kFound);
   EXPECT_NEAR(r.length, referenceDijkstra(map, voxelOf(map, s), voxelOf(map, g)), 1e-9);
 }

@@ -49,6 +49,11 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
   if (!std::isfinite(config.search_margin) || config.search_margin < 0.0) {
     throw std::invalid_argument("AStarConfig.search_margin must be finite and >= 0");
   }
+  if (!std::isfinite(config.heuristic_weight) || config.heuristic_weight < 1.0 ||
+      config.heuristic_weight > 100.0) {
+    throw std::invalid_argument("AStarConfig.heuristic_weight must be in [1, 100], got " +
+                                std::to_string(config.heuristic_weight));
+  }
   const double rr = config.relocation_radius / map.resolution();
   if (!std::isfinite(rr) || rr < 0.0 || rr > 20.0) {
     throw std::invalid_argument(
@@ -247,7 +252,8 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
   }
   heap_.clear();
   const double res = map_.resolution();
-  auto heuristic = [&](const Voxel& v) { return (v - g).cast<double>().norm() * res; };
+  const double h_scale = res * config_.heuristic_weight;
+  auto heuristic = [&](const Voxel& v) { return (v - g).cast<double>().norm() * h_scale; };
 
   std::int32_t used = 0;
   nodes_[0] = Node{s, 0.0, heuristic(s), kNone, 0};

@@ -34,6 +34,10 @@ struct AStarConfig {
   double search_margin = 3.0;
   // An occupied start/goal is moved to the nearest free voxel within this radius [m].
   double relocation_radius = 0.6;
+  // f = g + w * h. w = 1 gives shortest grid paths; w > 1 (weighted A*) expands far fewer
+  // nodes in 3-D clutter and still bounds the path length by w times the shortest (the bound
+  // holds without re-expansions for a consistent h, Likhachev et al., ARA*, 2003).
+  double heuristic_weight = 1.0;
 };
 
 struct AStarResult {
@@ -52,9 +56,10 @@ struct AStarResult {
 };
 
 // A* on the inflated occupancy of a SlidingVoxelMap: 26-connected moves with their Euclidean
-// lengths as costs and the Euclidean distance as heuristic (admissible and consistent, so the
-// result is a shortest grid path and no node is re-opened). Moves between any two free voxels
-// are allowed, including diagonals that pass an edge or corner shared with blocked voxels.
+// lengths as costs and the Euclidean distance as heuristic (admissible and consistent, so with
+// heuristic_weight 1 the result is a shortest grid path; closed nodes are never re-opened). Moves
+// between any two free voxels are allowed, including diagonals that pass an edge or corner shared
+// with blocked voxels.
 //
 // All memory is allocated in the constructor; search() does not allocate.
 class AStarPlanner {
