@@ -1,4 +1,5 @@
-// Timings of the mapping front end on the paper's scales; prints median / p99 / max per stage.
+// Timings (thread CPU time) of the mapping front end on the paper's scales; prints median / p99 /
+// max per stage.
 //
 //   loong_mapping_bench [path/to/map.pcd] [--repeats N]
 //
@@ -8,10 +9,10 @@
 // 4. A* and shortening on a random cluttered 40 x 40 m window (pillars), start/goal >= 15 m apart;
 // 5. the same on the SUPER benchmark map (if the PCD is readable): its start to a goal 40 m on.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -31,11 +32,20 @@ using loong::mapping::LocalMapConfig;
 using loong::mapping::PathShortener;
 using loong::mapping::SearchStatus;
 using loong::mapping::SlidingVoxelMap;
-using Clock = std::chrono::steady_clock;
+// Thread CPU time, not wall time: the build machine is shared and heavily loaded, and CPU time
+// is what a dedicated flight computer core would spend.
+struct Clock {
+  using time_point = double;  // seconds
+  static time_point now() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+};
 using Points = std::vector<Eigen::Vector3d>;
 
 double microsSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  return (Clock::now() - t0) * 1e6;
 }
 
 void report(const char* name, std::vector<double> t, const char* extra = "") {
@@ -105,7 +115,8 @@ Points scanFrom(const Points& world, const Eigen::Vector3d& c, double range, std
 
 struct PlanStats {
   std::vector<double> astar, shorten, total;
-  int found = 0, other = 0;
+  int found = 0, exhausted = 0, other = 0;
+  double expansions = 0.0;
   double grid_len = 0.0, short_len = 0.0;
 };
 
@@ -120,19 +131,25 @@ void planOnce(const SlidingVoxelMap& map, AStarPlanner& planner, PathShortener& 
   st.astar.push_back(ta);
   st.shorten.push_back(ts);
   st.total.push_back(ta + ts);
+  st.expansions += static_cast<double>(r.expansions);
+  if (r.status == SearchStatus::kBudgetExhausted) ++st.exhausted;
   if (r.status == SearchStatus::kFound) {
     ++st.found;
     st.grid_len += r.length;
     st.short_len += loong::mapping::polylineLength(path);
-  } else {
+  } else if (r.status != SearchStatus::kBudgetExhausted) {
     ++st.other;
   }
 }
 
 void reportPlan(const char* prefix, const PlanStats& st) {
-  char extra[160];
-  std::snprintf(extra, sizeof extra, "found %d / %d, shortened/grid length %.3f", st.found,
-                st.found + st.other, st.grid_len > 0 ? st.short_len / st.grid_len : 0.0);
+  char extra[200];
+  const int n = st.found + st.exhausted + st.other;
+  std::snprintf(extra, sizeof extra,
+                "found %d, budget-exhausted %d, other %d; mean expansions %.0f; "
+                "shortened/grid length %.3f",
+                st.found, st.exhausted, st.other, st.expansions / std::max(1, n),
+                st.grid_len > 0 ? st.short_len / st.grid_len : 0.0);
   report((std::string(prefix) + " A*").c_str(), st.astar);
   report((std::string(prefix) + " shortening").c_str(), st.shorten);
   report((std::string(prefix) + " A* + shortening").c_str(), st.total, extra);
@@ -188,18 +205,26 @@ int main(int argc, char** argv) {
   std::snprintf(extra, sizeof extra, "mean %.0f points", double(box_points) / repeats);
   report("box query 4 x 4 x 3 m", t_box, extra);
 
-  AStarPlanner planner(map, acfg);
   PathShortener shortener(acfg.node_budget);
-  PlanStats cluttered;
-  for (int i = 0; i < repeats; ++i) {
-    Eigen::Vector3d s, g;
-    do {
-      s = Eigen::Vector3d(u(rng), u(rng), 1.0 + 0.2 * std::abs(u(rng)));
-      g = Eigen::Vector3d(u(rng), u(rng), 1.0 + 0.2 * std::abs(u(rng)));
-    } while ((s - g).norm() < 15.0 || map.inflatedAt(s) || map.inflatedAt(g));
-    planOnce(map, planner, shortener, s, g, cluttered);
+  const int plan_repeats = std::max(1, repeats / 4);
+  for (double w : {1.0, 1.5, 3.0}) {
+    AStarConfig wcfg = acfg;
+    wcfg.heuristic_weight = w;
+    AStarPlanner planner(map, wcfg);
+    PlanStats cluttered;
+    std::mt19937 pair_rng(7);  // same start/goal pairs for every weight
+    std::uniform_real_distribution<double> up(-15.0, 15.0);
+    for (int i = 0; i < plan_repeats; ++i) {
+      Eigen::Vector3d s, g;
+      do {
+        s = Eigen::Vector3d(up(pair_rng), up(pair_rng), 1.0 + 0.2 * std::abs(up(pair_rng)));
+        g = Eigen::Vector3d(up(pair_rng), up(pair_rng), 1.0 + 0.2 * std::abs(up(pair_rng)));
+      } while ((s - g).norm() < 15.0 || map.inflatedAt(s) || map.inflatedAt(g));
+      planOnce(map, planner, shortener, s, g, cluttered);
+    }
+    const std::string name = "cluttered w=" + std::to_string(w).substr(0, 3);
+    reportPlan(name.c_str(), cluttered);
   }
-  reportPlan("cluttered", cluttered);
 
   // Window following a vehicle at 20 m/s along x (0.2 m = 2 voxels per cycle), with a fresh
   // scan each cycle: the steady-state per-cycle map update.
@@ -214,6 +239,7 @@ int main(int argc, char** argv) {
     t_cycle_insert.push_back(microsSince(t1));
   }
   report("recenter by 0.2 m", t_recenter);
+  report("insert 20k-point scan after move", t_cycle_insert);
 
   // --- SUPER benchmark map -----------------------------------------------------------------
   const Points super = readAsciiPcd(pcd);
@@ -236,7 +262,9 @@ int main(int argc, char** argv) {
                   start.y(), st.inserted, st.outside_window);
     }
     if (local.inflatedAt(start)) continue;
-    AStarPlanner p(local, acfg);
+    AStarConfig scfg = acfg;
+    scfg.heuristic_weight = 1.5;
+    AStarPlanner p(local, scfg);
     for (int k = 0; k < 10; ++k) {
       // The mission goal 40 m ahead is beyond the window: A* projects it onto the window.
       planOnce(local, p, shortener, start, start + Eigen::Vector3d(ux(rng), 40.0, 0.0),
@@ -244,6 +272,6 @@ int main(int argc, char** argv) {
     }
   }
   report("SUPER: insert whole map (187k)", t_fill);
-  reportPlan("SUPER", super_stats);
+  reportPlan("SUPER w=1.5", super_stats);
   return 0;
 }

@@ -63,13 +63,12 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
   nodes_.reset(new Node[config.node_budget]);
   heap_.reserve(config.node_budget);
   path_.reserve(config.node_budget);
-  // Open addressing at load factor <= 1/2 keeps probe sequences short.
-  std::size_t cap = 2;
-  table_shift_ = 63;
-  while (cap < 2 * config.node_budget) {
-    cap *= 2;
-    --table_shift_;
-  }
+  // Open addressing at load factor <= 1/2 keeps probe sequences short. The hash picks one of
+  // cap/64 buckets (see findSlot): table_shift_ = 64 - log2(cap / 64).
+  std::size_t cap = 128;
+  while (cap < 2 * config.node_budget) cap *= 2;
+  table_shift_ = 64;
+  for (std::size_t b = cap / 64; b > 1; b /= 2) --table_shift_;
   table_.assign(cap, Slot{0, kNone, 0});
   table_mask_ = cap - 1;
 
@@ -127,11 +126,20 @@ bool AStarPlanner::projectGoal(const Eigen::Vector3d& start, const Eigen::Vector
   return found;
 }
 
-std::int32_t* AStarPlanner::findSlot(std::int32_t key) {
+std::int32_t* AStarPlanner::findSlot(const Voxel& v) {
+  // Locality-preserving hash: the 4x4x4 block of the voxel picks a run of 64 slots and the
+  // position inside the block picks the slot in that run, so the 26 neighbours probed by one
+  // expansion fall in a few cache lines instead of 26 random ones.
+  const Voxel l = v - map_.windowOrigin();
+  const Eigen::Vector3i& n = map_.dims();
+  const std::int32_t key = l.x() + n.x() * (l.y() + n.y() * l.z());
+  const std::uint32_t block = static_cast<std::uint32_t>(
+      (l.x() >> 2) + ((n.x() + 3) >> 2) * ((l.y() >> 2) + ((n.y() + 3) >> 2) * (l.z() >> 2)));
+  const std::uint64_t inner =
+      static_cast<std::uint64_t>((l.x() & 3) | ((l.y() & 3) << 2) | ((l.z() & 3) << 4));
   const std::uint64_t h =
-      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(key)) * 0x9E3779B97F4A7C15ULL) >>
-      table_shift_;
-  for (std::uint64_t i = h & table_mask_;; i = (i + 1) & table_mask_) {
+      ((static_cast<std::uint64_t>(block) * 0x9E3779B97F4A7C15ULL) >> table_shift_) << 6;
+  for (std::uint64_t i = (h | inner) & table_mask_;; i = (i + 1) & table_mask_) {
     Slot& s = table_[i];
     if (s.stamp != stamp_) {  // free slot: claim it for this key
       s.stamp = stamp_;
@@ -257,7 +265,7 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
 
   std::int32_t used = 0;
   nodes_[0] = Node{s, 0.0, heuristic(s), kNone, 0};
-  *findSlot(map_.windowKey(s)) = 0;
+  *findSlot(s) = 0;
   used = 1;
   heapPush(0);
   std::int32_t best = 0;
@@ -287,7 +295,7 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
       if ((u.array() < region_lo.array()).any() || (u.array() > region_hi.array()).any()) continue;
       if (map_.inflated(u)) continue;
       const double ng = node.g + step_cost_[k];
-      std::int32_t* slot = findSlot(map_.windowKey(u));
+      std::int32_t* slot = findSlot(u);
       if (*slot == kNone) {
         if (used == budget) {
           exhausted = true;

@@ -43,7 +43,15 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
       }
     }
   }
-  origin_ = originFor(centre);
+  setOrigin(originFor(centre));
+}
+
+void SlidingVoxelMap::setOrigin(const Voxel& origin) {
+  origin_ = origin;
+  for (int a = 0; a < 3; ++a) {
+    const int m = origin[a] % dims_[a];
+    origin_mod_[a] = m < 0 ? m + dims_[a] : m;
+  }
 }
 
 Voxel SlidingVoxelMap::originFor(const Eigen::Vector3d& centre) const {
@@ -87,7 +95,9 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
   const int n = dims_[axis];
   if (std::abs(shift) >= n) {  // nothing survives
     clear();
-    origin_[axis] += shift;
+    Voxel o = origin_;
+    o[axis] += shift;
+    setOrigin(o);
     return;
   }
   const int o = origin_[axis];
@@ -109,7 +119,9 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
   });
   // 2. The leaving storage is reused for the entering voxels: start them empty.
   forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) { inflation_[storageIndex(v)] = 0; });
-  origin_[axis] += shift;
+  Voxel moved = origin_;
+  moved[axis] += shift;
+  setOrigin(moved);
 
   // 3. Entering voxels get inflation only from surviving occupied voxels within reach, which lie
   //    in a band of `reach` voxels next to the entering slab.

@@ -91,7 +91,7 @@ class AStarPlanner {
 
   bool relocate(const Voxel& from, Voxel& to) const;
   bool projectGoal(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Voxel& to) const;
-  std::int32_t* findSlot(std::int32_t key);
+  std::int32_t* findSlot(const Voxel& v);
   void heapPush(std::int32_t n);
   std::int32_t heapPop();
   void siftUp(std::size_t i);

@@ -98,14 +98,18 @@ class SlidingVoxelMap {
   std::span<const Voxel> inflationOffsets() const { return inflation_offsets_; }
 
  private:
+  // Ring-buffer slot of an in-window voxel (callers check inWindow first). Uses the origin's
+  // residue per axis, so the hot path is a compare instead of an integer division.
   std::size_t storageIndex(const Voxel& v) const {
     std::size_t s[3];
     for (int a = 0; a < 3; ++a) {
-      int m = v[a] % dims_[a];
-      s[a] = static_cast<std::size_t>(m < 0 ? m + dims_[a] : m);
+      int m = v[a] - origin_[a] + origin_mod_[a];
+      if (m >= dims_[a]) m -= dims_[a];
+      s[a] = static_cast<std::size_t>(m);
     }
     return s[0] + sx_ * (s[1] + sy_ * s[2]);
   }
+  void setOrigin(const Voxel& origin);
   Voxel originFor(const Eigen::Vector3d& centre) const;
   void markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p);
   // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
@@ -118,6 +122,7 @@ class SlidingVoxelMap {
   Eigen::Vector3i dims_;
   std::size_t sx_, sy_;
   Voxel origin_;
+  Voxel origin_mod_;  // origin_ mod dims_, in [0, dims_)
   std::vector<std::uint8_t> occupied_;
   std::vector<std::uint16_t> inflation_;
   std::vector<std::array<std::uint8_t, 3>> point_offset_;
