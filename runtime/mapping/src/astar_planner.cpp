@@ -42,8 +42,8 @@ const char* toString(SearchStatus status) {
 
 AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config)
     : map_(map), config_(config) {
-  if (config.node_budget < 1 || config.node_budget > (std::size_t{1} << 28)) {
-    throw std::invalid_argument("AStarConfig.node_budget must be in [1, 2^28], got " +
+  if (config.node_budget < 1 || config.node_budget > (std::size_t{1} << 24)) {
+    throw std::invalid_argument("AStarConfig.node_budget must be in [1, 2^24], got " +
                                 std::to_string(config.node_budget));
   }
   if (!std::isfinite(config.search_margin) || config.search_margin < 0.0) {
