@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "loong/mapping/astar_planner.hpp"
@@ -54,7 +55,7 @@ void report(const char* name, std::vector<double> t, const char* extra = "") {
   const auto pick = [&](double q) {
     return t[std::min(t.size() - 1, static_cast<std::size_t>(q * (t.size() - 1) + 0.5))];
   };
-  std::printf("%-34s n=%5zu  median %9.1f us  p99 %9.1f us  max %9.1f us  %s\n", name, t.size(),
+  std::printf("%-44s n=%5zu  median %9.1f us  p99 %9.1f us  max %9.1f us  %s\n", name, t.size(),
               pick(0.5), pick(0.99), t.back(), extra);
 }
 
@@ -207,9 +208,13 @@ int main(int argc, char** argv) {
 
   PathShortener shortener(acfg.node_budget);
   const int plan_repeats = std::max(1, repeats / 4);
-  for (double w : {1.0, 1.5, 3.0}) {
+  // (weight, node budget): exact A*, weighted A*, and the budget-bounded setting for 10 ms.
+  const std::pair<double, std::size_t> settings[] = {
+      {1.0, acfg.node_budget}, {1.5, acfg.node_budget}, {3.0, acfg.node_budget}, {1.5, 20000}};
+  for (const auto& [w, budget] : settings) {
     AStarConfig wcfg = acfg;
     wcfg.heuristic_weight = w;
+    wcfg.node_budget = budget;
     AStarPlanner planner(map, wcfg);
     PlanStats cluttered;
     std::mt19937 pair_rng(7);  // same start/goal pairs for every weight
@@ -222,7 +227,8 @@ int main(int argc, char** argv) {
       } while ((s - g).norm() < 15.0 || map.inflatedAt(s) || map.inflatedAt(g));
       planOnce(map, planner, shortener, s, g, cluttered);
     }
-    const std::string name = "cluttered w=" + std::to_string(w).substr(0, 3);
+    const std::string name = "cluttered w=" + std::to_string(w).substr(0, 3) +
+                             " budget=" + std::to_string(budget / 1000) + "k";
     reportPlan(name.c_str(), cluttered);
   }
 
