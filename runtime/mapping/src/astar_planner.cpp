@@ -69,7 +69,7 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
   while (cap < 2 * config.node_budget) cap *= 2;
   table_shift_ = 64;
   for (std::size_t b = cap / 64; b > 1; b /= 2) --table_shift_;
-  table_.assign(cap, Slot{0, kNone, 0});
+  table_.assign(cap, Slot{0, kNone, 0, 0, 0.0});
   table_mask_ = cap - 1;
 
   int k = 0;
@@ -126,7 +126,7 @@ bool AStarPlanner::projectGoal(const Eigen::Vector3d& start, const Eigen::Vector
   return found;
 }
 
-std::int32_t* AStarPlanner::findSlot(const Voxel& v) {
+AStarPlanner::Slot* AStarPlanner::findSlot(const Voxel& v) {
   // Locality-preserving hash: the 4x4x4 block of the voxel picks a run of 64 slots and the
   // position inside the block picks the slot in that run, so the 26 neighbours probed by one
   // expansion fall in a few cache lines instead of 26 random ones.
@@ -145,9 +145,10 @@ std::int32_t* AStarPlanner::findSlot(const Voxel& v) {
       s.stamp = stamp_;
       s.key = key;
       s.node = kNone;
-      return &s.node;
+      s.closed = 0;
+      return &s;
     }
-    if (s.key == key) return &s.node;
+    if (s.key == key) return &s;
   }
 }
 
@@ -264,8 +265,11 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
   auto heuristic = [&](const Voxel& v) { return (v - g).cast<double>().norm() * h_scale; };
 
   std::int32_t used = 0;
-  nodes_[0] = Node{s, 0.0, heuristic(s), kNone, 0};
-  *findSlot(s) = 0;
+  Slot* start_slot = findSlot(s);
+  start_slot->node = 0;
+  start_slot->g = 0.0;
+  nodes_[0] =
+      Node{s, 0.0, heuristic(s), kNone, 0, static_cast<std::uint32_t>(start_slot - table_.data())};
   used = 1;
   heapPush(0);
   std::int32_t best = 0;
@@ -277,6 +281,7 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
     const std::int32_t cur = heapPop();
     ++result.expansions;
     const Node node = nodes_[cur];
+    table_[node.slot].closed = 1;
     const double h = node.f - node.g;
     if (h < best_h) {
       best_h = h;
@@ -295,19 +300,22 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
       if ((u.array() < region_lo.array()).any() || (u.array() > region_hi.array()).any()) continue;
       if (map_.inflated(u)) continue;
       const double ng = node.g + step_cost_[k];
-      std::int32_t* slot = findSlot(u);
-      if (*slot == kNone) {
+      Slot* slot = findSlot(u);
+      if (slot->node == kNone) {
         if (used == budget) {
           exhausted = true;
           break;
         }
         const std::int32_t n = used++;
-        nodes_[n] = Node{u, ng, ng + heuristic(u), cur, 0};
-        *slot = n;
+        nodes_[n] = Node{u,   ng, ng + heuristic(u),
+                         cur, 0,  static_cast<std::uint32_t>(slot - table_.data())};
+        slot->node = n;
+        slot->g = ng;
         heapPush(n);
       } else {
-        Node& other = nodes_[*slot];
-        if (other.heap_index == kClosed || ng >= other.g) continue;
+        if (slot->closed != 0 || ng >= slot->g) continue;
+        slot->g = ng;
+        Node& other = nodes_[slot->node];
         other.f += ng - other.g;
         other.g = ng;
         other.parent = cur;

@@ -82,16 +82,21 @@ class AStarPlanner {
     double f;
     std::int32_t parent;
     std::int32_t heap_index;  // position in heap_, or kClosed
+    std::uint32_t slot;       // its hash-table slot
   };
+  // The closed flag and g live in the slot as well, so that checking a neighbour (the hot loop)
+  // reads only the block-local table, not the node pool in creation order.
   struct Slot {
     std::int32_t key;
     std::int32_t node;
     std::uint32_t stamp;  // slot is live only when stamp == stamp_ (no clearing per search)
+    std::uint32_t closed;
+    double g;
   };
 
   bool relocate(const Voxel& from, Voxel& to) const;
   bool projectGoal(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Voxel& to) const;
-  std::int32_t* findSlot(const Voxel& v);
+  Slot* findSlot(const Voxel& v);
   void heapPush(std::int32_t n);
   std::int32_t heapPop();
   void siftUp(std::size_t i);
