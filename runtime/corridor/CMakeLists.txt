@@ -5,6 +5,10 @@ add_library(loong_corridor
   seidel_lp.cpp
   chebyshev_center.cpp
   mvie.cpp
+  face_selection.cpp
+  ciri.cpp
+  overlap_waypoint.cpp
+  point_crop.cpp
 )
 target_include_directories(loong_corridor PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_corridor PUBLIC Eigen3::Eigen)

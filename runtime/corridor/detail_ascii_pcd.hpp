@@ -1,0 +1,59 @@
+#pragma once
+// PRIVATE STOP-GAP: replaced by loong::sim::load_pcd (runtime/sim/pcd.hpp) at merge.
+// Minimal reader for ASCII PCD files with x y z as the first three fields, used only by the
+// `loong corridor` command and the corridor tests until the simulator's loader is on this branch.
+// Throws std::runtime_error naming the file and the problem, like load_pcd.
+#include <Eigen/Core>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace loong::corridor::detail {
+
+inline std::vector<Eigen::Vector3d> load_ascii_pcd(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open PCD file '" + path + "'");
+  std::string line;
+  long declared = -1;
+  bool data = false;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "FIELDS") {
+      std::string x, y, z;
+      ls >> x >> y >> z;
+      if (x != "x" || y != "y" || z != "z")
+        throw std::runtime_error("PCD file '" + path + "': fields must start with x y z");
+    } else if (key == "POINTS") {
+      ls >> declared;
+    } else if (key == "DATA") {
+      std::string kind;
+      ls >> kind;
+      if (kind != "ascii")
+        throw std::runtime_error("PCD file '" + path + "': only DATA ascii is supported");
+      data = true;
+      break;
+    }
+  }
+  if (!data) throw std::runtime_error("PCD file '" + path + "': no DATA line");
+  std::vector<Eigen::Vector3d> points;
+  if (declared > 0) points.reserve(static_cast<std::size_t>(declared));
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::istringstream ls(line);
+    Eigen::Vector3d p;
+    if (!(ls >> p.x() >> p.y() >> p.z()))
+      throw std::runtime_error("PCD file '" + path + "': bad point line '" + line + "'");
+    points.push_back(p);
+  }
+  if (declared >= 0 && static_cast<long>(points.size()) != declared)
+    throw std::runtime_error("PCD file '" + path + "': POINTS says " + std::to_string(declared) +
+                             " but " + std::to_string(points.size()) + " were read");
+  return points;
+}
+
+}  // namespace loong::corridor::detail
