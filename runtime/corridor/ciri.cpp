@@ -1,22 +1,17 @@
 #include "corridor/ciri.hpp"
 
+#include "corridor/segment_clearance.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace loong::corridor {
 
 namespace {
 // A point is separated by a face once its excess reaches r within this (rounding of b = a^T o - r).
 constexpr double kSeparationTol = 1e-12;
-
-Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                   const Eigen::Vector3d& p) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  if (len2 <= 0.0) return a;
-  return a + std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) * ab;
-}
 
 // Thin ellipsoid around the seed: semi-axis half-length + eps along it, eps across.
 void seed_ellipsoid(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double eps,
@@ -56,37 +51,46 @@ void CorridorBuilder::separate_points(std::span<const Eigen::Vector3d> points,
                                       const Eigen::Matrix3d& L, const Eigen::Vector3d& d) {
   poly_.clear();
   add_box_faces(lo_, hi_, poly_);
-  const Eigen::Matrix3d Linv =
-      L.triangularView<Eigen::Lower>().solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d Linv = L.triangularView<Eigen::Lower>().solve(Eigen::Matrix3d::Identity());
   const Eigen::Matrix3d Linv_t = Linv.transpose();
 
-  active_.clear();
-  dist2_.clear();
-  for (int k : relevant_) {
-    active_.push_back(k);
-    dist2_.push_back((Linv * (points[k] - d)).squaredNorm());
+  // Structure of arrays so the per-point passes vectorise; the active set is compacted in place
+  // after every new face, and the same pass finds the next nearest point.
+  const std::size_t n = relevant_.size();
+  px_.resize(n);
+  py_.resize(n);
+  pz_.resize(n);
+  dist2_.resize(n);
+  active_.resize(n);
+  const double l00 = Linv(0, 0), l10 = Linv(1, 0), l11 = Linv(1, 1), l20 = Linv(2, 0),
+               l21 = Linv(2, 1), l22 = Linv(2, 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& p = points[relevant_[i]];
+    px_[i] = p.x();
+    py_[i] = p.y();
+    pz_[i] = p.z();
+    active_[i] = relevant_[i];
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = px_[i] - d.x(), dy = py_[i] - d.y(), dz = pz_[i] - d.z();
+    const double y0 = l00 * dx, y1 = l10 * dx + l11 * dy, y2 = l20 * dx + l21 * dy + l22 * dz;
+    dist2_[i] = y0 * y0 + y1 * y1 + y2 * y2;
+  }
+  std::size_t count = n;
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < count; ++i)
+    if (dist2_[i] < dist2_[nearest]) nearest = i;
 
-  const auto remove_at = [&](std::size_t i) {
-    active_[i] = active_.back();
-    active_.pop_back();
-    dist2_[i] = dist2_.back();
-    dist2_.pop_back();
-  };
-
-  while (!active_.empty()) {
-    std::size_t nearest = 0;
-    for (std::size_t i = 1; i < active_.size(); ++i)
-      if (dist2_[i] < dist2_[nearest]) nearest = i;
-    const Eigen::Vector3d o = points[active_[nearest]];
+  while (count > 0) {
+    const Eigen::Vector3d o(px_[nearest], py_[nearest], pz_[nearest]);
 
     // Tangent plane of the scaled ellipsoid through o: normal = gradient of |L^{-1}(x - d)|^2.
     Halfspace h;
     bool keeps_seed = false;
-    const Eigen::Vector3d n = Linv_t * (Linv * (o - d));
-    const double nn = n.norm();
-    if (nn > 1e-12) {
-      h.a = n / nn;
+    const Eigen::Vector3d g = Linv_t * (Linv * (o - d));
+    const double gn = g.norm();
+    if (gn > 1e-12) {
+      h.a = g / gn;
       h.b = h.a.dot(o) - r_;
       keeps_seed = h.a.dot(s0_) <= h.b && h.a.dot(s1_) <= h.b;
     }
@@ -99,25 +103,43 @@ void CorridorBuilder::separate_points(std::span<const Eigen::Vector3d> points,
     }
     const int face = poly_.size();
     poly_.add(h);
-    owner_[active_[nearest]] = face;
-    remove_at(nearest);
-    for (std::size_t i = active_.size(); i-- > 0;) {
-      if (h.excess(points[active_[i]]) >= r_ - kSeparationTol) {
+
+    // Points with a^T p >= b + r (minus rounding) are separated: record and drop them. o itself
+    // is dropped explicitly in case rounding leaves it a hair short.
+    const double ax = h.a.x(), ay = h.a.y(), az = h.a.z();
+    const double threshold = h.b + r_ - kSeparationTol;
+    std::size_t w = 0;
+    std::size_t next = 0;
+    double next_d2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i == nearest || ax * px_[i] + ay * py_[i] + az * pz_[i] >= threshold) {
         owner_[active_[i]] = face;
-        remove_at(i);
+        continue;
       }
+      px_[w] = px_[i];
+      py_[w] = py_[i];
+      pz_[w] = pz_[i];
+      dist2_[w] = dist2_[i];
+      active_[w] = active_[i];
+      if (dist2_[w] < next_d2) {
+        next_d2 = dist2_[w];
+        next = w;
+      }
+      ++w;
     }
+    count = w;
+    nearest = next;
   }
 }
 
 CorridorStatus CorridorBuilder::build(const Eigen::Vector3d& seed_a, const Eigen::Vector3d& seed_b,
                                       std::span<const Eigen::Vector3d> points,
-                                      const Eigen::Vector3d& box_lo,
-                                      const Eigen::Vector3d& box_hi,
+                                      const Eigen::Vector3d& box_lo, const Eigen::Vector3d& box_hi,
                                       const CorridorOptions& options, Corridor& out) {
   out.full.clear();
   out.mpcc.clear();
   out.rounds = 0;
+  out.mvie_newton_steps = 0;
   out.ellipsoid = Ellipsoid{};
   const auto fail = [&](CorridorStatus s) {
     out.full.clear();
@@ -179,7 +201,9 @@ CorridorStatus CorridorBuilder::build(const Eigen::Vector3d& seed_a, const Eigen
   for (int round = 0; round < options.max_rounds; ++round) {
     separate_points(points, L, d);
     const MvieResult e = mvie_.solve(poly_, options.mvie);
-    const bool have_ellipsoid = e.status == MvieStatus::kOk || e.status == MvieStatus::kMaxIterations;
+    out.mvie_newton_steps += e.newton_steps;
+    const bool have_ellipsoid =
+        e.status == MvieStatus::kOk || e.status == MvieStatus::kMaxIterations;
     if (round > 0 && (!have_ellipsoid || e.ellipsoid.volume() <= best_volume)) break;
     // Every round's polytope is certified; keep the one with the largest inscribed ellipsoid.
     out.full.faces = poly_.faces;

@@ -43,12 +43,16 @@ inline bool usable(CorridorStatus s) {
 
 struct CorridorOptions {
   double robot_radius = 0.2;
-  int max_rounds = 4;
-  double min_volume_gain = 0.01;  // relative MVIE volume growth below which inflation stops
+  int max_rounds = 3;
+  double min_volume_gain = 0.02;  // relative MVIE volume growth below which inflation stops
   double seed_radius = 0.05;      // cross-section semi-axis of the round-0 ellipsoid (m)
   int max_faces = 32;             // face budget of the MPCC corridor rows
-  MvieOptions mvie{.gap_tolerance = 1e-4, .centering_tolerance = 1e-6, .max_newton_steps = 100,
-                   .t_growth = 50.0};
+  // The inscribed ellipsoid only steers the next round's planes: a loose solve is enough
+  // (measured on the SUPER map: 1e-3 gap loses < 0.1 % volume against 1e-8).
+  MvieOptions mvie{.gap_tolerance = 1e-3,
+                   .centering_tolerance = 1e-4,
+                   .max_newton_steps = 100,
+                   .t_growth = 100.0};
 };
 
 struct Corridor {
@@ -57,6 +61,7 @@ struct Corridor {
   Polytope mpcc;        // at most max_faces faces, certified like `full`
   Ellipsoid ellipsoid;  // max-volume inscribed ellipsoid of `full`
   int rounds = 0;
+  int mvie_newton_steps = 0;  // summed over rounds (diagnostics)
 };
 
 class CorridorBuilder {
@@ -78,9 +83,11 @@ class CorridorBuilder {
   double r_ = 0.0;
 
   std::vector<int> relevant_;  // points not already separated by the box
-  std::vector<int> active_;    // relevant points no face separates yet (per round)
-  std::vector<double> dist2_;  // metric distance^2 to the current ellipsoid, per relevant point
-  std::vector<int> owner_;     // face of poly_ that separates each input point
+  // Per round: relevant points no face separates yet (input index, coordinates, metric distance^2
+  // to the current ellipsoid), compacted as faces are added.
+  std::vector<int> active_;
+  std::vector<double> px_, py_, pz_, dist2_;
+  std::vector<int> owner_;  // face of poly_ that separates each input point
   std::vector<int> best_owner_;
   Polytope poly_;
   MvieSolver mvie_;

@@ -2,9 +2,11 @@
 // PRIVATE STOP-GAP: replaced by loong::sim::load_pcd (runtime/sim/pcd.hpp) at merge.
 // Minimal reader for ASCII PCD files with x y z as the first three fields, used only by the
 // `loong corridor` command and the corridor tests until the simulator's loader is on this branch.
-// Throws std::runtime_error naming the file and the problem, like load_pcd.
+// Throws std::runtime_error naming the file and the problem, like load_pcd. Points with a NaN
+// coordinate (PCD's marker for "no return") are skipped.
 #include <Eigen/Core>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -42,17 +44,26 @@ inline std::vector<Eigen::Vector3d> load_ascii_pcd(const std::string& path) {
   if (!data) throw std::runtime_error("PCD file '" + path + "': no DATA line");
   std::vector<Eigen::Vector3d> points;
   if (declared > 0) points.reserve(static_cast<std::size_t>(declared));
+  long rows = 0;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    std::istringstream ls(line);
+    // strtod (unlike operator>>) parses "nan"; PCD marks invalid points with NaN and they are
+    // dropped here, since an obstacle point must have a position.
+    const char* cur = line.c_str();
     Eigen::Vector3d p;
-    if (!(ls >> p.x() >> p.y() >> p.z()))
-      throw std::runtime_error("PCD file '" + path + "': bad point line '" + line + "'");
-    points.push_back(p);
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      p(k) = std::strtod(cur, &end);
+      if (end == cur)
+        throw std::runtime_error("PCD file '" + path + "': bad point line '" + line + "'");
+      cur = end;
+    }
+    ++rows;
+    if (p.allFinite()) points.push_back(p);
   }
-  if (declared >= 0 && static_cast<long>(points.size()) != declared)
+  if (declared >= 0 && rows != declared)
     throw std::runtime_error("PCD file '" + path + "': POINTS says " + std::to_string(declared) +
-                             " but " + std::to_string(points.size()) + " were read");
+                             " but " + std::to_string(rows) + " were read");
   return points;
 }
 

@@ -23,17 +23,10 @@ Eigen::Matrix3d unpack_L(const Eigen::Matrix<double, 9, 1>& z) {
   return L;
 }
 
-// Jacobian of u = L^T a with respect to the six entries of L.
-Eigen::Matrix<double, 3, 6> jacobian_u(const Eigen::Vector3d& a) {
-  Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
-  J(0, 0) = a(0);
-  J(0, 1) = a(1);
-  J(0, 3) = a(2);
-  J(1, 2) = a(1);
-  J(1, 4) = a(2);
-  J(2, 5) = a(2);
-  return J;
-}
+// Row and column in L of the q-th L entry of z (z(3 + q)); u = L^T a has du_col/dL(row,col) =
+// a_row.
+constexpr int kRow[6] = {0, 1, 1, 2, 2, 2};
+constexpr int kCol[6] = {0, 0, 1, 0, 1, 2};
 }  // namespace
 
 double Ellipsoid::volume() const {
@@ -61,19 +54,24 @@ const char* to_string(MvieStatus s) {
 }
 
 double MvieSolver::barrier(const Vec9& z, double t) const {
-  double phi = 0.0;
-  for (int j : kDiag) {
-    if (!(z(j) > 0.0)) return std::numeric_limits<double>::infinity();
-    phi -= t * std::log(z(j));
-  }
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!(z(3) > 0.0) || !(z(5) > 0.0) || !(z(8) > 0.0)) return kInf;
   const Eigen::Matrix3d L = unpack_L(z);
   const Eigen::Vector3d d = z.head<3>();
+  // sum log s_i as logs of products of 8 slacks: far fewer log calls, and 8 slacks in (1e-30, 1e30)
+  // cannot under- or overflow a double.
+  double phi = -t * std::log(z(3) * z(5) * z(8));
+  double product = 1.0;
   for (std::size_t i = 0; i < a_.size(); ++i) {
     const double s = b_[i] - a_[i].dot(d) - (L.transpose() * a_[i]).norm();
-    if (!(s > 0.0)) return std::numeric_limits<double>::infinity();
-    phi -= std::log(s);
+    if (!(s > 0.0)) return kInf;
+    product *= s;
+    if (i % 8 == 7) {
+      phi -= std::log(product);
+      product = 1.0;
+    }
   }
-  return phi;
+  return phi - std::log(product);
 }
 
 MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options) {
@@ -117,23 +115,29 @@ MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options) {
       Vec9 g = Vec9::Zero();
       Eigen::Matrix<double, 9, 9> H = Eigen::Matrix<double, 9, 9>::Zero();
       for (int j : kDiag) {
-        g(j) -= t / z(j);
+        g(j) -= t / z(j);  // (lower triangle of H only, see below)
         H(j, j) += t / (z(j) * z(j));
       }
       for (std::size_t i = 0; i < a_.size(); ++i) {
-        const Eigen::Vector3d u = L.transpose() * a_[i];
+        const Eigen::Vector3d& a = a_[i];
+        const Eigen::Vector3d u = L.transpose() * a;
         const double un = u.norm();
-        const double s = b_[i] - a_[i].dot(d) - un;
-        const Eigen::Matrix<double, 3, 6> J = jacobian_u(a_[i]);
-        // grad of (a^T d + |u|); -log s contributes grad/s and grad grad^T/s^2 + hess/s.
+        const double inv_s = 1.0 / (b_[i] - a.dot(d) - un);
+        // grad of (a^T d + |u|): a for d; a_row * u_col / |u| for L(row, col). Its Hessian is
+        // zero in d and a_row a_row' P(col, col') in L with P = (I - u u^T/|u|^2) / |u|.
         Vec9 gi;
-        gi.head<3>() = a_[i];
-        gi.tail<6>() = J.transpose() * (u / un);
+        gi.head<3>() = a;
+        for (int q = 0; q < 6; ++q) gi(3 + q) = a(kRow[q]) * u(kCol[q]) / un;
         const Eigen::Matrix3d P =
-            (Eigen::Matrix3d::Identity() - u * u.transpose() / (un * un)) / un;
-        g += gi / s;
-        H.noalias() += gi * gi.transpose() / (s * s);
-        H.bottomRightCorner<6, 6>().noalias() += J.transpose() * P * J / s;
+            (Eigen::Matrix3d::Identity() - u * u.transpose() / (un * un)) * (inv_s / un);
+        g += gi * inv_s;
+        // -log s contributes grad grad^T / s^2 + hess / s; LDLT reads the lower triangle only.
+        const Vec9 gs = gi * inv_s;
+        for (int c = 0; c < 9; ++c)
+          for (int r = c; r < 9; ++r) H(r, c) += gs(r) * gs(c);
+        for (int qc = 0; qc < 6; ++qc)
+          for (int qr = qc; qr < 6; ++qr)
+            H(3 + qr, 3 + qc) += a(kRow[qr]) * a(kRow[qc]) * P(kCol[qr], kCol[qc]);
       }
       const Vec9 dz = H.ldlt().solve(-g);
       const double decrement2 = -g.dot(dz);

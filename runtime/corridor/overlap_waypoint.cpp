@@ -25,8 +25,8 @@ const char* to_string(WaypointStatus s) {
   return "unknown";
 }
 
-bool clip_segment(const Polytope& p, const Eigen::Vector3d& s, const Eigen::Vector3d& e,
-                  double& t0, double& t1) {
+bool clip_segment(const Polytope& p, const Eigen::Vector3d& s, const Eigen::Vector3d& e, double& t0,
+                  double& t1) {
   t0 = 0.0;
   t1 = 1.0;
   const Eigen::Vector3d dir = e - s;
@@ -76,14 +76,13 @@ OverlapWaypoint OverlapWaypointFinder::find(const Polytope& p, const Polytope& q
     out.status = WaypointStatus::kNoOverlap;
     return out;
   }
-  const Eigen::Vector3d start = first ? Eigen::Vector3d(a + u0 * (b - a))
-                                      : Eigen::Vector3d(b + v0 * (c - b));
-  const Eigen::Vector3d end = second ? Eigen::Vector3d(b + v1 * (c - b))
-                                     : Eigen::Vector3d(a + u1 * (b - a));
+  const Eigen::Vector3d start =
+      first ? Eigen::Vector3d(a + u0 * (b - a)) : Eigen::Vector3d(b + v0 * (c - b));
+  const Eigen::Vector3d end =
+      second ? Eigen::Vector3d(b + v1 * (c - b)) : Eigen::Vector3d(a + u1 * (b - a));
   out.point = 0.5 * (start + end);
   out.clearance = clearance_in(p, q, out.point);
-  out.status =
-      out.clearance >= -kInsideTol ? WaypointStatus::kOk : WaypointStatus::kNoOverlap;
+  out.status = out.clearance >= -kInsideTol ? WaypointStatus::kOk : WaypointStatus::kNoOverlap;
   return out;
 }
 

@@ -24,8 +24,8 @@ struct OverlapWaypoint {
 };
 
 // Parameter interval [t0, t1] of s + t (e - s), t in [0, 1], inside p; false if empty.
-bool clip_segment(const Polytope& p, const Eigen::Vector3d& s, const Eigen::Vector3d& e,
-                  double& t0, double& t1);
+bool clip_segment(const Polytope& p, const Eigen::Vector3d& s, const Eigen::Vector3d& e, double& t0,
+                  double& t1);
 
 class OverlapWaypointFinder {
  public:

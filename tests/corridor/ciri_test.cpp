@@ -120,7 +120,9 @@ void run_campaign(int scenes, unsigned seed) {
   EXPECT_LT(not_certified, scenes / 50 + 1);
 }
 
-TEST(Ciri, RandomScenesAreCertified) { run_campaign(2000, 42); }
+TEST(Ciri, RandomScenesAreCertified) {
+  run_campaign(2000, 42);
+}
 
 // Long campaign: LOONG_CORRIDOR_CAMPAIGN=<scenes> (e.g. 200000).
 TEST(Ciri, LongRandomCampaign) {
@@ -145,8 +147,7 @@ TEST(Ciri, BadInputGivesStatus) {
   const std::vector<Eigen::Vector3d> nan_pts = {{2, 2, 2}, nan_v};
   EXPECT_EQ(builder.build(a, b, nan_pts, kLo, kHi, opt, c), CorridorStatus::kInvalidInput);
   EXPECT_EQ(builder.build(a, b, far, kHi, kLo, opt, c), CorridorStatus::kInvalidInput);
-  EXPECT_EQ(builder.build(a, {5, 0, 0}, far, kLo, kHi, opt, c),
-            CorridorStatus::kSeedOutsideBounds);
+  EXPECT_EQ(builder.build(a, {5, 0, 0}, far, kLo, kHi, opt, c), CorridorStatus::kSeedOutsideBounds);
   CorridorOptions neg = opt;
   neg.robot_radius = -0.1;
   EXPECT_EQ(builder.build(a, b, far, kLo, kHi, neg, c), CorridorStatus::kInvalidInput);

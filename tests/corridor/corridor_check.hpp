@@ -28,9 +28,8 @@ inline ::testing::AssertionResult certified(const Polytope& p, const Eigen::Vect
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double e = p.max_excess(points[k]);
     if (e < r - tol)
-      return ::testing::AssertionFailure()
-             << "point " << k << " (" << points[k].transpose() << ") only " << e
-             << " outside, radius " << r;
+      return ::testing::AssertionFailure() << "point " << k << " (" << points[k].transpose()
+                                           << ") only " << e << " outside, radius " << r;
   }
   return ::testing::AssertionSuccess();
 }
