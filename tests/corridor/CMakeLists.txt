@@ -1,2 +1,4 @@
-loong_add_test(corridor_tests SOURCES seidel_lp_test.cpp mvie_test.cpp ciri_test.cpp LIBS
-                   loong_corridor LABELS corridor)
+loong_add_test(corridor_tests
+  SOURCES seidel_lp_test.cpp mvie_test.cpp ciri_test.cpp
+  LIBS loong_corridor
+  LABELS corridor)

@@ -24,6 +24,7 @@ TEST(Ciri, SinglePointBesideSeedGivesTangentPlane) {
   const std::vector<Eigen::Vector3d> pts = {{0, 1, 0}};
   CorridorOptions opt;
   opt.robot_radius = 0.2;
+  opt.mvie = MvieOptions{};  // tight ellipsoid for the closed-form comparison
   CorridorBuilder builder;
   Corridor c;
   ASSERT_EQ(builder.build({-1, 0, 0}, {1, 0, 0}, pts, kLo, kHi, opt, c), CorridorStatus::kOk);
@@ -160,10 +161,12 @@ TEST(Ciri, EmptyPointSetGivesTheBox) {
   CorridorBuilder builder;
   Corridor c;
   const std::vector<Eigen::Vector3d> none;
-  ASSERT_EQ(builder.build({-1, 0, 0}, {1, 0, 0}, none, kLo, kHi, CorridorOptions{}, c),
+  CorridorOptions opt;
+  opt.mvie = MvieOptions{};
+  ASSERT_EQ(builder.build({-1, 0, 0}, {1, 0, 0}, none, kLo, kHi, opt, c),
             CorridorStatus::kNoObstacles);
   ASSERT_EQ(c.full.size(), 6);
-  EXPECT_NEAR(c.ellipsoid.volume(), 4.0 / 3.0 * M_PI * 27.0, 1e-3 * 27.0);
+  EXPECT_NEAR(c.ellipsoid.volume(), 4.0 / 3.0 * M_PI * 27.0, 1e-5);
   for (const Eigen::Vector3d& corner :
        {Eigen::Vector3d(3, 3, 3), Eigen::Vector3d(-3, 3, -3), Eigen::Vector3d(3, -3, 3)})
     EXPECT_NEAR(c.full.max_excess(corner), 0.0, 1e-12);
