@@ -5,9 +5,12 @@
 
 namespace loong::cli {
 
+void register_corridor(CLI::App& app, CommandList& commands);
+
 void register_all(CLI::App& app, CommandList& commands) {
   (void)app;
   (void)commands;
+  register_corridor(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

@@ -1,0 +1,112 @@
+// `loong corridor`: one CIRI corridor from a line seed on a point-cloud map, printed as A p <= b
+// (and written as JSON with --json).
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "corridor/ciri.hpp"
+#include "corridor/detail_ascii_pcd.hpp"  // replaced by loong::sim::load_pcd at merge
+#include "corridor/point_crop.hpp"
+#include "corridor/segment_clearance.hpp"
+
+namespace loong::cli {
+
+namespace {
+
+struct CorridorArgs {
+  std::string map, from, to, json;
+  double radius = 0.2;
+  double margin = 5.0;
+  int max_faces = 32;
+};
+
+Eigen::Vector3d parse_point(const std::string& text, const char* name) {
+  std::stringstream ss(text);
+  Eigen::Vector3d p;
+  char c1 = 0, c2 = 0;
+  if (!(ss >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !p.allFinite() ||
+      !(ss >> std::ws).eof())
+    throw std::runtime_error(
+        fmt::format("{} must be X,Y,Z (three finite numbers), got '{}'", name, text));
+  return p;
+}
+
+nlohmann::json polytope_json(const corridor::Polytope& p) {
+  nlohmann::json A = nlohmann::json::array(), b = nlohmann::json::array();
+  for (const corridor::Halfspace& h : p.faces) {
+    A.push_back({h.a.x(), h.a.y(), h.a.z()});
+    b.push_back(h.b);
+  }
+  return {{"A", A}, {"b", b}};
+}
+
+int run_corridor(const CorridorArgs& args) {
+  const Eigen::Vector3d from = parse_point(args.from, "--from");
+  const Eigen::Vector3d to = parse_point(args.to, "--to");
+  if (!(args.margin > 0.0)) throw std::runtime_error("--margin must be positive");
+  const std::vector<Eigen::Vector3d> cloud = corridor::detail::load_ascii_pcd(args.map);
+
+  const Eigen::Vector3d lo = from.cwiseMin(to).array() - args.margin;
+  const Eigen::Vector3d hi = from.cwiseMax(to).array() + args.margin;
+  std::vector<Eigen::Vector3d> local;
+  corridor::crop_points(cloud, lo, hi, local);
+
+  corridor::CorridorOptions opt;
+  opt.robot_radius = args.radius;
+  opt.max_faces = args.max_faces;
+  corridor::CorridorBuilder builder;
+  corridor::Corridor c;
+  const corridor::CorridorStatus st = builder.build(from, to, local, lo, hi, opt, c);
+
+  fmt::print("map {}: {} points, {} in the box [{:.2f},{:.2f},{:.2f}]..[{:.2f},{:.2f},{:.2f}]\n",
+             args.map, cloud.size(), local.size(), lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
+  fmt::print("seed clearance {:.3f} m, robot radius {:.3f} m: status {}\n",
+             corridor::segment_clearance(local, from, to), args.radius, corridor::to_string(st));
+  if (corridor::usable(st)) {
+    fmt::print("{} faces ({} for the MPCC), {} rounds, inscribed ellipsoid volume {:.3f} m^3\n",
+               c.full.size(), c.mpcc.size(), c.rounds, c.ellipsoid.volume());
+    for (const corridor::Halfspace& h : c.full.faces)
+      fmt::print("  {:+.6f} x {:+.6f} y {:+.6f} z <= {:+.6f}\n", h.a.x(), h.a.y(), h.a.z(), h.b);
+  }
+
+  if (!args.json.empty()) {
+    nlohmann::json j = polytope_json(c.full);
+    j["status"] = corridor::to_string(st);
+    j["mpcc"] = polytope_json(c.mpcc);
+    j["seed"] = {{from.x(), from.y(), from.z()}, {to.x(), to.y(), to.z()}};
+    j["robot_radius"] = args.radius;
+    j["box"] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}};
+    j["points_in_box"] = local.size();
+    std::ofstream out(args.json);
+    if (!out) throw std::runtime_error("cannot write '" + args.json + "'");
+    out << j.dump(2) << "\n";
+  }
+  return corridor::usable(st) ? 0 : 2;
+}
+
+}  // namespace
+
+void register_corridor(CLI::App& app, CommandList& commands) {
+  auto args = std::make_shared<CorridorArgs>();
+  CLI::App* sub = app.add_subcommand("corridor", "convex corridor (A p <= b) around a line seed");
+  sub->add_option("--map", args->map, "point-cloud map (ASCII PCD)")->required();
+  sub->add_option("--from", args->from, "seed start X,Y,Z")->required();
+  sub->add_option("--to", args->to, "seed end X,Y,Z")->required();
+  sub->add_option("--radius", args->radius, "robot radius (m)")->capture_default_str();
+  sub->add_option("--margin", args->margin, "local box: seed bounding box +- margin (m)")
+      ->capture_default_str();
+  sub->add_option("--max-faces", args->max_faces, "face budget of the MPCC rows")
+      ->capture_default_str();
+  sub->add_option("--json", args->json, "write A, b, status (and the MPCC rows) as JSON");
+  commands.emplace_back(sub, [args] { return run_corridor(*args); });
+}
+
+}  // namespace loong::cli
