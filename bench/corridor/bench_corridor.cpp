@@ -1,11 +1,14 @@
 // Times CIRI corridor generation for seeds along SUPER's benchmark mission (0,-50,1.5) ->
 // (0,50,1.5), robot radius 0.2 m, on a local crop (seed bounding box +- margin) of the map, and
-// prints the median and p99 per corridor plus per-stage sizes.
+// prints the median and p99 per corridor plus per-stage sizes. Wall time and this thread's CPU
+// time are both reported: on a shared machine the CPU time is the figure that excludes waiting
+// for a core.
 //   bench_corridor [map.pcd] [margin_m=5] [repeats=50]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,11 @@ double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
   return v[i];
+}
+double thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
 }
 }  // namespace
 
@@ -49,7 +57,7 @@ int main(int argc, char** argv) {
   CorridorBuilder builder;
   Corridor c;
   std::vector<Eigen::Vector3d> local;
-  std::vector<double> times_us, crop_us;
+  std::vector<double> times_us, cpu_us, crop_us;
   double faces = 0, mpcc_faces = 0, rounds = 0, newton = 0, points = 0;
   int failures = 0;
   for (const Seed& s : seeds) {
@@ -59,8 +67,11 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       crop_points(cloud, lo, hi, local);
       const auto t1 = std::chrono::steady_clock::now();
+      const double c1 = thread_cpu_us();
       const CorridorStatus st = builder.build(s.a, s.b, local, lo, hi, opt, c);
+      const double c2 = thread_cpu_us();
       const auto t2 = std::chrono::steady_clock::now();
+      cpu_us.push_back(c2 - c1);
       times_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
       crop_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
       if (k == 0) {
@@ -77,9 +88,11 @@ int main(int argc, char** argv) {
   std::printf("map %s: %zu points, %zu seeds, margin %.1f m, %d repeats\n", map.c_str(),
               cloud.size(), seeds.size(), margin, repeats);
   std::printf(
-      "corridor build: median %.1f us, p99 %.1f us (crop of the full map, not counted: "
-      "median %.1f us)\n",
-      percentile(times_us, 0.5), percentile(times_us, 0.99), percentile(crop_us, 0.5));
+      "corridor build wall: median %.1f us, p99 %.1f us; thread CPU: median %.1f us, "
+      "p99 %.1f us\n",
+      percentile(times_us, 0.5), percentile(times_us, 0.99), percentile(cpu_us, 0.5),
+      percentile(cpu_us, 0.99));
+  std::printf("(crop of the full map, not counted: median %.1f us)\n", percentile(crop_us, 0.5));
   std::printf(
       "per corridor: %.0f points in crop, %.1f faces (%.1f for MPCC), %.2f rounds, "
       "%.1f MVIE Newton steps; failures %d\n",
