@@ -28,8 +28,14 @@ std::vector<Seed> mission_seeds(std::span<const Eigen::Vector3d> points,
   bool prev_valid = true;
   for (int s = 1; s <= steps; ++s) {
     const Eigen::Vector3d centre = start + along * std::min(length, s * o.step);
-    const double reach = o.lateral_range + o.step + o.min_clearance + 1.0;
-    crop_points(points, centre.array() - reach, centre.array() + reach, local);
+    // Only points within 2 * min_clearance of some candidate segment can change the score: crop
+    // to the box spanned by the start and all candidate ends (the last step's end, the goal, is
+    // the centre), grown by that much.
+    const Eigen::Vector3d spread =
+        (across * o.lateral_range).cwiseAbs() + Eigen::Vector3d(0, 0, o.vertical_range);
+    const Eigen::Vector3d lo = prev.cwiseMin(centre - spread).array() - 2.0 * o.min_clearance;
+    const Eigen::Vector3d hi = prev.cwiseMax(centre + spread).array() + 2.0 * o.min_clearance;
+    crop_points(points, lo, hi, local);
     Eigen::Vector3d best_end = centre;
     double best = -1.0;
     for (int i = -nl; i <= nl; ++i) {

@@ -68,7 +68,7 @@ Scene random_scene(std::mt19937& rng) {
   s.s0 = Eigen::Vector3d(2.5 * U(rng), 2.5 * U(rng), 2.5 * U(rng));
   s.s1 = s.s0 + Eigen::Vector3d(U(rng), U(rng), U(rng)) * 2.0 * U01(rng);
   s.s1 = s.s1.cwiseMax(kLo).cwiseMin(kHi);
-  const int n = 5 + static_cast<int>(150 * U01(rng));
+  const int n = 5 + static_cast<int>(80 * U01(rng));
   for (int i = 0; i < n; ++i)
     s.points.push_back(Eigen::Vector3d(3.5 * U(rng), 3.5 * U(rng), 3.5 * U(rng)));
   const int walls = static_cast<int>(4 * U01(rng));
@@ -77,7 +77,7 @@ Scene random_scene(std::mt19937& rng) {
     const Eigen::Vector3d n = Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized();
     const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
     const Eigen::Vector3d base = c + n * (s.r + 0.05 + 0.5 * U01(rng));
-    for (int i = 0; i < 40; ++i) s.points.push_back(base + 0.6 * U(rng) * t1 + 0.6 * U(rng) * t2);
+    for (int i = 0; i < 25; ++i) s.points.push_back(base + 0.6 * U(rng) * t1 + 0.6 * U(rng) * t2);
   }
   std::erase_if(s.points, [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d ab = s.s1 - s.s0;

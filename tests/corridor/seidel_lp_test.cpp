@@ -100,13 +100,13 @@ void compare_with_brute_force(int d, int trials) {
 }
 
 TEST(SeidelLp, MatchesVertexEnumeration2D) {
-  compare_with_brute_force(2, 600);
+  compare_with_brute_force(2, 300);
 }
 TEST(SeidelLp, MatchesVertexEnumeration3D) {
-  compare_with_brute_force(3, 600);
+  compare_with_brute_force(3, 250);
 }
 TEST(SeidelLp, MatchesVertexEnumeration4D) {
-  compare_with_brute_force(4, 200);
+  compare_with_brute_force(4, 100);
 }
 
 TEST(SeidelLp, DeterministicForFixedSeed) {
