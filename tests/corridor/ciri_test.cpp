@@ -174,3 +174,29 @@ TEST(Ciri, EmptyPointSetGivesTheBox) {
 
 }  // namespace
 }  // namespace loong::corridor
+
+namespace loong::corridor {
+namespace {
+
+TEST(Ciri, PointSeedIsCertified) {
+  // A degenerate seed (a == b) inflates from a small sphere.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> U(-3.0, 3.0);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d p(U(rng), U(rng), U(rng));
+    if (p.norm() > 0.5) pts.push_back(p);
+  }
+  CorridorBuilder builder;
+  Corridor c;
+  CorridorOptions opt;
+  opt.robot_radius = 0.25;
+  const Eigen::Vector3d s(0, 0, 0);
+  ASSERT_EQ(builder.build(s, s, pts, kLo, kHi, opt, c), CorridorStatus::kOk);
+  EXPECT_TRUE(test::certified(c.full, s, s, pts, 0.25));
+  EXPECT_TRUE(test::certified(c.mpcc, s, s, pts, 0.25));
+  EXPECT_GT(c.ellipsoid.volume(), 4.0 / 3.0 * M_PI * 0.25 * 0.25 * 0.25);  // beats the free ball
+}
+
+}  // namespace
+}  // namespace loong::corridor
