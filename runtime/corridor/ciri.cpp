@@ -170,14 +170,19 @@ CorridorStatus CorridorBuilder::build(const Eigen::Vector3d& seed_a, const Eigen
   owner_.assign(n, -1);
   relevant_.clear();
   bool bad_point = false, seed_hit = false;
+  const Eigen::Vector3d seed_dir = s1_ - s0_;
+  const double seed_len2 = seed_dir.squaredNorm();
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector3d& p = points[k];
     if (!p.allFinite()) {
       bad_point = true;
       break;
     }
-    const double dist = (p - closest_on_segment(s0_, s1_, p)).norm();
-    if (dist < r || dist == 0.0) seed_hit = true;
+    // Squared distance to the seed segment, inlined: this pass touches every input point.
+    const Eigen::Vector3d rel = p - s0_;
+    const double t = seed_len2 > 0.0 ? std::clamp(rel.dot(seed_dir) / seed_len2, 0.0, 1.0) : 0.0;
+    const double dist2 = (rel - t * seed_dir).squaredNorm();
+    if (dist2 < r * r || dist2 == 0.0) seed_hit = true;
     int box_face = 0;
     double box_excess = -1e300;
     for (int a = 0; a < 3; ++a) {
