@@ -1,5 +1,6 @@
 #include "trajectory/arc_length_table.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -35,7 +36,8 @@ double ArcLengthTable::segment_length(int seg, double tau0, double tau1) const {
   const double half = 0.5 * (tau1 - tau0), mid = 0.5 * (tau1 + tau0);
   double sum = 0.0;
   for (int k = 0; k < 5; ++k) {
-    sum += kGaussWeights[k] * curve_->segment_derivative(seg, mid + half * kGaussNodes[k], 1).norm();
+    sum +=
+        kGaussWeights[k] * curve_->segment_derivative(seg, mid + half * kGaussNodes[k], 1).norm();
   }
   return half * sum;
 }
@@ -129,7 +131,9 @@ void ArcLengthTable::tangent_and_curvature(double t, Eigen::Vector3d* tangent,
     return;
   }
   // At rest the path's tangent is the limit of v/|v|, the direction of the first non-zero
-  // derivative; curvature is taken just beside the rest point, where it is well defined.
+  // derivative. The curvature of a generic curve diverges at a rest point (|v x a| ~ t^4 while
+  // |v|^3 ~ t^6), and right next to it round-off in v dominates; we report the curvature a small
+  // arc length (1e-4 of the path) away, where it is well defined and what a controller can use.
   for (int order = 2; order <= 5; ++order) {
     const Eigen::Vector3d d = curve_->derivative(t, order);
     if (d.norm() > kRestSpeed) {
@@ -137,13 +141,16 @@ void ArcLengthTable::tangent_and_curvature(double t, Eigen::Vector3d* tangent,
       break;
     }
   }
-  const double total = curve_->total_duration();
-  const double h = 1e-4 * total;
-  const double t_side = (t + h <= total) ? t + h : t - h;
+  *curvature = 0.0;
+  double s_here = 0.0, t_side = t;
+  if (length_at(t, &s_here) != Status::kOk) return;
+  const double total = total_length(), ds = 1e-4 * total;
+  const double s_side = (s_here + ds <= total) ? s_here + ds : s_here - ds;
+  if (time_at(s_side, &t_side) != Status::kOk) return;
   const Eigen::Vector3d v2 = curve_->derivative(t_side, 1);
   const Eigen::Vector3d a2 = curve_->derivative(t_side, 2);
   const double sp2 = v2.norm();
-  *curvature = sp2 > kRestSpeed ? v2.cross(a2).norm() / (sp2 * sp2 * sp2) : 0.0;
+  if (sp2 > kRestSpeed) *curvature = v2.cross(a2).norm() / (sp2 * sp2 * sp2);
 }
 
 Status ArcLengthTable::sample(double theta, PathSample* out) const {

@@ -19,7 +19,7 @@ struct PathSample {
   double time = 0.0;   // curve time at that arc length
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d tangent = Eigen::Vector3d::UnitX();  // unit length
-  double curvature = 0.0;                               // |p' x p''| / |p'|^3 [1/m]
+  double curvature = 0.0;                              // |p' x p''| / |p'|^3 [1/m]
 };
 
 class ArcLengthTable {

@@ -11,9 +11,9 @@ namespace loong::trajectory {
 BandedLU::BandedLU(int max_n, int kl, int ku)
     : max_n_(max_n), kl_(kl), ku_(ku), width_(2 * kl + ku + 1) {
   if (max_n < 1 || kl < 0 || ku < 0) {
-    throw std::invalid_argument("BandedLU: need max_n >= 1 and kl, ku >= 0 (got max_n=" +
-                                std::to_string(max_n) + ", kl=" + std::to_string(kl) +
-                                ", ku=" + std::to_string(ku) + ")");
+    throw std::invalid_argument(
+        "BandedLU: need max_n >= 1 and kl, ku >= 0 (got max_n=" + std::to_string(max_n) +
+        ", kl=" + std::to_string(kl) + ", ku=" + std::to_string(ku) + ")");
   }
   band_.assign(static_cast<size_t>(max_n) * width_, 0.0);
   pivot_.assign(max_n, 0);

@@ -12,8 +12,8 @@ namespace {
 constexpr double kDegenerateNorm = 1e-9;
 
 // u = w / |w| and its time derivative u' = (w' - u (u . w')) / |w|.
-bool normalise_with_rate(const Eigen::Vector3d& w, const Eigen::Vector3d& w_dot,
-                         Eigen::Vector3d* u, Eigen::Vector3d* u_dot) {
+bool normalise_with_rate(const Eigen::Vector3d& w, const Eigen::Vector3d& w_dot, Eigen::Vector3d* u,
+                         Eigen::Vector3d* u_dot) {
   const double n = w.norm();
   if (!(n > kDegenerateNorm)) return false;
   *u = w / n;

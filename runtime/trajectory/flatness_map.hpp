@@ -37,7 +37,7 @@ struct FlatState {
   double thrust_rate = 0.0;  // dc/dt [m/s^3]
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // body to world, columns x_B y_B z_B
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // Hamilton, w >= 0
-  Eigen::Vector3d body_rates = Eigen::Vector3d::Zero();  // w in the body frame [rad/s]
+  Eigen::Vector3d body_rates = Eigen::Vector3d::Zero();          // w in the body frame [rad/s]
 };
 
 class FlatnessMap {

@@ -148,9 +148,8 @@ Status MinTimeAllocator::optimize(const WaypointProblem& problem,
   const int m = problem.num_segments();
   if (m < 1) return Status::kNoSegments;
   if (initial_durations.size() != m) return Status::kOutOfRange;
-  if (!problem.waypoints.allFinite() || !initial_durations.allFinite() ||
-      !problem.v0.allFinite() || !problem.a0.allFinite() || !problem.vf.allFinite() ||
-      !problem.af.allFinite()) {
+  if (!problem.waypoints.allFinite() || !initial_durations.allFinite() || !problem.v0.allFinite() ||
+      !problem.a0.allFinite() || !problem.vf.allFinite() || !problem.af.allFinite()) {
     return Status::kNonFiniteInput;
   }
   if ((initial_durations.array() <= 0.0).any()) return Status::kNonPositiveDuration;
@@ -174,7 +173,7 @@ Status MinTimeAllocator::optimize(const WaypointProblem& problem,
   if (app->Initialize() != Ipopt::Solve_Succeeded) return Status::kOptimizerFailed;
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   result->ipopt_status = static_cast<int>(status);
-  result->iterations = app->Statistics() ? app->Statistics()->IterationCount() : 0;
+  result->iterations = IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   if ((status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) ||
       !nlp->has_solution()) {
     return Status::kOptimizerFailed;

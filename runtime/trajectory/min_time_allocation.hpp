@@ -21,21 +21,21 @@ namespace loong::trajectory {
 
 struct MinTimeOptions {
   int max_iterations = 300;
-  double tolerance = 1e-7;       // Ipopt tol and constr_viol_tol (normalised constraints)
-  double min_duration = 1e-2;    // bounds on each T_i [s]
+  double tolerance = 1e-7;     // Ipopt tol and constr_viol_tol (normalised constraints)
+  double min_duration = 1e-2;  // bounds on each T_i [s]
   double max_duration = 1e3;
-  int print_level = 0;           // Ipopt print_level
+  int print_level = 0;  // Ipopt print_level
 };
 
 struct MinTimeResult {
-  Eigen::VectorXd durations;        // optimised and certified feasible
+  Eigen::VectorXd durations;  // optimised and certified feasible
   double total_duration = 0.0;
-  double initial_total = 0.0;       // feasible scaling of the initial guess (the baseline)
-  double ipopt_total = 0.0;         // Ipopt's own optimum before the feasibility clean-up
-  double ipopt_violation = 0.0;     // max normalised violation at Ipopt's point
-  double max_violation = 0.0;       // at the returned durations (<= 0)
+  double initial_total = 0.0;    // feasible scaling of the initial guess (the baseline)
+  double ipopt_total = 0.0;      // Ipopt's own optimum before the feasibility clean-up
+  double ipopt_violation = 0.0;  // max normalised violation at Ipopt's point
+  double max_violation = 0.0;    // at the returned durations (<= 0)
   int iterations = 0;
-  int ipopt_status = 0;             // Ipopt::ApplicationReturnStatus
+  int ipopt_status = 0;  // Ipopt::ApplicationReturnStatus
 };
 
 class MinTimeAllocator {

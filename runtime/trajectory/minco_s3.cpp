@@ -70,9 +70,9 @@ void MincoS3::fill_matrix(const Eigen::Ref<const Eigen::VectorXd>& durations) {
 }
 
 Status MincoS3::solve(const Eigen::Ref<const Eigen::Matrix3Xd>& waypoints,
-                      const Eigen::Ref<const Eigen::VectorXd>& durations,
-                      const Eigen::Vector3d& v0, const Eigen::Vector3d& a0,
-                      const Eigen::Vector3d& vf, const Eigen::Vector3d& af) {
+                      const Eigen::Ref<const Eigen::VectorXd>& durations, const Eigen::Vector3d& v0,
+                      const Eigen::Vector3d& a0, const Eigen::Vector3d& vf,
+                      const Eigen::Vector3d& af) {
   const int m = static_cast<int>(durations.size());
   if (m < 1) return Status::kNoSegments;
   if (m > max_segments_) return Status::kTooManySegments;

@@ -47,7 +47,7 @@ class MincoS3 {
 
   int max_segments_;
   BandedLU lu_;
-  Eigen::MatrixXd rhs_;  // 6 M_max x 3, becomes the coefficients after the solve
+  Eigen::MatrixXd rhs_;      // 6 M_max x 3, becomes the coefficients after the solve
   Eigen::MatrixXd adjoint_;  // 6 M_max x 3 scratch for the energy gradient
   PiecewiseQuintic traj_;
 };

@@ -2,7 +2,9 @@
 // rates from the flatness map at K+1 evenly spaced local times (tau = k T_i / K, k = 0..K) of
 // every segment. Sampling at fixed fractions of each segment keeps the sample set a smooth
 // function of the durations, which the min-time optimiser differentiates. This is the constraint
-// set of the time allocation; between samples the limits are not enforced.
+// set of the time allocation; between samples the limits are not enforced (with 16 samples per
+// segment the overshoot between them was ~1 % on the test flights, 20 % with 8: body-rate peaks
+// near the junctions are narrow).
 #pragma once
 
 #include <Eigen/Core>
@@ -23,7 +25,7 @@ class SampledLimits {
  public:
   // Throws std::invalid_argument on non-finite or inconsistent limits or K < 1.
   SampledLimits(const DynamicLimits& limits, const FlatnessMap& flatness,
-                int samples_per_segment = 10, double yaw = 0.0);
+                int samples_per_segment = 16, double yaw = 0.0);
 
   int samples_per_segment() const { return samples_; }
   // Four values per sample: c / c_max and w_k / w_max_k (k = x, y, z).
