@@ -1,0 +1,3 @@
+add_executable(trajectory_bench trajectory_bench.cpp)
+target_link_libraries(trajectory_bench PRIVATE loong_trajectory benchmark::benchmark)
+loong_warnings(trajectory_bench)
