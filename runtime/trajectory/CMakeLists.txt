@@ -1,5 +1,5 @@
 # Planning front end, part 3: minimum-jerk MINCO, flatness map, arc-length reference and time
-# allocation (heuristic and the Ipopt min-time reference).
+# allocation (heuristic, the Ipopt min-time reference, and the MLP that learns from it).
 add_library(loong_trajectory
   status.cpp
   piecewise_quintic.cpp
@@ -11,6 +11,7 @@ add_library(loong_trajectory
   sampled_limits.cpp
   feasible_time_scaling.cpp
   min_time_allocation.cpp
+  time_allocation_mlp.cpp
 )
 target_include_directories(loong_trajectory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(loong_trajectory PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

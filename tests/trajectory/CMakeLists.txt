@@ -5,5 +5,6 @@ loong_add_test(trajectory_tests
     flatness_map_test.cpp
     arc_length_table_test.cpp
     time_allocation_test.cpp
+    time_allocation_mlp_test.cpp
   LIBS loong_trajectory
   LABELS trajectory)

@@ -1,0 +1,232 @@
+#include "trajectory/time_allocation_mlp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace loong::trajectory {
+
+namespace {
+
+// Durations are exp(output); clamping the log keeps a badly trained or out-of-distribution
+// network from returning 0 or Inf (between ~2 ms and ~22000 s).
+constexpr double kMaxLogDuration = 10.0;
+constexpr double kMinLogDuration = -6.0;
+
+// Copies a matrix block to/from the flat parameter vector at *offset and advances it.
+template <typename M>
+void pack(const M& m, Eigen::VectorXd* flat, Eigen::Index* offset) {
+  flat->segment(*offset, m.size()) = Eigen::Map<const Eigen::VectorXd>(m.data(), m.size());
+  *offset += m.size();
+}
+template <typename M>
+void unpack(const Eigen::VectorXd& flat, M* m, Eigen::Index* offset) {
+  Eigen::Map<Eigen::VectorXd>(m->data(), m->size()) = flat.segment(*offset, m->size());
+  *offset += m->size();
+}
+
+}  // namespace
+
+TimeAllocationMlp::TimeAllocationMlp(int max_segments, int hidden, std::uint32_t seed)
+    : max_segments_(max_segments), hidden_(hidden), shuffle_seed_(seed) {
+  if (max_segments < 1 || hidden < 1) {
+    throw std::invalid_argument("TimeAllocationMlp: max_segments and hidden must be >= 1 (got " +
+                                std::to_string(max_segments) + ", " + std::to_string(hidden) + ")");
+  }
+  const int n_in = num_inputs();
+  std::mt19937 rng(seed);
+  auto he = [&](int rows, int cols) {
+    std::normal_distribution<double> n(0.0, std::sqrt(2.0 / cols));
+    Eigen::MatrixXd w(rows, cols);
+    for (Eigen::Index i = 0; i < w.size(); ++i) w.data()[i] = n(rng);
+    return w;
+  };
+  w1_ = he(hidden, n_in);
+  w2_ = he(hidden, hidden);
+  w3_ = he(max_segments, hidden) * 0.1;  // small initial outputs: start near T = 1 s
+  b1_.setZero(hidden);
+  b2_.setZero(hidden);
+  b3_.setZero(max_segments);
+  mean_.setZero(n_in);
+  inv_std_.setOnes(n_in);
+  xn_.setZero(n_in);
+  h1_.setZero(hidden);
+  h2_.setZero(hidden);
+  out_.setZero(max_segments);
+  adam_m_.setZero(num_parameters());
+  adam_v_.setZero(num_parameters());
+}
+
+int TimeAllocationMlp::num_parameters() const {
+  const int n_in = num_inputs();
+  return hidden_ * n_in + hidden_ + hidden_ * hidden_ + hidden_ + max_segments_ * hidden_ +
+         max_segments_;
+}
+
+Status TimeAllocationMlp::features(const Eigen::Vector3d& v, const Eigen::Vector3d& a,
+                                   const Eigen::Ref<const Eigen::Matrix3Xd>& rel_waypoints,
+                                   Eigen::Ref<Eigen::VectorXd> x) const {
+  const int k = static_cast<int>(rel_waypoints.cols());
+  if (k < 1) return Status::kNoSegments;
+  if (k > max_segments_) return Status::kTooManySegments;
+  if (x.size() != num_inputs()) return Status::kOutOfRange;
+  if (!v.allFinite() || !a.allFinite() || !rel_waypoints.allFinite()) {
+    return Status::kNonFiniteInput;
+  }
+  x.setZero();
+  x.segment<3>(0) = v;
+  x.segment<3>(3) = a;
+  for (int i = 0; i < k; ++i) x.segment<3>(6 + 3 * i) = rel_waypoints.col(i);
+  return Status::kOk;
+}
+
+void TimeAllocationMlp::fit_normalisation(const Eigen::Ref<const Eigen::MatrixXd>& inputs) {
+  if (inputs.rows() != num_inputs() || inputs.cols() < 2) {
+    throw std::invalid_argument(
+        "TimeAllocationMlp::fit_normalisation: need num_inputs x N, N >= 2");
+  }
+  mean_ = inputs.rowwise().mean();
+  const Eigen::VectorXd var =
+      (inputs.colwise() - mean_).array().square().rowwise().sum() / (inputs.cols() - 1.0);
+  // Constant features (e.g. always-padded slots) keep unit scale instead of dividing by zero.
+  for (int i = 0; i < num_inputs(); ++i)
+    inv_std_[i] = var[i] > 1e-12 ? 1.0 / std::sqrt(var[i]) : 1.0;
+}
+
+Status TimeAllocationMlp::predict(const Eigen::Ref<const Eigen::VectorXd>& x, int num_segments,
+                                  Eigen::Ref<Eigen::VectorXd> durations) {
+  if (x.size() != num_inputs()) return Status::kOutOfRange;
+  if (num_segments < 1) return Status::kNoSegments;
+  if (num_segments > max_segments_) return Status::kTooManySegments;
+  if (durations.size() != num_segments) return Status::kOutOfRange;
+  if (!x.allFinite()) return Status::kNonFiniteInput;
+  xn_ = (x - mean_).cwiseProduct(inv_std_);
+  h1_.noalias() = w1_ * xn_;
+  h1_ = (h1_ + b1_).cwiseMax(0.0);
+  h2_.noalias() = w2_ * h1_;
+  h2_ = (h2_ + b2_).cwiseMax(0.0);
+  out_.noalias() = w3_ * h2_;
+  out_ += b3_;
+  for (int i = 0; i < num_segments; ++i) {
+    durations[i] = std::exp(std::clamp(out_[i], kMinLogDuration, kMaxLogDuration));
+  }
+  return Status::kOk;
+}
+
+double TimeAllocationMlp::loss(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                               const Eigen::Ref<const Eigen::MatrixXd>& log_targets,
+                               const Eigen::Ref<const Eigen::MatrixXd>& mask,
+                               Eigen::VectorXd* gradient) {
+  if (inputs.rows() != num_inputs() || log_targets.rows() != max_segments_ ||
+      mask.rows() != max_segments_ || log_targets.cols() != inputs.cols() ||
+      mask.cols() != inputs.cols()) {
+    throw std::invalid_argument(
+        "TimeAllocationMlp::loss: inputs must be num_inputs x B, targets "
+        "and mask M x B");
+  }
+  const double count = std::max(1.0, mask.sum());
+  const Eigen::MatrixXd xn = (inputs.colwise() - mean_).array().colwise() * inv_std_.array();
+  const Eigen::MatrixXd z1 = (w1_ * xn).colwise() + b1_;
+  const Eigen::MatrixXd h1 = z1.cwiseMax(0.0);
+  const Eigen::MatrixXd z2 = (w2_ * h1).colwise() + b2_;
+  const Eigen::MatrixXd h2 = z2.cwiseMax(0.0);
+  const Eigen::MatrixXd y = (w3_ * h2).colwise() + b3_;
+  const Eigen::MatrixXd err = (y - log_targets).cwiseProduct(mask);
+  const double value = err.squaredNorm() / count;
+  if (gradient == nullptr) return value;
+
+  const Eigen::MatrixXd dy = 2.0 * err / count;
+  const Eigen::MatrixXd dw3 = dy * h2.transpose();
+  const Eigen::VectorXd db3 = dy.rowwise().sum();
+  const Eigen::MatrixXd dz2 =
+      (w3_.transpose() * dy).cwiseProduct((z2.array() > 0.0).cast<double>().matrix());
+  const Eigen::MatrixXd dw2 = dz2 * h1.transpose();
+  const Eigen::VectorXd db2 = dz2.rowwise().sum();
+  const Eigen::MatrixXd dz1 =
+      (w2_.transpose() * dz2).cwiseProduct((z1.array() > 0.0).cast<double>().matrix());
+  const Eigen::MatrixXd dw1 = dz1 * xn.transpose();
+  const Eigen::VectorXd db1 = dz1.rowwise().sum();
+  gradient->resize(num_parameters());
+  Eigen::Index off = 0;
+  pack(dw1, gradient, &off);
+  pack(db1, gradient, &off);
+  pack(dw2, gradient, &off);
+  pack(db2, gradient, &off);
+  pack(dw3, gradient, &off);
+  pack(db3, gradient, &off);
+  return value;
+}
+
+Eigen::VectorXd TimeAllocationMlp::parameters() const {
+  Eigen::VectorXd theta(num_parameters());
+  Eigen::Index off = 0;
+  pack(w1_, &theta, &off);
+  pack(b1_, &theta, &off);
+  pack(w2_, &theta, &off);
+  pack(b2_, &theta, &off);
+  pack(w3_, &theta, &off);
+  pack(b3_, &theta, &off);
+  return theta;
+}
+
+void TimeAllocationMlp::set_parameters(const Eigen::Ref<const Eigen::VectorXd>& theta) {
+  if (theta.size() != num_parameters() || !theta.allFinite()) {
+    throw std::invalid_argument("TimeAllocationMlp::set_parameters: need " +
+                                std::to_string(num_parameters()) + " finite values");
+  }
+  const Eigen::VectorXd flat = theta;
+  Eigen::Index off = 0;
+  unpack(flat, &w1_, &off);
+  unpack(flat, &b1_, &off);
+  unpack(flat, &w2_, &off);
+  unpack(flat, &b2_, &off);
+  unpack(flat, &w3_, &off);
+  unpack(flat, &b3_, &off);
+}
+
+double TimeAllocationMlp::train_epoch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                                      const Eigen::Ref<const Eigen::MatrixXd>& log_targets,
+                                      const Eigen::Ref<const Eigen::MatrixXd>& mask,
+                                      const AdamOptions& options) {
+  const Eigen::Index n = inputs.cols();
+  if (n < 1 || options.batch_size < 1 || !(options.learning_rate > 0.0)) {
+    throw std::invalid_argument(
+        "TimeAllocationMlp::train_epoch: need samples, batch_size >= 1 "
+        "and learning_rate > 0");
+  }
+  std::vector<Eigen::Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937 rng(shuffle_seed_++);
+  std::shuffle(order.begin(), order.end(), rng);
+
+  double total = 0.0;
+  int batches = 0;
+  Eigen::VectorXd grad;
+  for (Eigen::Index start = 0; start < n; start += options.batch_size) {
+    const Eigen::Index b = std::min<Eigen::Index>(options.batch_size, n - start);
+    Eigen::MatrixXd xb(inputs.rows(), b), yb(log_targets.rows(), b), mb(mask.rows(), b);
+    for (Eigen::Index k = 0; k < b; ++k) {
+      xb.col(k) = inputs.col(order[start + k]);
+      yb.col(k) = log_targets.col(order[start + k]);
+      mb.col(k) = mask.col(order[start + k]);
+    }
+    total += loss(xb, yb, mb, &grad);
+    ++batches;
+    // Adam (Kingma & Ba 2015) with bias-corrected moments.
+    ++adam_step_;
+    adam_m_ = options.beta1 * adam_m_ + (1.0 - options.beta1) * grad;
+    adam_v_ = options.beta2 * adam_v_ + (1.0 - options.beta2) * grad.cwiseAbs2();
+    const double c1 = 1.0 - std::pow(options.beta1, static_cast<double>(adam_step_));
+    const double c2 = 1.0 - std::pow(options.beta2, static_cast<double>(adam_step_));
+    const Eigen::VectorXd step = options.learning_rate * (adam_m_ / c1).array() /
+                                 ((adam_v_ / c2).array().sqrt() + options.epsilon);
+    set_parameters(parameters() - step);
+  }
+  return total / batches;
+}
+
+}  // namespace loong::trajectory

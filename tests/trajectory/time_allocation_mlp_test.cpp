@@ -1,0 +1,141 @@
+// The time-allocation MLP: backpropagation against central finite differences of the loss,
+// masking of padded segments, predict() consistent with the training forward pass, Adam
+// training that learns a known allocation (the trapezoid heuristic, an analytic target) on held-out
+// data, and status codes on bad input.
+#include "trajectory/time_allocation_mlp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "trajectory/heuristic_time_allocation.hpp"
+
+namespace loong::trajectory {
+namespace {
+
+TEST(TimeAllocationMlp, BackpropMatchesFiniteDifferences) {
+  TimeAllocationMlp net(2, 6, 11);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const int b = 5;
+  Eigen::MatrixXd x(net.num_inputs(), b), y(2, b), mask = Eigen::MatrixXd::Ones(2, b);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = n(rng);
+  for (Eigen::Index i = 0; i < y.size(); ++i) y.data()[i] = n(rng);
+  mask(1, 3) = 0.0;
+  net.fit_normalisation(x);
+  Eigen::VectorXd grad;
+  net.loss(x, y, mask, &grad);
+  const Eigen::VectorXd theta = net.parameters();
+  ASSERT_EQ(grad.size(), theta.size());
+  const double h = 1e-6;
+  for (Eigen::Index k = 0; k < theta.size(); ++k) {
+    Eigen::VectorXd t = theta;
+    t[k] += h;
+    net.set_parameters(t);
+    const double lp = net.loss(x, y, mask);
+    t[k] -= 2 * h;
+    net.set_parameters(t);
+    const double lm = net.loss(x, y, mask);
+    EXPECT_NEAR(grad[k], (lp - lm) / (2 * h), 1e-6 * (1.0 + std::abs(grad[k]))) << "param " << k;
+  }
+  net.set_parameters(theta);
+  // Masked entries do not influence the loss.
+  Eigen::MatrixXd y2 = y;
+  y2(1, 3) += 100.0;
+  EXPECT_DOUBLE_EQ(net.loss(x, y, mask), net.loss(x, y2, mask));
+}
+
+TEST(TimeAllocationMlp, PredictIsTheTrainedForwardPass) {
+  TimeAllocationMlp net(4, 512, 3);  // the DESIGN.md size
+  Eigen::VectorXd x(net.num_inputs());
+  Eigen::Matrix3Xd rel(3, 3);
+  rel << 1, 2, 3, 0, 1, 0, 0, 0, 1;
+  ASSERT_EQ(net.features(Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), rel, x), Status::kOk);
+  EXPECT_EQ(x.tail(3), Eigen::Vector3d::Zero());  // padding of the 4th waypoint
+  Eigen::VectorXd d(3);
+  ASSERT_EQ(net.predict(x, 3, d), Status::kOk);
+  ASSERT_TRUE((d.array() > 0.0).all());
+  // The loss of the forward pass against log(predict) is zero on the predicted outputs.
+  Eigen::MatrixXd targets = Eigen::MatrixXd::Zero(4, 1), mask = Eigen::MatrixXd::Zero(4, 1);
+  targets.topRows(3) = d.array().log().matrix();
+  mask.topRows(3).setOnes();
+  EXPECT_NEAR(net.loss(x, targets, mask), 0.0, 1e-20);
+}
+
+// Random problems with 1..M waypoints ahead; targets: log trapezoid durations, mask padding.
+void make_dataset(int m, int n, unsigned seed, TimeAllocationMlp* net, Eigen::MatrixXd* x,
+                  Eigen::MatrixXd* y, Eigen::MatrixXd* mask) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> count(1, m);
+  x->resize(net->num_inputs(), n);
+  y->setZero(m, n);
+  mask->setZero(m, n);
+  for (int s = 0; s < n; ++s) {
+    const int k = count(rng);
+    Eigen::Matrix3Xd wp(3, k + 1);
+    wp.col(0).setZero();
+    for (int i = 1; i <= k; ++i) {
+      wp.col(i) = wp.col(i - 1) + Eigen::Vector3d(2.5 + 1.5 * u(rng), 2.0 * u(rng), 0.5 * u(rng));
+    }
+    Eigen::VectorXd d(k);
+    ASSERT_EQ(heuristic_durations(wp, {5.0, 8.0, 0.1}, d), Status::kOk);
+    Eigen::VectorXd feat(net->num_inputs());
+    ASSERT_EQ(
+        net->features(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), wp.rightCols(k), feat),
+        Status::kOk);
+    x->col(s) = feat;
+    y->col(s).head(k) = d.array().log().matrix();
+    mask->col(s).head(k).setOnes();
+  }
+}
+
+TEST(TimeAllocationMlp, AdamLearnsAKnownAllocation) {
+  const int m = 3;
+  TimeAllocationMlp net(m, 32, 9);
+  Eigen::MatrixXd x, y, mask, xt, yt, maskt;
+  make_dataset(m, 600, 1, &net, &x, &y, &mask);
+  make_dataset(m, 200, 2, &net, &xt, &yt, &maskt);
+  net.fit_normalisation(x);
+  const double before = net.loss(xt, yt, maskt);
+  AdamOptions opt;
+  opt.learning_rate = 3e-3;
+  opt.batch_size = 32;
+  for (int epoch = 0; epoch < 250; ++epoch) net.train_epoch(x, y, mask, opt);
+  const double after = net.loss(xt, yt, maskt);
+  // Baseline: the best constant predictor, i.e. the variance of the held-out log-durations.
+  const double mean = yt.cwiseProduct(maskt).sum() / maskt.sum();
+  const double variance =
+      (yt.array() - mean).matrix().cwiseProduct(maskt).squaredNorm() / maskt.sum();
+  std::printf("MLP held-out loss: initial %.5f, trained %.5f, constant predictor %.5f\n", before,
+              after, variance);
+  EXPECT_LT(after, 0.1 * before);
+  EXPECT_LT(after, 0.1 * variance);
+  // RMS error of log T below 0.05 means durations within ~5 % on held-out problems.
+  EXPECT_LT(std::sqrt(after), 0.05);
+}
+
+TEST(TimeAllocationMlp, RejectsBadInput) {
+  TimeAllocationMlp net(2, 8);
+  Eigen::VectorXd x(net.num_inputs()), d(2);
+  Eigen::Matrix3Xd rel = Eigen::Matrix3Xd::Ones(3, 3);
+  EXPECT_EQ(net.features(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), rel, x),
+            Status::kTooManySegments);
+  rel.resize(3, 2);
+  rel.setOnes();
+  rel(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(net.features(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), rel, x),
+            Status::kNonFiniteInput);
+  x.setZero();
+  EXPECT_EQ(net.predict(x, 3, d), Status::kTooManySegments);
+  EXPECT_EQ(net.predict(x, 1, d), Status::kOutOfRange);
+  x[0] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(net.predict(x, 2, d), Status::kNonFiniteInput);
+  EXPECT_THROW(TimeAllocationMlp(0, 8), std::invalid_argument);
+  EXPECT_THROW(net.set_parameters(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace loong::trajectory
