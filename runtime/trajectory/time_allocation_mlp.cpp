@@ -84,6 +84,29 @@ Status TimeAllocationMlp::features(const Eigen::Vector3d& v, const Eigen::Vector
   return Status::kOk;
 }
 
+Status TimeAllocationMlp::training_sample(const WaypointProblem& problem,
+                                          const Eigen::Ref<const Eigen::VectorXd>& durations,
+                                          Eigen::Ref<Eigen::VectorXd> x,
+                                          Eigen::Ref<Eigen::VectorXd> log_target,
+                                          Eigen::Ref<Eigen::VectorXd> mask) const {
+  const int k = problem.num_segments();
+  if (k < 1) return Status::kNoSegments;
+  if (k > max_segments_) return Status::kTooManySegments;
+  if (durations.size() != k || log_target.size() != max_segments_ || mask.size() != max_segments_) {
+    return Status::kOutOfRange;
+  }
+  if (!durations.allFinite()) return Status::kNonFiniteInput;
+  if ((durations.array() <= 0.0).any()) return Status::kNonPositiveDuration;
+  const Eigen::Matrix3Xd rel = problem.waypoints.rightCols(k).colwise() - problem.waypoints.col(0);
+  const Status s = features(problem.v0, problem.a0, rel, x);
+  if (s != Status::kOk) return s;
+  log_target.setZero();
+  mask.setZero();
+  log_target.head(k) = durations.array().log().matrix();
+  mask.head(k).setOnes();
+  return Status::kOk;
+}
+
 void TimeAllocationMlp::fit_normalisation(const Eigen::Ref<const Eigen::MatrixXd>& inputs) {
   if (inputs.rows() != num_inputs() || inputs.cols() < 2) {
     throw std::invalid_argument(

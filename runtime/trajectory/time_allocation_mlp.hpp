@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "trajectory/status.hpp"
+#include "trajectory/waypoint_problem.hpp"
 
 namespace loong::trajectory {
 
@@ -40,6 +41,14 @@ class TimeAllocationMlp {
   Status features(const Eigen::Vector3d& v, const Eigen::Vector3d& a,
                   const Eigen::Ref<const Eigen::Matrix3Xd>& rel_waypoints,
                   Eigen::Ref<Eigen::VectorXd> x) const;
+
+  // One training column from a problem and its (e.g. Ipopt min-time) durations: features at the
+  // start state (v0, a0, waypoints relative to the start position), targets log T_i, mask 1 on
+  // the problem's segments and 0 on the padding. x: num_inputs, log_target and mask: M.
+  Status training_sample(const WaypointProblem& problem,
+                         const Eigen::Ref<const Eigen::VectorXd>& durations,
+                         Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> log_target,
+                         Eigen::Ref<Eigen::VectorXd> mask) const;
 
   // Per-feature standardisation from a training input matrix (num_inputs x N).
   void fit_normalisation(const Eigen::Ref<const Eigen::MatrixXd>& inputs);

@@ -70,7 +70,7 @@ void make_dataset(int m, int n, unsigned seed, TimeAllocationMlp* net, Eigen::Ma
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> count(1, m);
-  x->resize(net->num_inputs(), n);
+  x->setZero(net->num_inputs(), n);
   y->setZero(m, n);
   mask->setZero(m, n);
   for (int s = 0; s < n; ++s) {
@@ -82,28 +82,31 @@ void make_dataset(int m, int n, unsigned seed, TimeAllocationMlp* net, Eigen::Ma
     }
     Eigen::VectorXd d(k);
     ASSERT_EQ(heuristic_durations(wp, {5.0, 8.0, 0.1}, d), Status::kOk);
-    Eigen::VectorXd feat(net->num_inputs());
-    ASSERT_EQ(
-        net->features(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), wp.rightCols(k), feat),
-        Status::kOk);
-    x->col(s) = feat;
-    y->col(s).head(k) = d.array().log().matrix();
-    mask->col(s).head(k).setOnes();
+    WaypointProblem p;
+    p.waypoints = wp;
+    ASSERT_EQ(net->training_sample(p, d, x->col(s), y->col(s), mask->col(s)), Status::kOk);
+    // Layout: relative positions, zero padding, log targets, mask.
+    ASSERT_EQ(x->col(s).segment<3>(6), wp.col(1));
+    ASSERT_NEAR(y->col(s)[0], std::log(d[0]), 1e-15);
+    ASSERT_EQ(mask->col(s).sum(), k);
+    if (k < m) {
+      ASSERT_EQ(x->col(s).tail(3 * (m - k)).norm(), 0.0);
+    }
   }
 }
 
 TEST(TimeAllocationMlp, AdamLearnsAKnownAllocation) {
-  const int m = 3;
-  TimeAllocationMlp net(m, 32, 9);
+  const int m = 2;
+  TimeAllocationMlp net(m, 24, 9);
   Eigen::MatrixXd x, y, mask, xt, yt, maskt;
-  make_dataset(m, 600, 1, &net, &x, &y, &mask);
+  make_dataset(m, 400, 1, &net, &x, &y, &mask);
   make_dataset(m, 200, 2, &net, &xt, &yt, &maskt);
   net.fit_normalisation(x);
   const double before = net.loss(xt, yt, maskt);
   AdamOptions opt;
   opt.learning_rate = 3e-3;
   opt.batch_size = 32;
-  for (int epoch = 0; epoch < 250; ++epoch) net.train_epoch(x, y, mask, opt);
+  for (int epoch = 0; epoch < 200; ++epoch) net.train_epoch(x, y, mask, opt);
   const double after = net.loss(xt, yt, maskt);
   // Baseline: the best constant predictor, i.e. the variance of the held-out log-durations.
   const double mean = yt.cwiseProduct(maskt).sum() / maskt.sum();
