@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "trajectory/feasible_time_scaling.hpp"
 #include "trajectory/heuristic_time_allocation.hpp"
@@ -131,6 +132,29 @@ TEST(MinTimeAllocation, FeasibleAndNoSlowerThanScaledHeuristic) {
   RecordProperty("scaled_heuristic_total", std::to_string(base.total_duration));
   std::printf("min-time %.4f s vs scaled heuristic %.4f s (%d Ipopt iterations), dense viol %.4f\n",
               r.total_duration, base.total_duration, r.iterations, dense);
+}
+
+TEST(MinTimeAllocation, RandomProblemsBeatOrMatchScaledHeuristic) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  SampledLimits limits(DynamicLimits{}, FlatnessMap());  // DESIGN.md defaults: 33 m/s^2, w_z 0.3
+  MinTimeAllocator allocator(limits);
+  for (int trial = 0; trial < 2; ++trial) {
+    WaypointProblem p;
+    p.waypoints.resize(3, 4);
+    p.waypoints.col(0).setZero();
+    for (int i = 1; i < 4; ++i) {
+      p.waypoints.col(i) = p.waypoints.col(i - 1) + Eigen::Vector3d(3 + u(rng), 2 * u(rng), u(rng));
+    }
+    Eigen::VectorXd d(3);
+    ASSERT_EQ(heuristic_durations(p.waypoints, {}, d), Status::kOk);
+    MinTimeResult r;
+    ASSERT_EQ(allocator.optimize(p, d, &r), Status::kOk) << "trial " << trial;
+    EXPECT_LE(r.total_duration, r.initial_total * (1.0 + 1e-9)) << "trial " << trial;
+    EXPECT_LE(r.max_violation, 0.0);
+    EXPECT_GT(r.max_violation, -1e-3);  // a limit is active at the minimum time
+    EXPECT_TRUE((r.durations.array() > 0.0).all());
+  }
 }
 
 TEST(MinTimeAllocation, RejectsBadInput) {
