@@ -59,37 +59,49 @@ Status BandedLU::factorize() {
   return Status::kOk;
 }
 
+// The solves run column by column on the contiguous column memory of b (plain scalar loops).
 void BandedLU::solve(Eigen::Ref<Eigen::MatrixXd> b) const {
   const int n = n_;
-  // Forward: interchange then eliminate, step by step, exactly as in the factorisation.
-  for (int k = 0; k < n; ++k) {
-    const int p = pivot_[k];
-    if (p != k) b.row(k).swap(b.row(p));
-    const int last_row = std::min(n - 1, k + kl_);
-    for (int i = k + 1; i <= last_row; ++i) b.row(i) -= at(i, k) * b.row(k);
-  }
-  // Backward with U (upper bandwidth kl + ku).
-  for (int k = n - 1; k >= 0; --k) {
-    const int last_col = std::min(n - 1, k + kl_ + ku_);
-    for (int j = k + 1; j <= last_col; ++j) b.row(k) -= at(k, j) * b.row(j);
-    b.row(k) /= at(k, k);
+  for (Eigen::Index c = 0; c < b.cols(); ++c) {
+    double* x = b.col(c).data();
+    // Forward: interchange then eliminate, step by step, exactly as in the factorisation.
+    for (int k = 0; k < n; ++k) {
+      const int p = pivot_[k];
+      if (p != k) std::swap(x[k], x[p]);
+      const int last_row = std::min(n - 1, k + kl_);
+      const double xk = x[k];
+      for (int i = k + 1; i <= last_row; ++i) x[i] -= at(i, k) * xk;
+    }
+    // Backward with U (upper bandwidth kl + ku).
+    for (int k = n - 1; k >= 0; --k) {
+      const int last_col = std::min(n - 1, k + kl_ + ku_);
+      double sum = x[k];
+      for (int j = k + 1; j <= last_col; ++j) sum -= at(k, j) * x[j];
+      x[k] = sum / at(k, k);
+    }
   }
 }
 
 void BandedLU::solve_transposed(Eigen::Ref<Eigen::MatrixXd> b) const {
   const int n = n_;
-  // A = (P_0 L_0 P_1 L_1 ...) U, so A^T x = b is U^T y = b followed by the L_k^T and P_k in
-  // reverse order.
-  for (int k = 0; k < n; ++k) {
-    const int first = std::max(0, k - kl_ - ku_);
-    for (int j = first; j < k; ++j) b.row(k) -= at(j, k) * b.row(j);
-    b.row(k) /= at(k, k);
-  }
-  for (int k = n - 1; k >= 0; --k) {
-    const int last_row = std::min(n - 1, k + kl_);
-    for (int i = k + 1; i <= last_row; ++i) b.row(k) -= at(i, k) * b.row(i);
-    const int p = pivot_[k];
-    if (p != k) b.row(k).swap(b.row(p));
+  for (Eigen::Index c = 0; c < b.cols(); ++c) {
+    double* x = b.col(c).data();
+    // A = (P_0 L_0 P_1 L_1 ...) U, so A^T x = b is U^T y = b followed by the L_k^T and P_k in
+    // reverse order.
+    for (int k = 0; k < n; ++k) {
+      const int first = std::max(0, k - kl_ - ku_);
+      double sum = x[k];
+      for (int j = first; j < k; ++j) sum -= at(j, k) * x[j];
+      x[k] = sum / at(k, k);
+    }
+    for (int k = n - 1; k >= 0; --k) {
+      const int last_row = std::min(n - 1, k + kl_);
+      double sum = x[k];
+      for (int i = k + 1; i <= last_row; ++i) sum -= at(i, k) * x[i];
+      x[k] = sum;
+      const int p = pivot_[k];
+      if (p != k) std::swap(x[k], x[p]);
+    }
   }
 }
 
