@@ -13,7 +13,7 @@
 
 #include "commands.hpp"
 #include "corridor/ciri.hpp"
-#include "corridor/detail_ascii_pcd.hpp"  // replaced by loong::sim::load_pcd at merge
+#include "sim/pcd.hpp"
 #include "corridor/point_crop.hpp"
 #include "corridor/segment_clearance.hpp"
 
@@ -52,7 +52,7 @@ int run_corridor(const CorridorArgs& args) {
   const Eigen::Vector3d from = parse_point(args.from, "--from");
   const Eigen::Vector3d to = parse_point(args.to, "--to");
   if (!(args.margin > 0.0)) throw std::runtime_error("--margin must be positive");
-  const std::vector<Eigen::Vector3d> cloud = corridor::detail::load_ascii_pcd(args.map);
+  const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(args.map);
 
   const Eigen::Vector3d lo = from.cwiseMin(to).array() - args.margin;
   const Eigen::Vector3d hi = from.cwiseMax(to).array() + args.margin;

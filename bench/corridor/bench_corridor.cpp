@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "corridor/ciri.hpp"
-#include "corridor/detail_ascii_pcd.hpp"  // replaced by loong::sim::load_pcd at merge
+#include "sim/pcd.hpp"
 #include "corridor/mission_seeds.hpp"
 #include "corridor/point_crop.hpp"
 
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   const int repeats = argc > 3 ? std::atoi(argv[3]) : 50;
   std::vector<Eigen::Vector3d> cloud;
   try {
-    cloud = detail::load_ascii_pcd(map);
+    cloud = loong::sim::load_pcd(map);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_corridor: %s\n", e.what());
     return 1;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "corridor/ciri.hpp"
-#include "corridor/detail_ascii_pcd.hpp"  // replaced by loong::sim::load_pcd at merge
+#include "sim/pcd.hpp"
 #include "corridor/mission_seeds.hpp"
 #include "corridor/overlap_waypoint.hpp"
 #include "corridor/point_crop.hpp"
@@ -22,7 +22,7 @@ const std::string kMap =
 
 TEST(SuperMap, MissionCorridorsAreCertified) {
   if (!std::filesystem::exists(kMap)) GTEST_SKIP() << "map not found: " << kMap;
-  const std::vector<Eigen::Vector3d> cloud = detail::load_ascii_pcd(kMap);
+  const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(kMap);
   ASSERT_GT(cloud.size(), 180000u);  // the file has 187015 rows, 110 of them NaN
 
   const double r = 0.2;
