@@ -79,7 +79,7 @@ void distance_queries(const char* name, const World& world, Eigen::Vector3d star
 
 int main(int argc, char** argv) {
   const std::string map =
-      argc > 1 ? argv[1] : "/work/shared/data/maps/super_random_map_24_6635.pcd";
+      argc > 1 ? std::string(argv[1]) : std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
   const Lidar mid360(LidarConfig{});
   LidarConfig uc;
   uc.pattern = LidarPattern::uniform360;

@@ -244,7 +244,7 @@ TEST(PcdErrors, BinaryCompressedIsUnsupported) {
 // The SUPER benchmark map (see ../shared/data/maps/README.md). The file holds 187,015 records of
 // which some are "nan nan nan" (a non-dense cloud); the loader must drop exactly those.
 TEST(PcdSuperMap, LoadsAllRecordsWithTheReadmeExtent) {
-  const std::string path = "/work/shared/data/maps/super_random_map_24_6635.pcd";
+  const std::string path = std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present: " << path;
   // Independent count of NaN records by plain line scanning.
   std::ifstream f(path);

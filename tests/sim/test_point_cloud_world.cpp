@@ -125,7 +125,7 @@ TEST(PointCloudWorld, DistanceEqualsBruteForce) {
 }
 
 TEST(PointCloudWorld, SuperMapQueriesEqualBruteForce) {
-  const std::string path = "/work/shared/data/maps/super_random_map_24_6635.pcd";
+  const std::string path = std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present";
   const PointCloudWorld w(loong::sim::load_pcd(path), 0.1);
   std::mt19937 rng(9);
