@@ -17,15 +17,30 @@ option(LOONG_BUILD_BENCH "Build the benchmarks" ON)
 
 include(LoongCompilerOptions)
 include(LoongDependencies)
+include(LoongAddSolver)
 
 enable_testing()
 
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(cli)
+add_subdirectory(examples)
 if(LOONG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(LOONG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# Package export: after `cmake --install`, find_package(loong) gives loong::loong and
+# loong_add_solver() to embedders.
+include(CMakePackageConfigHelpers)
+install(TARGETS loong EXPORT loongTargets RUNTIME DESTINATION bin)
+install(EXPORT loongTargets NAMESPACE loong:: DESTINATION lib/cmake/loong)
+configure_package_config_file(cmake/loongConfig.cmake.in ${PROJECT_BINARY_DIR}/loongConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/loong)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/loongConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/loongConfig.cmake ${PROJECT_BINARY_DIR}/loongConfigVersion.cmake
+              cmake/LoongAddSolver.cmake DESTINATION lib/cmake/loong)
+install(DIRECTORY generated/ DESTINATION share/loong/generated)
+install(DIRECTORY airframes/ DESTINATION share/loong/airframes)
