@@ -22,3 +22,15 @@ function(loong_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
                          $<$<COMPILE_LANGUAGE:CXX>:-Wno-missing-field-initializers>)
 endfunction()
+
+# Adds every direct subfolder of the current source folder that has a CMakeLists.txt, in
+# alphabetical order: a new module is a new folder, with no shared list to edit.
+function(loong_add_module_subdirectories)
+  file(GLOB _children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT _children)
+  foreach(_child IN LISTS _children)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_child}/CMakeLists.txt)
+      add_subdirectory(${_child})
+    endif()
+  endforeach()
+endfunction()
