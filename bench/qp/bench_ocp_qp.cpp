@@ -15,21 +15,26 @@
 #include <random>
 #include <vector>
 
+// BENCH_QP_SPARSE selects the instance compiled with the quadrotor A/B sparsity pattern.
 extern "C" {
+#ifdef BENCH_QP_SPARSE
+#include "cfg_bench_sparse.h"
+#else
 #include "cfg_bench_real.h"
+#endif
 #include "ocp_qp.h"
 }
 
 namespace {
 
-using Solver = bench_qp_solver;
+using Solver = LQP_FN(solver);
 
 // Random QP with the real structure: PD Gauss-Newton-like Hessians, near-identity dynamics,
 // boxes and corridor rows around a feasible trajectory so that a share of them is active.
 void fill_random(Solver& qp, std::mt19937& rng) {
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  bench_qp_data& d = qp.data;
+  LQP_FN(data)& d = qp.data;
   const int nx = LQP_NX, nu = LQP_NU, n = LQP_N;
   for (int i = 0; i < nx; ++i) d.x0[i] = n01(rng);
   for (int k = 0; k <= n; ++k) {
@@ -56,6 +61,18 @@ void fill_random(Solver& qp, std::mt19937& rng) {
       for (int j = 0; j < nu; ++j) d.B[k][i][j] = 0.5 * n01(rng);
       d.c[k][i] = 0.1 * n01(rng);
     }
+#ifdef BENCH_QP_SPARSE
+    // Only the declared nonzeros of A and B may be set (the solver rejects anything else).
+    static const int a_pat[][2] = LQP_A_PATTERN;
+    static const int b_pat[][2] = LQP_B_PATTERN;
+    double a_keep[LQP_NX][LQP_NX] = {}, b_keep[LQP_NX][LQP_NU] = {};
+    for (const auto& e : a_pat) a_keep[e[0]][e[1]] = d.A[k][e[0]][e[1]];
+    for (const auto& e : b_pat) b_keep[e[0]][e[1]] = d.B[k][e[0]][e[1]];
+    for (int i = 0; i < nx; ++i) {
+      for (int j = 0; j < nx; ++j) d.A[k][i][j] = a_keep[i][j];
+      for (int j = 0; j < nu; ++j) d.B[k][i][j] = b_keep[i][j];
+    }
+#endif
   }
   static const int idx[LQP_NBX] = LQP_IDXBX;
   double xf[LQP_N + 1][LQP_NX];
@@ -148,11 +165,11 @@ int main(int argc, char** argv) {
   for (double tol : tols) {
     std::vector<Sample> cold, warm;
     for (int trial = 0; trial < solves; ++trial) {
-      bench_qp_init(qp.get());
+      LQP_FN(init)(qp.get());
       qp->opts.tol_stat = qp->opts.tol_eq = qp->opts.tol_ineq = qp->opts.tol_comp = tol;
       fill_random(*qp, rng);
       double t0 = now_us();
-      int st = bench_qp_solve(qp.get());
+      int st = LQP_FN(solve)(qp.get());
       double t1 = now_us();
       failures += st != LQP_STATUS_SOLVED;
       cold.push_back({t1 - t0, qp->stats.iter});
@@ -162,7 +179,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < LQP_NU; ++i) qp->data.r[k][i] += 0.01 * n01(rng);
       qp->opts.warm_start = 1;
       t0 = now_us();
-      st = bench_qp_solve(qp.get());
+      st = LQP_FN(solve)(qp.get());
       t1 = now_us();
       failures += st != LQP_STATUS_SOLVED;
       warm.push_back({t1 - t0, qp->stats.iter});

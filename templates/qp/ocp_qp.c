@@ -55,6 +55,20 @@ typedef char LQP_FN(config_check_ng_cols)[(NGC >= 0 && NGC <= NX && NX >= 1 && N
 
 static const int lqp_idxbx[LQP_NBX_A] = LQP_IDXBX;
 
+/* Optional compile-time sparsity of A and B (see ocp_qp.h): the Riccati products then loop
+ * over the listed nonzeros of [B A] only. Without either macro the dense kernels are used. */
+#if defined(LQP_A_PATTERN) || defined(LQP_B_PATTERN)
+#define LQP_SPARSE_BA 1
+#endif
+#ifdef LQP_A_PATTERN
+static const int lqp_a_pattern[][2] = LQP_A_PATTERN;
+#define LQP_A_NNZ ((int)(sizeof(lqp_a_pattern) / sizeof(lqp_a_pattern[0])))
+#endif
+#ifdef LQP_B_PATTERN
+static const int lqp_b_pattern[][2] = LQP_B_PATTERN;
+#define LQP_B_NNZ ((int)(sizeof(lqp_b_pattern) / sizeof(lqp_b_pattern[0])))
+#endif
+
 static int lqp_finite(double v) {
   return v == v && v - v == 0.0;
 }
@@ -80,6 +94,78 @@ void LQP_FN(init)(LQP_FN(solver) * qp) {
   memset(qp, 0, sizeof(*qp));
   LQP_FN(default_options)(&qp->opts);
 }
+
+#ifdef LQP_SPARSE_BA
+/* With a declared pattern, an entry of A or B outside it would be silently dropped by the
+ * sparse products: reject it (and any pattern index out of range) instead. */
+static int lqp_check_pattern(const LQP_FN(data) * d) {
+  unsigned char on[LQP_NX][LQP_NZ];
+  int k, i, j, n;
+  memset(on, 0, sizeof(on));
+#ifdef LQP_A_PATTERN
+  for (n = 0; n < LQP_A_NNZ; ++n) {
+    const int r = lqp_a_pattern[n][0], c = lqp_a_pattern[n][1];
+    if (r < 0 || r >= NX || c < 0 || c >= NX) return 1;
+    on[r][NU + c] = 1;
+  }
+#else
+  for (i = 0; i < NX; ++i)
+    for (j = 0; j < NX; ++j) on[i][NU + j] = 1;
+#endif
+#ifdef LQP_B_PATTERN
+  for (n = 0; n < LQP_B_NNZ; ++n) {
+    const int r = lqp_b_pattern[n][0], c = lqp_b_pattern[n][1];
+    if (r < 0 || r >= NX || c < 0 || c >= NU) return 1;
+    on[r][c] = 1;
+  }
+#else
+  for (i = 0; i < NX; ++i)
+    for (j = 0; j < NU; ++j) on[i][j] = 1;
+#endif
+  for (k = 0; k < NN; ++k)
+    for (i = 0; i < NX; ++i) {
+      for (j = 0; j < NU; ++j)
+        if (!on[i][j] && d->B[k][i][j] != 0.0) return 1;
+      for (j = 0; j < NX; ++j)
+        if (!on[i][NU + j] && d->A[k][i][j] != 0.0) return 1;
+    }
+  (void)n;
+  return 0;
+}
+
+/* The nonzeros of [B A] as (row, column of z = [u; x]) lists, B part first; dense parts are
+ * listed entry by entry. Built once per solve. */
+static void lqp_build_ba_list(LQP_FN(workspace) * w) {
+  int n = 0, i, j;
+#ifdef LQP_B_PATTERN
+  for (j = 0; j < LQP_B_NNZ; ++j, ++n) {
+    w->ba_row[n] = lqp_b_pattern[j][0];
+    w->ba_col[n] = lqp_b_pattern[j][1];
+  }
+#else
+  for (i = 0; i < NX; ++i)
+    for (j = 0; j < NU; ++j, ++n) {
+      w->ba_row[n] = i;
+      w->ba_col[n] = j;
+    }
+#endif
+  w->n_ba_u = n; /* entries with column < NU: all that stage 0 needs */
+#ifdef LQP_A_PATTERN
+  for (j = 0; j < LQP_A_NNZ; ++j, ++n) {
+    w->ba_row[n] = lqp_a_pattern[j][0];
+    w->ba_col[n] = NU + lqp_a_pattern[j][1];
+  }
+#else
+  for (i = 0; i < NX; ++i)
+    for (j = 0; j < NX; ++j, ++n) {
+      w->ba_row[n] = i;
+      w->ba_col[n] = NU + j;
+    }
+#endif
+  w->n_ba = n;
+  (void)i;
+}
+#endif
 
 /* ---------------------------------------------------------------------------------------------
  * Data checks: NaN/Inf anywhere that is read, inconsistent bounds, negative slack weights. */
@@ -117,6 +203,9 @@ static int lqp_check_data(const LQP_FN(data) * d) {
       bad |= !lqp_finite(d->d[k][i]) | !lqp_finite(d->zl[k][i]) | !lqp_finite(d->Zl[k][i]);
     }
   if (bad) return LQP_STATUS_NAN_DATA;
+#ifdef LQP_SPARSE_BA
+  if (lqp_check_pattern(d) != 0) return LQP_STATUS_INVALID_DATA;
+#endif
 
   for (k = 0; k < NN; ++k)
     for (i = 0; i < NU; ++i)
@@ -185,6 +274,9 @@ static void lqp_setup(LQP_FN(solver) * qp) {
       }
     }
   }
+#ifdef LQP_SPARSE_BA
+  lqp_build_ba_list(w);
+#endif
   w->n_active = 0.0;
   for (k = 0; k <= NN; ++k)
     for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
@@ -406,8 +498,11 @@ static void lqp_add_barrier_hessian(LQP_FN(solver) * qp, int k, double (*Mk)[NZ]
     }
 }
 
-/* Mk += [B A]' P [B A] over the first nc columns of [B A], with
- * P = trailing block of Mn. F = P [B A] first (rows contiguous: the inner loops vectorise). */
+#ifndef LQP_SPARSE_BA
+/* Mk += [B A]' P [B A] on the lower triangle of the first nc rows/columns, P = trailing block
+ * of Mn (full, symmetric). F = P [B A] first: its rows are contiguous, so the inner loops are
+ * fixed-length and vectorise. Only the lower triangle of Mk is formed (the Cholesky and the
+ * substitutions read nothing else), which halves the second product. */
 static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRICT Mn)[NZ],
                                      double (*LQP_RESTRICT BA)[NZ], double (*LQP_RESTRICT F)[NZ],
                                      int nc) {
@@ -419,22 +514,93 @@ static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP
       for (j = 0; j < nc; ++j) F[i][j] += p * BA[l][j];
     }
   }
-  /* Full rows (not just the lower triangle): each row of Mk stays in registers over l and the
-   * fixed-length inner loop vectorises, which beats halving the flops with ragged rows. */
   for (i = 0; i < nc; ++i) {
-    double acc[NZ];
-    for (j = 0; j < nc; ++j) acc[j] = Mk[i][j];
+    double* LQP_RESTRICT row = Mk[i];
     for (l = 0; l < NX; ++l) {
       const double b = BA[l][i];
-      for (j = 0; j < nc; ++j) acc[j] += b * F[l][j];
+      const double* LQP_RESTRICT f = F[l];
+      for (j = 0; j <= i; ++j) row[j] += b * f[j];
     }
-    for (j = 0; j < nc; ++j) Mk[i][j] = acc[j];
   }
 }
+#endif
+
+/* Cholesky of the input block and the Schur complement of stage k, in place in Mk (lower):
+ *   L11 L11' = M_uu,  L21 = M_xu L11^{-T},  P_k = M_xx - L21 L21'  (P_k stored full).
+ * The rank-NU downdate runs over contiguous rows of L21' (kept in Lt), so it vectorises.
+ * with_p = 0 skips P (stage 0: x_0 is fixed, P_0 is never used). Returns 0 on success. */
+static int lqp_stage_cholesky(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRICT Lt)[NX],
+                              int with_p) {
+  int c, i, j;
+  for (c = 0; c < NU; ++c) {
+    double piv = Mk[c][c];
+    for (j = 0; j < c; ++j) piv -= Mk[c][j] * Mk[c][j];
+    if (!(piv > 0.0) || !lqp_finite(piv)) return 1;
+    Mk[c][c] = sqrt(piv);
+    for (i = c + 1; i < NU; ++i) {
+      double s = Mk[i][c];
+      for (j = 0; j < c; ++j) s -= Mk[i][j] * Mk[c][j];
+      Mk[i][c] = s / Mk[c][c];
+    }
+  }
+  for (i = 0; i < NX; ++i) {
+    double* LQP_RESTRICT row = Mk[NU + i];
+    for (c = 0; c < NU; ++c) {
+      double s = row[c];
+      for (j = 0; j < c; ++j) s -= row[j] * Mk[c][j];
+      row[c] = s / Mk[c][c];
+      Lt[c][i] = row[c];
+    }
+  }
+  if (!with_p) return 0;
+  for (i = 0; i < NX; ++i) {
+    double* LQP_RESTRICT prow = Mk[NU + i] + NU;
+    for (c = 0; c < NU; ++c) {
+      const double lic = Lt[c][i];
+      const double* LQP_RESTRICT lt = Lt[c];
+      for (j = 0; j <= i; ++j) prow[j] -= lic * lt[j];
+    }
+  }
+  /* P_k must be full (symmetric) for the next stage's row-wise product. */
+  for (i = NU; i < NZ; ++i)
+    for (j = NU; j < i; ++j) Mk[j][i] = Mk[i][j];
+  return 0;
+}
+
+#ifdef LQP_SPARSE_BA
+/* Sparse variant of lqp_stage_product over the first nnz entries of the [B A] list (all
+ * entries with column < nc come first when nc = NU). Ft = ([B A]' P) row by row: one
+ * fixed-length row update per nonzero; then F = Ft' and Mk += [B A]' F, again one row update
+ * per nonzero. Cost O(nnz (NX + NZ)) instead of O(NX^2 NZ + NZ^2 NX). */
+static inline void lqp_stage_product_sparse(LQP_FN(workspace) * w, double (*LQP_RESTRICT Mk)[NZ],
+                                            double (*LQP_RESTRICT Mn)[NZ],
+                                            double (*LQP_RESTRICT BA)[NZ], int nc, int nnz) {
+  double(*LQP_RESTRICT Ft)[NX] = w->Ft;
+  double(*LQP_RESTRICT F)[NZ] = w->F;
+  int n, i, j;
+  memset(Ft, 0, sizeof(w->Ft));
+  for (n = 0; n < nnz; ++n) {
+    const int r = w->ba_row[n], c = w->ba_col[n];
+    const double a = BA[r][c];
+    const double* LQP_RESTRICT prow = Mn[NU + r] + NU;
+    double* LQP_RESTRICT frow = Ft[c];
+    for (i = 0; i < NX; ++i) frow[i] += a * prow[i];
+  }
+  for (i = 0; i < NX; ++i)
+    for (j = 0; j < nc; ++j) F[i][j] = Ft[j][i];
+  for (n = 0; n < nnz; ++n) {
+    const int r = w->ba_row[n], c = w->ba_col[n];
+    const double a = BA[r][c];
+    const double* LQP_RESTRICT frow = F[r];
+    double* LQP_RESTRICT mrow = Mk[c];
+    for (j = 0; j < nc; ++j) mrow[j] += a * frow[j];
+  }
+}
+#endif
 
 static int lqp_factorize(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
-  int k, i, j, c;
+  int k, i;
   for (k = 0; k <= NN; ++k)
     for (i = 0; i < NI; ++i) w->W[k][i] = w->m[k][i] * w->lam[k][i] / w->t[k][i];
 
@@ -447,28 +613,20 @@ static int lqp_factorize(LQP_FN(solver) * qp) {
     double(*F)[NZ] = w->F;
     memcpy(Mk, w->H[k], sizeof(w->M[k]));
     /* x_0 is fixed, so stage 0 needs only the input block B' P B. */
+#ifdef LQP_SPARSE_BA
+    (void)F;
+    if (k == 0)
+      lqp_stage_product_sparse(w, Mk, Mn, BA, NU, w->n_ba_u);
+    else
+      lqp_stage_product_sparse(w, Mk, Mn, BA, NZ, w->n_ba);
+#else
     if (k == 0) /* two call sites with constant widths, so each loop nest is specialised */
       lqp_stage_product(Mk, Mn, BA, F, NU);
     else
       lqp_stage_product(Mk, Mn, BA, F, NZ);
+#endif
     lqp_add_barrier_hessian(qp, k, Mk);
-    /* Partial Cholesky on the first NU columns (lower triangle). */
-    for (c = 0; c < NU; ++c) {
-      const double piv = Mk[c][c];
-      double lc, inv;
-      if (!(piv > 0.0) || !lqp_finite(piv)) return 1;
-      lc = sqrt(piv);
-      inv = 1.0 / lc;
-      Mk[c][c] = lc;
-      for (i = c + 1; i < NZ; ++i) Mk[i][c] *= inv;
-      for (i = c + 1; i < NZ; ++i) {
-        const double lic = Mk[i][c];
-        for (j = c + 1; j <= i; ++j) Mk[i][j] -= lic * Mk[j][c];
-      }
-    }
-    /* P_k must be full (symmetric) for the next stage's row-wise product. */
-    for (i = NU; i < NZ; ++i)
-      for (j = NU; j < i; ++j) Mk[j][i] = Mk[i][j];
+    if (lqp_stage_cholesky(Mk, w->Lt, k > 0) != 0) return 1;
   }
   return 0;
 }
@@ -844,3 +1002,6 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
 #undef OFF_G
 #undef OFF_S
 #undef LQP_RESTRICT
+#undef LQP_SPARSE_BA
+#undef LQP_A_NNZ
+#undef LQP_B_NNZ

@@ -18,6 +18,13 @@
  * `cc -std=c99 -DLQP_CONFIG_HEADER='"my_config.h"' -c ocp_qp.c`; link with -lm.
  * Optional: LQP_DEFAULT_TOL (default 1e-10), LQP_DEFAULT_MAX_ITER (default 50),
  * LQP_REFINE_STEPS (iterative-refinement steps of the corrector, default 2).
+ * Optional sparsity (what a code generator knows, e.g. A = I + dt*J for an Euler step):
+ *   #define LQP_A_PATTERN { {0, 0}, {0, 3}, ... }   (row, col) of every nonzero of A_k
+ *   #define LQP_B_PATTERN { {13, 0}, ... }          (row, col) of every nonzero of B_k
+ * The same pattern holds on every stage; the Riccati products then cost O(nnz) per stage
+ * instead of O(NX^2 (NX + NU)). Either macro may be given alone (the other matrix stays dense).
+ * A nonzero data entry outside the pattern, or a pattern index out of range, makes solve return
+ * LQP_STATUS_INVALID_DATA.
  * The header may be included once per translation unit; different prefixes let several solvers
  * be linked into one program.
  *
@@ -70,7 +77,8 @@ LQP_G_FIRST, LQP_G_LAST and LQP_FN(name) before including this header"
 #define LQP_STATUS_MAX_ITER 1             /* iteration cap reached */
 #define LQP_STATUS_NAN_DATA 2             /* NaN/Inf in the (enabled) data */
 #define LQP_STATUS_FACTORIZATION_FAILED 3 /* Riccati Cholesky pivot <= 0 or non-finite */
-#define LQP_STATUS_INVALID_DATA 4         /* lb > ub on an enabled pair, zl < 0 or Zl < 0 */
+#define LQP_STATUS_INVALID_DATA 4 /* lb > ub on an enabled pair, zl < 0, Zl < 0, A/B off pattern \
+                                   */
 #endif
 
 #ifndef LQP_DEFAULT_TOL
@@ -158,7 +166,12 @@ typedef struct {
   double BAt[LQP_N][LQP_NZ][LQP_NX];   /* [B A]' (for vectorised [B A] z) */
   double M[LQP_N + 1][LQP_NZ][LQP_NZ]; /* Riccati factors; trailing block = P_k */
   double F[LQP_NX][LQP_NZ];            /* scratch P_{k+1} [B A] */
-  double z[LQP_N + 1][LQP_NZ];         /* primal iterate (u_N part unused) */
+  double Lt[LQP_NU][LQP_NX];           /* scratch L21' of the stage being factorised */
+  double Ft[LQP_NZ][LQP_NX];           /* scratch ([B A]' P) for the sparse product */
+  int ba_row[LQP_NX * LQP_NZ];         /* nonzeros of [B A] (LQP_A/B_PATTERN), B part first */
+  int ba_col[LQP_NX * LQP_NZ];
+  int n_ba, n_ba_u;            /* entries in total, entries in the B part */
+  double z[LQP_N + 1][LQP_NZ]; /* primal iterate (u_N part unused) */
   double pi[LQP_N][LQP_NX];
   double dz[LQP_N + 1][LQP_NZ];
   double pi_new[LQP_N][LQP_NX];

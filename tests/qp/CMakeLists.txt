@@ -1,7 +1,7 @@
 # Tests of the structured OCP QP solver (templates/qp). Each inst_*.c compiles ocp_qp.c with its
 # own cfg_*.h (own name prefix), so several instances link into one test executable.
 add_library(loong_qp_test_instances STATIC
-  inst_real.c inst_small.c inst_fewer.c inst_mid.c inst_tiny.c inst_nog.c)
+  inst_real.c inst_small.c inst_fewer.c inst_mid.c inst_tiny.c inst_nog.c inst_sparse.c)
 target_include_directories(loong_qp_test_instances
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/templates/qp)

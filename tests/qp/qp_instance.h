@@ -27,6 +27,11 @@ typedef struct {
   void (*init)(void* mem);
   int (*solve)(void* mem);
   void (*view)(void* mem, qp_view* v);
+  /* Declared sparsity (LQP_A_PATTERN / LQP_B_PATTERN) as (row, col) lists; NULL when dense. */
+  int a_nnz;
+  const int (*a_pattern)[2];
+  int b_nnz;
+  const int (*b_pattern)[2];
 } qp_instance;
 
 const qp_instance* qp_real_instance(void);
@@ -35,6 +40,7 @@ const qp_instance* qp_fewer_instance(void);
 const qp_instance* qp_mid_instance(void);
 const qp_instance* qp_tiny_instance(void);
 const qp_instance* qp_nog_instance(void);
+const qp_instance* qp_sparse_instance(void);
 
 #ifdef __cplusplus
 }

@@ -53,10 +53,26 @@ static void LQP_FN(adapter_view)(void *mem, qp_view *v) {
   v->mu = &qp->stats.mu;
 }
 
+#ifdef LQP_A_PATTERN
+static const int LQP_FN(adapter_a_pattern)[][2] = LQP_A_PATTERN;
+#define LQP_ADAPTER_A \
+  (int)(sizeof(LQP_FN(adapter_a_pattern)) / sizeof(LQP_FN(adapter_a_pattern)[0])), LQP_FN(adapter_a_pattern)
+#else
+#define LQP_ADAPTER_A 0, NULL
+#endif
+#ifdef LQP_B_PATTERN
+static const int LQP_FN(adapter_b_pattern)[][2] = LQP_B_PATTERN;
+#define LQP_ADAPTER_B \
+  (int)(sizeof(LQP_FN(adapter_b_pattern)) / sizeof(LQP_FN(adapter_b_pattern)[0])), LQP_FN(adapter_b_pattern)
+#else
+#define LQP_ADAPTER_B 0, NULL
+#endif
+
 const qp_instance *LQP_FN(instance)(void) {
   static const qp_instance inst = {
       LQP_INSTANCE_NAME, LQP_NX,  LQP_NU, LQP_N, LQP_NBX, LQP_NG, LQP_NG_COLS, LQP_G_FIRST,
       LQP_G_LAST,        LQP_NBX_A, LQP_NG_A, LQP_NGC_A, LQP_IDXBX, sizeof(LQP_FN(solver)),
-      LQP_FN(adapter_init), LQP_FN(adapter_solve), LQP_FN(adapter_view)};
+      LQP_FN(adapter_init), LQP_FN(adapter_solve), LQP_FN(adapter_view),
+      LQP_ADAPTER_A, LQP_ADAPTER_B};
   return &inst;
 }

@@ -63,6 +63,25 @@ Problem random_problem(const qp_instance* inst, std::mt19937& rng, const RandomO
       for (int j = 0; j < nu; ++j) p.b(k, i, j) = 0.5 * N01(rng);
       p.c[sz(k * nx + i)] = 0.1 * N01(rng);
     }
+    // An instance with a declared A/B sparsity accepts only those nonzeros.
+    if (inst->a_pattern != nullptr) {
+      std::vector<double> keep(static_cast<std::size_t>(nx * nx), 0.0);
+      for (int e = 0; e < inst->a_nnz; ++e) {
+        const int i = inst->a_pattern[e][0], j = inst->a_pattern[e][1];
+        keep[sz(i * nx + j)] = p.a(k, i, j);
+      }
+      for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < nx; ++j) p.a(k, i, j) = keep[sz(i * nx + j)];
+    }
+    if (inst->b_pattern != nullptr) {
+      std::vector<double> keep(static_cast<std::size_t>(nx * nu), 0.0);
+      for (int e = 0; e < inst->b_nnz; ++e) {
+        const int i = inst->b_pattern[e][0], j = inst->b_pattern[e][1];
+        keep[sz(i * nu + j)] = p.b(k, i, j);
+      }
+      for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < nu; ++j) p.b(k, i, j) = keep[sz(i * nu + j)];
+    }
   }
   // Stage Hessians [Q S'; S R] = G G' / nz + diag: PD, or PSD in the state block.
   for (int k = 0; k <= n; ++k) {

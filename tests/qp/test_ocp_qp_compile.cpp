@@ -59,9 +59,10 @@ void compile_and_check(const std::string& config, const std::string& opt) {
 }
 
 TEST(OcpQpCompile, C99AndCxxCleanWithoutHeapAllocation) {
-  compile_and_check("cfg_real.h", "-O2");  // -O2 enables the flow-based warnings
-  compile_and_check("cfg_tiny.h", "-O0");  // LQP_NBX = 0
-  compile_and_check("cfg_nog.h", "-O0");   // LQP_NG = 0
+  compile_and_check("cfg_real.h", "-O2");    // -O2 enables the flow-based warnings
+  compile_and_check("cfg_tiny.h", "-O0");    // LQP_NBX = 0
+  compile_and_check("cfg_nog.h", "-O0");     // LQP_NG = 0
+  compile_and_check("cfg_sparse.h", "-O2");  // LQP_A_PATTERN / LQP_B_PATTERN
 }
 
 }  // namespace

@@ -72,6 +72,9 @@ TEST(OcpQpOracle, NoGeneralRows) {
 TEST(OcpQpOracle, RealDimensionsRandom) {
   check_random_problems(qp_real_instance(), 40, 4000);
 }
+TEST(OcpQpOracle, RealDimensionsWithSparsityPattern) {
+  check_random_problems(qp_sparse_instance(), 20, 5000);
+}
 
 }  // namespace
 }  // namespace loong::qp_test

@@ -290,5 +290,58 @@ TEST(OcpQpProperties, WarmStartOfPerturbedQpMatchesOracle) {
   }
 }
 
+// The sparse Riccati products (LQP_A_PATTERN / LQP_B_PATTERN) solve the same QP as the dense
+// kernels: the solver built with the pattern and the dense one agree on pattern-conforming data.
+TEST(OcpQpProperties, SparsePatternSolverMatchesDenseSolver) {
+  const qp_instance* sparse = qp_sparse_instance();
+  const qp_instance* dense = qp_real_instance();
+  ASSERT_GT(sparse->a_nnz, 0);
+  ASSERT_GT(sparse->b_nnz, 0);
+  Solver s_solver(sparse), d_solver(dense);
+  for (int trial = 0; trial < 4; ++trial) {
+    SCOPED_TRACE(trial);
+    std::mt19937 rng(1300 + static_cast<unsigned>(trial));
+    RandomOptions opt;
+    opt.psd_state_hessian = trial % 2 == 1;
+    const Problem p = random_problem(sparse, rng, opt);
+    Problem pd = p;
+    pd.inst = dense;
+    s_solver.load(p);
+    d_solver.load(pd);
+    *s_solver.view().warm_start = *d_solver.view().warm_start = 0;
+    ASSERT_EQ(s_solver.solve(), kSolved);
+    ASSERT_EQ(d_solver.solve(), kSolved);
+    const Solution a = s_solver.read(), b = d_solver.read();
+    EXPECT_LE(max_difference(a, b), 1e-7 * std::max(1.0, max_abs(b)));
+    EXPECT_LE(kkt_residuals(p, a).max(), 1e-8);
+  }
+}
+
+// A nonzero outside the declared pattern would be dropped silently by the sparse products, so
+// it is rejected with a status and the previous solution is kept.
+TEST(OcpQpProperties, EntryOutsideSparsityPatternIsInvalidData) {
+  const qp_instance* inst = qp_sparse_instance();
+  Solver solver(inst);
+  std::mt19937 rng(1400);
+  const Problem good = random_problem(inst, rng);
+  solver.load(good);
+  ASSERT_EQ(solver.solve(), kSolved);
+  const Solution before = solver.read();
+  Problem bad = good;
+  bad.a(3, 0, 1) = 0.2;  // p_x' does not depend on p_y
+  solver.load(bad);
+  EXPECT_EQ(solver.solve(), kInvalid);
+  EXPECT_EQ(max_difference(before, solver.read()), 0.0);
+  bad = good;
+  bad.b(0, 0, 0) = 0.1;  // rotor-rate inputs act only on the thrust states
+  solver.load(bad);
+  EXPECT_EQ(solver.solve(), kInvalid);
+  // Explicit zeros inside the pattern are fine.
+  bad = good;
+  bad.a(2, 3, 13) = 0.0;
+  solver.load(bad);
+  EXPECT_EQ(solver.solve(), kSolved);
+}
+
 }  // namespace
 }  // namespace loong::qp_test
