@@ -499,10 +499,9 @@ static void lqp_add_barrier_hessian(LQP_FN(solver) * qp, int k, double (*Mk)[NZ]
 }
 
 #ifndef LQP_SPARSE_BA
-/* Mk += [B A]' P [B A] on the lower triangle of the first nc rows/columns, P = trailing block
- * of Mn (full, symmetric). F = P [B A] first: its rows are contiguous, so the inner loops are
- * fixed-length and vectorise. Only the lower triangle of Mk is formed (the Cholesky and the
- * substitutions read nothing else), which halves the second product. */
+/* Mk += [B A]' P [B A] over the first nc rows/columns, P = trailing block of Mn (full,
+ * symmetric). F = P [B A] first: its rows are contiguous, so the inner loops are fixed-length
+ * and vectorise. */
 static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRICT Mn)[NZ],
                                      double (*LQP_RESTRICT BA)[NZ], double (*LQP_RESTRICT F)[NZ],
                                      int nc) {
@@ -514,20 +513,24 @@ static inline void lqp_stage_product(double (*LQP_RESTRICT Mk)[NZ], double (*LQP
       for (j = 0; j < nc; ++j) F[i][j] += p * BA[l][j];
     }
   }
+  /* Full rows (not just the lower triangle): each row of Mk stays in registers over l and the
+   * fixed-length inner loop vectorises, which beats halving the flops with ragged rows. */
   for (i = 0; i < nc; ++i) {
-    double* LQP_RESTRICT row = Mk[i];
+    double acc[NZ];
+    for (j = 0; j < nc; ++j) acc[j] = Mk[i][j];
     for (l = 0; l < NX; ++l) {
       const double b = BA[l][i];
-      const double* LQP_RESTRICT f = F[l];
-      for (j = 0; j <= i; ++j) row[j] += b * f[j];
+      for (j = 0; j < nc; ++j) acc[j] += b * F[l][j];
     }
+    for (j = 0; j < nc; ++j) Mk[i][j] = acc[j];
   }
 }
 #endif
 
 /* Cholesky of the input block and the Schur complement of stage k, in place in Mk (lower):
  *   L11 L11' = M_uu,  L21 = M_xu L11^{-T},  P_k = M_xx - L21 L21'  (P_k stored full).
- * The rank-NU downdate runs over contiguous rows of L21' (kept in Lt), so it vectorises.
+ * Mk must be full and symmetric on entry (both products form full rows). The rank-NU downdate
+ * runs over contiguous rows of L21' (kept in Lt), so it vectorises.
  * with_p = 0 skips P (stage 0: x_0 is fixed, P_0 is never used). Returns 0 on success. */
 static int lqp_stage_cholesky(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRICT Lt)[NX],
                               int with_p) {
@@ -553,17 +556,17 @@ static int lqp_stage_cholesky(double (*LQP_RESTRICT Mk)[NZ], double (*LQP_RESTRI
     }
   }
   if (!with_p) return 0;
+  /* Full rows of P_k (M_xx is full and symmetric, and so is the downdate): fixed-length rows
+   * vectorise better than the ragged triangle, and the next stage reads P by full rows. */
   for (i = 0; i < NX; ++i) {
-    double* LQP_RESTRICT prow = Mk[NU + i] + NU;
+    double prow[NX];
+    for (j = 0; j < NX; ++j) prow[j] = Mk[NU + i][NU + j];
     for (c = 0; c < NU; ++c) {
       const double lic = Lt[c][i];
-      const double* LQP_RESTRICT lt = Lt[c];
-      for (j = 0; j <= i; ++j) prow[j] -= lic * lt[j];
+      for (j = 0; j < NX; ++j) prow[j] -= lic * Lt[c][j];
     }
+    for (j = 0; j < NX; ++j) Mk[NU + i][NU + j] = prow[j];
   }
-  /* P_k must be full (symmetric) for the next stage's row-wise product. */
-  for (i = NU; i < NZ; ++i)
-    for (j = NU; j < i; ++j) Mk[j][i] = Mk[i][j];
   return 0;
 }
 
