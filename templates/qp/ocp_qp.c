@@ -90,6 +90,12 @@ void LQP_FN(default_options)(LQP_FN(options) * opts) {
   opts->tau_min = 0.995;
 }
 
+void LQP_FN(rti_options)(LQP_FN(options) * opts) {
+  LQP_FN(default_options)(opts);
+  opts->tol_stat = opts->tol_eq = opts->tol_ineq = opts->tol_comp = LQP_RTI_TOL;
+  opts->warm_start = 1;
+}
+
 void LQP_FN(init)(LQP_FN(solver) * qp) {
   memset(qp, 0, sizeof(*qp));
   LQP_FN(default_options)(&qp->opts);

@@ -16,7 +16,8 @@
  *
  * Build one instance: either a C file `#include "my_config.h"` then `#include "ocp_qp.c"`, or
  * `cc -std=c99 -DLQP_CONFIG_HEADER='"my_config.h"' -c ocp_qp.c`; link with -lm.
- * Optional: LQP_DEFAULT_TOL (default 1e-10), LQP_DEFAULT_MAX_ITER (default 50),
+ * Optional: LQP_DEFAULT_TOL (default 1e-10), LQP_RTI_TOL (tolerance of rti_options, default
+ * 1e-7), LQP_DEFAULT_MAX_ITER (default 50),
  * LQP_REFINE_STEPS (iterative-refinement steps of the corrector, default 2).
  * Optional sparsity (what a code generator knows, e.g. A = I + dt*J for an Euler step):
  *   #define LQP_A_PATTERN { {0, 0}, {0, 3}, ... }   (row, col) of every nonzero of A_k
@@ -57,7 +58,8 @@
  * pushed into the interior by the size of the new residuals, and if the warm run has not
  * converged after max_iter/2 iterations the solver restarts cold (stats.iter counts both).
  * Tolerances: inf-norms of stationarity, dynamics, inequality residual and max lam*t; the
- * default 1e-10 is for validation, an RTI loop typically runs with 1e-6..1e-8.
+ * default 1e-10 is for validation; an RTI loop runs with 1e-6..1e-8: LQP_FN(rti_options) sets
+ * all four to LQP_RTI_TOL and turns the warm start on (about 2 iterations fewer per solve).
  * On LQP_STATUS_NAN_DATA / _INVALID_DATA / _FACTORIZATION_FAILED, qp.sol is left untouched.
  * On LQP_STATUS_MAX_ITER, qp.sol holds the last iterate (constraints violated by up to
  * stats.res_ineq, dynamics by stats.res_eq).
@@ -77,12 +79,16 @@ LQP_G_FIRST, LQP_G_LAST and LQP_FN(name) before including this header"
 #define LQP_STATUS_MAX_ITER 1             /* iteration cap reached */
 #define LQP_STATUS_NAN_DATA 2             /* NaN/Inf in the (enabled) data */
 #define LQP_STATUS_FACTORIZATION_FAILED 3 /* Riccati Cholesky pivot <= 0 or non-finite */
-#define LQP_STATUS_INVALID_DATA 4 /* lb > ub on an enabled pair, zl < 0, Zl < 0, A/B off pattern \
-                                   */
+#define LQP_STATUS_INVALID_DATA                                    \
+  4 /* lb > ub on an enabled pair, zl < 0, Zl < 0, A/B off pattern \
+     */
 #endif
 
 #ifndef LQP_DEFAULT_TOL
 #define LQP_DEFAULT_TOL 1e-10
+#endif
+#ifndef LQP_RTI_TOL
+#define LQP_RTI_TOL 1e-7
 #endif
 #ifndef LQP_DEFAULT_MAX_ITER
 #define LQP_DEFAULT_MAX_ITER 50
@@ -214,6 +220,8 @@ typedef struct {
 void LQP_FN(init)(LQP_FN(solver) * qp);
 /* Default options (tolerances LQP_DEFAULT_TOL, cold start). */
 void LQP_FN(default_options)(LQP_FN(options) * opts);
+/* Options for a real-time-iteration loop: defaults, tolerances LQP_RTI_TOL, warm start on. */
+void LQP_FN(rti_options)(LQP_FN(options) * opts);
 /* Solve; returns LQP_STATUS_* (also in qp->stats.status). */
 int LQP_FN(solve)(LQP_FN(solver) * qp);
 

@@ -32,6 +32,8 @@ typedef struct {
   const int (*a_pattern)[2];
   int b_nnz;
   const int (*b_pattern)[2];
+  void (*rti_options)(void* mem); /* LQP_FN(rti_options) on the solver's opts */
+  double rti_tol;                 /* LQP_RTI_TOL */
 } qp_instance;
 
 const qp_instance* qp_real_instance(void);

@@ -3,6 +3,9 @@
 
 static void LQP_FN(adapter_init)(void *mem) { LQP_FN(init)((LQP_FN(solver) *)mem); }
 static int LQP_FN(adapter_solve)(void *mem) { return LQP_FN(solve)((LQP_FN(solver) *)mem); }
+static void LQP_FN(adapter_rti_options)(void *mem) {
+  LQP_FN(rti_options)(&((LQP_FN(solver) *)mem)->opts);
+}
 static void LQP_FN(adapter_view)(void *mem, qp_view *v) {
   LQP_FN(solver) *qp = (LQP_FN(solver) *)mem;
   v->x0 = qp->data.x0;
@@ -73,6 +76,6 @@ const qp_instance *LQP_FN(instance)(void) {
       LQP_INSTANCE_NAME, LQP_NX,  LQP_NU, LQP_N, LQP_NBX, LQP_NG, LQP_NG_COLS, LQP_G_FIRST,
       LQP_G_LAST,        LQP_NBX_A, LQP_NG_A, LQP_NGC_A, LQP_IDXBX, sizeof(LQP_FN(solver)),
       LQP_FN(adapter_init), LQP_FN(adapter_solve), LQP_FN(adapter_view),
-      LQP_ADAPTER_A, LQP_ADAPTER_B};
+      LQP_ADAPTER_A, LQP_ADAPTER_B, LQP_FN(adapter_rti_options), LQP_RTI_TOL};
   return &inst;
 }

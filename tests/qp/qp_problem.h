@@ -79,6 +79,7 @@ class Solver {
   Solution read() const;
   void write_solution(const Solution& s);  // to seed a warm start
   qp_view& view() { return view_; }
+  void* raw() { return mem_.get(); }  // the solver struct, for the instance's C entry points
 
  private:
   const qp_instance* inst_;

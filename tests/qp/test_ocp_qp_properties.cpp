@@ -343,5 +343,44 @@ TEST(OcpQpProperties, EntryOutsideSparsityPatternIsInvalidData) {
   EXPECT_EQ(solver.solve(), kSolved);
 }
 
+// rti_options: tolerances LQP_RTI_TOL and warm start on; the warm-started solve of a perturbed
+// QP meets that tolerance, needs no more iterations than the 1e-10 default and lands within a
+// small multiple of the tolerance of the tight solution.
+TEST(OcpQpProperties, RtiOptionsGiveLooserToleranceAndWarmStart) {
+  const qp_instance* inst = qp_sparse_instance();
+  ASSERT_GE(inst->rti_tol, 1e-8);
+  ASSERT_LE(inst->rti_tol, 1e-6);
+  Solver solver(inst);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    SCOPED_TRACE(trial);
+    std::mt19937 rng(1500 + static_cast<unsigned>(trial));
+    Problem p = random_problem(inst, rng);
+    solver.load(p);
+    ASSERT_EQ(solver.solve(), kSolved);  // default options: cold, 1e-10
+    const Solution first = solver.read();
+    for (double& v : p.x0) v += 0.02 * n01(rng);
+    for (double& v : p.r) v += 0.02 * n01(rng);
+    solver.load(p);
+    solver.write_solution(first);
+    *solver.view().warm_start = 1;
+    ASSERT_EQ(solver.solve(), kSolved);
+    const Solution tight = solver.read();
+    solver.write_solution(first);
+    inst->rti_options(solver.raw());
+    EXPECT_EQ(*solver.view().warm_start, 1);
+    EXPECT_EQ(*solver.view().tol_stat, inst->rti_tol);
+    EXPECT_EQ(*solver.view().tol_comp, inst->rti_tol);
+    ASSERT_EQ(solver.solve(), kSolved);
+    const Solution loose = solver.read();
+    EXPECT_LE(loose.res_stat, inst->rti_tol);
+    EXPECT_LE(loose.res_eq, inst->rti_tol);
+    EXPECT_LE(loose.res_ineq, inst->rti_tol);
+    EXPECT_LE(loose.res_comp, inst->rti_tol);
+    EXPECT_LE(loose.iter, tight.iter);
+    EXPECT_LE(max_difference(loose, tight), 1e3 * inst->rti_tol * std::max(1.0, max_abs(tight)));
+  }
+}
+
 }  // namespace
 }  // namespace loong::qp_test
