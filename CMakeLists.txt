@@ -21,6 +21,7 @@ include(LoongDependencies)
 enable_testing()
 
 add_subdirectory(generator)
+add_subdirectory(generated)
 add_subdirectory(runtime)
 add_subdirectory(cli)
 if(LOONG_BUILD_BENCH)
