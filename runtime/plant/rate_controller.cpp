@@ -1,5 +1,6 @@
 #include "plant/rate_controller.hpp"
 
+#include <Eigen/Geometry>
 #include <stdexcept>
 
 namespace loong::plant {

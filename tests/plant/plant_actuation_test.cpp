@@ -13,7 +13,7 @@ namespace {
 using test::defaultParams;
 
 TEST(PlantActuation, MotorLagStepResponseIsFirstOrder) {
-  PlantConfig config;
+  PlantConfig config = test::closedFormConfig();
   config.motor_time_constant = 0.04;
   Plant plant(config);
   plant.reset(test::restState(0.0));
@@ -42,7 +42,7 @@ TEST(PlantActuation, CommandAboveThrustMaxYieldsExactlyThrustMax) {
 
 TEST(PlantActuation, MotorLagTracksTheClampedCommandAndNeverExceedsThrustMax) {
   const double f_max = defaultParams().rotors[0].thrust_max;
-  PlantConfig config;
+  PlantConfig config = test::closedFormConfig();
   config.motor_time_constant = 0.05;
   Plant plant(config);
   const double f0 = 0.5 * f_max;

@@ -92,7 +92,7 @@ TEST(PlantNoise, PlantMeasurementsAreSeededAndLeaveTheTrueStateAlone) {
 
 TEST(PlantWind, ConstantWindGivesTheAnalyticDriftVelocity) {
   const auto params = test::defaultParams();
-  PlantConfig cfg;
+  PlantConfig cfg = test::closedFormConfig();
   cfg.wind.mean = Eigen::Vector3d(3.0, -2.0, 1.0);
   Plant plant(cfg);
   plant.reset(test::restState(test::hoverThrust()));

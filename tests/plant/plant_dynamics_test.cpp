@@ -15,9 +15,9 @@ using test::defaultParams;
 
 TEST(PlantDynamics, FreeFallWithDragMatchesClosedForm) {
   const auto params = defaultParams();
-  Plant plant(PlantConfig{});
+  Plant plant(test::closedFormConfig());
   Eigen::VectorXd x = test::restState(0.0);
-  const Eigen::Vector3d p0(1.0, -2.0, 10.0), v0(2.0, -1.0, 3.0);
+  const Eigen::Vector3d p0(0.1, -0.2, 0.5), v0(0.5, -0.3, 0.4);
   x.segment<3>(0) = p0;
   x.segment<3>(7) = v0;
   plant.reset(x);
