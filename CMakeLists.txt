@@ -22,6 +22,7 @@ include(LoongAddSolver)
 enable_testing()
 
 add_subdirectory(generator)
+add_subdirectory(generated)
 add_subdirectory(runtime)
 add_subdirectory(cli)
 add_subdirectory(examples)
