@@ -29,3 +29,14 @@ add_library(loong_airframe airframe/airframe.cpp)
 target_link_libraries(loong_airframe PUBLIC loong_models yaml-cpp PRIVATE fmt::fmt)
 loong_warnings(loong_airframe)
 target_link_libraries(loong_generator PUBLIC loong_airframe)
+
+# The generic OCP layer (discretisation, stage cost/dynamics functions) and the quadrotor MPCC.
+add_library(loong_ocp
+  ocp/substitute.cpp
+  ocp/integrator.cpp
+  ocp/ocp_problem.cpp
+  ocp/stage_functions.cpp
+  ocp/quadrotor_mpcc.cpp
+)
+target_link_libraries(loong_ocp PUBLIC loong_codegen loong_airframe PRIVATE fmt::fmt)
+loong_warnings(loong_ocp)

@@ -1,0 +1,74 @@
+#include "ocp/quadrotor_mpcc.hpp"
+
+#include <cmath>
+
+#include "models/quadrotor.hpp"
+
+namespace loong::ocp {
+
+QuadrotorMpcc build_quadrotor_mpcc(const airframe::Airframe& af, const CorridorSlack& slack) {
+  airframe::validate(af);
+  const models::QuadrotorParams& par = af.params;
+  const airframe::Weights& wt = af.mpcc.weights;
+  const int nr = par.n_rotors();
+  const models::StateLayout L(nr);
+
+  QuadrotorMpcc m;
+  OcpProblem& pb = m.problem;
+  pb.name = par.name;
+  pb.horizon = af.mpcc.horizon;
+  pb.dt = af.mpcc.dt;
+  pb.integrator =
+      af.mpcc.integrator == airframe::Integrator::RK4 ? Integrator::RK4 : Integrator::Euler;
+  models::QuadrotorModel model = models::build_quadrotor(par);
+  pb.x = model.x;
+  pb.u = model.u;
+  pb.xdot = model.xdot;
+  pb.p = sym::Mat::symbols("p", QuadrotorMpcc::kNumParams);
+
+  // Errors against the linearised path.
+  const sym::Expr theta = pb.x[L.theta], theta_hat = pb.p[QuadrotorMpcc::kThetaHat];
+  const sym::Mat pos = pb.x.segment(L.p, 3);
+  const sym::Mat path_point = pb.p.segment(QuadrotorMpcc::kPathPoint, 3);
+  const sym::Mat tangent = pb.p.segment(QuadrotorMpcc::kTangent, 3);
+  const sym::Mat d = pos - (path_point + (theta - theta_hat) * tangent);
+  m.lag_error = dot(tangent, d);
+  m.contour_error = d - m.lag_error * tangent;
+
+  const sym::Mat w = pb.x.segment(L.w, 3);
+  std::vector<sym::Expr> state_terms{std::sqrt(wt.lag) * m.lag_error};
+  for (int i = 0; i < 3; ++i) state_terms.push_back(std::sqrt(wt.contour) * m.contour_error[i]);
+  for (int i = 0; i < 3; ++i) state_terms.push_back(std::sqrt(wt.body_rate[i]) * w[i]);
+  std::vector<sym::Expr> stage_terms = state_terms;
+  for (int i = 0; i < nr; ++i) stage_terms.push_back(std::sqrt(wt.thrust_rate) * pb.u[i]);
+  stage_terms.push_back(std::sqrt(wt.progress_accel) * pb.u[nr]);
+
+  pb.stage_residual = sym::Mat::column(stage_terms);
+  pb.terminal_residual = sym::Mat::column(state_terms);
+  pb.stage_weight = 2.0 * sym::Mat::column(std::vector<sym::Expr>(stage_terms.size(), 1.0));
+  pb.terminal_weight = 2.0 * sym::Mat::column(std::vector<sym::Expr>(state_terms.size(), 1.0));
+  pb.stage_linear_x = sym::Mat(pb.nx(), 1);
+  pb.stage_linear_x[L.v_theta] = -wt.progress;
+  pb.stage_linear_u = sym::Mat(pb.nu(), 1);
+  pb.terminal_linear_x = pb.stage_linear_x;
+
+  const airframe::Limits& lim = af.limits;
+  for (int i = 0; i < 3; ++i) {
+    pb.state_bounds.push_back({L.w + i, -lim.body_rate_max[i], lim.body_rate_max[i]});
+  }
+  for (int i = 0; i < nr; ++i) {
+    pb.state_bounds.push_back({L.f + i, par.rotors[i].thrust_min, par.rotors[i].thrust_max});
+  }
+  pb.state_bounds.push_back({L.v_theta, 0.0, lim.progress_speed_max});
+  for (int i = 0; i < nr; ++i) {
+    pb.input_bounds.push_back({i, -lim.thrust_rate_max, lim.thrust_rate_max});
+  }
+  pb.input_bounds.push_back({nr, -lim.progress_accel_max, lim.progress_accel_max});
+
+  const int g = af.mpcc.corridor_stages;
+  pb.soft_rows = {1, g > 0 ? g : 1, g > 0 ? af.mpcc.corridor_rows : 0, 3, slack.l1, slack.l2};
+  validate(pb);
+  return m;
+}
+
+}  // namespace loong::ocp

@@ -1,0 +1,97 @@
+#include "ocp/stage_functions.hpp"
+
+#include "symbolic/ad.hpp"
+
+namespace loong::ocp {
+namespace {
+
+using sym::Expr;
+using sym::Mat;
+
+// Rows of J scaled by the diagonal weights w: diag(w) J.
+Mat scale_rows(const Mat& w, const Mat& j) {
+  Mat out = j;
+  for (int r = 0; r < j.rows(); ++r) {
+    for (int c = 0; c < j.cols(); ++c) out(r, c) = w[r] * j(r, c);
+  }
+  return out;
+}
+
+// Lower triangle of m mirrored into the upper one: exactly symmetric, one node per pair.
+Mat symmetric_from_lower(const Mat& m) {
+  Mat out = m;
+  for (int j = 0; j < m.cols(); ++j) {
+    for (int i = 0; i < j; ++i) out(i, j) = m(j, i);
+  }
+  return out;
+}
+
+struct LeastSquares {
+  Mat hxx, hux, huu, gx, gu;
+  Expr cost;
+};
+
+// Gauss-Newton model of 1/2 r'Wr + cx'x + cu'u in (x, u); u may be empty (terminal).
+LeastSquares gauss_newton_model(const Mat& r, const Mat& w, const Mat& x, const Mat& u,
+                                const Mat& cx, const Mat& cu) {
+  LeastSquares ls;
+  Mat jx = sym::jacobian(r, x);
+  Mat wr = scale_rows(w, r);
+  Mat wjx = scale_rows(w, jx);
+  ls.hxx = symmetric_from_lower(jx.transpose() * wjx);
+  ls.gx = jx.transpose() * wr + cx;
+  ls.cost = 0.5 * dot(r, wr) + dot(cx, x);
+  if (u.size() > 0) {
+    Mat ju = sym::jacobian(r, u);
+    ls.hux = ju.transpose() * wjx;
+    ls.huu = symmetric_from_lower(ju.transpose() * scale_rows(w, ju));
+    ls.gu = ju.transpose() * wr + cu;
+    ls.cost = ls.cost + dot(cu, u);
+  }
+  return ls;
+}
+
+}  // namespace
+
+sym::Function stage_function(const OcpProblem& pb) {
+  validate(pb);
+  Mat f = pb.discrete_dynamics();
+  Mat a = sym::jacobian(f, pb.x);
+  Mat b = sym::jacobian(f, pb.u);
+  LeastSquares ls = gauss_newton_model(pb.stage_residual, pb.stage_weight, pb.x, pb.u,
+                                       pb.stage_linear_x, pb.stage_linear_u);
+  sym::Function fn(pb.name + "_stage");
+  fn.input("x", pb.x).input("u", pb.u).input("p", pb.p);
+  // Transposes: the emitter writes column-major, the QP reads row-major.
+  fn.output_dense("F", f)
+      .output_dense("A", a.transpose())
+      .output_dense("B", b.transpose())
+      .output_dense("Q", ls.hxx.transpose())
+      .output_dense("S", ls.hux.transpose())
+      .output_dense("R", ls.huu.transpose())
+      .output_dense("q", ls.gx)
+      .output_dense("r", ls.gu)
+      .output_dense("cost", Mat{ls.cost});
+  return fn;
+}
+
+sym::Function terminal_function(const OcpProblem& pb) {
+  validate(pb);
+  LeastSquares ls = gauss_newton_model(pb.terminal_residual, pb.terminal_weight, pb.x, Mat(),
+                                       pb.terminal_linear_x, Mat());
+  sym::Function fn(pb.name + "_terminal");
+  fn.input("x", pb.x).input("p", pb.p);
+  fn.output_dense("Q", ls.hxx.transpose())
+      .output_dense("q", ls.gx)
+      .output_dense("cost", Mat{ls.cost});
+  return fn;
+}
+
+void emit_ocp_stage_functions(const OcpProblem& pb, codegen::CModule& module) {
+  codegen::CFunctionOptions options;
+  options.work_array = true;  // RK4 Jacobians have thousands of temporaries: keep them off stack
+  module.add(stage_function(pb), options);
+  module.add(terminal_function(pb), options);
+}
+
+}  // namespace loong::ocp

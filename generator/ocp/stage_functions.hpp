@@ -1,0 +1,45 @@
+#pragma once
+// The per-stage C functions of an OcpProblem: one call per stage evaluates everything the QP
+// needs at the linearisation point (x, u, p):
+//
+//   <name>_stage(in = {x, u, p}, out = {F, A, B, Q, S, R, q, r, cost})     stages 0..N-1
+//   <name>_terminal(in = {x, p},  out = {Q, q, cost})                        stage N
+//
+//   F     x+ = F(x, u)                                   nx
+//   A     dF/dx                                          nx*nx, row-major
+//   B     dF/du                                          nx*nu, row-major
+//   Q     Jx' W Jx   (Gauss-Newton)                      nx*nx, row-major, full symmetric
+//   S     Ju' W Jx                                       nu*nx, row-major
+//   R     Ju' W Ju                                       nu*nu, row-major, full symmetric
+//   q, r  Jx' W r + c_x,  Ju' W r + c_u                  nx, nu
+//   cost  1/2 r' W r + c_x'x + c_u'u                     1
+//
+// Every output is dense and row-major because that is exactly templates/qp/ocp_qp.h's data
+// layout (A[k][i][j], B[k][i][j], Q[k][i][j], S[k][i][j], R[k][i][j]): the runtime copies each
+// output with one memcpy. (The emitter writes column-major, so the row-major matrix M is emitted
+// as M' column-major.) CSC would save stores on the structural zeros of A and B, but the QP reads
+// dense arrays, so a scatter would cost more than it saves. Q and R carry both triangles: the QP
+// reads only the lower one, and the upper entries are the same nodes (stores, no arithmetic).
+//
+// q, r are the gradient at (x, u): the QP in deltas dx = x - xbar. The QP of ocp_qp.h is written
+// in absolute variables, so the runtime shifts q by -(Q xbar + S' ubar) etc. and uses
+// c = F - A xbar - B ubar; see generator/ocp/README or the runtime's RTI loop.
+#include <string>
+
+#include "codegen/c_emitter.hpp"
+#include "ocp/ocp_problem.hpp"
+#include "symbolic/function.hpp"
+
+namespace loong::ocp {
+
+// Output positions of the stage and terminal functions.
+enum StageOutput { kF = 0, kA, kB, kQ, kS, kR, kQVec, kRVec, kStageCost };
+enum TerminalOutput { kTermQ = 0, kTermQVec, kTermCost };
+
+sym::Function stage_function(const OcpProblem& problem);     // named <name>_stage
+sym::Function terminal_function(const OcpProblem& problem);  // named <name>_terminal
+
+// Validates the problem, then adds both functions to `module` (work arrays for large ones).
+void emit_ocp_stage_functions(const OcpProblem& problem, codegen::CModule& module);
+
+}  // namespace loong::ocp
