@@ -17,7 +17,8 @@ inline std::vector<std::pair<sym::Expr, double>> bind(const sym::Mat& symbols,
 }
 
 inline std::vector<std::pair<sym::Expr, double>> operator+(
-    std::vector<std::pair<sym::Expr, double>> a, const std::vector<std::pair<sym::Expr, double>>& b) {
+    std::vector<std::pair<sym::Expr, double>> a,
+    const std::vector<std::pair<sym::Expr, double>>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }

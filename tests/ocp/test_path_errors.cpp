@@ -70,13 +70,14 @@ TEST_F(PathErrors, CircleErrorGrowsQuadraticallyAwayFromThetaHat) {
   const Eigen::Vector3d c(0.5, -1.0, 2.0);
   const double radius = 3.0, theta_hat = 2.2;
   auto circle = [&](double th) {
-    return Eigen::Vector3d(c + radius * Eigen::Vector3d(std::cos(th / radius),
-                                                        std::sin(th / radius), 0.0));
+    return Eigen::Vector3d(
+        c + radius * Eigen::Vector3d(std::cos(th / radius), std::sin(th / radius), 0.0));
   };
   const Eigen::Vector3d t(-std::sin(theta_hat / radius), std::cos(theta_hat / radius), 0.0);
   double previous = 0.0;
   for (double delta : {0.4, 0.2, 0.1, 0.05}) {
-    Errors e = errors(circle(theta_hat + delta), theta_hat + delta, theta_hat, circle(theta_hat), t);
+    Errors e =
+        errors(circle(theta_hat + delta), theta_hat + delta, theta_hat, circle(theta_hat), t);
     const double sagitta = radius * (1.0 - std::cos(delta / radius));
     EXPECT_NEAR(e.contour.norm(), sagitta, 1e-13);
     EXPECT_NEAR(e.lag, radius * std::sin(delta / radius) - delta, 1e-13);

@@ -94,7 +94,9 @@ std::vector<std::vector<double>> call(CFn* fn, const std::vector<Eigen::VectorXd
   return out;
 }
 
-std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+std::vector<double> to_std(const Eigen::VectorXd& v) {
+  return {v.data(), v.data() + v.size()};
+}
 
 class StageFunctions : public ::testing::TestWithParam<airframe::Integrator> {};
 
@@ -161,15 +163,14 @@ TEST_P(StageFunctions, MatchInterpreterFiniteDifferencesAndCostOracle) {
 
   // 4. The cost value against DESIGN.md's formula evaluated here with Eigen.
   const airframe::Weights& w = af.mpcc.weights;
-  const Eigen::Vector3d d =
-      x.segment(L.p, 3) - (p.segment(1, 3) + (x[L.theta] - p[0]) * tangent);
+  const Eigen::Vector3d d = x.segment(L.p, 3) - (p.segment(1, 3) + (x[L.theta] - p[0]) * tangent);
   const double el = tangent.dot(d);
   const Eigen::Vector3d ec = d - el * tangent;
   const Eigen::Vector3d wv = x.segment(L.w, 3);
   const double state_cost = w.lag * el * el + w.contour * ec.squaredNorm() +
                             wv.dot(w.body_rate.cwiseProduct(wv)) - w.progress * x[L.v_theta];
-  const double stage_cost = state_cost + w.thrust_rate * u.head(4).squaredNorm() +
-                            w.progress_accel * u[4] * u[4];
+  const double stage_cost =
+      state_cost + w.thrust_rate * u.head(4).squaredNorm() + w.progress_accel * u[4] * u[4];
   EXPECT_LE(rel_err(out[kStageCost][0], stage_cost, 0.0), 1e-12);
 
   // 5. Terminal function: interpreter, FD gradient and the state part of the cost.

@@ -51,9 +51,9 @@ TEST(Substitute, QuadrotorMatchesDirectConstruction) {
   for (int i = 0; i < par.nx(); ++i) {
     EXPECT_NEAR(got[i], want[i], 1e-13 * std::max(1.0, std::abs(want[i]))) << i;
   }
-  EXPECT_GT((want - eval(models::build_quadrotor(par, x, u).xdot, bind(x, zv) + bind(u, uv)))
-                .norm(),
-            1e-3);  // the substitution matters
+  EXPECT_GT(
+      (want - eval(models::build_quadrotor(par, x, u).xdot, bind(x, zv) + bind(u, uv))).norm(),
+      1e-3);  // the substitution matters
 }
 
 TEST(Substitute, RejectsBadArguments) {
