@@ -193,6 +193,72 @@ TEST_P(StageFunctions, MatchInterpreterFiniteDifferencesAndCostOracle) {
 INSTANTIATE_TEST_SUITE_P(Integrators, StageFunctions,
                          ::testing::Values(airframe::Integrator::Euler, airframe::Integrator::RK4));
 
+// A small generic problem whose residuals couple x and u, so S is non-zero and the weights and
+// linear terms are not the quadrotor's: checks layout and the Gauss-Newton blocks generically.
+TEST(GenericOcp, CoupledResidualsGiveCorrectBlocks) {
+  OcpProblem pb;
+  pb.name = "toy";
+  pb.horizon = 3;
+  pb.x = sym::Mat::symbols("tx", 2);
+  pb.u = sym::Mat::symbols("tu", 2);
+  pb.p = sym::Mat::symbols("tp", 1);
+  const sym::Mat &x = pb.x, &u = pb.u, &p = pb.p;
+  pb.xdot = sym::Mat{x[1], -sym::sin(x[0]) + u[0] * u[1]};
+  pb.integrator = Integrator::RK4;
+  pb.dt = 0.1;
+  pb.stage_residual = sym::Mat{x[0] * u[0] - p[0], x[1] + u[1] * u[1], u[0], sym::cos(x[1]) * u[1]};
+  pb.stage_weight = sym::Mat{1.5, 0.5, 2.0, p[0] * p[0]};
+  pb.stage_linear_x = sym::Mat{0.3, p[0]};
+  pb.stage_linear_u = sym::Mat{-1.0, 0.0};
+  pb.terminal_residual = sym::Mat{x[0] * x[1] - p[0]};
+  pb.terminal_weight = sym::Mat{3.0};
+  pb.terminal_linear_x = sym::Mat{0.0, -2.0};
+  Compiled c = compile(pb, "toy");
+
+  Eigen::VectorXd xv(2), uv(2), pv(1);
+  xv << 0.7, -0.4;
+  uv << 1.3, 0.6;
+  pv << 0.9;
+  auto out = call(c.stage, {xv, uv, pv}, {2, 4, 4, 4, 4, 4, 2, 2, 1}, c.stage_work);
+  Eigen::VectorXd z(4);
+  z << xv, uv;
+  auto res_at = [&](const Eigen::VectorXd& zz) {
+    return eval(pb.stage_residual, bind(x, zz.head(2)) + bind(u, zz.tail(2)) + bind(p, pv));
+  };
+  Eigen::VectorXd w(4);
+  w << 1.5, 0.5, 2.0, 0.81;
+  Eigen::MatrixXd j = fd_jacobian(res_at, z);
+  Eigen::MatrixXd h = j.transpose() * w.asDiagonal() * j;
+  Eigen::VectorXd g = j.transpose() * w.asDiagonal() * res_at(z);
+  g.head(2) += Eigen::Vector2d(0.3, 0.9);
+  g[2] -= 1.0;
+  ASSERT_GT(h.bottomLeftCorner(2, 2).cwiseAbs().maxCoeff(), 0.1);  // S really is non-zero
+  expect_matrix_near(row_major(out[kQ], 2, 2), h.topLeftCorner(2, 2), 1e-6, "Q");
+  expect_matrix_near(row_major(out[kS], 2, 2), h.bottomLeftCorner(2, 2), 1e-6, "S");
+  expect_matrix_near(row_major(out[kR], 2, 2), h.bottomRightCorner(2, 2), 1e-6, "R");
+  expect_matrix_near(Eigen::Map<Eigen::VectorXd>(out[kQVec].data(), 2), g.head(2), 1e-6, "q");
+  expect_matrix_near(Eigen::Map<Eigen::VectorXd>(out[kRVec].data(), 2), g.tail(2), 1e-6, "r");
+  const Eigen::VectorXd r0 = res_at(z);
+  const double cost = 0.5 * r0.dot(w.asDiagonal() * r0) + 0.3 * xv[0] + 0.9 * xv[1] - uv[0];
+  EXPECT_LE(rel_err(out[kStageCost][0], cost, 0.0), 1e-13);
+  // Dynamics Jacobians of the RK4 step, row-major, against finite differences.
+  const sym::Mat f = pb.discrete_dynamics();
+  auto f_of_z = [&](const Eigen::VectorXd& zz) {
+    return eval(f, bind(x, zz.head(2)) + bind(u, zz.tail(2)));
+  };
+  Eigen::MatrixXd jf = fd_jacobian(f_of_z, z);
+  expect_matrix_near(row_major(out[kA], 2, 2), jf.leftCols(2), 1e-6, "A");
+  expect_matrix_near(row_major(out[kB], 2, 2), jf.rightCols(2), 1e-6, "B");
+
+  auto tout = call(c.terminal, {xv, pv}, {4, 2, 1}, c.terminal_work);
+  const double tr = xv[0] * xv[1] - pv[0];
+  Eigen::Vector2d jt(xv[1], xv[0]);  // analytic gradient of the terminal residual
+  expect_matrix_near(row_major(tout[kTermQ], 2, 2), 3.0 * jt * jt.transpose(), 1e-13, "Q_N");
+  expect_matrix_near(Eigen::Map<Eigen::VectorXd>(tout[kTermQVec].data(), 2),
+                     3.0 * tr * jt + Eigen::Vector2d(0.0, -2.0), 1e-13, "q_N");
+  EXPECT_NEAR(tout[kTermCost][0], 1.5 * tr * tr - 2.0 * xv[1], 1e-14);
+}
+
 TEST(QuadrotorMpccProblem, BoundsAndCorridorFollowTheAirframe) {
   airframe::Airframe af = airframe::Airframe::paper_default();
   const OcpProblem pb = build_quadrotor_mpcc(af).problem;
