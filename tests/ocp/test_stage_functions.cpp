@@ -206,7 +206,8 @@ TEST(GenericOcp, CoupledResidualsGiveCorrectBlocks) {
   pb.xdot = sym::Mat{x[1], -sym::sin(x[0]) + u[0] * u[1]};
   pb.integrator = Integrator::RK4;
   pb.dt = 0.1;
-  pb.stage_residual = sym::Mat{x[0] * u[0] - p[0], x[1] + u[1] * u[1], u[0], sym::cos(x[1]) * u[1]};
+  pb.stage_residual =
+      sym::Mat{x[1] * u[0] - p[0] + x[0], x[1] + u[1] * u[1], u[0], sym::cos(x[1]) * u[1]};
   pb.stage_weight = sym::Mat{1.5, 0.5, 2.0, p[0] * p[0]};
   pb.stage_linear_x = sym::Mat{0.3, p[0]};
   pb.stage_linear_u = sym::Mat{-1.0, 0.0};
@@ -232,7 +233,8 @@ TEST(GenericOcp, CoupledResidualsGiveCorrectBlocks) {
   Eigen::VectorXd g = j.transpose() * w.asDiagonal() * res_at(z);
   g.head(2) += Eigen::Vector2d(0.3, 0.9);
   g[2] -= 1.0;
-  ASSERT_GT(h.bottomLeftCorner(2, 2).cwiseAbs().maxCoeff(), 0.1);  // S really is non-zero
+  // S is non-zero and not symmetric, so a transposed layout would be caught.
+  ASSERT_GT((h.bottomLeftCorner(2, 2) - h.bottomLeftCorner(2, 2).transpose()).norm(), 0.1);
   expect_matrix_near(row_major(out[kQ], 2, 2), h.topLeftCorner(2, 2), 1e-6, "Q");
   expect_matrix_near(row_major(out[kS], 2, 2), h.bottomLeftCorner(2, 2), 1e-6, "S");
   expect_matrix_near(row_major(out[kR], 2, 2), h.bottomRightCorner(2, 2), 1e-6, "R");
