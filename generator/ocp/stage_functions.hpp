@@ -21,9 +21,9 @@
 // dense arrays, so a scatter would cost more than it saves. Q and R carry both triangles: the QP
 // reads only the lower one, and the upper entries are the same nodes (stores, no arithmetic).
 //
-// q, r are the gradient at (x, u): the QP in deltas dx = x - xbar. The QP of ocp_qp.h is written
-// in absolute variables, so the runtime shifts q by -(Q xbar + S' ubar) etc. and uses
-// c = F - A xbar - B ubar; see generator/ocp/README or the runtime's RTI loop.
+// q, r are the gradient at the linearisation point (xbar, ubar), i.e. the QP in deltas
+// dx = x - xbar, du = u - ubar with c = F - xbar_{k+1}. For ocp_qp.h's absolute variables instead:
+// c = F - A xbar - B ubar, q_abs = q - Q xbar - S' ubar, r_abs = r - S xbar - R ubar.
 #include <string>
 
 #include "codegen/c_emitter.hpp"
