@@ -1,0 +1,277 @@
+#include "frontend/front_end.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "frontend/cpu_timer.hpp"
+#include "trajectory/heuristic_time_allocation.hpp"
+
+namespace loong::frontend {
+
+namespace {
+
+// Initial capacity of the cropped point buffer: a 2.5 m margin box around a few-metre segment
+// holds ~10k points on the SUPER map; queryBox grows it only if a box holds more.
+constexpr std::size_t kCropCapacity = 1 << 17;
+// Consecutive path vertices closer than this are merged (zero-length segments have no corridor
+// seed direction and no time allocation).
+constexpr double kMinSegmentLength = 1e-3;
+
+bool usable_search(mapping::SearchStatus s) {
+  using mapping::SearchStatus;
+  return s == SearchStatus::kFound || s == SearchStatus::kStartOccupied ||
+         s == SearchStatus::kGoalOccupied || s == SearchStatus::kBudgetExhausted;
+}
+
+const FrontEndConfig& validated(const FrontEndConfig& c) {
+  validate(c);
+  return c;
+}
+
+}  // namespace
+
+const char* to_string(FrontEndStatus s) {
+  switch (s) {
+    case FrontEndStatus::kOk:
+      return "ok";
+    case FrontEndStatus::kInvalidInput:
+      return "invalid input (NaN/Inf)";
+    case FrontEndStatus::kGoalInObstacle:
+      return "goal in obstacle";
+    case FrontEndStatus::kStartOutsideWindow:
+      return "start outside map window";
+    case FrontEndStatus::kNoPath:
+      return "no path";
+    case FrontEndStatus::kCorridorFailed:
+      return "corridor failed";
+    case FrontEndStatus::kTrajectoryFailed:
+      return "trajectory failed";
+  }
+  return "unknown";
+}
+
+FrontEnd::FrontEnd(const mapping::SlidingVoxelMap& map, const FrontEndConfig& config)
+    : map_(map),
+      config_(validated(config)),
+      astar_(map, config.astar),
+      shortener_(config.astar.node_budget),
+      minco_(config.max_segments),
+      plans_{FrontEndPlan(config.max_segments, config.horizon_N, config.astar.node_budget),
+             FrontEndPlan(config.max_segments, config.horizon_N, config.astar.node_budget)},
+      last_finite_position_(0.5 * (map.windowMinCorner() + map.windowMaxCorner())) {
+  crop_.reserve(kCropCapacity);
+}
+
+FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
+  const double t_start = thread_cpu_ms();
+  FrontEndResult result;
+  FrontEndPlan& work = plans_[1 - current_];
+
+  const bool finite = in.position.allFinite() && in.velocity.allFinite() &&
+                      in.acceleration.allFinite() && in.goal.allFinite() &&
+                      (!in.previous_p_G || in.previous_p_G->allFinite());
+  result.status =
+      finite ? plan_into(in, work, result.timings, result) : FrontEndStatus::kInvalidInput;
+
+  if (result.status == FrontEndStatus::kOk) {
+    current_ = 1 - current_;
+    have_plan_ = !work.braking;
+    last_finite_position_ = in.position;
+  } else if (have_plan_) {
+    result.holding_previous = true;
+  } else {
+    // Nothing to hold: brake at the current position (or the last finite one seen).
+    const Eigen::Vector3d hold = in.position.allFinite() ? in.position : last_finite_position_;
+    const double t0 = thread_cpu_ms();
+    build_braking_plan(hold, in.velocity.allFinite() ? in.velocity : Eigen::Vector3d::Zero(), work);
+    result.timings.corridors_ms += thread_cpu_ms() - t0;
+    current_ = 1 - current_;
+  }
+  result.plan = &plans_[current_];
+  result.timings.total_ms = thread_cpu_ms() - t_start;
+  return result;
+}
+
+FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, FrontEndTimings& t,
+                                   FrontEndResult& result) {
+  const Eigen::Vector3d& pc = in.position;
+  const bool reuse = config_.trajectory_reuse && in.previous_p_G.has_value();
+  const Eigen::Vector3d start = reuse ? *in.previous_p_G : pc;
+  if (map_.inflatedAt(in.goal)) return FrontEndStatus::kGoalInObstacle;
+
+  // --- A* and shortening ------------------------------------------------------------------------
+  double t0 = thread_cpu_ms();
+  const mapping::AStarResult search = astar_.search(start, in.goal);
+  t.astar_ms = thread_cpu_ms() - t0;
+  result.astar_status = search.status;
+  result.astar_expansions = search.expansions;
+  if (search.status == mapping::SearchStatus::kStartOutsideWindow)
+    return FrontEndStatus::kStartOutsideWindow;
+  if (search.status == mapping::SearchStatus::kInvalidInput) return FrontEndStatus::kInvalidInput;
+  if (!usable_search(search.status) || search.path.empty()) return FrontEndStatus::kNoPath;
+  plan.astar_path.assign(search.path.begin(), search.path.end());
+
+  t0 = thread_cpu_ms();
+  std::span<const Eigen::Vector3d> shortened;
+  try {
+    shortened = shortener_.shorten(map_, search.path);
+  } catch (const std::invalid_argument&) {
+    return FrontEndStatus::kNoPath;  // cannot happen with capacity = node budget; no throw in cycle
+  }
+  // The plan starts at p_c; with trajectory reuse the path continues from p_G's A* start.
+  plan.path.clear();
+  plan.path.push_back(pc);
+  const std::size_t max_vertices = static_cast<std::size_t>(config_.max_segments) + 1;
+  for (const Eigen::Vector3d& v : shortened) {
+    if (plan.path.size() >= max_vertices) break;
+    if ((v - plan.path.back()).norm() > kMinSegmentLength) plan.path.push_back(v);
+  }
+  t.shorten_ms = thread_cpu_ms() - t0;
+  plan.braking = false;
+  plan.p_c = pc;
+  if (plan.path.size() < 2) {  // already at the goal: hold there
+    build_braking_plan(pc, Eigen::Vector3d::Zero(), plan);
+    return FrontEndStatus::kOk;
+  }
+
+  // --- corridors: one per segment; a failing segment ends the planning horizon ------------------
+  t0 = thread_cpu_ms();
+  int segments = static_cast<int>(plan.path.size()) - 1;
+  for (int i = 0; i < segments; ++i) {
+    const corridor::CorridorStatus st =
+        build_corridor(plan.path[i], plan.path[i + 1], plan.corridors[i]);
+    if (!corridor::usable(st)) {
+      if (i == 0) {
+        t.corridors_ms = thread_cpu_ms() - t0;
+        return FrontEndStatus::kCorridorFailed;
+      }
+      segments = i;
+      break;
+    }
+  }
+  plan.num_segments = segments;
+  plan.path.resize(static_cast<std::size_t>(segments) + 1);
+  t.corridors_ms = thread_cpu_ms() - t0;
+
+  // --- waypoints in the overlaps ----------------------------------------------------------------
+  t0 = thread_cpu_ms();
+  plan.waypoint_fallbacks = 0;
+  plan.waypoints.col(0) = pc;
+  plan.waypoints.col(segments) = plan.path[segments];
+  for (int i = 1; i < segments; ++i) {
+    const corridor::OverlapWaypoint w =
+        waypoint_finder_.find(plan.corridors[i - 1].full, plan.corridors[i].full, plan.path[i - 1],
+                              plan.path[i], plan.path[i + 1], config_.waypoint_mode);
+    if (w.status == corridor::WaypointStatus::kOk) {
+      plan.waypoints.col(i) = w.point;
+    } else {
+      // The shared seed vertex lies in both corridors (each contains its seed segment).
+      plan.waypoints.col(i) = plan.path[i];
+      ++plan.waypoint_fallbacks;
+    }
+  }
+  t.waypoints_ms = thread_cpu_ms() - t0;
+
+  // --- time allocation and MINCO -----------------------------------------------------------------
+  const auto wps = plan.waypoints.leftCols(segments + 1);
+  auto durations = plan.durations.head(segments);
+  t0 = thread_cpu_ms();
+  trajectory::Status ts = trajectory::heuristic_durations(wps, config_.allocation, durations);
+  t.allocation_ms = thread_cpu_ms() - t0;
+  if (ts != trajectory::Status::kOk) return FrontEndStatus::kTrajectoryFailed;
+  t0 = thread_cpu_ms();
+  ts = minco_.solve(wps, durations, in.velocity, in.acceleration, Eigen::Vector3d::Zero(),
+                    Eigen::Vector3d::Zero());
+  if (ts == trajectory::Status::kOk)
+    ts = plan.trajectory.set(segments, plan.durations.data(), &minco_.trajectory().coefficients(0));
+  t.minco_ms = thread_cpu_ms() - t0;
+  if (ts != trajectory::Status::kOk) return FrontEndStatus::kTrajectoryFailed;
+
+  // --- MPCC reference
+  // -----------------------------------------------------------------------------
+  t0 = thread_cpu_ms();
+  if (plan.arc_length.build(plan.trajectory) != trajectory::Status::kOk) {
+    t.reference_ms = thread_cpu_ms() - t0;
+    return FrontEndStatus::kTrajectoryFailed;
+  }
+  const double T = plan.trajectory.total_duration();
+  for (int k = 0; k <= config_.horizon_N; ++k) {
+    // Progress values follow the planned timing: theta_k = s(k dt).
+    double s = 0.0;
+    plan.arc_length.length_at(std::min(k * config_.stage_dt, T), &s);
+    if (plan.arc_length.sample(s, &plan.stages[k]) != trajectory::Status::kOk)
+      return FrontEndStatus::kTrajectoryFailed;
+  }
+  t.reference_ms = thread_cpu_ms() - t0;
+
+  // --- local corridor of stages 1..G, seeded by p_c -> p_G ---------------------------------------
+  t0 = thread_cpu_ms();
+  const Eigen::Vector3d p_G_new = plan.stages[config_.corridor_G].position;
+  plan.p_G = reuse ? *in.previous_p_G : p_G_new;
+  plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor);
+  if (!corridor::usable(plan.local_corridor_status) && reuse) {
+    plan.p_G = p_G_new;  // the old p_G is no longer reachable in a straight line: use the new one
+    plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor);
+  }
+  if (!corridor::usable(plan.local_corridor_status)) {
+    // The first path corridor contains p_c: the safe fallback for the first G stages.
+    plan.p_G = plan.path[1];
+    plan.local_corridor.full.faces = plan.corridors[0].full.faces;
+    plan.local_corridor.mpcc.faces = plan.corridors[0].mpcc.faces;
+  }
+  t.corridors_ms += thread_cpu_ms() - t0;
+  return FrontEndStatus::kOk;
+}
+
+corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
+                                                  const Eigen::Vector3d& b,
+                                                  corridor::Corridor& out) {
+  const Eigen::Vector3d lo = a.cwiseMin(b).array() - config_.corridor_margin;
+  const Eigen::Vector3d hi = a.cwiseMax(b).array() + config_.corridor_margin;
+  map_.queryBox(lo, hi, crop_);  // finite box: a and b were checked by cycle()
+  return corridor_builder_.build(a, b, crop_, lo, hi, config_.corridor, out);
+}
+
+void FrontEnd::build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vector3d& velocity,
+                                  FrontEndPlan& plan) {
+  plan.braking = true;
+  plan.p_c = hold;
+  plan.p_G = hold;
+  plan.astar_path.clear();
+  plan.path.clear();
+  plan.path.push_back(hold);
+  plan.num_segments = 0;
+  plan.waypoint_fallbacks = 0;
+  // A resting one-segment curve at the hold point, so that consumers always find a valid curve.
+  trajectory::PiecewiseQuintic::Coeffs c = trajectory::PiecewiseQuintic::Coeffs::Zero();
+  c.col(0) = hold;
+  const double one = 1.0;
+  plan.trajectory.set(1, &one, &c);
+  plan.waypoints.col(0) = hold;
+  plan.waypoints.col(1) = hold;
+  plan.durations(0) = one;
+  // Every stage at the hold point; the tangent keeps the direction of flight (the MPCC lag error
+  // then brakes along it).
+  const double speed = velocity.norm();
+  const Eigen::Vector3d tangent =
+      speed > 1e-6 ? Eigen::Vector3d(velocity / speed) : Eigen::Vector3d::UnitX();
+  for (trajectory::PathSample& s : plan.stages) {
+    s.theta = 0.0;
+    s.time = 0.0;
+    s.position = hold;
+    s.tangent = tangent;
+    s.curvature = 0.0;
+  }
+  plan.local_corridor_status = build_corridor(
+      hold, hold + config_.braking_box_half_width * 0.5 * tangent, plan.local_corridor);
+  if (!corridor::usable(plan.local_corridor_status)) {
+    // No certified corridor around the hold point: a small box (the MPCC rows stay finite).
+    plan.local_corridor.full.clear();
+    const Eigen::Vector3d h = Eigen::Vector3d::Constant(config_.braking_box_half_width);
+    corridor::add_box_faces(hold - h, hold + h, plan.local_corridor.full);
+    plan.local_corridor.mpcc.faces = plan.local_corridor.full.faces;
+  }
+}
+
+}  // namespace loong::frontend

@@ -1,0 +1,37 @@
+// Configuration of the planning front end; defaults follow the paper (N = 20, G = 10,
+// dt = 0.03 s) and the module authors' recommendations (A* weight 1.5, ~20k node budget).
+#pragma once
+
+#include "corridor/ciri.hpp"
+#include "corridor/overlap_waypoint.hpp"
+#include "loong/mapping/astar_planner.hpp"
+#include "trajectory/heuristic_time_allocation.hpp"
+
+namespace loong::frontend {
+
+struct FrontEndConfig {
+  mapping::AStarConfig astar{.node_budget = 20000,
+                             .search_margin = 3.0,
+                             .relocation_radius = 0.6,
+                             .heuristic_weight = 1.5};
+  // Corridors use the raw points of the map; the map's inflation radius should be at least
+  // robot_radius + resolution * sqrt(3) so that segments between free voxel centres keep r
+  // clearance to raw points (each raw point is up to resolution*sqrt(3)/2 from its voxel centre).
+  corridor::CorridorOptions corridor;
+  double corridor_margin = 2.5;  // crop/bounding box = seed bounding box +- margin [m]
+  corridor::WaypointMode waypoint_mode = corridor::WaypointMode::kChebyshevCenter;
+  trajectory::HeuristicAllocationParams allocation;
+  // Planning horizon in path segments: a longer shortened path is cut after this many.
+  int max_segments = 12;
+  bool trajectory_reuse = true;
+  int horizon_N = 20;      // MPCC stages: N+1 reference samples
+  int corridor_G = 10;     // stages 1..G carry the local corridor
+  double stage_dt = 0.03;  // [s]
+  // Half-width of the box used as local corridor when no CIRI corridor can be built [m].
+  double braking_box_half_width = 0.3;
+};
+
+// Throws std::invalid_argument naming the offending field.
+void validate(const FrontEndConfig& config);
+
+}  // namespace loong::frontend
