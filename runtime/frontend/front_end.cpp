@@ -229,7 +229,10 @@ corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
                                                   corridor::Corridor& out) {
   const Eigen::Vector3d lo = a.cwiseMin(b).array() - config_.corridor_margin;
   const Eigen::Vector3d hi = a.cwiseMax(b).array() + config_.corridor_margin;
-  map_.queryBox(lo, hi, crop_);  // finite box: a and b were checked by cycle()
+  // Points up to r outside the box are not separated by its faces: pass them too, so the
+  // certificate covers every map point, not only those inside the box.
+  const double r = config_.corridor.robot_radius;
+  map_.queryBox(lo.array() - r, hi.array() + r, crop_);  // finite: checked by cycle()
   return corridor_builder_.build(a, b, crop_, lo, hi, config_.corridor, out);
 }
 
