@@ -65,15 +65,18 @@ double crossing_x(const std::vector<Eigen::Vector3d>& path) {
 
 TEST_F(Fixture, FindsPathThroughGapAndPlanKeepsAllInvariants) {
   cfg.max_segments = 20;
+  // Going around a 20 m wall needs more than the 20k-node cycle budget (with 20k the search
+  // ends at the expanded voxel nearest the goal, in front of the wall: a receding-horizon plan).
+  cfg.astar.node_budget = 400000;
   FrontEnd fe(map, cfg);
   const FrontEndResult r = fe.cycle(input());
   ASSERT_EQ(r.status, FrontEndStatus::kOk) << to_string(r.status);
+  ASSERT_EQ(r.astar_status, mapping::SearchStatus::kFound);
   ASSERT_FALSE(r.plan->braking);
   EXPECT_FALSE(r.holding_previous);
   const double x = crossing_x(r.plan->path);
   EXPECT_GT(x, kGapLo + 0.4);  // inflated gap edges
   EXPECT_LT(x, kGapHi - 0.4);
-  // The trajectory crosses the wall inside the gap too (its waypoint chain is in the corridors).
   test::expect_valid_plan(map, cfg, *r.plan);
   // The whole horizon reached the goal: the path ends at the goal voxel centre.
   EXPECT_LE((r.plan->path.back() - input().goal).norm(), 0.1);
