@@ -5,6 +5,7 @@ add_library(loong_frontend
   front_end_plan.cpp
   front_end.cpp
   cpu_timer.cpp
+  polytope_slice.cpp
 )
 target_include_directories(loong_frontend PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_frontend PUBLIC loong_mapping loong_corridor loong_trajectory Eigen3::Eigen)
