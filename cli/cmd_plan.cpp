@@ -1,0 +1,213 @@
+// `loong plan`: one front-end cycle on a point-cloud map (A*, shortening, corridors, waypoints,
+// time allocation, MINCO, MPCC reference); summary, JSON and an SVG top view.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "frontend/front_end.hpp"
+#include "frontend/polytope_slice.hpp"
+#include "loong/mapping/path_shortening.hpp"
+#include "plot/top_view_plot.hpp"
+#include "sim/pcd.hpp"
+
+namespace loong::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::string map, from, to, json, report;
+  double window = 40.0;
+  double band = 0.5;  // half-height of the map slice drawn in the top view [m]
+};
+
+Eigen::Vector3d parse_xyz(const std::string& text, const char* name) {
+  std::stringstream ss(text);
+  Eigen::Vector3d p;
+  char c1 = 0, c2 = 0;
+  if (!(ss >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !p.allFinite() ||
+      !(ss >> std::ws).eof())
+    throw std::runtime_error(
+        fmt::format("{} must be X,Y,Z (three finite numbers), got '{}'", name, text));
+  return p;
+}
+
+nlohmann::json xyz(const Eigen::Vector3d& p) {
+  return {p.x(), p.y(), p.z()};
+}
+
+nlohmann::json polytope_json(const corridor::Polytope& p) {
+  nlohmann::json A = nlohmann::json::array(), b = nlohmann::json::array();
+  for (const corridor::Halfspace& h : p.faces) {
+    A.push_back(xyz(h.a));
+    b.push_back(h.b);
+  }
+  return {{"A", A}, {"b", b}};
+}
+
+nlohmann::json plan_json(const frontend::FrontEndResult& r) {
+  const frontend::FrontEndPlan& p = *r.plan;
+  nlohmann::json j;
+  j["status"] = frontend::to_string(r.status);
+  j["braking"] = p.braking;
+  j["astar_status"] = mapping::toString(r.astar_status);
+  for (const char* k : {"astar_path", "path", "waypoints", "corridors", "samples", "stages"})
+    j[k] = nlohmann::json::array();
+  for (const auto& v : p.astar_path) j["astar_path"].push_back(xyz(v));
+  for (const auto& v : p.path) j["path"].push_back(xyz(v));
+  for (int i = 0; i < p.num_segments; ++i)
+    j["corridors"].push_back(polytope_json(p.corridors[i].full));
+  if (p.num_segments > 0) {
+    for (int i = 0; i <= p.num_segments; ++i) j["waypoints"].push_back(xyz(p.waypoints.col(i)));
+    j["durations"] = std::vector<double>(p.durations.data(), p.durations.data() + p.num_segments);
+  }
+  const double T = p.trajectory.total_duration();
+  for (int k = 0; k <= 200; ++k) {
+    const double t = T * k / 200.0;
+    j["samples"].push_back(
+        {{"t", t}, {"p", xyz(p.trajectory.position(t))}, {"v", xyz(p.trajectory.velocity(t))}});
+  }
+  for (const auto& s : p.stages)
+    j["stages"].push_back(
+        {{"theta", s.theta}, {"p_d", xyz(s.position)}, {"tangent", xyz(s.tangent)}});
+  j["local_corridor"] = polytope_json(p.local_corridor.mpcc);
+  j["p_G"] = xyz(p.p_G);
+  const frontend::FrontEndTimings& t = r.timings;
+  j["timings_cpu_ms"] = {{"astar", t.astar_ms},           {"shorten", t.shorten_ms},
+                         {"corridors", t.corridors_ms},   {"waypoints", t.waypoints_ms},
+                         {"allocation", t.allocation_ms}, {"minco", t.minco_ms},
+                         {"reference", t.reference_ms},   {"total", t.total_ms}};
+  return j;
+}
+
+std::vector<plot::Point2> to_points(const std::vector<Eigen::Vector3d>& v) {
+  std::vector<plot::Point2> out;
+  for (const auto& p : v) out.push_back({p.x(), p.y()});
+  return out;
+}
+
+void write_report(const std::string& dir, const std::vector<Eigen::Vector3d>& cloud,
+                  const frontend::FrontEndResult& r, double z0, double band) {
+  const frontend::FrontEndPlan& p = *r.plan;
+  std::filesystem::create_directories(dir);
+  plot::TopViewPlot view;
+  view.title =
+      fmt::format("loong plan: {} (z = {:.2f} m slice)", frontend::to_string(r.status), z0);
+  view.colour_bar_label = "speed [m/s]";
+  Eigen::Vector2d lo(p.p_c.x(), p.p_c.y()), hi = lo;
+  for (const auto& v : p.astar_path) {
+    lo = lo.cwiseMin(v.head<2>());
+    hi = hi.cwiseMax(v.head<2>());
+  }
+  lo.array() -= 4.0;
+  hi.array() += 4.0;
+  for (const auto& q : cloud)
+    if (std::abs(q.z() - z0) <= band && (q.head<2>().array() >= lo.array()).all() &&
+        (q.head<2>().array() <= hi.array()).all())
+      view.scatter.push_back({q.x(), q.y()});
+  for (int i = 0; i < p.num_segments; ++i) {
+    const Eigen::Vector2d c = 0.5 * (p.path[i] + p.path[i + 1]).head<2>();
+    const auto slice = frontend::slice_polytope(p.corridors[i].full, z0, c, 50.0);
+    if (slice.size() < 3) continue;
+    std::vector<plot::Point2> poly;
+    for (const auto& v : slice) poly.push_back({v.x(), v.y()});
+    view.polygons.push_back(poly);
+  }
+  // The polynomial coloured by speed; A* and shortened paths as constant-speed (0) lines, and the
+  // waypoints as 0.15 m diamonds, since the plot has one colour scale.
+  plot::ScalarPath poly_path;
+  const double T = p.trajectory.total_duration();
+  for (int k = 0; k <= 400; ++k) {
+    const double t = T * k / 400.0;
+    const Eigen::Vector3d q = p.trajectory.position(t);
+    poly_path.points.push_back({q.x(), q.y()});
+    poly_path.values.push_back(p.trajectory.velocity(t).norm());
+  }
+  view.paths.push_back(poly_path);
+  for (const auto* line : {&p.astar_path, &p.path}) {
+    if (line->size() < 2) continue;
+    plot::ScalarPath sp;
+    sp.points = to_points(*line);
+    sp.values.assign(sp.points.size(), 0.0);
+    view.paths.push_back(sp);
+  }
+  for (int i = 0; i <= p.num_segments && p.num_segments > 0; ++i) {
+    const Eigen::Vector3d w = p.waypoints.col(i);
+    const double d = 0.15;
+    view.polygons.push_back(
+        {{w.x() + d, w.y()}, {w.x(), w.y() + d}, {w.x() - d, w.y()}, {w.x(), w.y() - d}});
+  }
+  view.save((std::filesystem::path(dir) / "plan_top_view.svg").string());
+}
+
+int run_plan(const PlanArgs& args) {
+  const Eigen::Vector3d from = parse_xyz(args.from, "--from");
+  const Eigen::Vector3d to = parse_xyz(args.to, "--to");
+  if (!(args.window > 1.0)) throw std::runtime_error("--window must be larger than 1 m");
+  const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(args.map);
+
+  mapping::LocalMapConfig mcfg;
+  mcfg.window_size = Eigen::Vector3d(args.window, args.window, 6.0);
+  mcfg.inflation_radius = 0.4;  // robot radius 0.2 + resolution * sqrt(3) (see FrontEndConfig)
+  mapping::SlidingVoxelMap map(mcfg, from);
+  const mapping::InsertStats ins = map.insert(cloud);
+  frontend::FrontEndConfig cfg;
+  frontend::FrontEnd fe(map, cfg);
+  frontend::FrontEndInput in;
+  in.position = from;
+  in.goal = to;
+  const frontend::FrontEndResult r = fe.cycle(in);
+  const frontend::FrontEndPlan& p = *r.plan;
+
+  fmt::print("map {}: {} points, {} in the {:.0f} m window ({} voxels occupied)\n", args.map,
+             cloud.size(), ins.inserted, args.window, map.occupiedCount());
+  fmt::print("status: {} (A*: {}, {} expansions){}\n", frontend::to_string(r.status),
+             mapping::toString(r.astar_status), r.astar_expansions,
+             r.holding_previous ? ", holding previous plan" : (p.braking ? ", braking plan" : ""));
+  fmt::print(
+      "A* path {:.2f} m ({} voxels), shortened {:.2f} m, {} corridors, {} waypoint fallbacks\n",
+      mapping::polylineLength(p.astar_path), p.astar_path.size(), mapping::polylineLength(p.path),
+      p.num_segments, p.waypoint_fallbacks);
+  fmt::print("trajectory duration {:.3f} s, local corridor {} faces ({})\n",
+             p.braking ? 0.0 : p.trajectory.total_duration(), p.local_corridor.mpcc.size(),
+             corridor::to_string(p.local_corridor_status));
+  const frontend::FrontEndTimings& t = r.timings;
+  fmt::print(
+      "CPU ms: A* {:.3f}, shorten {:.3f}, corridors {:.3f}, waypoints {:.3f}, allocation {:.3f}, "
+      "MINCO {:.3f}, reference {:.3f}, total {:.3f}\n",
+      t.astar_ms, t.shorten_ms, t.corridors_ms, t.waypoints_ms, t.allocation_ms, t.minco_ms,
+      t.reference_ms, t.total_ms);
+
+  if (!args.json.empty()) {
+    std::ofstream out(args.json);
+    if (!out) throw std::runtime_error("cannot write '" + args.json + "'");
+    out << plan_json(r).dump(2) << "\n";
+  }
+  if (!args.report.empty()) write_report(args.report, cloud, r, from.z(), args.band);
+  return r.status == frontend::FrontEndStatus::kOk ? 0 : 2;
+}
+
+}  // namespace
+
+void register_plan(CLI::App& app, CommandList& commands) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = app.add_subcommand("plan", "one planning front-end cycle on a point-cloud map");
+  sub->add_option("--map", args->map, "point-cloud map (PCD)")->required();
+  sub->add_option("--from", args->from, "start position X,Y,Z")->required();
+  sub->add_option("--to", args->to, "goal X,Y,Z")->required();
+  sub->add_option("--window", args->window, "sliding map window edge (m)")->capture_default_str();
+  sub->add_option("--json", args->json, "write path, corridors, waypoints, polynomial as JSON");
+  sub->add_option("--report", args->report, "directory for the SVG top view");
+  commands.emplace_back(sub, [args] { return run_plan(*args); });
+}
+
+}  // namespace loong::cli
