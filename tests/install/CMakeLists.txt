@@ -6,6 +6,6 @@ add_test(NAME install_find_package
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 sh -c
     "rm -rf '${_prefix}' '${_build}' && \
      '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_prefix}' >/dev/null && \
-     '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/consumer' -B '${_build}' -DCMAKE_PREFIX_PATH='${_prefix}' \
+     '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/fixtures/consumer' -B '${_build}' -DCMAKE_PREFIX_PATH='${_prefix}' \
        -DAIRFRAME='${_prefix}/share/loong/airframes/racer_5inch.yaml' >/dev/null && \
      '${CMAKE_COMMAND}' --build '${_build}' >/dev/null && '${_build}/consumer'")

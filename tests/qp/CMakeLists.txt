@@ -1,15 +1,17 @@
-# Tests of the structured OCP QP solver (templates/qp). Each inst_*.c compiles ocp_qp.c with its
-# own cfg_*.h (own name prefix), so several instances link into one test executable.
+# Tests of the structured OCP QP solver (templates/qp). Each fixtures/inst_*.c compiles ocp_qp.c
+# with its own cfg_*.h (own name prefix), so several instances link into one test executable.
+set(_fx ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 add_library(loong_qp_test_instances STATIC
-  inst_real.c inst_small.c inst_fewer.c inst_mid.c inst_tiny.c inst_nog.c inst_sparse.c)
+  ${_fx}/inst_real.c ${_fx}/inst_small.c ${_fx}/inst_fewer.c ${_fx}/inst_mid.c ${_fx}/inst_tiny.c
+  ${_fx}/inst_nog.c ${_fx}/inst_sparse.c)
 target_include_directories(loong_qp_test_instances
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PUBLIC ${_fx}
   PRIVATE ${PROJECT_SOURCE_DIR}/templates/qp)
 target_link_libraries(loong_qp_test_instances PRIVATE m)
 loong_warnings(loong_qp_test_instances)
 
-add_library(loong_qp_test_support STATIC qp_problem.cpp qp_kkt_oracle.cpp)
-target_include_directories(loong_qp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(loong_qp_test_support STATIC ${_fx}/qp_problem.cpp ${_fx}/qp_kkt_oracle.cpp)
+target_include_directories(loong_qp_test_support PUBLIC ${_fx})
 target_link_libraries(loong_qp_test_support PUBLIC loong_qp_test_instances SuiteSparse::umfpack)
 loong_warnings(loong_qp_test_support)
 

@@ -25,7 +25,7 @@ std::string read_file(const std::string& path) {
 void compile_and_check(const std::string& config, const std::string& opt) {
   SCOPED_TRACE(config);
   const std::string cfg =
-      "-DLQP_CONFIG_HEADER='\"" + std::string(LOONG_SOURCE_DIR) + "/tests/qp/" + config + "\"'";
+      "-DLQP_CONFIG_HEADER='\"" + std::string(LOONG_SOURCE_DIR) + "/tests/qp/fixtures/" + config + "\"'";
   const std::string c_obj = kOut + "_" + config + "_c.o";
   const std::string cxx_obj = kOut + "_" + config + "_cxx.o";
   ASSERT_EQ(run("cc -std=c99 -Wall -Wextra -pedantic -Werror " + opt + " " + cfg + " -c " + kSrc +
