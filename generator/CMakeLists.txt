@@ -5,6 +5,7 @@ add_library(loong_symbolic
   symbolic/function.cpp
   symbolic/eval.cpp
   symbolic/ad.cpp
+  symbolic/substitute.cpp
 )
 target_include_directories(loong_symbolic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loong_symbolic PUBLIC fmt::fmt)
@@ -32,7 +33,6 @@ target_link_libraries(loong_generator PUBLIC loong_airframe)
 
 # The generic OCP layer (discretisation, stage cost/dynamics functions) and the quadrotor MPCC.
 add_library(loong_ocp
-  ocp/substitute.cpp
   ocp/integrator.cpp
   ocp/ocp_problem.cpp
   ocp/stage_functions.cpp

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "ocp/substitute.hpp"
+#include "symbolic/substitute.hpp"
 
 namespace loong::ocp {
 

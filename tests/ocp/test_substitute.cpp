@@ -1,5 +1,5 @@
 // substitute(): against direct construction with the replacement expressions, and analytic cases.
-#include "ocp/substitute.hpp"
+#include "symbolic/substitute.hpp"
 
 #include <gtest/gtest.h>
 

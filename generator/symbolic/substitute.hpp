@@ -8,10 +8,10 @@
 // constant folding and the algebraic identities apply to the substituted graph as well.
 #include "symbolic/matrix.hpp"
 
-namespace loong::ocp {
+namespace loong::sym {
 
 // `symbols` must hold distinct symbols and have as many entries as `replacements` (shapes may
 // differ; both are read column-major). Throws sym::SymbolicError naming what is wrong.
 sym::Mat substitute(const sym::Mat& exprs, const sym::Mat& symbols, const sym::Mat& replacements);
 
-}  // namespace loong::ocp
+}  // namespace loong::sym

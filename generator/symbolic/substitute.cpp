@@ -1,11 +1,11 @@
-#include "ocp/substitute.hpp"
+#include "symbolic/substitute.hpp"
 
 #include <string>
 #include <unordered_map>
 
 #include "symbolic/expr.hpp"
 
-namespace loong::ocp {
+namespace loong::sym {
 namespace {
 
 using sym::Expr;
@@ -103,4 +103,4 @@ sym::Mat substitute(const sym::Mat& exprs, const sym::Mat& symbols, const sym::M
   return out;
 }
 
-}  // namespace loong::ocp
+}  // namespace loong::sym
