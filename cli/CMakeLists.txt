@@ -1,5 +1,5 @@
 # The one `loong` executable; each subcommand is one file cmd_<name>.cpp.
-add_executable(loong main.cpp commands.cpp
+add_executable(loong main.cpp commands.cpp cli_io.cpp
   cmd_generate.cpp
   cmd_demo.cpp
   cmd_corridor.cpp

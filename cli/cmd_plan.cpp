@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_io.hpp"
 #include "commands.hpp"
 #include "frontend/front_end.hpp"
 #include "frontend/polytope_slice.hpp"
@@ -30,29 +31,11 @@ struct PlanArgs {
   double band = 0.5;  // half-height of the map slice drawn in the top view [m]
 };
 
-Eigen::Vector3d parse_xyz(const std::string& text, const char* name) {
-  std::stringstream ss(text);
-  Eigen::Vector3d p;
-  char c1 = 0, c2 = 0;
-  if (!(ss >> p.x() >> c1 >> p.y() >> c2 >> p.z()) || c1 != ',' || c2 != ',' || !p.allFinite() ||
-      !(ss >> std::ws).eof())
-    throw std::runtime_error(
-        fmt::format("{} must be X,Y,Z (three finite numbers), got '{}'", name, text));
-  return p;
-}
 
 nlohmann::json xyz(const Eigen::Vector3d& p) {
   return {p.x(), p.y(), p.z()};
 }
 
-nlohmann::json polytope_json(const corridor::Polytope& p) {
-  nlohmann::json A = nlohmann::json::array(), b = nlohmann::json::array();
-  for (const corridor::Halfspace& h : p.faces) {
-    A.push_back(xyz(h.a));
-    b.push_back(h.b);
-  }
-  return {{"A", A}, {"b", b}};
-}
 
 nlohmann::json plan_json(const frontend::FrontEndResult& r) {
   const frontend::FrontEndPlan& p = *r.plan;
@@ -150,8 +133,8 @@ void write_report(const std::string& dir, const std::vector<Eigen::Vector3d>& cl
 }
 
 int run_plan(const PlanArgs& args) {
-  const Eigen::Vector3d from = parse_xyz(args.from, "--from");
-  const Eigen::Vector3d to = parse_xyz(args.to, "--to");
+  const Eigen::Vector3d from = parse_point(args.from, "--from");
+  const Eigen::Vector3d to = parse_point(args.to, "--to");
   if (!(args.window > 1.0)) throw std::runtime_error("--window must be larger than 1 m");
   const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(args.map);
 
