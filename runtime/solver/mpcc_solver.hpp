@@ -1,0 +1,86 @@
+#pragma once
+// C++ handle on a generated MPCC solver, whichever airframe it was generated for: it talks to the
+// solver only through loong_solver_interface (templates/sqp/loong_solver_interface.h), so the
+// same code drives the checked-in default solver (linked) and one generated, compiled and
+// loaded at run time from any airframe file (from_airframe). The solver struct lives in one
+// buffer allocated here once; no call after construction allocates.
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "loong_solver_interface.h"
+
+namespace loong::jit {
+class SharedLibrary;
+}
+
+namespace loong::solver {
+
+// Status codes of the generated solver (sqp_rti.h LRTI_STATUS_*).
+enum class SolverStatus : int {
+  kSolved = 0,
+  kMaxIter = 1,
+  kSoftened = 2,
+  kNanInput = 3,
+  kQpFailed = 4,
+  kInvalidArgument = 5,
+};
+const char* to_string(SolverStatus status);
+
+class MpccSolver {
+ public:
+  // A solver linked into this program (e.g. loong_default_interface()). Calls init().
+  explicit MpccSolver(const loong_solver_interface* iface);
+  // Generates the solver of `airframe_yaml` into `work_dir` (default: a cache folder under the
+  // system temp directory keyed by the file's content), compiles it with the strict C flags and
+  // loads it. Throws std::runtime_error (airframe error, compiler output) on failure.
+  static MpccSolver from_airframe(const std::filesystem::path& airframe_yaml,
+                                  const std::filesystem::path& work_dir = {});
+  // Loads an already generated solver folder (<dir>/<name>_solver.c etc.), compiling it first.
+  static MpccSolver from_generated_dir(const std::filesystem::path& dir, const std::string& name,
+                                       const std::filesystem::path& build_dir = {});
+  ~MpccSolver();
+  MpccSolver(MpccSolver&&) noexcept;
+  MpccSolver& operator=(MpccSolver&&) noexcept;
+
+  const loong_solver_interface& iface() const { return *iface_; }
+  int nx() const { return iface_->nx; }
+  int nu() const { return iface_->nu; }
+  int horizon() const { return iface_->n; }
+  int np() const { return iface_->np; }
+  double dt() const { return iface_->dt; }
+
+  void init();
+  SolverStatus reset(std::span<const double> x);
+  SolverStatus set_x0(std::span<const double> x0);
+  SolverStatus set_params(int k, std::span<const double> p);
+  // Rows D p <= d on the positions of stage k (D: rows x ng_cols).
+  SolverStatus set_corridor(int k, const Eigen::Ref<const Eigen::MatrixXd>& D,
+                            const Eigen::Ref<const Eigen::VectorXd>& d);
+  void clear_corridor();
+  SolverStatus preparation();
+  SolverStatus feedback();
+  SolverStatus rti_step();
+  SolverStatus solve(int max_iter);
+  void shift();
+
+  std::span<const double> x(int k) const;  // predicted state of stage k
+  std::span<const double> u(int k) const;
+  std::span<const double> slack(int k) const;
+  lrti_options& options();
+  const lrti_stats& stats() const;
+  void* raw() { return memory_.get(); }
+
+ private:
+  MpccSolver(std::shared_ptr<jit::SharedLibrary> library, const loong_solver_interface* iface);
+  std::shared_ptr<jit::SharedLibrary> library_;  // keeps a loaded solver's code alive
+  const loong_solver_interface* iface_ = nullptr;
+  struct FreeDeleter {
+    void operator()(void* p) const;
+  };
+  std::unique_ptr<void, FreeDeleter> memory_;
+};
+
+}  // namespace loong::solver
