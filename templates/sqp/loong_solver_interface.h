@@ -45,6 +45,30 @@ typedef struct {
   double prep_time, feedback_time; /* seconds of the last phases (needs a clock, see sqp_rti.h) */
 } lrti_stats;
 
+/* Zero-copy view of the QP the last preparation() built (delta form: variables are the steps
+ * from the linearisation point) and of its last solution: every pointer addresses a contiguous
+ * row-major array of the QP solver (templates/qp/ocp_qp.h) with the dimensions noted. nbx_a, ng_a,
+ * ngc_a are max(1, nbx), max(1, ng), max(1, ng_cols) (C99 has no zero-sized arrays). For the
+ * validation oracle (SuiteSparse KKT solve) of any generated solver. */
+typedef struct {
+  int nx, nu, n, nbx, nbx_a, ng, ng_a, ngc, ngc_a, g_first, g_last;
+  const int* idxbx;                  /* nbx */
+  const double *x0;                  /* nx */
+  const double *A, *B, *c;           /* [n][nx][nx], [n][nx][nu], [n][nx] */
+  const double *Q, *S, *R, *q, *r;   /* [n+1][nx][nx], [n][nu][nx], [n][nu][nu], [n+1][nx], [n][nu] */
+  const double *lbu, *ubu;           /* [n][nu] */
+  const unsigned char *mask_lbu, *mask_ubu;
+  const double *lbx, *ubx;           /* [n+1][nbx_a] */
+  const unsigned char *mask_lbx, *mask_ubx;
+  const double *D, *d, *zl, *Zl;     /* [g_last-g_first+1][ng_a][ngc_a], [..][ng_a] x3 */
+  const unsigned char* mask_g;
+  /* solution */
+  const double *x, *u, *pi;          /* [n+1][nx], [n][nu], [n][nx] */
+  const double *lam_lbu, *lam_ubu, *lam_lbx, *lam_ubx, *lam_g, *s, *lam_s;
+} lrti_qp_view;
+
+typedef int (*loong_generated_fn)(const double* const* in, double* const* out, double* work);
+
 typedef struct {
   int abi_version; /* LOONG_SOLVER_ABI_VERSION */
   const char* name;
@@ -77,6 +101,13 @@ typedef struct {
   lrti_options* (*options)(void* s);
   const lrti_stats* (*stats)(const void* s);
   void (*set_clock)(void* s, double (*clock)(void));
+  void (*qp_view)(const void* s, lrti_qp_view* view);
+
+  /* The continuous model x' = f(x, u) of the same airframe (<name>_model.h), for simulators. */
+  loong_generated_fn model_f;      /* in {x, u}, out {xdot} */
+  loong_generated_fn model_jac_x;  /* in {x, u}, out {df/dx CSC values} */
+  const int* (*model_jac_x_sparsity)(int k); /* k = 0: {rows, cols, colptr[cols+1], rowind} */
+  int model_work_size;             /* doubles of work either model function needs */
 } loong_solver_interface;
 
 #ifdef __cplusplus
