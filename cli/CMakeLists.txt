@@ -5,11 +5,14 @@ add_executable(loong main.cpp commands.cpp cli_io.cpp
   cmd_corridor.cpp
   cmd_plan.cpp
 )
-target_link_libraries(loong PRIVATE loong_generator loong_corridor loong_frontend loong_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(loong PRIVATE loong_generator loong_solver_codegen loong_corridor loong_frontend loong_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)
 
 # Rewrites the checked-in generated code of the default airframe (the tests diff against it).
 add_custom_target(regenerate
-  COMMAND loong generate --out ${PROJECT_SOURCE_DIR}/generated/loong_default
+  COMMAND loong generate --airframe ${PROJECT_SOURCE_DIR}/airframes/default.yaml
+          --out ${PROJECT_SOURCE_DIR}/generated/loong_default
+  COMMAND loong generate --airframe ${PROJECT_SOURCE_DIR}/airframes/racer_5inch.yaml
+          --out ${PROJECT_SOURCE_DIR}/generated/racer_5inch
   DEPENDS loong
-  COMMENT "Regenerating generated/loong_default")
+  COMMENT "Regenerating generated/loong_default and generated/racer_5inch")

@@ -1,5 +1,6 @@
-// `loong generate`: emit the C code of an airframe's model (and, later, its solver).
+// `loong generate`: emit the C code of an airframe's solver (model, stage functions, SQP-RTI).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <fstream>
 #include <iostream>
@@ -7,15 +8,33 @@
 #include "airframe/airframe.hpp"
 #include "commands.hpp"
 #include "model_codegen.hpp"
+#include "solver/solver_codegen.hpp"
 
 namespace loong::cli {
 
 namespace {
 
-nlohmann::json summary_json(const ModelCodegenResult& r) {
-  nlohmann::json j = r.module.metadata();
+nlohmann::json summary_json(const SolverCodegenResult& r) {
+  nlohmann::json j;
+  j["name"] = r.name;
+  j["model"] = r.model.module.metadata();
+  j["ocp"] = r.ocp.metadata();
+  j["compile_units"] = r.compile_units();
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& f : r.files) files.push_back(f.first);
+  j["files"] = files;
   j["generation_seconds"] = r.seconds;
   return j;
+}
+
+void print_function_rows(const codegen::CModule& module, std::ostream& os) {
+  for (const auto& f : module.functions()) {
+    int nnz = 0;
+    for (const auto& s : f.output_sparsity) nnz += s.nnz();
+    os << fmt::format("{:<24} {:>8} {:>12} {:>16.0f} {:>8.3f}\n", f.name, nnz, f.ops.shared,
+                      f.ops.tree,
+                      f.ops.tree > 0 ? static_cast<double>(f.ops.shared) / f.ops.tree : 0.0);
+  }
 }
 
 }  // namespace
@@ -23,19 +42,13 @@ nlohmann::json summary_json(const ModelCodegenResult& r) {
 void print_codegen_table(const ModelCodegenResult& r, std::ostream& os) {
   os << fmt::format("{:<24} {:>8} {:>12} {:>16} {:>8}\n", "function", "nnz", "operations",
                     "without sharing", "ratio");
-  for (const auto& f : r.module.functions()) {
-    int nnz = 0;
-    for (const auto& s : f.output_sparsity) nnz += s.nnz();
-    os << fmt::format("{:<24} {:>8} {:>12} {:>16.0f} {:>8.3f}\n", f.name, nnz, f.ops.shared,
-                      f.ops.tree,
-                      f.ops.tree > 0 ? static_cast<double>(f.ops.shared) / f.ops.tree : 0.0);
-  }
+  print_function_rows(r.module, os);
   os << fmt::format("generation time: {:.3f} ms\n", r.seconds * 1e3);
 }
 
 void register_generate(CLI::App& app, CommandList& commands) {
   auto* sub =
-      app.add_subcommand("generate", "emit the C code of an airframe's model and derivatives");
+      app.add_subcommand("generate", "emit the C solver of an airframe (model, stage functions, SQP-RTI, QP)");
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<std::string>();
   auto airframe_file = std::make_shared<std::string>();
@@ -46,12 +59,13 @@ void register_generate(CLI::App& app, CommandList& commands) {
   commands.emplace_back(sub, [out, json, airframe_file] {
     airframe::Airframe a = airframe_file->empty() ? airframe::Airframe::paper_default()
                                                   : airframe::load_airframe(*airframe_file);
-    ModelCodegenResult r = generate_model_code(a.params);
-    r.module.write(*out);
-    print_codegen_table(r, std::cout);
-    std::cout << fmt::format(
-        "wrote {}/{{{}.c, .h, .json}}\n", *out,
-        r.module.functions().empty() ? "" : r.module.metadata()["module"].get<std::string>());
+    SolverCodegenResult r = generate_solver_code(a);
+    r.write(*out);
+    print_codegen_table(r.model, std::cout);
+    print_function_rows(r.ocp, std::cout);
+    std::cout << fmt::format("solver generation time: {:.3f} ms\n", r.seconds * 1e3);
+    std::cout << fmt::format("wrote {}/ ({} files); compile {}\n", *out, r.files.size() + 6,
+                             fmt::join(r.compile_units(), ", "));
     if (!json->empty()) {
       std::ofstream(*json) << summary_json(r).dump(2) << "\n";
     }

@@ -40,3 +40,25 @@ add_library(loong_ocp
 )
 target_link_libraries(loong_ocp PUBLIC loong_codegen loong_airframe PRIVATE fmt::fmt)
 loong_warnings(loong_ocp)
+
+# The solver templates embedded as strings (cmake/EmbedTemplates.cmake), and the generator of a
+# whole solver folder: model + OCP stage functions + config header + templates.
+set(_loong_templates
+  ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp.h
+  ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp.c
+  ${PROJECT_SOURCE_DIR}/templates/sqp/sqp_rti.h
+  ${PROJECT_SOURCE_DIR}/templates/sqp/sqp_rti.c
+  ${PROJECT_SOURCE_DIR}/templates/sqp/loong_solver_interface.h)
+set(_loong_template_names ocp_qp.h ocp_qp.c sqp_rti.h sqp_rti.c loong_solver_interface.h)
+set(_loong_template_cpp ${CMAKE_CURRENT_BINARY_DIR}/template_files.cpp)
+add_custom_command(
+  OUTPUT ${_loong_template_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_loong_template_cpp} "-DFILES=${_loong_templates}"
+          "-DNAMES=${_loong_template_names}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  DEPENDS ${_loong_templates} ${PROJECT_SOURCE_DIR}/cmake/EmbedTemplates.cmake
+  COMMENT "Embedding solver templates"
+  VERBATIM)
+add_library(loong_solver_codegen solver/solver_codegen.cpp ${_loong_template_cpp})
+target_include_directories(loong_solver_codegen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/solver)
+target_link_libraries(loong_solver_codegen PUBLIC loong_generator loong_ocp PRIVATE fmt::fmt)
+loong_warnings(loong_solver_codegen)

@@ -65,6 +65,12 @@
  * stats.res_ineq, dynamics by stats.res_eq).
  */
 
+/* One solver instance per translation unit: the guard lets ocp_qp.c and sqp_rti.c both
+ * include their headers after the config. */
+#ifndef LQP_OCP_QP_H_INCLUDED
+#define LQP_OCP_QP_H_INCLUDED
+
+
 #if !defined(LQP_NX) || !defined(LQP_NU) || !defined(LQP_N) || !defined(LQP_NBX) ||              \
     !defined(LQP_IDXBX) || !defined(LQP_NG) || !defined(LQP_NG_COLS) || !defined(LQP_G_FIRST) || \
     !defined(LQP_G_LAST) || !defined(LQP_FN)
@@ -228,3 +234,5 @@ int LQP_FN(solve)(LQP_FN(solver) * qp);
 #ifdef __cplusplus
 }
 #endif
+
+#endif /* LQP_OCP_QP_H_INCLUDED */

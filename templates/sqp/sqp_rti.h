@@ -14,6 +14,10 @@
  *   LRTI_NG, LRTI_NG_COLS, LRTI_G_FIRST, LRTI_G_LAST   soft rows D x[0..cols) <= d (corridor)
  *   LRTI_SLACK_L1, LRTI_SLACK_L2                 their slack penalties
  *   LRTI_X_INIT            brace list of NX values: the state of init()'s trajectory (hover)
+ *   LRTI_NAME_STRING, LRTI_DT, the MPCC layout LRTI_N_ROTORS, LRTI_IDX_{P,Q,V,W,F,THETA,VTHETA},
+ *   LRTI_IDX_{DF,DVTHETA}, LRTI_PAR_{THETA_HAT,PATH_POINT,TANGENT}, LRTI_MASS, LRTI_GRAVITY and
+ *   the continuous model LRTI_MODEL_F, LRTI_MODEL_JAC_X, LRTI_MODEL_JAC_X_SPARSITY,
+ *   LRTI_MODEL_WORK (for the interface table only)
  *   and the LQP_* macros of ocp_qp.h (the QP solver instance; LQP_FN differs from LRTI_FN).
  *
  * The problem (the OCP of generator/ocp/ocp_problem.hpp, discretised):
@@ -47,6 +51,12 @@
  * Phase times: set s.clock to a function returning seconds (e.g. clock_gettime wrapper); when
  * it is NULL, stats.prep_time / feedback_time stay 0 (the solver has no clock of its own).
  */
+
+/* One solver instance per translation unit: the guard lets ocp_qp.c and sqp_rti.c both
+ * include their headers after the config. */
+#ifndef LRTI_SQP_RTI_H_INCLUDED
+#define LRTI_SQP_RTI_H_INCLUDED
+
 
 #if !defined(LRTI_FN) || !defined(LRTI_NX) || !defined(LRTI_NU) || !defined(LRTI_N) || \
     !defined(LRTI_NP) || !defined(LRTI_STAGE_EVAL) || !defined(LRTI_TERMINAL_EVAL)
@@ -123,7 +133,13 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter);
  * F(x_{N-1}, u_{N-1}); multipliers and slacks shifted for the QP warm start; parameters and
  * corridor rows shifted as well (the caller usually overwrites them). */
 void LRTI_FN(shift)(LRTI_FN(solver) * s);
+/* Zero-copy view of the last QP and its solution (validation oracles). */
+void LRTI_FN(qp_view)(const LRTI_FN(solver) * s, lrti_qp_view* view);
+/* This solver behind the airframe-independent interface (loong_solver_interface.h). */
+const loong_solver_interface* LRTI_FN(interface)(void);
 
 #ifdef __cplusplus
 }
 #endif
+
+#endif /* LRTI_SQP_RTI_H_INCLUDED */

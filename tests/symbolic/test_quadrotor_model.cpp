@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <random>
 #include <sstream>
 
@@ -191,17 +192,35 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-TEST(GeneratedCode, CheckedInFilesEqualAFreshRegeneration) {
-  auto dir = scratch_dir("regenerate");
-  run_capture(std::string(LOONG_CLI) + " generate --out " + dir.string());
-  auto checked_in = std::filesystem::path(LOONG_SOURCE_DIR) / "generated" / "loong_default";
-  for (const char* name :
-       {"loong_default_model.c", "loong_default_model.h", "loong_default_model.json"}) {
-    ASSERT_TRUE(std::filesystem::exists(checked_in / name)) << name;
-    EXPECT_TRUE(slurp(dir / name) == slurp(checked_in / name))
-        << name
+// Every checked-in generated folder (generated/<name>/, one per airframe listed here) must be
+// exactly what `loong generate` writes now: same set of files, same bytes.
+void expect_folder_matches_fresh_generation(const std::string& airframe, const std::string& name) {
+  auto dir = scratch_dir("regenerate_" + name);
+  run_capture(std::string(LOONG_CLI) + " generate --airframe " + LOONG_SOURCE_DIR + "/airframes/" +
+              airframe + " --out " + dir.string());
+  auto checked_in = std::filesystem::path(LOONG_SOURCE_DIR) / "generated" / name;
+  std::set<std::string> fresh_files, kept_files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    fresh_files.insert(e.path().filename().string());
+  }
+  for (const auto& e : std::filesystem::directory_iterator(checked_in)) {
+    kept_files.insert(e.path().filename().string());
+  }
+  EXPECT_EQ(fresh_files, kept_files) << "file set of generated/" << name;
+  EXPECT_GE(fresh_files.size(), 15u);
+  for (const auto& f : fresh_files) {
+    EXPECT_TRUE(slurp(dir / f) == slurp(checked_in / f))
+        << name << "/" << f
         << " differs from a fresh `loong generate`: run `cmake --build BUILD --target regenerate`";
   }
+}
+
+TEST(GeneratedCode, CheckedInDefaultSolverEqualsAFreshRegeneration) {
+  expect_folder_matches_fresh_generation("default.yaml", "loong_default");
+}
+
+TEST(GeneratedCode, CheckedInRacerSolverEqualsAFreshRegeneration) {
+  expect_folder_matches_fresh_generation("racer_5inch.yaml", "racer_5inch");
 }
 
 }  // namespace

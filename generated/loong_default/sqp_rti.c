@@ -1,0 +1,598 @@
+/*
+ * sqp_rti.c -- SQP real-time iterations around the structured QP solver (see sqp_rti.h).
+ *
+ * The QP is built in delta form: its variables are the steps dx = x - xbar, du = u - ubar from
+ * the linearisation point (xbar, ubar) = (s->x, s->u). Then the gradients the generated stage
+ * function returns are the QP's linear terms as they are, c_k = F(xbar_k, ubar_k) - xbar_{k+1},
+ * the bounds become lb - xbar and ub - xbar, and a corridor row D p <= d becomes
+ * D dp - s <= d - D pbar. The QP's multipliers are then the NLP's multiplier estimates, which
+ * is what the KKT measurement and the warm start use.
+ *
+ * Compile in one translation unit after the generated config header and ocp_qp.c (the
+ * generated <name>_solver.c does exactly that).
+ */
+#include "sqp_rti.h"
+
+#include <math.h>
+#include <string.h>
+
+#define RNX LRTI_NX
+#define RNU LRTI_NU
+#define RN LRTI_N
+#define RNP LRTI_NP
+#define RNG LRTI_NG
+#define RNGC LRTI_NG_COLS
+#define RGF LRTI_G_FIRST
+#define RGL LRTI_G_LAST
+
+typedef char LRTI_FN(config_check_qp)[(LQP_NX == RNX && LQP_NU == RNU && LQP_N == RN &&
+                                       LQP_NG == RNG && LQP_G_FIRST == RGF &&
+                                       LQP_G_LAST == RGL && LQP_NBX == LRTI_NBX)
+                                          ? 1
+                                          : -1];
+
+static const int lrti_idxbu[LQP_MAX1(LRTI_NBU)] = LRTI_IDXBU;
+static const double lrti_lbu[LQP_MAX1(LRTI_NBU)] = LRTI_LBU;
+static const double lrti_ubu[LQP_MAX1(LRTI_NBU)] = LRTI_UBU;
+static const int lrti_idxbx[LQP_MAX1(LRTI_NBX)] = LRTI_IDXBX;
+static const double lrti_lbx[LQP_MAX1(LRTI_NBX)] = LRTI_LBX;
+static const double lrti_ubx[LQP_MAX1(LRTI_NBX)] = LRTI_UBX;
+static const double lrti_x_init[RNX] = LRTI_X_INIT;
+
+static int lrti_finite(double v) { return v - v == 0.0; }
+static double lrti_fmax(double a, double b) { return a > b ? a : b; }
+static double lrti_now(const LRTI_FN(solver) * s) { return s->clock ? s->clock() : 0.0; }
+
+static int lrti_all_finite(const double* v, int n) {
+  int i;
+  for (i = 0; i < n; ++i)
+    if (!lrti_finite(v[i])) return 0;
+  return 1;
+}
+
+static void lrti_default_options(LRTI_FN(options) * o) {
+  o->qp_max_iter = 30;
+  o->qp_tol = LQP_RTI_TOL;
+  o->qp_warm_start = 1;
+  o->accept_tol = 1e-4;
+  o->slack_tol = 1e-6;
+  o->kkt_tol = 1e-9;
+}
+
+/* Fixed QP data: which bounds exist and the slack weights. */
+static void lrti_setup_qp_masks(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  int k, j, i;
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < LRTI_NBU; ++j) {
+      d->mask_lbu[k][lrti_idxbu[j]] = 1;
+      d->mask_ubu[k][lrti_idxbu[j]] = 1;
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      d->mask_lbx[k][j] = 1;
+      d->mask_ubx[k][j] = 1;
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < LRTI_NG_A; ++i) {
+      d->zl[k][i] = LRTI_SLACK_L1;
+      d->Zl[k][i] = LRTI_SLACK_L2;
+    }
+}
+
+void LRTI_FN(init)(LRTI_FN(solver) * s) {
+  int k;
+  memset(s, 0, sizeof(*s));
+  lrti_default_options(&s->opts);
+  LQP_FN(init)(&s->qp);
+  LQP_FN(rti_options)(&s->qp.opts);
+  lrti_setup_qp_masks(s);
+  for (k = 0; k <= RN; ++k) memcpy(s->x[k], lrti_x_init, sizeof(lrti_x_init));
+  memcpy(s->x0, lrti_x_init, sizeof(lrti_x_init));
+}
+
+static void lrti_clear_multipliers(LRTI_FN(solver) * s) {
+  LQP_FN(solution)* sol = &s->qp.sol;
+  memset(sol, 0, sizeof(*sol));
+  memset(s->slack, 0, sizeof(s->slack));
+}
+
+int LRTI_FN(reset)(LRTI_FN(solver) * s, const double x[LRTI_NX]) {
+  int k;
+  if (!x) return LRTI_STATUS_INVALID_ARGUMENT;
+  if (!lrti_all_finite(x, RNX)) return LRTI_STATUS_NAN_INPUT;
+  for (k = 0; k <= RN; ++k) memcpy(s->x[k], x, sizeof(double) * RNX);
+  memset(s->u, 0, sizeof(s->u));
+  memcpy(s->x0, x, sizeof(double) * RNX);
+  lrti_clear_multipliers(s);
+  s->prepared = 0;
+  return LRTI_STATUS_SOLVED;
+}
+
+int LRTI_FN(set_x0)(LRTI_FN(solver) * s, const double x0[LRTI_NX]) {
+  if (!x0) return LRTI_STATUS_INVALID_ARGUMENT;
+  memcpy(s->x0, x0, sizeof(double) * RNX);
+  return lrti_all_finite(x0, RNX) ? LRTI_STATUS_SOLVED : LRTI_STATUS_NAN_INPUT;
+}
+
+int LRTI_FN(set_params)(LRTI_FN(solver) * s, int k, const double p[LRTI_NP]) {
+  if (k < 0 || k > RN || !p) return LRTI_STATUS_INVALID_ARGUMENT;
+  memcpy(s->p[k], p, sizeof(double) * RNP);
+  s->prepared = 0;
+  return lrti_all_finite(p, RNP) ? LRTI_STATUS_SOLVED : LRTI_STATUS_NAN_INPUT;
+}
+
+int LRTI_FN(set_corridor)(LRTI_FN(solver) * s, int k, int rows, const double* D, const double* d) {
+  int i, j;
+  if (k < RGF || k > RGL || rows < 0 || rows > RNG || (rows > 0 && (!D || !d)))
+    return LRTI_STATUS_INVALID_ARGUMENT;
+  for (i = 0; i < rows; ++i) {
+    for (j = 0; j < RNGC; ++j) s->D[k - RGF][i][j] = D[i * RNGC + j];
+    s->d[k - RGF][i] = d[i];
+  }
+  s->rows[k - RGF] = rows;
+  s->prepared = 0;
+  for (i = 0; i < rows; ++i)
+    if (!lrti_finite(d[i]) || !lrti_all_finite(D + i * RNGC, RNGC)) return LRTI_STATUS_NAN_INPUT;
+  return LRTI_STATUS_SOLVED;
+}
+
+void LRTI_FN(clear_corridor)(LRTI_FN(solver) * s) {
+  memset(s->rows, 0, sizeof(s->rows));
+  s->prepared = 0;
+}
+
+static int lrti_inputs_finite(const LRTI_FN(solver) * s) {
+  int k, i;
+  if (!lrti_all_finite(&s->p[0][0], (RN + 1) * RNP)) return 0;
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < s->rows[k]; ++i)
+      if (!lrti_finite(s->d[k][i]) || !lrti_all_finite(s->D[k][i], RNGC)) return 0;
+  return 1;
+}
+
+/* NLP KKT residuals at the linearisation point, with the multipliers of the last QP (see the
+ * multiplier sign convention in ocp_qp.h). At dz = 0 the QP's gradient is the NLP's, so these
+ * are the NLP's residuals: the Gauss-Newton Hessian does not enter. */
+static void lrti_kkt(LRTI_FN(solver) * s) {
+  const LQP_FN(data)* d = &s->qp.data;
+  const LQP_FN(solution)* m = &s->qp.sol;
+  double st = 0.0, eq = 0.0, in = 0.0, cp = 0.0;
+  int k, i, j;
+  for (i = 0; i < RNX; ++i) eq = lrti_fmax(eq, fabs(s->x0[i] - s->x[0][i]));
+  for (k = 0; k < RN; ++k) {
+    for (i = 0; i < RNX; ++i) eq = lrti_fmax(eq, fabs(d->c[k][i]));
+    for (j = 0; j < RNU; ++j) {
+      double g = d->r[k][j];
+      for (i = 0; i < RNX; ++i) g += d->B[k][i][j] * m->pi[k][i];
+      if (d->mask_lbu[k][j]) {
+        g -= m->lam_lbu[k][j];
+        in = lrti_fmax(in, d->lbu[k][j]);
+        cp = lrti_fmax(cp, fabs(m->lam_lbu[k][j] * d->lbu[k][j]));
+      }
+      if (d->mask_ubu[k][j]) {
+        g += m->lam_ubu[k][j];
+        in = lrti_fmax(in, -d->ubu[k][j]);
+        cp = lrti_fmax(cp, fabs(m->lam_ubu[k][j] * d->ubu[k][j]));
+      }
+      st = lrti_fmax(st, fabs(g));
+    }
+  }
+  for (k = 1; k <= RN; ++k) {
+    double g[RNX];
+    for (i = 0; i < RNX; ++i) g[i] = d->q[k][i] - m->pi[k - 1][i];
+    if (k < RN)
+      for (i = 0; i < RNX; ++i)
+        for (j = 0; j < RNX; ++j) g[j] += d->A[k][i][j] * m->pi[k][i];
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const int ix = lrti_idxbx[j];
+      g[ix] += -m->lam_lbx[k][j] + m->lam_ubx[k][j];
+      in = lrti_fmax(in, lrti_fmax(d->lbx[k][j], -d->ubx[k][j]));
+      cp = lrti_fmax(cp, fabs(m->lam_lbx[k][j] * d->lbx[k][j]));
+      cp = lrti_fmax(cp, fabs(m->lam_ubx[k][j] * d->ubx[k][j]));
+    }
+    if (k >= RGF && k <= RGL) {
+      const int kg = k - RGF;
+      for (i = 0; i < RNG; ++i) {
+        if (!d->mask_g[kg][i]) continue;
+        for (j = 0; j < RNGC; ++j) g[j] += d->D[kg][i][j] * m->lam_g[kg][i];
+        st = lrti_fmax(st, fabs(d->zl[kg][i] + d->Zl[kg][i] * m->s[kg][i] - m->lam_g[kg][i] -
+                                m->lam_s[kg][i]));
+        in = lrti_fmax(in, lrti_fmax(-m->s[kg][i] - d->d[kg][i], -m->s[kg][i]));
+        cp = lrti_fmax(cp, fabs(m->lam_g[kg][i] * (d->d[kg][i] + m->s[kg][i])));
+        cp = lrti_fmax(cp, fabs(m->lam_s[kg][i] * m->s[kg][i]));
+      }
+    }
+    for (i = 0; i < RNX; ++i) st = lrti_fmax(st, fabs(g[i]));
+  }
+  s->stats.kkt_stat = st;
+  s->stats.kkt_eq = eq;
+  s->stats.kkt_ineq = in;
+  s->stats.kkt_comp = cp;
+}
+
+int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  LQP_FN(solution)* sol = &s->qp.sol;
+  const double t0 = lrti_now(s);
+  double cost = 0.0, c;
+  int k, i, j;
+  s->prepared = 0;
+  if (!lrti_inputs_finite(s)) {
+    s->input_bad = 1;
+    return LRTI_STATUS_NAN_INPUT;
+  }
+  s->input_bad = 0;
+  for (k = 0; k < RN; ++k) {
+    const double* in[3];
+    double* out[9];
+    in[0] = s->x[k];
+    in[1] = s->u[k];
+    in[2] = s->p[k];
+    out[0] = s->fx;
+    out[1] = &d->A[k][0][0];
+    out[2] = &d->B[k][0][0];
+    out[3] = &d->Q[k][0][0];
+    out[4] = &d->S[k][0][0];
+    out[5] = &d->R[k][0][0];
+    out[6] = d->q[k];
+    out[7] = d->r[k];
+    out[8] = &c;
+    if (LRTI_STAGE_EVAL(in, out, s->stage_work) != 0) return LRTI_STATUS_QP_FAILED;
+    cost += c;
+    for (i = 0; i < RNX; ++i) d->c[k][i] = s->fx[i] - s->x[k + 1][i];
+    for (j = 0; j < LRTI_NBU; ++j) {
+      const int iu = lrti_idxbu[j];
+      d->lbu[k][iu] = lrti_lbu[j] - s->u[k][iu];
+      d->ubu[k][iu] = lrti_ubu[j] - s->u[k][iu];
+    }
+  }
+  {
+    const double* in[2];
+    double* out[3];
+    in[0] = s->x[RN];
+    in[1] = s->p[RN];
+    out[0] = &d->Q[RN][0][0];
+    out[1] = d->q[RN];
+    out[2] = &c;
+    if (LRTI_TERMINAL_EVAL(in, out, s->terminal_work) != 0) return LRTI_STATUS_QP_FAILED;
+    cost += c;
+  }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      d->lbx[k][j] = lrti_lbx[j] - s->x[k][lrti_idxbx[j]];
+      d->ubx[k][j] = lrti_ubx[j] - s->x[k][lrti_idxbx[j]];
+    }
+  for (k = 0; k < LRTI_NGS; ++k) {
+    const double* xk = s->x[k + RGF];
+    for (i = 0; i < RNG; ++i) {
+      if (i < s->rows[k]) {
+        double v = s->d[k][i];
+        for (j = 0; j < RNGC; ++j) {
+          d->D[k][i][j] = s->D[k][i][j];
+          v -= s->D[k][i][j] * xk[j];
+        }
+        d->d[k][i] = v;
+        d->mask_g[k][i] = 1;
+        cost += LRTI_SLACK_L1 * s->slack[k][i] + 0.5 * LRTI_SLACK_L2 * s->slack[k][i] * s->slack[k][i];
+      } else {
+        d->mask_g[k][i] = 0;
+      }
+    }
+  }
+  s->stats.cost = cost;
+  lrti_kkt(s);
+  /* The new QP's steps are expected near zero; its multipliers near the last ones. */
+  memset(sol->x, 0, sizeof(sol->x));
+  memset(sol->u, 0, sizeof(sol->u));
+  s->prepared = 1;
+  s->stats.prep_time = lrti_now(s) - t0;
+  return LRTI_STATUS_SOLVED;
+}
+
+/* Applies the QP step to the plan when it is finite; returns 0 if it is not. */
+static int lrti_apply_step(LRTI_FN(solver) * s) {
+  const LQP_FN(solution)* sol = &s->qp.sol;
+  double step = 0.0, max_slack = 0.0;
+  int k, i, active = 0;
+  if (!lrti_all_finite(&sol->x[0][0], (RN + 1) * RNX) ||
+      !lrti_all_finite(&sol->u[0][0], RN * RNU) ||
+      !lrti_all_finite(&sol->s[0][0], LRTI_NGS * LRTI_NG_A))
+    return 0;
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNX; ++i) {
+      step = lrti_fmax(step, fabs(sol->x[k][i]));
+      s->x[k][i] += sol->x[k][i];
+    }
+  for (k = 0; k < RN; ++k)
+    for (i = 0; i < RNU; ++i) {
+      step = lrti_fmax(step, fabs(sol->u[k][i]));
+      s->u[k][i] += sol->u[k][i];
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < LRTI_NG_A; ++i) {
+      const double v = (i < s->rows[k]) ? sol->s[k][i] : 0.0;
+      s->slack[k][i] = v;
+      max_slack = lrti_fmax(max_slack, v);
+      if (v > s->opts.slack_tol) ++active;
+    }
+  s->stats.step_inf = step;
+  s->stats.max_slack = max_slack;
+  s->stats.n_slack_active = active;
+  return 1;
+}
+
+int LRTI_FN(feedback)(LRTI_FN(solver) * s) {
+  LQP_FN(solver)* qp = &s->qp;
+  const double t0 = lrti_now(s);
+  int i, qst, status;
+  s->stats.sqp_iter = 1;
+  s->stats.qp_iter = 0;
+  if (!s->prepared) {
+    status = s->input_bad ? LRTI_STATUS_NAN_INPUT : LRTI_FN(preparation)(s);
+    if (status != LRTI_STATUS_SOLVED) {
+      s->stats.status = status;
+      return status;
+    }
+  }
+  s->prepared = 0;
+  if (!lrti_all_finite(s->x0, RNX)) {
+    s->stats.status = LRTI_STATUS_NAN_INPUT;
+    return LRTI_STATUS_NAN_INPUT;
+  }
+  for (i = 0; i < RNX; ++i) qp->data.x0[i] = s->x0[i] - s->x[0][i];
+  qp->opts.max_iter = s->opts.qp_max_iter;
+  qp->opts.tol_stat = qp->opts.tol_eq = qp->opts.tol_ineq = qp->opts.tol_comp = s->opts.qp_tol;
+  qp->opts.warm_start = s->opts.qp_warm_start;
+  qst = LQP_FN(solve)(qp);
+  s->stats.qp_status = qst;
+  s->stats.qp_iter = qp->stats.iter;
+  if (qst == LQP_STATUS_SOLVED ||
+      (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&
+       qp->stats.res_ineq <= s->opts.accept_tol)) {
+    if (!lrti_apply_step(s)) {
+      status = LRTI_STATUS_QP_FAILED;
+    } else if (qst == LQP_STATUS_MAX_ITER) {
+      status = LRTI_STATUS_MAX_ITER;
+    } else {
+      status = s->stats.n_slack_active > 0 ? LRTI_STATUS_SOFTENED : LRTI_STATUS_SOLVED;
+    }
+  } else {
+    /* NaN data (a stage function overflowed), factorisation failure, divergence: keep the
+     * previous plan, clear the multipliers so the next QP starts cold. */
+    lrti_clear_multipliers(s);
+    status = LRTI_STATUS_QP_FAILED;
+  }
+  s->stats.status = status;
+  s->stats.feedback_time = lrti_now(s) - t0;
+  return status;
+}
+
+int LRTI_FN(rti_step)(LRTI_FN(solver) * s) {
+  const int st = LRTI_FN(preparation)(s);
+  if (st != LRTI_STATUS_SOLVED) {
+    s->stats.status = st;
+    return st;
+  }
+  return LRTI_FN(feedback)(s);
+}
+
+int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
+  int it, status = LRTI_STATUS_MAX_ITER, total = 0, last = LRTI_STATUS_SOLVED;
+  for (it = 0;; ++it) {
+    const int st = LRTI_FN(preparation)(s);
+    if (st != LRTI_STATUS_SOLVED) {
+      status = st;
+      break;
+    }
+    if (it > 0 && s->stats.kkt_stat <= s->opts.kkt_tol && s->stats.kkt_eq <= s->opts.kkt_tol &&
+        s->stats.kkt_ineq <= s->opts.kkt_tol && s->stats.kkt_comp <= s->opts.kkt_tol) {
+      status = last == LRTI_STATUS_SOFTENED ? LRTI_STATUS_SOFTENED : LRTI_STATUS_SOLVED;
+      break;
+    }
+    if (it >= max_iter) {
+      status = LRTI_STATUS_MAX_ITER;
+      break;
+    }
+    last = LRTI_FN(feedback)(s);
+    total += s->stats.qp_iter;
+    if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {
+      status = last;
+      break;
+    }
+  }
+  s->stats.sqp_iter = it;
+  s->stats.qp_iter_total = total;
+  s->stats.status = status;
+  return status;
+}
+
+void LRTI_FN(shift)(LRTI_FN(solver) * s) {
+  LQP_FN(solution)* m = &s->qp.sol;
+  int k;
+  {
+    const double* in[3];
+    double* out[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    double xn[RNX];
+    in[0] = s->x[RN - 1];
+    in[1] = s->u[RN - 1];
+    in[2] = s->p[RN - 1];
+    out[0] = xn;
+    if (LRTI_STAGE_EVAL(in, out, s->stage_work) != 0 || !lrti_all_finite(xn, RNX))
+      memcpy(xn, s->x[RN], sizeof(xn));
+    memmove(s->x[0], s->x[1], sizeof(double) * RN * RNX);
+    memcpy(s->x[RN], xn, sizeof(xn));
+  }
+  if (RN > 1) memmove(s->u[0], s->u[1], sizeof(double) * (RN - 1) * RNU);
+  memmove(s->p[0], s->p[1], sizeof(double) * RN * RNP);
+  for (k = 0; k + 1 < LRTI_NGS; ++k) {
+    memcpy(s->D[k], s->D[k + 1], sizeof(s->D[k]));
+    memcpy(s->d[k], s->d[k + 1], sizeof(s->d[k]));
+    s->rows[k] = s->rows[k + 1];
+    memcpy(s->slack[k], s->slack[k + 1], sizeof(s->slack[k]));
+    memcpy(m->lam_g[k], m->lam_g[k + 1], sizeof(m->lam_g[k]));
+    memcpy(m->s[k], m->s[k + 1], sizeof(m->s[k]));
+    memcpy(m->lam_s[k], m->lam_s[k + 1], sizeof(m->lam_s[k]));
+  }
+  if (RN > 1) {
+    memmove(m->pi[0], m->pi[1], sizeof(double) * (RN - 1) * RNX);
+    memmove(m->lam_lbu[0], m->lam_lbu[1], sizeof(double) * (RN - 1) * RNU);
+    memmove(m->lam_ubu[0], m->lam_ubu[1], sizeof(double) * (RN - 1) * RNU);
+  }
+  memmove(m->lam_lbx[1], m->lam_lbx[2], sizeof(m->lam_lbx[0]) * (RN - 1));
+  memmove(m->lam_ubx[1], m->lam_ubx[2], sizeof(m->lam_ubx[0]) * (RN - 1));
+  s->prepared = 0;
+}
+
+/* ---- airframe-independent interface (loong_solver_interface.h) ---------------------------- */
+
+static void lrti_if_init(void* s) { LRTI_FN(init)((LRTI_FN(solver)*)s); }
+static int lrti_if_reset(void* s, const double* x) { return LRTI_FN(reset)((LRTI_FN(solver)*)s, x); }
+static int lrti_if_set_x0(void* s, const double* x) {
+  return LRTI_FN(set_x0)((LRTI_FN(solver)*)s, x);
+}
+static int lrti_if_set_params(void* s, int k, const double* p) {
+  return LRTI_FN(set_params)((LRTI_FN(solver)*)s, k, p);
+}
+static int lrti_if_set_corridor(void* s, int k, int rows, const double* D, const double* d) {
+  return LRTI_FN(set_corridor)((LRTI_FN(solver)*)s, k, rows, D, d);
+}
+static void lrti_if_clear_corridor(void* s) { LRTI_FN(clear_corridor)((LRTI_FN(solver)*)s); }
+static int lrti_if_preparation(void* s) { return LRTI_FN(preparation)((LRTI_FN(solver)*)s); }
+static int lrti_if_feedback(void* s) { return LRTI_FN(feedback)((LRTI_FN(solver)*)s); }
+static int lrti_if_rti_step(void* s) { return LRTI_FN(rti_step)((LRTI_FN(solver)*)s); }
+static int lrti_if_solve(void* s, int n) { return LRTI_FN(solve)((LRTI_FN(solver)*)s, n); }
+static void lrti_if_shift(void* s) { LRTI_FN(shift)((LRTI_FN(solver)*)s); }
+static const double* lrti_if_x(const void* s, int k) {
+  return (k < 0 || k > RN) ? 0 : ((const LRTI_FN(solver)*)s)->x[k];
+}
+static const double* lrti_if_u(const void* s, int k) {
+  return (k < 0 || k >= RN) ? 0 : ((const LRTI_FN(solver)*)s)->u[k];
+}
+static const double* lrti_if_slack(const void* s, int k) {
+  return (k < RGF || k > RGL) ? 0 : ((const LRTI_FN(solver)*)s)->slack[k - RGF];
+}
+static lrti_options* lrti_if_options(void* s) { return &((LRTI_FN(solver)*)s)->opts; }
+static const lrti_stats* lrti_if_stats(const void* s) {
+  return &((const LRTI_FN(solver)*)s)->stats;
+}
+static void lrti_if_set_clock(void* s, double (*clock)(void)) {
+  ((LRTI_FN(solver)*)s)->clock = clock;
+}
+
+void LRTI_FN(qp_view)(const LRTI_FN(solver) * s, lrti_qp_view* v) {
+  const LQP_FN(data)* d = &s->qp.data;
+  const LQP_FN(solution)* m = &s->qp.sol;
+  v->nx = RNX;
+  v->nu = RNU;
+  v->n = RN;
+  v->nbx = LRTI_NBX;
+  v->nbx_a = LQP_NBX_A;
+  v->ng = RNG;
+  v->ng_a = LQP_NG_A;
+  v->ngc = RNGC;
+  v->ngc_a = LQP_NGC_A;
+  v->g_first = RGF;
+  v->g_last = RGL;
+  v->idxbx = lrti_idxbx;
+  v->x0 = d->x0;
+  v->A = &d->A[0][0][0];
+  v->B = &d->B[0][0][0];
+  v->c = &d->c[0][0];
+  v->Q = &d->Q[0][0][0];
+  v->S = &d->S[0][0][0];
+  v->R = &d->R[0][0][0];
+  v->q = &d->q[0][0];
+  v->r = &d->r[0][0];
+  v->lbu = &d->lbu[0][0];
+  v->ubu = &d->ubu[0][0];
+  v->mask_lbu = &d->mask_lbu[0][0];
+  v->mask_ubu = &d->mask_ubu[0][0];
+  v->lbx = &d->lbx[0][0];
+  v->ubx = &d->ubx[0][0];
+  v->mask_lbx = &d->mask_lbx[0][0];
+  v->mask_ubx = &d->mask_ubx[0][0];
+  v->D = &d->D[0][0][0];
+  v->d = &d->d[0][0];
+  v->zl = &d->zl[0][0];
+  v->Zl = &d->Zl[0][0];
+  v->mask_g = &d->mask_g[0][0];
+  v->x = &m->x[0][0];
+  v->u = &m->u[0][0];
+  v->pi = &m->pi[0][0];
+  v->lam_lbu = &m->lam_lbu[0][0];
+  v->lam_ubu = &m->lam_ubu[0][0];
+  v->lam_lbx = &m->lam_lbx[0][0];
+  v->lam_ubx = &m->lam_ubx[0][0];
+  v->lam_g = &m->lam_g[0][0];
+  v->s = &m->s[0][0];
+  v->lam_s = &m->lam_s[0][0];
+}
+
+static void lrti_if_qp_view(const void* s, lrti_qp_view* v) {
+  LRTI_FN(qp_view)((const LRTI_FN(solver)*)s, v);
+}
+
+static const int* lrti_if_model_jac_x_sparsity(int k) { return LRTI_MODEL_JAC_X_SPARSITY(k); }
+
+static const loong_solver_interface LRTI_FN(interface_table) = {
+    LOONG_SOLVER_ABI_VERSION,
+    LRTI_NAME_STRING,
+    RNX,
+    RNU,
+    RN,
+    RNP,
+    RNG,
+    RNGC,
+    RGF,
+    RGL,
+    LRTI_DT,
+    sizeof(LRTI_FN(solver)),
+    LRTI_N_ROTORS,
+    LRTI_IDX_P,
+    LRTI_IDX_Q,
+    LRTI_IDX_V,
+    LRTI_IDX_W,
+    LRTI_IDX_F,
+    LRTI_IDX_THETA,
+    LRTI_IDX_VTHETA,
+    LRTI_IDX_DF,
+    LRTI_IDX_DVTHETA,
+    LRTI_PAR_THETA_HAT,
+    LRTI_PAR_PATH_POINT,
+    LRTI_PAR_TANGENT,
+    LRTI_MASS,
+    LRTI_GRAVITY,
+    lrti_if_init,
+    lrti_if_reset,
+    lrti_if_set_x0,
+    lrti_if_set_params,
+    lrti_if_set_corridor,
+    lrti_if_clear_corridor,
+    lrti_if_preparation,
+    lrti_if_feedback,
+    lrti_if_rti_step,
+    lrti_if_solve,
+    lrti_if_shift,
+    lrti_if_x,
+    lrti_if_u,
+    lrti_if_slack,
+    lrti_if_options,
+    lrti_if_stats,
+    lrti_if_set_clock,
+    lrti_if_qp_view,
+    LRTI_MODEL_F,
+    LRTI_MODEL_JAC_X,
+    lrti_if_model_jac_x_sparsity,
+    LRTI_MODEL_WORK};
+
+const loong_solver_interface* LRTI_FN(interface)(void) { return &LRTI_FN(interface_table); }
+
+#undef RNX
+#undef RNU
+#undef RN
+#undef RNP
+#undef RNG
+#undef RNGC
+#undef RGF
+#undef RGL

@@ -1,0 +1,117 @@
+/*
+ * loong_solver_interface.h -- the airframe-independent face of a generated loong solver (C99).
+ *
+ * Every generated solver <name> exports one function
+ *     const loong_solver_interface* <name>_interface(void);
+ * returning its dimensions, the MPCC state/parameter layout and pointers to its API functions
+ * (sqp_rti.h), all taking the solver struct as `void*`. A program that does not know the airframe
+ * at compile time (the loong simulator, validation, benchmarks: they dlopen a solver generated
+ * at run time) needs only this header; an embedder of one fixed solver uses <name>_solver.h.
+ */
+#ifndef LOONG_SOLVER_INTERFACE_H
+#define LOONG_SOLVER_INTERFACE_H
+
+#include <stddef.h>
+
+#define LOONG_SOLVER_ABI_VERSION 1
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  int qp_max_iter;   /* IPM iteration cap per QP (default 30) */
+  double qp_tol;     /* QP residual tolerance (default LQP_RTI_TOL) */
+  int qp_warm_start; /* 1: warm-start the QP from the shifted multipliers (default 1) */
+  double accept_tol; /* QP iterates at the iteration cap with dynamics/inequality residuals below
+                        this are still applied (default 1e-4) */
+  double slack_tol;  /* corridor slack above this -> SOFTENED (default 1e-6) */
+  double kkt_tol;    /* solve(): stop when all four KKT residuals are below (default 1e-9) */
+} lrti_options;
+
+typedef struct {
+  int status;        /* LRTI_STATUS_* of the last feedback()/solve() */
+  int qp_status;     /* LQP_STATUS_* of the last QP */
+  int qp_iter;       /* IPM iterations of the last QP */
+  int qp_iter_total; /* summed over solve()'s SQP iterations */
+  int sqp_iter;      /* SQP iterations of the last solve() (1 for feedback()) */
+  /* NLP KKT residuals (inf-norms) at the linearisation point of the last preparation(), with
+   * the multipliers of the QP before it: stationarity, dynamics, inequalities, complementarity. */
+  double kkt_stat, kkt_eq, kkt_ineq, kkt_comp;
+  double cost;        /* NLP objective at that point (slack penalties included) */
+  double max_slack;   /* largest corridor slack of the last QP */
+  int n_slack_active; /* corridor rows with slack > slack_tol */
+  double step_inf;    /* inf-norm of the last applied primal step */
+  double prep_time, feedback_time; /* seconds of the last phases (needs a clock, see sqp_rti.h) */
+} lrti_stats;
+
+/* Zero-copy view of the QP the last preparation() built (delta form: variables are the steps
+ * from the linearisation point) and of its last solution: every pointer addresses a contiguous
+ * row-major array of the QP solver (templates/qp/ocp_qp.h) with the dimensions noted. nbx_a, ng_a,
+ * ngc_a are max(1, nbx), max(1, ng), max(1, ng_cols) (C99 has no zero-sized arrays). For the
+ * validation oracle (SuiteSparse KKT solve) of any generated solver. */
+typedef struct {
+  int nx, nu, n, nbx, nbx_a, ng, ng_a, ngc, ngc_a, g_first, g_last;
+  const int* idxbx;                  /* nbx */
+  const double *x0;                  /* nx */
+  const double *A, *B, *c;           /* [n][nx][nx], [n][nx][nu], [n][nx] */
+  const double *Q, *S, *R, *q, *r;   /* [n+1][nx][nx], [n][nu][nx], [n][nu][nu], [n+1][nx], [n][nu] */
+  const double *lbu, *ubu;           /* [n][nu] */
+  const unsigned char *mask_lbu, *mask_ubu;
+  const double *lbx, *ubx;           /* [n+1][nbx_a] */
+  const unsigned char *mask_lbx, *mask_ubx;
+  const double *D, *d, *zl, *Zl;     /* [g_last-g_first+1][ng_a][ngc_a], [..][ng_a] x3 */
+  const unsigned char* mask_g;
+  /* solution */
+  const double *x, *u, *pi;          /* [n+1][nx], [n][nu], [n][nx] */
+  const double *lam_lbu, *lam_ubu, *lam_lbx, *lam_ubx, *lam_g, *s, *lam_s;
+} lrti_qp_view;
+
+typedef int (*loong_generated_fn)(const double* const* in, double* const* out, double* work);
+
+typedef struct {
+  int abi_version; /* LOONG_SOLVER_ABI_VERSION */
+  const char* name;
+  int nx, nu, n, np;                   /* states, inputs, horizon, parameters per stage */
+  int ng, ng_cols, g_first, g_last;    /* corridor rows per stage, their columns, stage range */
+  double dt;                           /* stage length [s] */
+  size_t solver_size;                  /* bytes of the solver struct (caller allocates) */
+  /* MPCC layout: state x = [p q v w f theta v_theta], input u = [df dv_theta],
+   * parameters p = [theta_hat, path point (3), unit tangent (3)]. */
+  int n_rotors;
+  int idx_p, idx_q, idx_v, idx_w, idx_f, idx_theta, idx_vtheta; /* offsets in x */
+  int idx_df, idx_dvtheta;                                      /* offsets in u */
+  int par_theta_hat, par_path_point, par_tangent;               /* offsets in p */
+  double mass, gravity;
+
+  void (*init)(void* s);
+  int (*reset)(void* s, const double* x);
+  int (*set_x0)(void* s, const double* x0);
+  int (*set_params)(void* s, int k, const double* p);
+  int (*set_corridor)(void* s, int k, int rows, const double* D, const double* d);
+  void (*clear_corridor)(void* s);
+  int (*preparation)(void* s);
+  int (*feedback)(void* s);
+  int (*rti_step)(void* s);
+  int (*solve)(void* s, int max_iter);
+  void (*shift)(void* s);
+  const double* (*x)(const void* s, int k); /* stage k = 0..n, nx values */
+  const double* (*u)(const void* s, int k); /* stage k = 0..n-1, nu values */
+  const double* (*slack)(const void* s, int k); /* corridor slacks of stage k (ng values) */
+  lrti_options* (*options)(void* s);
+  const lrti_stats* (*stats)(const void* s);
+  void (*set_clock)(void* s, double (*clock)(void));
+  void (*qp_view)(const void* s, lrti_qp_view* view);
+
+  /* The continuous model x' = f(x, u) of the same airframe (<name>_model.h), for simulators. */
+  loong_generated_fn model_f;      /* in {x, u}, out {xdot} */
+  loong_generated_fn model_jac_x;  /* in {x, u}, out {df/dx CSC values} */
+  const int* (*model_jac_x_sparsity)(int k); /* k = 0: {rows, cols, colptr[cols+1], rowind} */
+  int model_work_size;             /* doubles of work either model function needs */
+} loong_solver_interface;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LOONG_SOLVER_INTERFACE_H */

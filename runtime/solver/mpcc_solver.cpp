@@ -1,0 +1,172 @@
+#include "solver/mpcc_solver.hpp"
+
+#include <cstdlib>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <unistd.h>
+
+#include "airframe/airframe.hpp"
+#include "jit/c_compiler.hpp"
+#include "jit/shared_library.hpp"
+#include "solver/solver_codegen.hpp"
+
+namespace loong::solver {
+
+const char* to_string(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kSolved:
+      return "solved";
+    case SolverStatus::kMaxIter:
+      return "max-iterations";
+    case SolverStatus::kSoftened:
+      return "infeasible-softened";
+    case SolverStatus::kNanInput:
+      return "nan-input";
+    case SolverStatus::kQpFailed:
+      return "qp-failed";
+    case SolverStatus::kInvalidArgument:
+      return "invalid-argument";
+  }
+  return "unknown";
+}
+
+void MpccSolver::FreeDeleter::operator()(void* p) const { std::free(p); }
+
+namespace {
+
+SolverStatus as_status(int code) { return static_cast<SolverStatus>(code); }
+
+std::filesystem::path default_cache_root() {
+  return std::filesystem::temp_directory_path() / "loong-solvers";
+}
+
+// Compiles the folder's compile units into <build_dir>/<name>.so unless it is there already;
+// the object is built under a unique name and renamed, so concurrent processes do not clash.
+std::filesystem::path build_shared_object(const std::filesystem::path& dir, const std::string& name,
+                                          const std::vector<std::string>& units,
+                                          const std::filesystem::path& build_dir) {
+  std::filesystem::create_directories(build_dir);
+  const auto so = build_dir / (name + "_solver.so");
+  if (std::filesystem::exists(so)) return so;
+  std::vector<std::filesystem::path> sources;
+  for (const auto& u : units) sources.push_back(dir / u);
+  const auto tmp = build_dir / (name + "_solver.so." + std::to_string(getpid()) + ".tmp");
+  jit::CompileOptions opts;
+  opts.optimisation = "-O3";
+  opts.include_dirs.push_back(dir);
+  jit::compile_shared_object(sources, tmp, opts);
+  std::filesystem::rename(tmp, so);
+  return so;
+}
+
+}  // namespace
+
+MpccSolver::MpccSolver(const loong_solver_interface* iface) : MpccSolver(nullptr, iface) {}
+
+MpccSolver::MpccSolver(std::shared_ptr<jit::SharedLibrary> library,
+                       const loong_solver_interface* iface)
+    : library_(std::move(library)), iface_(iface) {
+  if (iface_ == nullptr) throw std::invalid_argument("MpccSolver: null solver interface");
+  if (iface_->abi_version != LOONG_SOLVER_ABI_VERSION) {
+    throw std::runtime_error("MpccSolver: solver " + std::string(iface_->name) +
+                             " has ABI version " + std::to_string(iface_->abi_version) +
+                             ", this program expects " + std::to_string(LOONG_SOLVER_ABI_VERSION) +
+                             " (regenerate it)");
+  }
+  // 64-byte alignment: the QP kernels vectorise over the stage arrays.
+  const std::size_t size = (iface_->solver_size + 63) / 64 * 64;
+  memory_.reset(std::aligned_alloc(64, size));
+  if (!memory_) throw std::bad_alloc();
+  init();
+}
+
+MpccSolver::~MpccSolver() = default;
+MpccSolver::MpccSolver(MpccSolver&&) noexcept = default;
+MpccSolver& MpccSolver::operator=(MpccSolver&&) noexcept = default;
+
+MpccSolver MpccSolver::from_generated_dir(const std::filesystem::path& dir,
+                                          const std::string& name,
+                                          const std::filesystem::path& build_dir) {
+  const std::vector<std::string> units{name + "_model.c", name + "_ocp.c", name + "_solver.c"};
+  for (const auto& u : units) {
+    if (!std::filesystem::exists(dir / u)) {
+      throw std::runtime_error("generated solver folder " + dir.string() + " has no " + u);
+    }
+  }
+  const auto so = build_shared_object(dir, name, units, build_dir.empty() ? dir : build_dir);
+  auto lib = std::make_shared<jit::SharedLibrary>(so);
+  using InterfaceFn = const loong_solver_interface*();
+  const loong_solver_interface* iface = lib->function<InterfaceFn>(name + "_interface")();
+  return MpccSolver(std::move(lib), iface);
+}
+
+MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
+                                     const std::filesystem::path& work_dir) {
+  const airframe::Airframe af = airframe::load_airframe(airframe_yaml.string());
+  const SolverCodegenResult code = generate_solver_code(af);
+  // Key the folder by the generated text: a changed airframe or generator gets a fresh build.
+  std::size_t h = std::hash<std::string>{}(code.model.module.source() + code.ocp.source());
+  for (const auto& f : code.files) h ^= std::hash<std::string>{}(f.second) + 0x9e3779b9 + (h << 6);
+  std::ostringstream key;
+  key << code.name << '-' << std::hex << h;
+  const auto dir = (work_dir.empty() ? default_cache_root() : work_dir) / key.str();
+  if (!std::filesystem::exists(dir / (code.name + "_solver.so"))) code.write(dir);
+  return from_generated_dir(dir, code.name);
+}
+
+void MpccSolver::init() { iface_->init(raw()); }
+SolverStatus MpccSolver::reset(std::span<const double> x) {
+  if (static_cast<int>(x.size()) != nx()) return SolverStatus::kInvalidArgument;
+  return as_status(iface_->reset(raw(), x.data()));
+}
+SolverStatus MpccSolver::set_x0(std::span<const double> x0) {
+  if (static_cast<int>(x0.size()) != nx()) return SolverStatus::kInvalidArgument;
+  return as_status(iface_->set_x0(raw(), x0.data()));
+}
+SolverStatus MpccSolver::set_params(int k, std::span<const double> p) {
+  if (static_cast<int>(p.size()) != np()) return SolverStatus::kInvalidArgument;
+  return as_status(iface_->set_params(raw(), k, p.data()));
+}
+SolverStatus MpccSolver::set_corridor(int k, const Eigen::Ref<const Eigen::MatrixXd>& D,
+                                      const Eigen::Ref<const Eigen::VectorXd>& d) {
+  const int rows = static_cast<int>(D.rows());
+  if (D.cols() != iface_->ng_cols || d.size() != rows || rows > iface_->ng) {
+    return SolverStatus::kInvalidArgument;
+  }
+  // Row-major copy into a fixed buffer (no allocation: ng x ng_cols is small).
+  double buf_D[256 * 3];
+  double buf_d[256];
+  if (rows * iface_->ng_cols > 256 * 3) return SolverStatus::kInvalidArgument;
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < iface_->ng_cols; ++j) buf_D[i * iface_->ng_cols + j] = D(i, j);
+    buf_d[i] = d[i];
+  }
+  return as_status(iface_->set_corridor(raw(), k, rows, buf_D, buf_d));
+}
+void MpccSolver::clear_corridor() { iface_->clear_corridor(raw()); }
+SolverStatus MpccSolver::preparation() { return as_status(iface_->preparation(raw())); }
+SolverStatus MpccSolver::feedback() { return as_status(iface_->feedback(raw())); }
+SolverStatus MpccSolver::rti_step() { return as_status(iface_->rti_step(raw())); }
+SolverStatus MpccSolver::solve(int max_iter) { return as_status(iface_->solve(raw(), max_iter)); }
+void MpccSolver::shift() { iface_->shift(raw()); }
+
+std::span<const double> MpccSolver::x(int k) const {
+  if (k < 0 || k > horizon()) throw std::out_of_range("MpccSolver::x: stage out of range");
+  return {iface_->x(memory_.get(), k), static_cast<std::size_t>(nx())};
+}
+std::span<const double> MpccSolver::u(int k) const {
+  if (k < 0 || k >= horizon()) throw std::out_of_range("MpccSolver::u: stage out of range");
+  return {iface_->u(memory_.get(), k), static_cast<std::size_t>(nu())};
+}
+std::span<const double> MpccSolver::slack(int k) const {
+  if (k < iface_->g_first || k > iface_->g_last) {
+    throw std::out_of_range("MpccSolver::slack: stage outside the corridor range");
+  }
+  return {iface_->slack(memory_.get(), k), static_cast<std::size_t>(iface_->ng)};
+}
+lrti_options& MpccSolver::options() { return *iface_->options(raw()); }
+const lrti_stats& MpccSolver::stats() const { return *iface_->stats(memory_.get()); }
+
+}  // namespace loong::solver
