@@ -20,7 +20,7 @@ extern "C" {
 #endif
 
 typedef struct {
-  int qp_max_iter;   /* IPM iteration cap per QP (default 30) */
+  int qp_max_iter;   /* IPM iteration cap per QP (default 50; a warm start gets half) */
   double qp_tol;     /* QP residual tolerance (default LQP_RTI_TOL) */
   int qp_warm_start; /* 1: warm-start the QP from the shifted multipliers (default 1) */
   double accept_tol; /* QP iterates at the iteration cap with dynamics/inequality residuals below

@@ -46,7 +46,7 @@
 #define LRTI_NG_COLS 3
 #define LRTI_G_FIRST 1
 #define LRTI_G_LAST 10
-#define LRTI_SLACK_L1 10000.0
+#define LRTI_SLACK_L1 1000000.0
 #define LRTI_SLACK_L2 1000000.0
 #define LRTI_X_INIT {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.839375, 1.839375, 1.839375, 1.839375, 0.0, 0.0} /* hover */
 

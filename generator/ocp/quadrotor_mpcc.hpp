@@ -21,7 +21,7 @@ namespace loong::ocp {
 // holds whenever it can, as long as the weight exceeds the rows' multipliers); the L2 weight
 // keeps the slack QP strictly convex. Both are ours: the paper treats the corridor as hard.
 struct CorridorSlack {
-  double l1 = 1.0e4;  // per metre of violation
+  double l1 = 1.0e6;  // per metre of violation
   double l2 = 1.0e6;  // per square metre
 };
 

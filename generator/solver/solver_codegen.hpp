@@ -28,7 +28,7 @@ struct SolverCodegenResult {
   ModelCodegenResult model;
   codegen::CModule ocp;
   std::vector<std::pair<std::string, std::string>> files;  // config, solver, templates, README
-  double seconds = 0.0;  // everything, including the model
+  double seconds = 0.0;                                    // everything, including the model
 
   // Every file into dir (created if missing); each written atomically.
   void write(const std::filesystem::path& dir) const;

@@ -1,11 +1,11 @@
 #include "solver/mpcc_solver.hpp"
 
+#include <unistd.h>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 #include "airframe/airframe.hpp"
 #include "jit/c_compiler.hpp"
@@ -32,11 +32,15 @@ const char* to_string(SolverStatus status) {
   return "unknown";
 }
 
-void MpccSolver::FreeDeleter::operator()(void* p) const { std::free(p); }
+void MpccSolver::FreeDeleter::operator()(void* p) const {
+  std::free(p);
+}
 
 namespace {
 
-SolverStatus as_status(int code) { return static_cast<SolverStatus>(code); }
+SolverStatus as_status(int code) {
+  return static_cast<SolverStatus>(code);
+}
 
 std::filesystem::path default_cache_root() {
   return std::filesystem::temp_directory_path() / "loong-solvers";
@@ -86,8 +90,7 @@ MpccSolver::~MpccSolver() = default;
 MpccSolver::MpccSolver(MpccSolver&&) noexcept = default;
 MpccSolver& MpccSolver::operator=(MpccSolver&&) noexcept = default;
 
-MpccSolver MpccSolver::from_generated_dir(const std::filesystem::path& dir,
-                                          const std::string& name,
+MpccSolver MpccSolver::from_generated_dir(const std::filesystem::path& dir, const std::string& name,
                                           const std::filesystem::path& build_dir) {
   const std::vector<std::string> units{name + "_model.c", name + "_ocp.c", name + "_solver.c"};
   for (const auto& u : units) {
@@ -116,7 +119,9 @@ MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
   return from_generated_dir(dir, code.name);
 }
 
-void MpccSolver::init() { iface_->init(raw()); }
+void MpccSolver::init() {
+  iface_->init(raw());
+}
 SolverStatus MpccSolver::reset(std::span<const double> x) {
   if (static_cast<int>(x.size()) != nx()) return SolverStatus::kInvalidArgument;
   return as_status(iface_->reset(raw(), x.data()));
@@ -145,12 +150,24 @@ SolverStatus MpccSolver::set_corridor(int k, const Eigen::Ref<const Eigen::Matri
   }
   return as_status(iface_->set_corridor(raw(), k, rows, buf_D, buf_d));
 }
-void MpccSolver::clear_corridor() { iface_->clear_corridor(raw()); }
-SolverStatus MpccSolver::preparation() { return as_status(iface_->preparation(raw())); }
-SolverStatus MpccSolver::feedback() { return as_status(iface_->feedback(raw())); }
-SolverStatus MpccSolver::rti_step() { return as_status(iface_->rti_step(raw())); }
-SolverStatus MpccSolver::solve(int max_iter) { return as_status(iface_->solve(raw(), max_iter)); }
-void MpccSolver::shift() { iface_->shift(raw()); }
+void MpccSolver::clear_corridor() {
+  iface_->clear_corridor(raw());
+}
+SolverStatus MpccSolver::preparation() {
+  return as_status(iface_->preparation(raw()));
+}
+SolverStatus MpccSolver::feedback() {
+  return as_status(iface_->feedback(raw()));
+}
+SolverStatus MpccSolver::rti_step() {
+  return as_status(iface_->rti_step(raw()));
+}
+SolverStatus MpccSolver::solve(int max_iter) {
+  return as_status(iface_->solve(raw(), max_iter));
+}
+void MpccSolver::shift() {
+  iface_->shift(raw());
+}
 
 std::span<const double> MpccSolver::x(int k) const {
   if (k < 0 || k > horizon()) throw std::out_of_range("MpccSolver::x: stage out of range");
@@ -166,7 +183,11 @@ std::span<const double> MpccSolver::slack(int k) const {
   }
   return {iface_->slack(memory_.get(), k), static_cast<std::size_t>(iface_->ng)};
 }
-lrti_options& MpccSolver::options() { return *iface_->options(raw()); }
-const lrti_stats& MpccSolver::stats() const { return *iface_->stats(memory_.get()); }
+lrti_options& MpccSolver::options() {
+  return *iface_->options(raw());
+}
+const lrti_stats& MpccSolver::stats() const {
+  return *iface_->stats(memory_.get());
+}
 
 }  // namespace loong::solver

@@ -51,7 +51,7 @@ static int lrti_all_finite(const double* v, int n) {
 }
 
 static void lrti_default_options(LRTI_FN(options) * o) {
-  o->qp_max_iter = 30;
+  o->qp_max_iter = 50;
   o->qp_tol = LQP_RTI_TOL;
   o->qp_warm_start = 1;
   o->accept_tol = 1e-4;
