@@ -27,3 +27,10 @@ foreach(_variant IN ITEMS default native sparse sparse_native)
   endif()
   loong_warnings(${_name})
 endforeach()
+
+# Phase split of one iteration (residuals, factorisation, solves, step length), Release flags.
+add_executable(bench_ocp_qp_split bench_ocp_qp_split.cpp)
+target_include_directories(bench_ocp_qp_split PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                      ${PROJECT_SOURCE_DIR}/templates/qp)
+target_link_libraries(bench_ocp_qp_split PRIVATE m)
+loong_warnings(bench_ocp_qp_split)

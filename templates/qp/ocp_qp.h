@@ -174,9 +174,11 @@ typedef struct {
   double Hux[LQP_N][LQP_NU][LQP_NXP];     /* S_k (stage 0 too: S_0 x_0 enters the gradient) */
   double Hxx[LQP_N + 1][LQP_NX][LQP_NXP]; /* Q_k, full symmetric (Q_0 unused, zero) */
   /* [B A] stored by columns of z = [u; x]: the entries of column c are ba_ptr[c] ..
-   * ba_ptr[c + 1] - 1 with rows ba_row[]; values per stage in ba_val (dense: all entries). */
+   * ba_ptr[c + 1] - 1 with rows ba_row[] (and ba_col[] = c); values per stage in ba_val (dense: all
+   * entries). */
   int ba_ptr[LQP_NZ + 1];
   int ba_row[LQP_NX * LQP_NZ];
+  int ba_col[LQP_NX * LQP_NZ];
   double ba_val[LQP_N][LQP_NX * LQP_NZ];
   /* Riccati factors of stage k: L11 (lower) and 1/diag, L21' by rows, P_k full symmetric. */
   double Luu[LQP_N][LQP_NU][LQP_NU];
@@ -214,7 +216,8 @@ typedef struct {
   double re[LQP_N][LQP_NX];
   double ddz[LQP_N + 1][LQP_NZ];
   double dpi[LQP_N][LQP_NX];
-  double n_active; /* number of enabled complementarity pairs */
+  double n_active;   /* number of enabled complementarity pairs */
+  double grad_scale; /* max(1, |H z + h|_inf): scale of the Newton right-hand sides */
 } LQP_FN(workspace);
 
 typedef struct {
