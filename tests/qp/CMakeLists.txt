@@ -3,7 +3,7 @@
 set(_fx ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 add_library(loong_qp_test_instances STATIC
   ${_fx}/inst_real.c ${_fx}/inst_small.c ${_fx}/inst_fewer.c ${_fx}/inst_mid.c ${_fx}/inst_tiny.c
-  ${_fx}/inst_nog.c ${_fx}/inst_sparse.c)
+  ${_fx}/inst_nog.c ${_fx}/inst_sparse.c ${_fx}/inst_sparse_portable.c)
 target_include_directories(loong_qp_test_instances
   PUBLIC ${_fx}
   PRIVATE ${PROJECT_SOURCE_DIR}/templates/qp)

@@ -24,8 +24,8 @@ std::string read_file(const std::string& path) {
 
 void compile_and_check(const std::string& config, const std::string& opt) {
   SCOPED_TRACE(config);
-  const std::string cfg =
-      "-DLQP_CONFIG_HEADER='\"" + std::string(LOONG_SOURCE_DIR) + "/tests/qp/fixtures/" + config + "\"'";
+  const std::string cfg = "-DLQP_CONFIG_HEADER='\"" + std::string(LOONG_SOURCE_DIR) +
+                          "/tests/qp/fixtures/" + config + "\"'";
   const std::string c_obj = kOut + "_" + config + "_c.o";
   const std::string cxx_obj = kOut + "_" + config + "_cxx.o";
   ASSERT_EQ(run("cc -std=c99 -Wall -Wextra -pedantic -Werror " + opt + " " + cfg + " -c " + kSrc +
@@ -59,10 +59,11 @@ void compile_and_check(const std::string& config, const std::string& opt) {
 }
 
 TEST(OcpQpCompile, C99AndCxxCleanWithoutHeapAllocation) {
-  compile_and_check("cfg_real.h", "-O2");    // -O2 enables the flow-based warnings
-  compile_and_check("cfg_tiny.h", "-O0");    // LQP_NBX = 0
-  compile_and_check("cfg_nog.h", "-O0");     // LQP_NG = 0
-  compile_and_check("cfg_sparse.h", "-O2");  // LQP_A_PATTERN / LQP_B_PATTERN
+  compile_and_check("cfg_real.h", "-O2");             // -O2 enables the flow-based warnings
+  compile_and_check("cfg_tiny.h", "-O0");             // LQP_NBX = 0
+  compile_and_check("cfg_nog.h", "-O0");              // LQP_NG = 0
+  compile_and_check("cfg_sparse.h", "-O2");           // LQP_A_PATTERN / LQP_B_PATTERN
+  compile_and_check("cfg_sparse_portable.h", "-O2");  // LQP_NO_SIMD: plain C row kernels
 }
 
 }  // namespace

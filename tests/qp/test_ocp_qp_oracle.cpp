@@ -75,6 +75,9 @@ TEST(OcpQpOracle, RealDimensionsRandom) {
 TEST(OcpQpOracle, RealDimensionsWithSparsityPattern) {
   check_random_problems(qp_sparse_instance(), 20, 5000);
 }
+TEST(OcpQpOracle, RealDimensionsSparsityPatternPortableKernels) {
+  check_random_problems(qp_sparse_portable_instance(), 10, 6000);
+}
 
 }  // namespace
 }  // namespace loong::qp_test
