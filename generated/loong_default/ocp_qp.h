@@ -171,25 +171,37 @@ typedef struct {
   double mu;                                   /* average complementarity */
 } LQP_FN(stats);
 
-/* Internal state; not for the caller. */
+/* Internal state; not for the caller. The x parts of the Riccati matrices are rows of LQP_NXP
+ * (NX rounded up to a multiple of 4) with zero padding, so every row loop has a fixed length
+ * without remainder and vectorises. */
+#define LQP_NXP (((LQP_NX) + 3) / 4 * 4)
 typedef struct {
-  double H[LQP_N + 1][LQP_NZ][LQP_NZ]; /* symmetric stage Hessian, z = [u; x] */
-  double BA[LQP_N][LQP_NX][LQP_NZ];    /* [B A] */
-  double BAt[LQP_N][LQP_NZ][LQP_NX];   /* [B A]' (for vectorised [B A] z) */
-  double M[LQP_N + 1][LQP_NZ][LQP_NZ]; /* Riccati factors; trailing block = P_k */
-  double F[LQP_NX][LQP_NZ];            /* scratch P_{k+1} [B A] */
-  double Lt[LQP_NU][LQP_NX];           /* scratch L21' of the stage being factorised */
-  double Ft[LQP_NZ][LQP_NX];           /* scratch ([B A]' P) for the sparse product */
-  int ba_row[LQP_NX * LQP_NZ];         /* nonzeros of [B A] (LQP_A/B_PATTERN), B part first */
+  double Huu[LQP_N][LQP_NU][LQP_NU];      /* R_k, full symmetric */
+  double Hux[LQP_N][LQP_NU][LQP_NXP];     /* S_k (stage 0 too: S_0 x_0 enters the gradient) */
+  double Hxx[LQP_N + 1][LQP_NX][LQP_NXP]; /* Q_k, full symmetric (Q_0 unused, zero) */
+  /* [B A] stored by columns of z = [u; x]: the entries of column c are ba_ptr[c] ..
+   * ba_ptr[c + 1] - 1 with rows ba_row[] (and ba_col[] = c); values per stage in ba_val (dense: all
+   * entries). */
+  int ba_ptr[LQP_NZ + 1];
+  int ba_row[LQP_NX * LQP_NZ];
   int ba_col[LQP_NX * LQP_NZ];
-  int n_ba, n_ba_u;            /* entries in total, entries in the B part */
+  double ba_val[LQP_N][LQP_NX * LQP_NZ];
+  /* Riccati factors of stage k: L11 (lower) and 1/diag, L21' by rows, P_k full symmetric. */
+  double Luu[LQP_N][LQP_NU][LQP_NU];
+  double Ldinv[LQP_N][LQP_NU];
+  double Lxu[LQP_N][LQP_NU][LQP_NXP];
+  double P[LQP_N + 1][LQP_NX][LQP_NXP];
+  double Pe[LQP_N][LQP_NXP];   /* P_{k+1} e_k of the current iterate (shared by both solves) */
+  double Ft[LQP_NZ][LQP_NXP];  /* scratch ([B A]' P_{k+1}) by rows */
+  double Fu[LQP_NX][LQP_NU];   /* scratch P_{k+1} B */
+  double Fx[LQP_NX][LQP_NXP];  /* scratch P_{k+1} A (padding columns stay zero) */
   double z[LQP_N + 1][LQP_NZ]; /* primal iterate (u_N part unused) */
   double pi[LQP_N][LQP_NX];
   double dz[LQP_N + 1][LQP_NZ];
   double pi_new[LQP_N][LQP_NX];
   double grad[LQP_N + 1][LQP_NZ]; /* gradient of the Newton QP */
   double lt[LQP_N][LQP_NU];
-  double pv[LQP_N + 1][LQP_NX];
+  double pv[LQP_N + 1][LQP_NXP];
   double e[LQP_N][LQP_NX];      /* dynamics residual */
   double h[LQP_N + 1][LQP_NZ];  /* linear cost [r; q]; S_0 x_0 enters via H z_0 */
   double hx[LQP_N + 1][LQP_NZ]; /* H z + h */
@@ -198,12 +210,11 @@ typedef struct {
   double m[LQP_N + 1][LQP_NI];   /* enable mask as 0.0 / 1.0 */
   double cst[LQP_N + 1][LQP_NI]; /* constant part of each constraint value c_i */
   double W[LQP_N + 1][LQP_NI];
+  double tinv[LQP_N + 1][LQP_NI]; /* 1/t of the current iterate */
   double rp[LQP_N + 1][LQP_NI];
   double rc[LQP_N + 1][LQP_NI];
   double dt[LQP_N + 1][LQP_NI];
   double dlam[LQP_N + 1][LQP_NI];
-  double dt_aff[LQP_N + 1][LQP_NI];
-  double dlam_aff[LQP_N + 1][LQP_NI];
   double ga[LQP_NGS][LQP_NG_A]; /* soft-row elimination: a = Zl + W_g + W_s */
   double gb[LQP_NGS][LQP_NG_A]; /*                       b (see ocp_qp.c) */
   double gw[LQP_NGS][LQP_NG_A]; /*                       effective weight on D'D */
@@ -211,7 +222,8 @@ typedef struct {
   double re[LQP_N][LQP_NX];
   double ddz[LQP_N + 1][LQP_NZ];
   double dpi[LQP_N][LQP_NX];
-  double n_active; /* number of enabled complementarity pairs */
+  double n_active;   /* number of enabled complementarity pairs */
+  double grad_scale; /* max(1, |H z + h|_inf): scale of the Newton right-hand sides */
 } LQP_FN(workspace);
 
 typedef struct {

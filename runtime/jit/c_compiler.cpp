@@ -7,16 +7,21 @@
 namespace loong::jit {
 namespace {
 
+// Single-quoted for the shell. Built with append() only: gcc 12 at -O2 reports a false
+// -Wrestrict on `std::string + const char*` chains here.
 std::string quoted(const std::string& s) {
-  std::string out = "'";
+  std::string out;
+  out.reserve(s.size() + 2);
+  out.push_back('\'');
   for (char c : s) {
     if (c == '\'') {
-      out += "'\\''";
+      out.append("'\\''");
     } else {
-      out += c;
+      out.push_back(c);
     }
   }
-  return out + "'";
+  out.push_back('\'');
+  return out;
 }
 
 }  // namespace
@@ -40,13 +45,14 @@ void compile_shared_object(const std::vector<std::filesystem::path>& sources,
   if (sources.empty()) throw std::invalid_argument("compile_shared_object: no sources");
   std::string compiler = options.compiler;
   if (const char* env = std::getenv("LOONG_CC"); env != nullptr && *env != '\0') compiler = env;
-  std::string cmd =
-      compiler + " -std=c99 -Wall -Wextra -pedantic -Werror -fPIC -shared " + options.optimisation;
-  for (const auto& dir : options.include_dirs) cmd += " -I" + quoted(dir.string());
-  for (const auto& def : options.defines) cmd += " -D" + quoted(def);
-  if (!options.extra_flags.empty()) cmd += " " + options.extra_flags;
-  for (const auto& src : sources) cmd += " " + quoted(src.string());
-  cmd += " -o " + quoted(output.string()) + " -lm";
+  std::string cmd = compiler;
+  cmd.append(" -std=c99 -Wall -Wextra -pedantic -Werror -fPIC -shared ");
+  cmd.append(options.optimisation);
+  for (const auto& dir : options.include_dirs) cmd.append(" -I").append(quoted(dir.string()));
+  for (const auto& def : options.defines) cmd.append(" -D").append(quoted(def));
+  if (!options.extra_flags.empty()) cmd.append(" ").append(options.extra_flags);
+  for (const auto& src : sources) cmd.append(" ").append(quoted(src.string()));
+  cmd.append(" -o ").append(quoted(output.string())).append(" -lm");
   run_command(cmd);
 }
 

@@ -62,6 +62,10 @@ CircleRunLog run_circle(MpccSolver& s, const CircleScenario& sc, const std::vect
   const int nx = I.nx, N = I.n, rows = sc.corridor_rows < 0 ? I.ng : sc.corridor_rows;
   CircleRunLog log;
   std::vector<double> work(std::max(1, I.model_work_size));
+  // Start from the solver's hover state (init), keeping the caller's options.
+  const lrti_options options = s.options();
+  s.init();
+  s.options() = options;
   std::vector<double> x(s.x(0).begin(), s.x(0).end()), xn(nx), p(I.np);
   double pd[3], t[3];
   circle_point(sc.radius, sc.height, 0.0, pd, t);
