@@ -13,9 +13,10 @@
 #include <random>
 #include <vector>
 
-#include "bench_qp_random.hpp"
 #include "cfg_bench_sparse.h"
 #include "ocp_qp.c"
+// After the solver instance: the generator fills its types.
+#include "bench_qp_random.hpp"
 
 namespace {
 

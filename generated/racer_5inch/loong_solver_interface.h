@@ -21,7 +21,8 @@ extern "C" {
 
 typedef struct {
   int qp_max_iter;   /* IPM iteration cap per QP (default 50; a warm start gets half) */
-  double qp_tol;     /* QP residual tolerance (default LQP_RTI_TOL) */
+  double qp_tol;     /* QP tolerance (default LQP_RTI_TOL): dynamics and inequalities in SI units,
+                        and complementarity, stationarity relative to the largest gradient entry */
   int qp_warm_start; /* 1: warm-start the QP from the shifted multipliers (default 1) */
   double accept_tol; /* QP iterates at the iteration cap with dynamics/inequality residuals below
                         this are still applied (default 1e-4) */
@@ -36,8 +37,10 @@ typedef struct {
   int qp_iter_total; /* summed over solve()'s SQP iterations */
   int sqp_iter;      /* SQP iterations of the last solve() (1 for feedback()) */
   /* NLP KKT residuals (inf-norms) at the linearisation point of the last preparation(), with
-   * the multipliers of the QP before it: stationarity, dynamics, inequalities, complementarity. */
+   * the multipliers of the QP before it: stationarity and complementarity divided by kkt_scale
+   * (as Ipopt scales its optimality error), dynamics and inequalities absolute (SI units). */
   double kkt_stat, kkt_eq, kkt_ineq, kkt_comp;
+  double kkt_scale; /* max(1, largest gradient entry |q_k|, |r_k|) at that point */
   double cost;        /* NLP objective at that point (slack penalties included) */
   double max_slack;   /* largest corridor slack of the last QP */
   int n_slack_active; /* corridor rows with slack > slack_tol */

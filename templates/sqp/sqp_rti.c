@@ -95,6 +95,7 @@ static void lrti_clear_multipliers(LRTI_FN(solver) * s) {
   LQP_FN(solution)* sol = &s->qp.sol;
   memset(sol, 0, sizeof(*sol));
   memset(s->slack, 0, sizeof(s->slack));
+  s->have_multipliers = 0;
 }
 
 int LRTI_FN(reset)(LRTI_FN(solver) * s, const double x[LRTI_NX]) {
@@ -148,6 +149,31 @@ static int lrti_inputs_finite(const LRTI_FN(solver) * s) {
   for (k = 0; k < LRTI_NGS; ++k)
     for (i = 0; i < s->rows[k]; ++i)
       if (!lrti_finite(s->d[k][i]) || !lrti_all_finite(s->D[k][i], RNGC)) return 0;
+  return 1;
+}
+
+/* max(1, largest entry of the QP's gradients q_k, r_k): the cost scale of the problem. */
+static double lrti_gradient_scale(const LRTI_FN(solver) * s) {
+  const LQP_FN(data)* d = &s->qp.data;
+  double scale = 1.0;
+  int k, j;
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < RNX; ++j) scale = lrti_fmax(scale, fabs(d->q[k][j]));
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) scale = lrti_fmax(scale, fabs(d->r[k][j]));
+  return scale;
+}
+
+/* The path tangent of every stage must be a unit vector (to 1e-3): a zero-length path (zero
+ * tangent) leaves the MPCC without a direction to progress along, and a wrong scale distorts
+ * the lag/contour split. The caller then holds its previous plan or hovers. */
+static int lrti_tangents_unit(const LRTI_FN(solver) * s) {
+  int k;
+  for (k = 0; k <= RN; ++k) {
+    const double* t = s->p[k] + LRTI_PAR_TANGENT;
+    const double n2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+    if (!(fabs(n2 - 1.0) <= 2e-3)) return 0;
+  }
   return 1;
 }
 
@@ -205,10 +231,13 @@ static void lrti_kkt(LRTI_FN(solver) * s) {
     }
     for (i = 0; i < RNX; ++i) st = lrti_fmax(st, fabs(g[i]));
   }
-  s->stats.kkt_stat = st;
+  /* Stationarity and complementarity relative to the gradient scale (as Ipopt scales its
+   * optimality error); dynamics and inequality residuals absolute, in SI units. */
+  s->stats.kkt_scale = lrti_gradient_scale(s);
+  s->stats.kkt_stat = st / s->stats.kkt_scale;
   s->stats.kkt_eq = eq;
   s->stats.kkt_ineq = in;
-  s->stats.kkt_comp = cp;
+  s->stats.kkt_comp = cp / s->stats.kkt_scale;
 }
 
 int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
@@ -219,8 +248,12 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
   int k, i, j;
   s->prepared = 0;
   if (!lrti_inputs_finite(s)) {
-    s->input_bad = 1;
+    s->input_bad = LRTI_STATUS_NAN_INPUT;
     return LRTI_STATUS_NAN_INPUT;
+  }
+  if (!lrti_tangents_unit(s)) {
+    s->input_bad = LRTI_STATUS_INVALID_ARGUMENT;
+    return LRTI_STATUS_INVALID_ARGUMENT;
   }
   s->input_bad = 0;
   for (k = 0; k < RN; ++k) {
@@ -290,8 +323,9 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
   return LRTI_STATUS_SOLVED;
 }
 
-/* Applies the QP step to the plan when it is finite; returns 0 if it is not. */
-static int lrti_apply_step(LRTI_FN(solver) * s) {
+/* Applies alpha times the QP step to the plan (and moves the slacks as far) when the step is
+ * finite; returns 0 if it is not. */
+static int lrti_apply_step(LRTI_FN(solver) * s, double alpha) {
   const LQP_FN(solution)* sol = &s->qp.sol;
   double step = 0.0, max_slack = 0.0;
   int k, i, active = 0;
@@ -301,17 +335,18 @@ static int lrti_apply_step(LRTI_FN(solver) * s) {
     return 0;
   for (k = 0; k <= RN; ++k)
     for (i = 0; i < RNX; ++i) {
-      step = lrti_fmax(step, fabs(sol->x[k][i]));
-      s->x[k][i] += sol->x[k][i];
+      step = lrti_fmax(step, fabs(alpha * sol->x[k][i]));
+      s->x[k][i] += alpha * sol->x[k][i];
     }
   for (k = 0; k < RN; ++k)
     for (i = 0; i < RNU; ++i) {
-      step = lrti_fmax(step, fabs(sol->u[k][i]));
-      s->u[k][i] += sol->u[k][i];
+      step = lrti_fmax(step, fabs(alpha * sol->u[k][i]));
+      s->u[k][i] += alpha * sol->u[k][i];
     }
   for (k = 0; k < LRTI_NGS; ++k)
     for (i = 0; i < LRTI_NG_A; ++i) {
-      const double v = (i < s->rows[k]) ? sol->s[k][i] : 0.0;
+      const double v =
+          (i < s->rows[k]) ? s->slack[k][i] + alpha * (sol->s[k][i] - s->slack[k][i]) : 0.0;
       s->slack[k][i] = v;
       max_slack = lrti_fmax(max_slack, v);
       if (v > s->opts.slack_tol) ++active;
@@ -322,14 +357,97 @@ static int lrti_apply_step(LRTI_FN(solver) * s) {
   return 1;
 }
 
-int LRTI_FN(feedback)(LRTI_FN(solver) * s) {
+/* Objective and l1-norm of the dynamics and initial-state residuals at the point (xt, ut) with
+ * slacks s + alpha (s_qp - s). Returns 0 if a stage function fails. */
+static int lrti_trial_point(LRTI_FN(solver) * s, double alpha, double* cost, double* infeasibility) {
+  const LQP_FN(solution)* sol = &s->qp.sol;
+  double phi = 0.0, c, infeas = 0.0;
+  int k, i;
+  for (k = 0; k < RN; ++k) {
+    const double* in[3];
+    double* out[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    in[0] = s->xt[k];
+    in[1] = s->ut[k];
+    in[2] = s->p[k];
+    out[0] = s->fx;
+    out[8] = &c;
+    if (LRTI_STAGE_EVAL(in, out, s->stage_work) != 0) return 0;
+    phi += c;
+    for (i = 0; i < RNX; ++i) infeas += fabs(s->fx[i] - s->xt[k + 1][i]);
+  }
+  {
+    const double* in[2];
+    double* out[3] = {0, 0, 0};
+    in[0] = s->xt[RN];
+    in[1] = s->p[RN];
+    out[2] = &c;
+    if (LRTI_TERMINAL_EVAL(in, out, s->terminal_work) != 0) return 0;
+    phi += c;
+  }
+  for (i = 0; i < RNX; ++i) infeas += fabs(s->x0[i] - s->xt[0][i]);
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < s->rows[k]; ++i) {
+      const double v = s->slack[k][i] + alpha * (sol->s[k][i] - s->slack[k][i]);
+      phi += LRTI_SLACK_L1 * v + 0.5 * LRTI_SLACK_L2 * v * v;
+    }
+  *cost = phi;
+  *infeasibility = infeas;
+  return lrti_finite(phi) && lrti_finite(infeas);
+}
+
+/* Backtracking step length along the QP step: Armijo on the exact L1 merit function
+ * cost + rho |residual|_1, or (to avoid the Maratos effect close to the solution, where the full
+ * step raises the merit by rho O(|d|^2) while it is the right step) a trial point that is
+ * feasible to 1e-8 per stage and does not raise the objective. */
+static double lrti_line_search(LRTI_FN(solver) * s) {
+  const LQP_FN(data)* d = &s->qp.data;
+  const LQP_FN(solution)* sol = &s->qp.sol;
+  double rho = 0.0, infeas = 0.0, slope = 0.0, phi0, alpha = 1.0;
+  int k, i, tries;
+  for (k = 0; k < RN; ++k)
+    for (i = 0; i < RNX; ++i) {
+      rho = lrti_fmax(rho, fabs(sol->pi[k][i]));
+      infeas += fabs(d->c[k][i]);
+    }
+  for (i = 0; i < RNX; ++i) infeas += fabs(s->x0[i] - s->x[0][i]);
+  rho = 2.0 * rho + 1.0;
+  /* Directional derivative of the objective along the step (the QP's gradients are the NLP's). */
+  for (k = 0; k < RN; ++k) {
+    for (i = 0; i < RNX; ++i) slope += d->q[k][i] * sol->x[k][i];
+    for (i = 0; i < RNU; ++i) slope += d->r[k][i] * sol->u[k][i];
+  }
+  for (i = 0; i < RNX; ++i) slope += d->q[RN][i] * sol->x[RN][i];
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < s->rows[k]; ++i)
+      slope += (LRTI_SLACK_L1 + LRTI_SLACK_L2 * s->slack[k][i]) * (sol->s[k][i] - s->slack[k][i]);
+  slope -= rho * infeas;
+  phi0 = s->stats.cost + rho * infeas;
+  for (tries = 0; tries < 30; ++tries, alpha *= 0.5) {
+    double cost, viol;
+    for (k = 0; k <= RN; ++k)
+      for (i = 0; i < RNX; ++i) s->xt[k][i] = s->x[k][i] + alpha * sol->x[k][i];
+    for (k = 0; k < RN; ++k)
+      for (i = 0; i < RNU; ++i) s->ut[k][i] = s->u[k][i] + alpha * sol->u[k][i];
+    if (!lrti_trial_point(s, alpha, &cost, &viol)) continue;
+    if (cost + rho * viol <= phi0 + 1e-4 * alpha * (slope < 0.0 ? slope : 0.0)) break;
+    if (viol <= 1e-8 * RN && cost <= s->stats.cost) break;
+  }
+  return alpha;
+}
+
+/* feedback() with an optional line search (solve()). */
+static int lrti_feedback(LRTI_FN(solver) * s, int line_search);
+
+int LRTI_FN(feedback)(LRTI_FN(solver) * s) { return lrti_feedback(s, 0); }
+
+static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
   LQP_FN(solver)* qp = &s->qp;
   const double t0 = lrti_now(s);
   int i, qst, status;
   s->stats.sqp_iter = 1;
   s->stats.qp_iter = 0;
   if (!s->prepared) {
-    status = s->input_bad ? LRTI_STATUS_NAN_INPUT : LRTI_FN(preparation)(s);
+    status = s->input_bad ? s->input_bad : LRTI_FN(preparation)(s);
     if (status != LRTI_STATUS_SOLVED) {
       s->stats.status = status;
       return status;
@@ -342,20 +460,34 @@ int LRTI_FN(feedback)(LRTI_FN(solver) * s) {
   }
   for (i = 0; i < RNX; ++i) qp->data.x0[i] = s->x0[i] - s->x[0][i];
   qp->opts.max_iter = s->opts.qp_max_iter;
-  qp->opts.tol_stat = qp->opts.tol_eq = qp->opts.tol_ineq = qp->opts.tol_comp = s->opts.qp_tol;
-  qp->opts.warm_start = s->opts.qp_warm_start;
+  {
+    /* Stationarity and complementarity are in cost units (weights up to 1e4..1e6 here): their
+     * tolerances scale with the largest gradient entry. Absolute ones would ask for 1e-15
+     * relative accuracy: with multipliers ~1e4, lam * t <= 1e-10 needs slacks t ~ 1e-14 that
+     * round-off in t = c(z) cannot represent, and the IPM breaks down. Feasibility is in SI
+     * units and stays absolute. */
+    const double scale = s->stats.kkt_scale;
+    qp->opts.tol_eq = qp->opts.tol_ineq = s->opts.qp_tol;
+    qp->opts.tol_stat = qp->opts.tol_comp = s->opts.qp_tol * scale;
+  }
+  /* Zero multipliers are no warm start: the first QP after init/reset/failure starts cold. */
+  qp->opts.warm_start = s->opts.qp_warm_start && s->have_multipliers;
   qst = LQP_FN(solve)(qp);
   s->stats.qp_status = qst;
   s->stats.qp_iter = qp->stats.iter;
   if (qst == LQP_STATUS_SOLVED ||
       (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&
        qp->stats.res_ineq <= s->opts.accept_tol)) {
-    if (!lrti_apply_step(s)) {
+    if (!lrti_apply_step(s, line_search ? lrti_line_search(s) : 1.0)) {
+      lrti_clear_multipliers(s);
       status = LRTI_STATUS_QP_FAILED;
-    } else if (qst == LQP_STATUS_MAX_ITER) {
-      status = LRTI_STATUS_MAX_ITER;
     } else {
-      status = s->stats.n_slack_active > 0 ? LRTI_STATUS_SOFTENED : LRTI_STATUS_SOLVED;
+      s->have_multipliers = 1;
+      if (qst == LQP_STATUS_MAX_ITER) {
+        status = LRTI_STATUS_MAX_ITER;
+      } else {
+        status = s->stats.n_slack_active > 0 ? LRTI_STATUS_SOFTENED : LRTI_STATUS_SOLVED;
+      }
     }
   } else {
     /* NaN data (a stage function overflowed), factorisation failure, divergence: keep the
@@ -394,7 +526,7 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
       status = LRTI_STATUS_MAX_ITER;
       break;
     }
-    last = LRTI_FN(feedback)(s);
+    last = lrti_feedback(s, 1);
     total += s->stats.qp_iter;
     if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {
       status = last;

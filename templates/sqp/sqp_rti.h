@@ -43,6 +43,8 @@
  * iterate is finite and nearly feasible); SOFTENED (solved, but a corridor row needed its slack
  * above opts.slack_tol: the corridor was infeasible or contradictory for the dynamics);
  * NAN_INPUT (x0 or a parameter or corridor datum not finite: nothing is updated);
+ * INVALID_ARGUMENT (also: a stage's path tangent LRTI_PAR_TANGENT is not a unit vector, e.g. a
+ * zero-length path: nothing is updated);
  * QP_FAILED (factorisation failure or divergence: nothing is updated); INVALID_ARGUMENT.
  * Whenever the status is NAN_INPUT or QP_FAILED, s.x and s.u keep the previous (shifted) plan,
  * which is finite: the defined fallback output. Right after init it is the hover trajectory
@@ -102,10 +104,13 @@ typedef struct {
   double (*clock)(void); /* optional, seconds */
   /* Internal. */
   int prepared;          /* 1 after a successful preparation(), 0 after feedback() */
-  int input_bad;         /* NaN found by preparation() */
+  int input_bad;         /* status of the bad input preparation() found (0: none) */
+  int have_multipliers;  /* the QP solution holds multipliers worth warm-starting from */
   double stage_work[LQP_MAX1(LRTI_STAGE_WORK)];
   double terminal_work[LQP_MAX1(LRTI_TERMINAL_WORK)];
   double fx[LRTI_NX];    /* F(x_k, u_k) of the last preparation (scratch) */
+  double xt[LRTI_N + 1][LRTI_NX]; /* line-search trial point of solve() */
+  double ut[LRTI_N][LRTI_NU];
   LQP_FN(solver) qp;
 } LRTI_FN(solver);
 
@@ -127,7 +132,10 @@ int LRTI_FN(feedback)(LRTI_FN(solver) * s);
 /* preparation() + feedback(). */
 int LRTI_FN(rti_step)(LRTI_FN(solver) * s);
 /* Full SQP: up to max_iter preparation/feedback pairs, stopping at the KKT tolerance (the
- * final preparation measures it). Returns SOLVED, SOFTENED or MAX_ITER (or a failure status). */
+ * final preparation measures it). Unlike feedback(), each step is globalised by a backtracking
+ * line search on the exact L1 merit function cost + rho * |dynamics residual|_1 (rho above the
+ * largest multiplier), so a start far from the optimum does not diverge.
+ * Returns SOLVED, SOFTENED or MAX_ITER (or a failure status). */
 int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter);
 /* Plan one stage ahead: x_k <- x_{k+1}, u_k <- u_{k+1}, last input repeated, last state
  * F(x_{N-1}, u_{N-1}); multipliers and slacks shifted for the QP warm start; parameters and

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 #include <vector>
 
 #include "airframe/airframe.hpp"
@@ -122,6 +125,181 @@ TEST(SqpRti, ClosedLoopTracksCircleWithinBoundsAndCorridor) {
   EXPECT_GE(thrust_tail, 0.97 * thrust_max);
   EXPECT_GE(v_tail, 0.8 * v_bound);
   EXPECT_LE(speed_tail, 1.15 * v_bound);
+}
+
+// Path through fixed stage parameters (theta_hat_k = v_guess * k * dt): the NLP is then fixed,
+// and a full SQP must reach its KKT point. The curved one is a circle of radius 6 m.
+void set_fixed_path(MpccSolver& s, bool curved) {
+  const auto& I = s.iface();
+  std::vector<double> p(s.np(), 0.0);
+  for (int k = 0; k <= s.horizon(); ++k) {
+    const double th = 4.0 * k * s.dt();
+    double pd[3], t[3];
+    if (curved) {
+      loong::solver::circle_point(6.0, 1.5, th, pd, t);
+    } else {
+      pd[0] = 6.0;
+      pd[1] = th;
+      pd[2] = 1.5;
+      t[0] = 0.0;
+      t[1] = 1.0;
+      t[2] = 0.0;
+    }
+    p[I.par_theta_hat] = th;
+    for (int i = 0; i < 3; ++i) {
+      p[I.par_path_point + i] = pd[i];
+      p[I.par_tangent + i] = t[i];
+    }
+    ASSERT_EQ(s.set_params(k, p), SolverStatus::kSolved);
+  }
+}
+
+class SqpEveryAirframe : public ::testing::TestWithParam<std::tuple<const char*, bool>> {};
+
+TEST_P(SqpEveryAirframe, ReachesKktPointFromHover) {
+  const auto [file, curved] = GetParam();
+  MpccSolver s =
+      MpccSolver::from_airframe(std::string(LOONG_SOURCE_DIR "/airframes/") + file, cache());
+  std::vector<double> x0(s.x(0).begin(), s.x(0).end());
+  x0[s.iface().idx_p] = 6.0;
+  x0[s.iface().idx_p + 2] = 1.5;
+  ASSERT_EQ(s.reset(x0), SolverStatus::kSolved);
+  ASSERT_EQ(s.set_x0(x0), SolverStatus::kSolved);
+  set_fixed_path(s, curved);
+  s.options().kkt_tol = 1e-8;
+  s.options().qp_tol = 1e-10;
+  s.options().qp_max_iter = 80;
+  const SolverStatus st = s.solve(100);
+  const auto& stats = s.stats();
+  std::printf("%s %s: %s after %d SQP iterations (%d QP iterations), KKT %.1e %.1e %.1e %.1e\n",
+              file, curved ? "curved" : "straight", loong::solver::to_string(st), stats.sqp_iter,
+              stats.qp_iter_total, stats.kkt_stat, stats.kkt_eq, stats.kkt_ineq, stats.kkt_comp);
+  EXPECT_EQ(st, SolverStatus::kSolved);
+  EXPECT_LE(std::max({stats.kkt_stat, stats.kkt_eq, stats.kkt_ineq, stats.kkt_comp}), 1e-8);
+  // It is a real optimum, not the start: the drone has moved along the path.
+  EXPECT_GT(s.x(s.horizon())[s.iface().idx_theta], 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Airframes, SqpEveryAirframe,
+                         ::testing::Combine(::testing::Values("default.yaml", "racer_5inch.yaml",
+                                                              "hexa_heavy.yaml"),
+                                            ::testing::Bool()));
+
+// --- Bad input: a status and a defined, finite output ----------------------------------------
+
+struct Prepared {
+  MpccSolver s;
+  std::vector<double> x0;
+};
+
+Prepared hover_solver() {
+  Prepared r{MpccSolver::from_airframe(kDefault, cache()), {}};
+  r.x0.assign(r.s.x(0).begin(), r.s.x(0).end());
+  r.x0[r.s.iface().idx_p + 2] = 1.5;
+  r.s.reset(r.x0);
+  set_fixed_path(r.s, false);
+  r.s.set_x0(r.x0);
+  EXPECT_EQ(r.s.rti_step(), SolverStatus::kSolved);
+  return r;
+}
+
+std::vector<double> plan_of(const MpccSolver& s) {
+  std::vector<double> v;
+  for (int k = 0; k <= s.horizon(); ++k) v.insert(v.end(), s.x(k).begin(), s.x(k).end());
+  for (int k = 0; k < s.horizon(); ++k) v.insert(v.end(), s.u(k).begin(), s.u(k).end());
+  return v;
+}
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
+}
+
+TEST(SqpRtiBadInput, NanStateKeepsThePreviousPlan) {
+  Prepared r = hover_solver();
+  r.s.shift();
+  const std::vector<double> before = plan_of(r.s);
+  std::vector<double> bad = r.x0;
+  bad[r.s.iface().idx_v] = std::nan("");
+  ASSERT_EQ(r.s.preparation(), SolverStatus::kSolved);
+  EXPECT_EQ(r.s.set_x0(bad), SolverStatus::kNanInput);
+  EXPECT_EQ(r.s.feedback(), SolverStatus::kNanInput);
+  EXPECT_EQ(plan_of(r.s), before) << "the shifted previous plan is the output";
+  EXPECT_TRUE(all_finite(plan_of(r.s)));
+  // The next good state recovers.
+  r.s.set_x0(r.x0);
+  EXPECT_EQ(r.s.rti_step(), SolverStatus::kSolved);
+}
+
+TEST(SqpRtiBadInput, NanParameterOrCorridorKeepsThePreviousPlan) {
+  Prepared r = hover_solver();
+  const std::vector<double> before = plan_of(r.s);
+  std::vector<double> p(r.s.np(), 0.0);
+  p[r.s.iface().par_tangent + 1] = std::nan("");
+  EXPECT_EQ(r.s.set_params(3, p), SolverStatus::kNanInput);
+  EXPECT_EQ(r.s.preparation(), SolverStatus::kNanInput);
+  EXPECT_EQ(r.s.feedback(), SolverStatus::kNanInput);
+  EXPECT_EQ(plan_of(r.s), before);
+  set_fixed_path(r.s, false);
+  Eigen::MatrixXd D(1, 3);
+  D << 1.0, 0.0, std::numeric_limits<double>::infinity();
+  Eigen::VectorXd d(1);
+  d << 1.0;
+  EXPECT_EQ(r.s.set_corridor(2, D, d), SolverStatus::kNanInput);
+  EXPECT_EQ(r.s.rti_step(), SolverStatus::kNanInput);
+  EXPECT_EQ(plan_of(r.s), before);
+}
+
+TEST(SqpRtiBadInput, ContradictoryCorridorIsSoftenedNotInfeasible) {
+  Prepared r = hover_solver();
+  // x <= 5 and x >= 7 on every corridor stage: no point satisfies both.
+  Eigen::MatrixXd D(2, 3);
+  D << 1.0, 0.0, 0.0, -1.0, 0.0, 0.0;
+  Eigen::VectorXd d(2);
+  d << 5.0, -7.0;
+  for (int k = r.s.iface().g_first; k <= r.s.iface().g_last; ++k) {
+    ASSERT_EQ(r.s.set_corridor(k, D, d), SolverStatus::kSolved);
+  }
+  r.s.shift();
+  set_fixed_path(r.s, false);
+  r.s.set_x0(r.x0);
+  EXPECT_EQ(r.s.rti_step(), SolverStatus::kSoftened);
+  EXPECT_GT(r.s.stats().max_slack, 0.5);
+  EXPECT_GT(r.s.stats().n_slack_active, 0);
+  EXPECT_TRUE(all_finite(plan_of(r.s)));
+}
+
+TEST(SqpRtiBadInput, EmptyCorridorSolvesAndZeroLengthPathKeepsThePlan) {
+  Prepared r = hover_solver();
+  r.s.clear_corridor();
+  r.s.shift();
+  set_fixed_path(r.s, false);
+  r.s.set_x0(r.x0);
+  EXPECT_EQ(r.s.rti_step(), SolverStatus::kSolved) << "no corridor rows at all";
+  // A zero-length path: the path point is the hold point, the tangent zero. No direction to
+  // progress along: a status, and the previous plan stays the output (the caller hovers).
+  r.s.shift();
+  const std::vector<double> before = plan_of(r.s);
+  std::vector<double> p(r.s.np(), 0.0);
+  const auto& I = r.s.iface();
+  for (int i = 0; i < 3; ++i) p[I.par_path_point + i] = r.x0[I.idx_p + i];
+  for (int k = 0; k <= r.s.horizon(); ++k) r.s.set_params(k, p);
+  r.s.set_x0(r.x0);
+  EXPECT_EQ(r.s.rti_step(), SolverStatus::kInvalidArgument);
+  EXPECT_EQ(plan_of(r.s), before);
+  EXPECT_TRUE(all_finite(plan_of(r.s)));
+}
+
+TEST(SqpRtiBadInput, OutOfRangeArgumentsAreRejected) {
+  Prepared r = hover_solver();
+  std::vector<double> p(r.s.np(), 0.0);
+  EXPECT_EQ(r.s.set_params(-1, p), SolverStatus::kInvalidArgument);
+  EXPECT_EQ(r.s.set_params(r.s.horizon() + 1, p), SolverStatus::kInvalidArgument);
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(r.s.iface().ng + 1, 3);
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(r.s.iface().ng + 1);
+  EXPECT_EQ(r.s.set_corridor(1, D, d), SolverStatus::kInvalidArgument);
+  EXPECT_EQ(r.s.set_corridor(0, D.topRows(1), d.head(1)), SolverStatus::kInvalidArgument);
+  EXPECT_EQ(r.s.set_corridor(r.s.iface().g_last + 1, D.topRows(1), d.head(1)),
+            SolverStatus::kInvalidArgument);
 }
 
 }  // namespace
