@@ -4,8 +4,13 @@ add_executable(loong main.cpp commands.cpp cli_io.cpp
   cmd_demo.cpp
   cmd_corridor.cpp
   cmd_plan.cpp
+  cmd_train_timealloc.cpp
+  cmd_bench.cpp
 )
-target_link_libraries(loong PRIVATE loong_generator loong_corridor loong_frontend loong_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(loong PRIVATE loong_generator loong_corridor loong_frontend loong_trajectory loong_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+# The shipped time-allocation MLP (loong bench / plan use it unless told otherwise).
+target_compile_definitions(loong PRIVATE
+  LOONG_TIMEALLOC_WEIGHTS="${PROJECT_SOURCE_DIR}/runtime/trajectory/weights/timealloc_mlp.bin")
 loong_warnings(loong)
 
 # Rewrites the checked-in generated code of the default airframe (the tests diff against it).

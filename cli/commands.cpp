@@ -10,6 +10,8 @@ void register_all(CLI::App& app, CommandList& commands) {
   register_demo(app, commands);
   register_corridor(app, commands);
   register_plan(app, commands);
+  register_train_timealloc(app, commands);
+  register_bench(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

@@ -6,6 +6,7 @@ add_library(loong_frontend
   front_end.cpp
   cpu_timer.cpp
   polytope_slice.cpp
+  mission_bench.cpp
 )
 target_include_directories(loong_frontend PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_frontend PUBLIC loong_mapping loong_corridor loong_trajectory Eigen3::Eigen)

@@ -6,6 +6,7 @@
 
 #include "frontend/cpu_timer.hpp"
 #include "trajectory/heuristic_time_allocation.hpp"
+#include "trajectory/time_allocation_weights.hpp"
 
 namespace loong::frontend {
 
@@ -51,16 +52,34 @@ const char* to_string(FrontEndStatus s) {
   return "unknown";
 }
 
+const char* to_string(AllocationSource s) {
+  switch (s) {
+    case AllocationSource::kHeuristic:
+      return "heuristic";
+    case AllocationSource::kMlp:
+      return "mlp";
+    case AllocationSource::kMlpFallback:
+      return "heuristic (mlp fallback)";
+  }
+  return "unknown";
+}
+
 FrontEnd::FrontEnd(const mapping::SlidingVoxelMap& map, const FrontEndConfig& config)
     : map_(map),
       config_(validated(config)),
       astar_(map, config.astar),
       shortener_(config.astar.node_budget),
       minco_(config.max_segments),
+      limits_(config.limits, trajectory::FlatnessMap(), config.mlp_check_samples),
       plans_{FrontEndPlan(config.max_segments, config.horizon_N, config.astar.node_budget),
              FrontEndPlan(config.max_segments, config.horizon_N, config.astar.node_budget)},
       last_finite_position_(0.5 * (map.windowMinCorner() + map.windowMaxCorner())) {
   crop_.reserve(kCropCapacity);
+  if (!config_.time_allocation_weights.empty()) {
+    mlp_.emplace(trajectory::load_time_allocation_weights(config_.time_allocation_weights));
+    mlp_features_.setZero(mlp_->num_inputs());
+    mlp_rel_.setZero(3, mlp_->max_segments());
+  }
 }
 
 FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
@@ -174,19 +193,7 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   t.waypoints_ms = thread_cpu_ms() - t0;
 
   // --- time allocation and MINCO -----------------------------------------------------------------
-  const auto wps = plan.waypoints.leftCols(segments + 1);
-  auto durations = plan.durations.head(segments);
-  t0 = thread_cpu_ms();
-  trajectory::Status ts = trajectory::heuristic_durations(wps, config_.allocation, durations);
-  t.allocation_ms = thread_cpu_ms() - t0;
-  if (ts != trajectory::Status::kOk) return FrontEndStatus::kTrajectoryFailed;
-  t0 = thread_cpu_ms();
-  ts = minco_.solve(wps, durations, in.velocity, in.acceleration, Eigen::Vector3d::Zero(),
-                    Eigen::Vector3d::Zero());
-  if (ts == trajectory::Status::kOk)
-    ts = plan.trajectory.set(segments, plan.durations.data(), &minco_.trajectory().coefficients(0));
-  t.minco_ms = thread_cpu_ms() - t0;
-  if (ts != trajectory::Status::kOk) return FrontEndStatus::kTrajectoryFailed;
+  if (!allocate_and_solve(in, segments, plan, t, result)) return FrontEndStatus::kTrajectoryFailed;
 
   // --- MPCC reference
   // -----------------------------------------------------------------------------
@@ -222,6 +229,55 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   }
   t.corridors_ms += thread_cpu_ms() - t0;
   return FrontEndStatus::kOk;
+}
+
+bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
+                                  FrontEndTimings& t, FrontEndResult& result) {
+  const auto wps = plan.waypoints.leftCols(segments + 1);
+  auto durations = plan.durations.head(segments);
+  const auto solve = [&] {
+    const double t0 = thread_cpu_ms();
+    const trajectory::Status st = minco_.solve(wps, durations, in.velocity, in.acceleration,
+                                               Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    t.minco_ms += thread_cpu_ms() - t0;
+    return st == trajectory::Status::kOk;
+  };
+
+  result.allocation = AllocationSource::kHeuristic;
+  if (mlp_ && segments <= mlp_->max_segments()) {
+    result.allocation = AllocationSource::kMlpFallback;
+    double t0 = thread_cpu_ms();
+    auto rel = mlp_rel_.leftCols(segments);
+    rel = wps.rightCols(segments).colwise() - wps.col(0);
+    const bool predicted =
+        mlp_->features(in.velocity, in.acceleration, rel, mlp_features_) ==
+            trajectory::Status::kOk &&
+        mlp_->predict(mlp_features_, segments, durations) == trajectory::Status::kOk &&
+        durations.allFinite();
+    t.allocation_ms += thread_cpu_ms() - t0;
+    if (predicted && solve()) {
+      // The network is not a certificate: check the limits it was trained for along its MINCO.
+      t0 = thread_cpu_ms();
+      const bool checked = limits_.max_violation(minco_.trajectory(), &result.mlp_violation) ==
+                           trajectory::Status::kOk;
+      t.minco_ms += thread_cpu_ms() - t0;
+      if (checked && result.mlp_violation <= config_.mlp_max_violation) {
+        result.allocation = AllocationSource::kMlp;
+      }
+    }
+  }
+  if (result.allocation != AllocationSource::kMlp) {
+    const double t0 = thread_cpu_ms();
+    const trajectory::Status hs =
+        trajectory::heuristic_durations(wps, config_.allocation, durations);
+    t.allocation_ms += thread_cpu_ms() - t0;
+    if (hs != trajectory::Status::kOk || !solve()) return false;
+  }
+  const double t0 = thread_cpu_ms();
+  const trajectory::Status ts =
+      plan.trajectory.set(segments, plan.durations.data(), &minco_.trajectory().coefficients(0));
+  t.minco_ms += thread_cpu_ms() - t0;
+  return ts == trajectory::Status::kOk;
 }
 
 corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,

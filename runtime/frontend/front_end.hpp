@@ -1,7 +1,8 @@
 // The planning front end of one control cycle (DESIGN.md, "Planning front end"):
 //   A* (weighted, node budget) -> shortening -> one CIRI corridor per path segment ->
-//   overlap waypoints -> heuristic time allocation -> MINCO (s = 3) -> arc-length table ->
-//   MPCC reference (N+1 stage samples) + the local corridor of stages 1..G (seed p_c -> p_G).
+//   overlap waypoints -> time allocation (MLP, heuristic fallback) -> MINCO (s = 3) -> arc-length
+//   table -> MPCC reference (N+1 stage samples) + the local corridor of stages 1..G (seed p_c ->
+//   p_G).
 //
 // All buffers are allocated in the constructor. cycle() never throws: every failure gives a
 // FrontEndStatus and a finite safe plan (the previous plan held, or a braking reference at the
@@ -20,6 +21,8 @@
 #include "loong/mapping/path_shortening.hpp"
 #include "loong/mapping/sliding_voxel_map.hpp"
 #include "trajectory/minco_s3.hpp"
+#include "trajectory/sampled_limits.hpp"
+#include "trajectory/time_allocation_mlp.hpp"
 
 namespace loong::frontend {
 
@@ -34,6 +37,15 @@ enum class FrontEndStatus {
 };
 
 const char* to_string(FrontEndStatus s);
+
+// Where the durations of the plan came from.
+enum class AllocationSource {
+  kHeuristic,    // no MLP weights configured
+  kMlp,          // the learned allocation
+  kMlpFallback,  // MLP loaded, but its output failed or violated the limits: heuristic used
+};
+
+const char* to_string(AllocationSource s);
 
 // Thread CPU times of one cycle [ms] (the machine is shared: wall time would measure the others).
 struct FrontEndTimings {
@@ -62,6 +74,8 @@ struct FrontEndResult {
   const FrontEndPlan* plan = nullptr;
   bool holding_previous = false;
   FrontEndTimings timings;
+  AllocationSource allocation = AllocationSource::kHeuristic;
+  double mlp_violation = 0.0;  // max normalised limit violation of the MLP's MINCO (if used)
   mapping::SearchStatus astar_status = mapping::SearchStatus::kInvalidInput;
   std::size_t astar_expansions = 0;
 };
@@ -69,7 +83,8 @@ struct FrontEndResult {
 class FrontEnd {
  public:
   // Keeps a reference to `map` (fed with points by the caller; it must outlive the front end).
-  // Throws std::invalid_argument naming the bad field of the config.
+  // Throws std::invalid_argument naming the bad field of the config, std::runtime_error naming
+  // the weights file when it cannot be loaded.
   FrontEnd(const mapping::SlidingVoxelMap& map, const FrontEndConfig& config);
 
   FrontEndResult cycle(const FrontEndInput& input);
@@ -83,7 +98,9 @@ class FrontEnd {
   // Corridor of seed a -> b on the map points cropped to the seed box +- margin.
   corridor::CorridorStatus build_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           corridor::Corridor& out);
-  void build_stage_reference(FrontEndPlan& plan);
+  // Durations and MINCO through the plan's waypoints: MLP first (when loaded), heuristic else.
+  bool allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
+                          FrontEndTimings& t, FrontEndResult& result);
   void build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vector3d& velocity,
                           FrontEndPlan& plan);
 
@@ -94,6 +111,10 @@ class FrontEnd {
   corridor::CorridorBuilder corridor_builder_;
   corridor::OverlapWaypointFinder waypoint_finder_;
   trajectory::MincoS3 minco_;
+  std::optional<trajectory::TimeAllocationMlp> mlp_;
+  trajectory::SampledLimits limits_;
+  Eigen::VectorXd mlp_features_;
+  Eigen::Matrix3Xd mlp_rel_;  // waypoints relative to p_c (M columns)
   std::vector<Eigen::Vector3d> crop_;
   // Double buffer: the cycle writes plans_[1 - current_] and flips on success, so a failure
   // leaves the previous plan (its arc-length table points at its own curve) untouched.

@@ -31,6 +31,15 @@ void validate(const FrontEndConfig& c) {
           "allocation.max_speed", "must be finite and positive");
   require(std::isfinite(c.allocation.max_acceleration) && c.allocation.max_acceleration > 0.0,
           "allocation.max_acceleration", "must be finite and positive");
+  require(std::isfinite(c.mlp_max_violation) && c.mlp_max_violation >= 0.0, "mlp_max_violation",
+          "must be finite and non-negative");
+  require(c.mlp_check_samples >= 1 && c.mlp_check_samples <= 1000, "mlp_check_samples",
+          "must be in 1..1000");
+  require(std::isfinite(c.limits.min_thrust) && std::isfinite(c.limits.max_thrust) &&
+              c.limits.min_thrust > 0.0 && c.limits.max_thrust > c.limits.min_thrust,
+          "limits.max_thrust", "must be finite with 0 < min_thrust < max_thrust");
+  require(c.limits.max_body_rate.allFinite() && (c.limits.max_body_rate.array() > 0.0).all(),
+          "limits.max_body_rate", "must be finite and positive");
 }
 
 }  // namespace loong::frontend

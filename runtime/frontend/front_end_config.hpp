@@ -2,10 +2,13 @@
 // dt = 0.03 s) and the module authors' recommendations (A* weight 1.5, ~20k node budget).
 #pragma once
 
+#include <string>
 #include "corridor/ciri.hpp"
 #include "corridor/overlap_waypoint.hpp"
 #include "loong/mapping/astar_planner.hpp"
+
 #include "trajectory/heuristic_time_allocation.hpp"
+#include "trajectory/sampled_limits.hpp"
 
 namespace loong::frontend {
 
@@ -21,6 +24,14 @@ struct FrontEndConfig {
   double corridor_margin = 2.5;  // crop/bounding box = seed bounding box +- margin [m]
   corridor::WaypointMode waypoint_mode = corridor::WaypointMode::kChebyshevCenter;
   trajectory::HeuristicAllocationParams allocation;
+  // Learned time allocation: weights file of the MLP (runtime/trajectory/weights/); empty = the
+  // heuristic only. The MLP was trained for `limits`; its durations are used when the MINCO
+  // through them exceeds no limit by more than mlp_max_violation (fraction of the limit, at
+  // mlp_check_samples per segment), else the heuristic is the fallback.
+  std::string time_allocation_weights;
+  trajectory::DynamicLimits limits;
+  double mlp_max_violation = 0.10;
+  int mlp_check_samples = 8;
   // Planning horizon in path segments: a longer shortened path is cut after this many.
   int max_segments = 12;
   bool trajectory_reuse = true;

@@ -12,6 +12,8 @@ add_library(loong_trajectory
   feasible_time_scaling.cpp
   min_time_allocation.cpp
   time_allocation_mlp.cpp
+  time_allocation_weights.cpp
+  time_allocation_dataset.cpp
 )
 target_include_directories(loong_trajectory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(loong_trajectory PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

@@ -77,10 +77,22 @@ Status TimeAllocationMlp::features(const Eigen::Vector3d& v, const Eigen::Vector
   if (!v.allFinite() || !a.allFinite() || !rel_waypoints.allFinite()) {
     return Status::kNonFiniteInput;
   }
+  // Heading frame: rotate about z so that the first waypoint lies in the x-z half-plane x >= 0.
+  // Durations do not depend on the heading (gravity is along z, drag and roll/pitch rate limits
+  // are symmetric in x/y), so the network need not learn that symmetry from data.
+  const double hx = rel_waypoints(0, 0), hy = rel_waypoints(1, 0);
+  const double hn = std::hypot(hx, hy);
+  const double c = hn > 1e-9 ? hx / hn : 1.0, s = hn > 1e-9 ? hy / hn : 0.0;
+  const auto put = [&](int offset, double px, double py, double pz) {
+    x[offset] = c * px + s * py;
+    x[offset + 1] = -s * px + c * py;
+    x[offset + 2] = pz;
+  };
   x.setZero();
-  x.segment<3>(0) = v;
-  x.segment<3>(3) = a;
-  for (int i = 0; i < k; ++i) x.segment<3>(6 + 3 * i) = rel_waypoints.col(i);
+  put(0, v.x(), v.y(), v.z());
+  put(3, a.x(), a.y(), a.z());
+  for (int i = 0; i < k; ++i)
+    put(6 + 3 * i, rel_waypoints(0, i), rel_waypoints(1, i), rel_waypoints(2, i));
   return Status::kOk;
 }
 
@@ -118,6 +130,18 @@ void TimeAllocationMlp::fit_normalisation(const Eigen::Ref<const Eigen::MatrixXd
   // Constant features (e.g. always-padded slots) keep unit scale instead of dividing by zero.
   for (int i = 0; i < num_inputs(); ++i)
     inv_std_[i] = var[i] > 1e-12 ? 1.0 / std::sqrt(var[i]) : 1.0;
+}
+
+void TimeAllocationMlp::set_normalisation(const Eigen::Ref<const Eigen::VectorXd>& mean,
+                                          const Eigen::Ref<const Eigen::VectorXd>& inv_std) {
+  if (mean.size() != num_inputs() || inv_std.size() != num_inputs() || !mean.allFinite() ||
+      !inv_std.allFinite() || (inv_std.array() <= 0.0).any()) {
+    throw std::invalid_argument("TimeAllocationMlp::set_normalisation: need " +
+                                std::to_string(num_inputs()) +
+                                " finite means and positive inverse deviations");
+  }
+  mean_ = mean;
+  inv_std_ = inv_std;
 }
 
 Status TimeAllocationMlp::predict(const Eigen::Ref<const Eigen::VectorXd>& x, int num_segments,

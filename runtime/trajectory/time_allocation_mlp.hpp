@@ -1,9 +1,10 @@
 // Learned time allocation (DESIGN.md: "time allocation from an MLP ... trained on time-optimal
 // allocations"): a 2-hidden-layer ReLU MLP mapping
 //   x = [v (3), a (3), q_1 - p, ..., q_M - p (3 each, zero padding beyond the last waypoint)]
-// (current velocity, acceleration and the next M waypoints relative to the current position p)
-// to y = log T_1..log T_M. Predicting log-durations keeps every output duration positive and
-// makes the squared error relative. Padded segments are masked out of the loss.
+// (current velocity, acceleration and the next M waypoints relative to the current position p,
+// all rotated about z into the heading frame of the first waypoint) to y = log T_1..log T_M.
+// Predicting log-durations keeps every output duration positive and makes the squared error
+// relative. Padded segments are masked out of the loss.
 //
 // Inputs are standardised with per-feature mean/std fitted on the training set (stored in the
 // model). Training: mini-batch Adam on the masked mean squared error, backpropagation written
@@ -33,6 +34,8 @@ class TimeAllocationMlp {
   // from `seed`.
   TimeAllocationMlp(int max_segments, int hidden = 512, std::uint32_t seed = 1);
 
+  int max_segments() const { return max_segments_; }
+  int hidden() const { return hidden_; }
   int num_inputs() const { return 6 + 3 * max_segments_; }
   int num_outputs() const { return max_segments_; }
   int num_parameters() const;
@@ -52,6 +55,12 @@ class TimeAllocationMlp {
 
   // Per-feature standardisation from a training input matrix (num_inputs x N).
   void fit_normalisation(const Eigen::Ref<const Eigen::MatrixXd>& inputs);
+  // The standardisation x_n = (x - mean) .* inv_std, for serialisation. set_normalisation throws
+  // std::invalid_argument on wrong sizes, non-finite values or inv_std <= 0.
+  const Eigen::VectorXd& normalisation_mean() const { return mean_; }
+  const Eigen::VectorXd& normalisation_inv_std() const { return inv_std_; }
+  void set_normalisation(const Eigen::Ref<const Eigen::VectorXd>& mean,
+                         const Eigen::Ref<const Eigen::VectorXd>& inv_std);
 
   // Durations for the first `num_segments` outputs (the rest are not computed into `durations`,
   // whose size must be num_segments <= M). Allocation-free.

@@ -86,7 +86,10 @@ void make_dataset(int m, int n, unsigned seed, TimeAllocationMlp* net, Eigen::Ma
     p.waypoints = wp;
     ASSERT_EQ(net->training_sample(p, d, x->col(s), y->col(s), mask->col(s)), Status::kOk);
     // Layout: relative positions, zero padding, log targets, mask.
-    ASSERT_EQ(x->col(s).segment<3>(6), wp.col(1));
+    // Heading frame: the first waypoint rotated about z onto +x.
+    ASSERT_NEAR(x->col(s)[6], wp.col(1).head<2>().norm(), 1e-12);
+    ASSERT_NEAR(x->col(s)[7], 0.0, 1e-12);
+    ASSERT_EQ(x->col(s)[8], wp(2, 1));
     ASSERT_NEAR(y->col(s)[0], std::log(d[0]), 1e-15);
     ASSERT_EQ(mask->col(s).sum(), k);
     if (k < m) {

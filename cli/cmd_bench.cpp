@@ -1,0 +1,84 @@
+// `loong bench`: timing modes, one function each. `--frontend` runs the planning front end along
+// the map's mission (frontend/mission_bench.hpp) and reports thread-CPU medians / p99 per module.
+// (The solver mode, `--airframe F`, is a second function next to run_frontend_bench.)
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "frontend/mission_bench.hpp"
+#include "sim/pcd.hpp"
+
+namespace loong::cli {
+
+namespace {
+
+struct BenchArgs {
+  bool frontend = false;
+  std::string map, json;
+  std::string weights = LOONG_TIMEALLOC_WEIGHTS;  // the shipped MLP
+  bool heuristic = false;
+};
+
+int run_frontend_bench(const BenchArgs& a) {
+  if (a.map.empty()) throw std::runtime_error("--frontend needs --map PATH.pcd");
+  const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(a.map);
+  frontend::MissionBenchOptions opt;
+  if (!a.heuristic) opt.config.time_allocation_weights = a.weights;
+  const frontend::MissionBenchTimes t = frontend::run_mission_bench(cloud, opt);
+
+  using frontend::percentile;
+  fmt::print("front end along ({:.0f},{:.0f},{:.1f}) -> ({:.0f},{:.0f},{:.1f}) on {}\n",
+             opt.start.x(), opt.start.y(), opt.start.z(), opt.goal.x(), opt.goal.y(), opt.goal.z(),
+             a.map);
+  fmt::print("{} cycles, {} planned ok, time allocation: {} ({} MLP)\n", t.cycles, t.planned_ok,
+             a.heuristic ? "heuristic" : "MLP " + a.weights, t.mlp_allocations);
+  fmt::print("thread CPU ms        median      p99\n");
+  const std::pair<const char*, const std::vector<double>*> rows[] = {
+      {"astar", &t.astar},         {"corridors", &t.corridors},
+      {"waypoints", &t.waypoints}, {"minco_alloc", &t.minco_alloc},
+      {"reference", &t.reference}, {"frontend", &t.total}};
+  nlohmann::json j = {{"cycles", t.cycles},
+                      {"planned_ok", t.planned_ok},
+                      {"mlp_allocations", t.mlp_allocations},
+                      {"time_allocation", a.heuristic ? "heuristic" : "mlp"},
+                      {"timing", "thread CPU time"}};
+  for (const auto& [name, v] : rows) {
+    fmt::print("  {:<14} {:9.3f} {:9.3f}\n", name, percentile(*v, 0.5), percentile(*v, 0.99));
+    j[std::string(name) + "_median_ms"] = percentile(*v, 0.5);
+    j[std::string(name) + "_p99_ms"] = percentile(*v, 0.99);
+  }
+  if (!a.json.empty()) {
+    std::ofstream out(a.json);
+    if (!out) throw std::runtime_error("cannot write '" + a.json + "'");
+    out << j.dump(2) << "\n";
+  }
+  return t.planned_ok > 0 ? 0 : 2;
+}
+
+int run_bench(const BenchArgs& a) {
+  if (a.frontend) return run_frontend_bench(a);
+  throw std::runtime_error("choose a bench mode: --frontend");
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app, CommandList& commands) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* sub = app.add_subcommand("bench", "timings (thread CPU: median and p99)");
+  sub->add_flag("--frontend", a->frontend, "planning front end along the map's mission");
+  sub->add_option("--map", a->map, "point-cloud map (PCD) for --frontend");
+  sub->add_option("--json", a->json, "write the medians / p99 as JSON");
+  sub->add_option("--weights", a->weights, "time-allocation MLP weights")->capture_default_str();
+  sub->add_flag("--heuristic", a->heuristic, "heuristic time allocation instead of the MLP");
+  commands.emplace_back(sub, [a] { return run_bench(*a); });
+}
+
+}  // namespace loong::cli

@@ -1,0 +1,244 @@
+// `loong train-timealloc`: makes the data set of the learned time allocation (random front-end
+// waypoint problems solved by the Ipopt minimum-time allocation), holds out 10 % as a test set,
+// trains the MLP with Adam and writes the weights plus a JSON and a Markdown summary
+// (<out without extension>.summary.json / .summary.md).
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "trajectory/time_allocation_dataset.hpp"
+#include "trajectory/time_allocation_weights.hpp"
+
+namespace loong::cli {
+
+namespace {
+
+struct TrainArgs {
+  int samples = 3000;
+  unsigned seed = 1;
+  int epochs = 150;
+  int hidden = 512;
+  int max_segments = 12;
+  int batch = 64;
+  double learning_rate = 1e-3;
+  double tolerance = 1e-5;
+  std::string out, dataset;
+};
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Data set cache (text, one sample per line: k, waypoints 3(k+1), v0, a0, durations k), so that
+// training can be repeated without re-running Ipopt.
+void write_dataset(const std::string& path,
+                   const std::vector<trajectory::TimeAllocationSample>& d) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("--dataset: cannot write '" + path + "'");
+  out.precision(17);
+  out << "loong-timealloc-dataset 1 " << d.size() << "\n";
+  for (const auto& s : d) {
+    const int k = s.problem.num_segments();
+    out << k;
+    for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
+      out << ' ' << s.problem.waypoints.data()[i];
+    for (int i = 0; i < 3; ++i) out << ' ' << s.problem.v0[i];
+    for (int i = 0; i < 3; ++i) out << ' ' << s.problem.a0[i];
+    for (int i = 0; i < k; ++i) out << ' ' << s.durations[i];
+    out << "\n";
+  }
+}
+
+std::vector<trajectory::TimeAllocationSample> read_dataset(const std::string& path) {
+  std::ifstream in(path);
+  std::string magic;
+  int version = 0;
+  std::size_t n = 0;
+  if (!(in >> magic >> version >> n) || magic != "loong-timealloc-dataset" || version != 1) {
+    throw std::runtime_error("--dataset '" + path + "': not a loong time-allocation data set");
+  }
+  std::vector<trajectory::TimeAllocationSample> d(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    auto& s = d[j];
+    int k = 0;
+    if (!(in >> k) || k < 1 || k > 1000)
+      throw std::runtime_error("--dataset '" + path + "': bad segment count in sample " +
+                               std::to_string(j));
+    s.problem.waypoints.resize(3, k + 1);
+    s.durations.resize(k);
+    for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
+      in >> s.problem.waypoints.data()[i];
+    for (int i = 0; i < 3; ++i) in >> s.problem.v0[i];
+    for (int i = 0; i < 3; ++i) in >> s.problem.a0[i];
+    for (int i = 0; i < k; ++i) in >> s.durations[i];
+    if (!in)
+      throw std::runtime_error("--dataset '" + path + "': truncated at sample " +
+                               std::to_string(j));
+  }
+  return d;
+}
+
+nlohmann::json summary_json(const trajectory::ComparisonSummary& s) {
+  return {{"problems", s.problems},
+          {"failed", s.failed},
+          {"mean_time_ratio", s.mean_time_ratio},
+          {"median_time_ratio", s.median_time_ratio},
+          {"mean_thrust_violation", s.mean_thrust_violation},
+          {"median_thrust_violation", s.median_thrust_violation},
+          {"max_thrust_violation", s.max_thrust_violation},
+          {"fraction_thrust_over_5pct", s.fraction_thrust_over_5pct}};
+}
+
+int run_train(const TrainArgs& a) {
+  if (a.samples < 20) throw std::runtime_error("--samples must be at least 20");
+  if (a.epochs < 1) throw std::runtime_error("--epochs must be at least 1");
+  if (a.hidden < 1) throw std::runtime_error("--hidden must be at least 1");
+  if (a.max_segments < 1) throw std::runtime_error("--max-segments must be at least 1");
+  if (!(a.learning_rate > 0.0)) throw std::runtime_error("--lr must be positive");
+  if (!(a.tolerance > 0.0)) throw std::runtime_error("--tolerance must be positive");
+
+  // The limits the network learns: DESIGN.md defaults (33 m/s^2, body rates 10/10/0.3 rad/s).
+  const trajectory::SampledLimits limits(trajectory::DynamicLimits{}, trajectory::FlatnessMap());
+  trajectory::MinTimeOptions ipopt;
+  ipopt.tolerance = a.tolerance;
+  const trajectory::MinTimeAllocator allocator(limits, ipopt);
+  trajectory::ProblemDistribution dist;
+  dist.max_segments = a.max_segments;
+
+  std::vector<trajectory::TimeAllocationSample> data;
+  trajectory::DatasetStats stats;
+  if (!a.dataset.empty() && std::filesystem::exists(a.dataset)) {
+    data = read_dataset(a.dataset);
+    fmt::print("read {} samples from {}\n", data.size(), a.dataset);
+  } else {
+    fmt::print("solving {} min-time problems with Ipopt (seed {})...\n", a.samples, a.seed);
+    data = trajectory::make_time_allocation_dataset(dist, allocator, limits, a.samples, a.seed,
+                                                    &stats, [](int i, int n) {
+                                                      if (i % 100 == 0 || i == n)
+                                                        fmt::print("  {} / {}\n", i, n);
+                                                      std::fflush(stdout);
+                                                    });
+    fmt::print("{} solved of {} attempted, {:.1f} s CPU\n", stats.solved, stats.attempted,
+               stats.cpu_seconds);
+    if (!a.dataset.empty()) write_dataset(a.dataset, data);
+  }
+  if (data.size() < 20) throw std::runtime_error("fewer than 20 solved problems");
+
+  // Held-out test set: the last 10 % (samples are i.i.d., so the tail is a random split).
+  const std::size_t n_test = std::max<std::size_t>(1, data.size() / 10);
+  const std::vector<trajectory::TimeAllocationSample> train(data.begin(), data.end() - n_test);
+  const std::vector<trajectory::TimeAllocationSample> test(data.end() - n_test, data.end());
+
+  trajectory::TimeAllocationMlp net(a.max_segments, a.hidden, a.seed);
+  Eigen::MatrixXd x, y, mask, xt, yt, mt;
+  trajectory::dataset_matrices(net, train, &x, &y, &mask);
+  trajectory::dataset_matrices(net, test, &xt, &yt, &mt);
+  net.fit_normalisation(x);
+
+  const double t0 = cpu_seconds();
+  trajectory::AdamOptions opt;
+  opt.batch_size = a.batch;
+  double train_loss = 0.0;
+  for (int e = 0; e < a.epochs; ++e) {
+    // Cosine decay to 5 % of the initial rate: large steps early, fine convergence at the end.
+    const double phase = static_cast<double>(e) / a.epochs;
+    opt.learning_rate = a.learning_rate * (0.05 + 0.95 * 0.5 * (1.0 + std::cos(M_PI * phase)));
+    train_loss = net.train_epoch(x, y, mask, opt);
+    if ((e + 1) % 10 == 0 || e + 1 == a.epochs) {
+      fmt::print("epoch {:4d}  train {:.5f}  test {:.5f}\n", e + 1, train_loss,
+                 net.loss(xt, yt, mt));
+      std::fflush(stdout);
+    }
+  }
+  const double train_cpu = cpu_seconds() - t0;
+  train_loss = net.loss(x, y, mask);
+  const double test_loss = net.loss(xt, yt, mt);
+  save_time_allocation_weights(net, a.out);
+
+  // Evaluate the weights as shipped (float32), not the in-memory doubles.
+  trajectory::TimeAllocationMlp shipped = trajectory::load_time_allocation_weights(a.out);
+  const trajectory::ComparisonSummary cmp = trajectory::summarise_comparison(shipped, test, limits);
+  fmt::print("train loss {:.5f}, test loss {:.5f} (MSE of log T)\n", train_loss, test_loss);
+  fmt::print(
+      "test ({} problems): total time / optimum mean {:.4f} median {:.4f}; thrust violation "
+      "mean {:.4f} median {:.4f} max {:.4f}, {:.1f} % over 5 %\n",
+      cmp.problems, cmp.mean_time_ratio, cmp.median_time_ratio, cmp.mean_thrust_violation,
+      cmp.median_thrust_violation, cmp.max_thrust_violation, 100.0 * cmp.fraction_thrust_over_5pct);
+
+  nlohmann::json j = {{"samples", data.size()},
+                      {"train_samples", train.size()},
+                      {"test_samples", test.size()},
+                      {"seed", a.seed},
+                      {"epochs", a.epochs},
+                      {"hidden", a.hidden},
+                      {"max_segments", a.max_segments},
+                      {"batch", a.batch},
+                      {"learning_rate", a.learning_rate},
+                      {"ipopt_tolerance", a.tolerance},
+                      {"ipopt_attempted", stats.attempted},
+                      {"ipopt_cpu_s", stats.cpu_seconds},
+                      {"training_cpu_s", train_cpu},
+                      {"train_loss", train_loss},
+                      {"test_loss", test_loss},
+                      {"test", summary_json(cmp)}};
+  std::filesystem::path base(a.out);
+  base.replace_extension();
+  {
+    std::ofstream out(base.string() + ".summary.json");
+    out << j.dump(2) << "\n";
+  }
+  std::ofstream md(base.string() + ".summary.md");
+  md << fmt::format(
+      "# Time-allocation MLP training summary\n\n"
+      "| quantity | value |\n|---|---|\n"
+      "| samples (train / test) | {} / {} |\n| network | {} inputs, 2 x {} ReLU, {} outputs |\n"
+      "| epochs, batch, initial lr | {}, {}, {} |\n| Ipopt CPU [s] (attempted) | {:.1f} ({}) |\n"
+      "| training CPU [s] | {:.1f} |\n| train / test loss (MSE of log T) | {:.5f} / {:.5f} |\n"
+      "| test total time / optimum, mean (median) | {:.4f} ({:.4f}) |\n"
+      "| test thrust violation, mean (median, max) | {:.4f} ({:.4f}, {:.4f}) |\n"
+      "| test problems over 5 % thrust | {:.1f} % |\n",
+      train.size(), test.size(), net.num_inputs(), a.hidden, a.max_segments, a.epochs, a.batch,
+      a.learning_rate, stats.cpu_seconds, stats.attempted, train_cpu, train_loss, test_loss,
+      cmp.mean_time_ratio, cmp.median_time_ratio, cmp.mean_thrust_violation,
+      cmp.median_thrust_violation, cmp.max_thrust_violation, 100.0 * cmp.fraction_thrust_over_5pct);
+  return 0;
+}
+
+}  // namespace
+
+void register_train_timealloc(CLI::App& app, CommandList& commands) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "train-timealloc", "make the min-time data set (Ipopt) and train the time-allocation MLP");
+  sub->add_option("--samples", a->samples, "solved problems (10 % held out)")
+      ->capture_default_str();
+  sub->add_option("--seed", a->seed, "seed of problems, weights and shuffling")
+      ->capture_default_str();
+  sub->add_option("--epochs", a->epochs, "Adam epochs")->capture_default_str();
+  sub->add_option("--hidden", a->hidden, "units per hidden layer")->capture_default_str();
+  sub->add_option("--max-segments", a->max_segments, "network outputs M")->capture_default_str();
+  sub->add_option("--batch", a->batch, "mini-batch size")->capture_default_str();
+  sub->add_option("--lr", a->learning_rate, "initial Adam learning rate")->capture_default_str();
+  // 1e-5 (normalised constraints) halves the Ipopt time against 1e-7; the returned durations
+  // are scaled to be feasible at every sample either way.
+  sub->add_option("--tolerance", a->tolerance, "Ipopt tolerance of the data set solves")
+      ->capture_default_str();
+  sub->add_option("--dataset", a->dataset,
+                  "data set cache: read if the file exists, else written after solving");
+  sub->add_option("--out", a->out, "weights file to write")->required();
+  commands.emplace_back(sub, [a] { return run_train(*a); });
+}
+
+}  // namespace loong::cli
