@@ -41,41 +41,37 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Data set cache (text, one sample per line: k, waypoints 3(k+1), v0, a0, durations k), so that
-// training can be repeated without re-running Ipopt.
-void write_dataset(const std::string& path,
-                   const std::vector<trajectory::TimeAllocationSample>& d) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("--dataset: cannot write '" + path + "'");
-  out.precision(17);
-  out << "loong-timealloc-dataset 1 " << d.size() << "\n";
-  for (const auto& s : d) {
-    const int k = s.problem.num_segments();
-    out << k;
-    for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
-      out << ' ' << s.problem.waypoints.data()[i];
-    for (int i = 0; i < 3; ++i) out << ' ' << s.problem.v0[i];
-    for (int i = 0; i < 3; ++i) out << ' ' << s.problem.a0[i];
-    for (int i = 0; i < k; ++i) out << ' ' << s.durations[i];
-    out << "\n";
-  }
+// Data set cache (text: a header line, then one sample per line: k, waypoints 3(k+1), v0, a0,
+// durations k). Written sample by sample while solving, so an interrupted run keeps its solves;
+// the first N samples of a seed are the same for every --samples >= N.
+void write_sample(std::ostream& out, const trajectory::TimeAllocationSample& s) {
+  const int k = s.problem.num_segments();
+  out << k;
+  for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
+    out << ' ' << s.problem.waypoints.data()[i];
+  for (int i = 0; i < 3; ++i) out << ' ' << s.problem.v0[i];
+  for (int i = 0; i < 3; ++i) out << ' ' << s.problem.a0[i];
+  for (int i = 0; i < k; ++i) out << ' ' << s.durations[i];
+  out << "\n";
+  out.flush();
 }
 
-std::vector<trajectory::TimeAllocationSample> read_dataset(const std::string& path) {
+constexpr const char* kDatasetHeader = "loong-timealloc-dataset-v1";
+
+std::vector<trajectory::TimeAllocationSample> read_dataset(const std::string& path,
+                                                           std::size_t limit) {
   std::ifstream in(path);
   std::string magic;
-  int version = 0;
-  std::size_t n = 0;
-  if (!(in >> magic >> version >> n) || magic != "loong-timealloc-dataset" || version != 1) {
+  if (!(in >> magic) || magic != kDatasetHeader) {
     throw std::runtime_error("--dataset '" + path + "': not a loong time-allocation data set");
   }
-  std::vector<trajectory::TimeAllocationSample> d(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    auto& s = d[j];
-    int k = 0;
-    if (!(in >> k) || k < 1 || k > 1000)
+  std::vector<trajectory::TimeAllocationSample> d;
+  int k = 0;
+  while (d.size() < limit && in >> k) {
+    if (k < 1 || k > 1000)
       throw std::runtime_error("--dataset '" + path + "': bad segment count in sample " +
-                               std::to_string(j));
+                               std::to_string(d.size()));
+    trajectory::TimeAllocationSample s;
     s.problem.waypoints.resize(3, k + 1);
     s.durations.resize(k);
     for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
@@ -85,7 +81,8 @@ std::vector<trajectory::TimeAllocationSample> read_dataset(const std::string& pa
     for (int i = 0; i < k; ++i) in >> s.durations[i];
     if (!in)
       throw std::runtime_error("--dataset '" + path + "': truncated at sample " +
-                               std::to_string(j));
+                               std::to_string(d.size()));
+    d.push_back(std::move(s));
   }
   return d;
 }
@@ -120,19 +117,30 @@ int run_train(const TrainArgs& a) {
   std::vector<trajectory::TimeAllocationSample> data;
   trajectory::DatasetStats stats;
   if (!a.dataset.empty() && std::filesystem::exists(a.dataset)) {
-    data = read_dataset(a.dataset);
+    data = read_dataset(a.dataset, static_cast<std::size_t>(a.samples));
     fmt::print("read {} samples from {}\n", data.size(), a.dataset);
+    if (static_cast<int>(data.size()) < a.samples)
+      throw std::runtime_error("--dataset '" + a.dataset + "' holds only " +
+                               std::to_string(data.size()) + " samples, --samples asks for " +
+                               std::to_string(a.samples));
   } else {
+    std::ofstream cache;
+    if (!a.dataset.empty()) {
+      cache.open(a.dataset);
+      if (!cache) throw std::runtime_error("--dataset: cannot write '" + a.dataset + "'");
+      cache.precision(17);
+      cache << kDatasetHeader << "\n";
+    }
     fmt::print("solving {} min-time problems with Ipopt (seed {})...\n", a.samples, a.seed);
-    data = trajectory::make_time_allocation_dataset(dist, allocator, limits, a.samples, a.seed,
-                                                    &stats, [](int i, int n) {
-                                                      if (i % 100 == 0 || i == n)
-                                                        fmt::print("  {} / {}\n", i, n);
-                                                      std::fflush(stdout);
-                                                    });
+    data = trajectory::make_time_allocation_dataset(
+        dist, allocator, limits, a.samples, a.seed, &stats,
+        [&](const trajectory::TimeAllocationSample& s, int i, int n) {
+          if (cache.is_open()) write_sample(cache, s);
+          if (i % 50 == 0 || i == n) fmt::print("  {} / {}\n", i, n);
+          std::fflush(stdout);
+        });
     fmt::print("{} solved of {} attempted, {:.1f} s CPU\n", stats.solved, stats.attempted,
                stats.cpu_seconds);
-    if (!a.dataset.empty()) write_dataset(a.dataset, data);
   }
   if (data.size() < 20) throw std::runtime_error("fewer than 20 solved problems");
 

@@ -39,8 +39,10 @@ int main(int argc, char** argv) {
     MissionBenchOptions opt;
     opt.config.time_allocation_weights = weights;
     const MissionBenchTimes t = run_mission_bench(cloud, opt);
-    fmt::print("{} cycles, {} planned ok ({} MLP allocations); thread CPU ms  median  p99\n",
-               t.cycles, t.planned_ok, t.mlp_allocations);
+    fmt::print("{} cycles, {} planned ok ({} MLP allocations, {:.1f} segments per plan)\n",
+               t.cycles, t.planned_ok, t.mlp_allocations,
+               t.planned_ok > 0 ? static_cast<double>(t.segments) / t.planned_ok : 0.0);
+    fmt::print("thread CPU ms          median      p99\n");
     const auto row = [](const char* name, const std::vector<double>& v) {
       fmt::print("  {:<18} {:8.3f} {:8.3f}\n", name, percentile(v, 0.5), percentile(v, 0.99));
     };

@@ -31,6 +31,7 @@ struct MissionBenchTimes {
   int cycles = 0;
   int planned_ok = 0;
   int mlp_allocations = 0;  // cycles whose durations came from the MLP
+  int segments = 0;         // path segments (= corridors besides the local one) over all cycles
 };
 
 // Throws std::invalid_argument on a bad config or a non-positive step.

@@ -88,7 +88,8 @@ WaypointProblem random_frontend_problem(const ProblemDistribution& d, const Dyna
 
 std::vector<TimeAllocationSample> make_time_allocation_dataset(
     const ProblemDistribution& dist, const MinTimeAllocator& allocator, const SampledLimits& limits,
-    int count, unsigned seed, DatasetStats* stats, const std::function<void(int, int)>& progress) {
+    int count, unsigned seed, DatasetStats* stats,
+    const std::function<void(const TimeAllocationSample&, int, int)>& on_sample) {
   if (count < 0) throw std::invalid_argument("make_time_allocation_dataset: count must be >= 0");
   const double t0 = thread_cpu_seconds();
   std::mt19937 rng(seed);
@@ -107,7 +108,7 @@ std::vector<TimeAllocationSample> make_time_allocation_dataset(
     s.durations = r.durations;
     out.push_back(std::move(s));
     ++st.solved;
-    if (progress) progress(static_cast<int>(out.size()), count);
+    if (on_sample) on_sample(out.back(), static_cast<int>(out.size()), count);
   }
   st.cpu_seconds = thread_cpu_seconds() - t0;
   if (stats != nullptr) *stats = st;

@@ -51,11 +51,12 @@ struct DatasetStats {
 };
 
 // `count` solved problems from `seed` (failed solves are redrawn and counted in `attempted`).
-// progress(i, count) is called after each kept sample when given.
+// on_sample(sample, i, count) is called after each kept sample when given (progress, and
+// incremental saving: the first k samples of a seed do not depend on `count`).
 std::vector<TimeAllocationSample> make_time_allocation_dataset(
     const ProblemDistribution& dist, const MinTimeAllocator& allocator, const SampledLimits& limits,
     int count, unsigned seed, DatasetStats* stats = nullptr,
-    const std::function<void(int, int)>& progress = {});
+    const std::function<void(const TimeAllocationSample&, int, int)>& on_sample = {});
 
 // The MLP's training matrices for the samples (columns), see TimeAllocationMlp::training_sample.
 void dataset_matrices(const TimeAllocationMlp& net, const std::vector<TimeAllocationSample>& data,

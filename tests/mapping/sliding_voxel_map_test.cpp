@@ -163,6 +163,45 @@ TEST(SlidingVoxelMap, NonFiniteAndOutsidePointsAreCountedAndDropped) {
   EXPECT_LE((map.storedPoint(Voxel(0, 0, 0)) - pts[6]).cwiseAbs().maxCoeff(), 0.1 / 512.0);
 }
 
+// queryBox scans the occupancy bitset row by row across the ring buffer's wrap: after the window
+// slid (voxels left, storage reused), it must return exactly the occupied voxels' points in the
+// box, found here by visiting every voxel of the window.
+TEST(SlidingVoxelMap, BoxQueryMatchesVoxelScanAfterSliding) {
+  std::mt19937 rng(11);
+  SlidingVoxelMap map(smallConfig(0.2));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> out;
+  for (int step = 0; step < 12; ++step) {
+    map.recenter(Eigen::Vector3d(0.37 * step, -0.23 * step, 0.11 * step));
+    map.insert(testing::randomPointsInWindow(map, 300, rng));
+    const Eigen::Vector3d span = map.windowMaxCorner() - map.windowMinCorner();
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::Vector3d a, b;
+      for (int k = 0; k < 3; ++k) {
+        // Boxes partly outside the window too (clipped by the query).
+        a[k] = map.windowMinCorner()[k] + span[k] * (0.5 + 0.6 * u(rng));
+        b[k] = map.windowMinCorner()[k] + span[k] * (0.5 + 0.6 * u(rng));
+      }
+      const Eigen::Vector3d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+      map.queryBox(lo, hi, out);
+      std::size_t want = 0;
+      const Voxel o = map.windowOrigin(), e = map.windowMax();
+      for (int z = o.z(); z <= e.z(); ++z)
+        for (int y = o.y(); y <= e.y(); ++y)
+          for (int x = o.x(); x <= e.x(); ++x) {
+            if (!map.occupied(Voxel(x, y, z))) continue;
+            const Eigen::Vector3d q = map.storedPoint(Voxel(x, y, z));
+            if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) ++want;
+          }
+      ASSERT_EQ(out.size(), want) << "step " << step << " trial " << trial;
+      for (const auto& q : out) {
+        ASSERT_TRUE((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all());
+        ASSERT_TRUE(map.occupiedAt(q));
+      }
+    }
+  }
+}
+
 TEST(SlidingVoxelMap, BoxQueryReturnsExactlyThePointsInTheBox) {
   std::mt19937 rng(3);
   SlidingVoxelMap map(smallConfig(0.2));

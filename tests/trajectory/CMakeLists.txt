@@ -6,6 +6,13 @@ loong_add_test(trajectory_tests
     arc_length_table_test.cpp
     time_allocation_test.cpp
     time_allocation_mlp_test.cpp
+    time_allocation_weights_test.cpp
+  LIBS loong_trajectory
+  LABELS trajectory)
+
+# The shipped MLP against Ipopt on a held-out set (the issue's acceptance criterion).
+loong_add_test(shipped_time_allocation_mlp_tests
+  SOURCES shipped_time_allocation_mlp_test.cpp
   LIBS loong_trajectory
   LABELS trajectory)
 

@@ -1,7 +1,9 @@
 #include "loong/mapping/sliding_voxel_map.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +30,7 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   sy_ = static_cast<std::size_t>(dims_.y());
   const std::size_t cells = sx_ * sy_ * static_cast<std::size_t>(dims_.z());
   occupied_.assign(cells, 0);
+  occupied_bits_.assign((cells + 63) / 64, 0);
   inflation_.assign(cells, 0);
   point_offset_.assign(cells, {0, 0, 0});
 
@@ -111,6 +114,7 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
     const std::size_t s = storageIndex(v);
     if (occupied_[s] == 0) return;
     occupied_[s] = 0;
+    clearBit(s);
     --occupied_count_;
     for (const Voxel& d : inflation_offsets_) {
       const Voxel u = v + d;
@@ -140,6 +144,7 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
 
 void SlidingVoxelMap::clear() {
   std::fill(occupied_.begin(), occupied_.end(), 0);
+  std::fill(occupied_bits_.begin(), occupied_bits_.end(), 0);
   std::fill(inflation_.begin(), inflation_.end(), 0);
   occupied_count_ = 0;
 }
@@ -158,6 +163,7 @@ bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
 void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p) {
   if (occupied_[s] == 0) {
     occupied_[s] = 1;
+    setBit(s);
     ++occupied_count_;
     for (const Voxel& d : inflation_offsets_) {
       const Voxel u = v + d;
@@ -229,19 +235,44 @@ std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Ve
     b[a] = static_cast<int>(l);
     e[a] = static_cast<int>(h);
   }
+  // Rows along x are contiguous in storage except for one wrap of the ring buffer: scan each
+  // row as at most two bit ranges of the occupancy bitset, 64 voxels per word (the map is mostly
+  // free space; this is the corridor crop of every front-end cycle).
+  const auto residue = [&](int axis, int voxel) {
+    int m = voxel - origin_[axis] + origin_mod_[axis];
+    return m >= dims_[axis] ? m - dims_[axis] : m;
+  };
+  const int nx = e.x() - b.x() + 1;
+  const int mx0 = residue(0, b.x());
+  const int first = std::min(nx, dims_.x() - mx0);
   Voxel v;
-  for (v.z() = b.z(); v.z() <= e.z(); ++v.z()) {
-    for (v.y() = b.y(); v.y() <= e.y(); ++v.y()) {
-      for (v.x() = b.x(); v.x() <= e.x(); ++v.x()) {
-        const std::size_t s = storageIndex(v);
-        if (occupied_[s] == 0) continue;
-        Eigen::Vector3d p;
-        for (int a = 0; a < 3; ++a) {
-          p[a] = (v[a] + (point_offset_[s][a] + 0.5) / 256.0) * resolution_;
-        }
+  const auto scan = [&](std::size_t base, int len, int x0) {
+    const std::size_t end = base + static_cast<std::size_t>(len);
+    for (std::size_t pos = base; pos < end;) {
+      const unsigned off = static_cast<unsigned>(pos & 63);
+      const std::size_t avail = std::min<std::size_t>(64 - off, end - pos);
+      std::uint64_t bits = occupied_bits_[pos >> 6] >> off;
+      if (avail < 64) bits &= (std::uint64_t{1} << avail) - 1;
+      while (bits != 0) {
+        const std::size_t s = pos + static_cast<std::size_t>(std::countr_zero(bits));
+        bits &= bits - 1;
+        const auto& q = point_offset_[s];
+        const double x = x0 + static_cast<double>(s - base);
+        const Eigen::Vector3d p((x + (q[0] + 0.5) / 256.0) * resolution_,
+                                (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
+                                (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
         // Border voxels may hold points just outside the box: return only points inside it.
         if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
       }
+      pos += avail;
+    }
+  };
+  for (v.z() = b.z(); v.z() <= e.z(); ++v.z()) {
+    const std::size_t sz = static_cast<std::size_t>(residue(2, v.z()));
+    for (v.y() = b.y(); v.y() <= e.y(); ++v.y()) {
+      const std::size_t row = sx_ * (static_cast<std::size_t>(residue(1, v.y())) + sy_ * sz);
+      scan(row + static_cast<std::size_t>(mx0), first, b.x());
+      if (first < nx) scan(row, nx - first, b.x() + first);
     }
   }
   return out.size();

@@ -112,6 +112,8 @@ class SlidingVoxelMap {
   void setOrigin(const Voxel& origin);
   Voxel originFor(const Eigen::Vector3d& centre) const;
   void markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p);
+  void setBit(std::size_t s) { occupied_bits_[s >> 6] |= std::uint64_t{1} << (s & 63); }
+  void clearBit(std::size_t s) { occupied_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63)); }
   // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
   void shiftAxis(int axis, int shift);
   // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
@@ -124,6 +126,8 @@ class SlidingVoxelMap {
   Voxel origin_;
   Voxel origin_mod_;  // origin_ mod dims_, in [0, dims_)
   std::vector<std::uint8_t> occupied_;
+  // The same occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
+  std::vector<std::uint64_t> occupied_bits_;
   std::vector<std::uint16_t> inflation_;
   std::vector<std::array<std::uint8_t, 3>> point_offset_;
   std::vector<Voxel> inflation_offsets_;
