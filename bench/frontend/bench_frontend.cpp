@@ -1,7 +1,8 @@
 // bench_frontend MAP [--json OUT] [--weights FILE]: the front end along the SUPER mission
 // (0,-50,1.5) -> (0,50,1.5) in 1 m steps (frontend/mission_bench.hpp). Prints median / p99 thread
 // CPU time per module (the machine is shared; wall time would measure the other users). With
-// --weights the time allocation uses that MLP (heuristic fallback), else the heuristic.
+// --weights the time allocation uses that MLP (heuristic fallback), else the heuristic;
+// --no-corridor-reuse builds every corridor afresh.
 #include <fmt/core.h>
 
 #include <cstring>
@@ -17,9 +18,12 @@
 
 int main(int argc, char** argv) {
   std::string map, json, weights;
+  bool no_reuse = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc) {
       json = argv[++i];
+    } else if (std::strcmp(argv[i], "--no-corridor-reuse") == 0) {
+      no_reuse = true;
     } else if (std::strcmp(argv[i], "--weights") == 0 && i + 1 < argc) {
       weights = argv[++i];
     } else if (map.empty() && argv[i][0] != '-') {
@@ -30,7 +34,8 @@ int main(int argc, char** argv) {
     }
   }
   if (map.empty()) {
-    std::cerr << "usage: bench_frontend MAP.pcd [--json OUT] [--weights FILE]\n";
+    std::cerr << "usage: bench_frontend MAP.pcd [--json OUT] [--weights FILE] "
+                 "[--no-corridor-reuse]\n";
     return 1;
   }
   try {
@@ -38,10 +43,14 @@ int main(int argc, char** argv) {
     const std::vector<Eigen::Vector3d> cloud = loong::sim::load_pcd(map);
     MissionBenchOptions opt;
     opt.config.time_allocation_weights = weights;
+    if (no_reuse) opt.config.corridor_reuse = false;
     const MissionBenchTimes t = run_mission_bench(cloud, opt);
-    fmt::print("{} cycles, {} planned ok ({} MLP allocations, {:.1f} segments per plan)\n",
-               t.cycles, t.planned_ok, t.mlp_allocations,
-               t.planned_ok > 0 ? static_cast<double>(t.segments) / t.planned_ok : 0.0);
+    const double per_plan = t.planned_ok > 0 ? 1.0 / t.planned_ok : 0.0;
+    fmt::print(
+        "{} cycles, {} planned ok ({} MLP allocations, {:.1f} segments and {:.1f} reused "
+        "corridors per plan)\n",
+        t.cycles, t.planned_ok, t.mlp_allocations, t.segments * per_plan,
+        t.reused_corridors * per_plan);
     fmt::print("thread CPU ms          median      p99\n");
     const auto row = [](const char* name, const std::vector<double>& v) {
       fmt::print("  {:<18} {:8.3f} {:8.3f}\n", name, percentile(v, 0.5), percentile(v, 0.99));

@@ -75,6 +75,7 @@ FrontEnd::FrontEnd(const mapping::SlidingVoxelMap& map, const FrontEndConfig& co
              FrontEndPlan(config.max_segments, config.horizon_N, config.astar.node_budget)},
       last_finite_position_(0.5 * (map.windowMinCorner() + map.windowMaxCorner())) {
   crop_.reserve(kCropCapacity);
+  reuse_taken_.assign(static_cast<std::size_t>(config_.max_segments) + 1, 0);
   if (!config_.time_allocation_weights.empty()) {
     mlp_.emplace(trajectory::load_time_allocation_weights(config_.time_allocation_weights));
     mlp_features_.setZero(mlp_->num_inputs());
@@ -156,10 +157,13 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
 
   // --- corridors: one per segment; a failing segment ends the planning horizon ------------------
   t0 = thread_cpu_ms();
+  plan.reused_corridors = 0;
+  std::fill(reuse_taken_.begin(), reuse_taken_.end(), 0);
   int segments = static_cast<int>(plan.path.size()) - 1;
   for (int i = 0; i < segments; ++i) {
     const corridor::CorridorStatus st =
-        build_corridor(plan.path[i], plan.path[i + 1], plan.corridors[i]);
+        build_corridor(plan.path[i], plan.path[i + 1], plan.corridors[i], plan.corridor_boxes[i],
+                       &plan.reused_corridors);
     if (!corridor::usable(st)) {
       if (i == 0) {
         t.corridors_ms = thread_cpu_ms() - t0;
@@ -182,10 +186,12 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
     const corridor::OverlapWaypoint w =
         waypoint_finder_.find(plan.corridors[i - 1].full, plan.corridors[i].full, plan.path[i - 1],
                               plan.path[i], plan.path[i + 1], config_.waypoint_mode);
-    if (w.status == corridor::WaypointStatus::kOk) {
+    if (w.status == corridor::WaypointStatus::kOk &&
+        (w.point - plan.waypoints.col(i - 1)).norm() > kMinSegmentLength) {
       plan.waypoints.col(i) = w.point;
     } else {
-      // The shared seed vertex lies in both corridors (each contains its seed segment).
+      // The shared seed vertex lies in both corridors (each contains its seed segment); also
+      // used when the overlap's centre coincides with the previous waypoint.
       plan.waypoints.col(i) = plan.path[i];
       ++plan.waypoint_fallbacks;
     }
@@ -215,11 +221,14 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   // --- local corridor of stages 1..G, seeded by p_c -> p_G ---------------------------------------
   t0 = thread_cpu_ms();
   const Eigen::Vector3d p_G_new = plan.stages[config_.corridor_G].position;
+  std::fill(reuse_taken_.begin(), reuse_taken_.end(), 0);  // the local one may be any
   plan.p_G = reuse ? *in.previous_p_G : p_G_new;
-  plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor);
+  plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor,
+                                              plan.local_corridor_box, &plan.reused_corridors);
   if (!corridor::usable(plan.local_corridor_status) && reuse) {
     plan.p_G = p_G_new;  // the old p_G is no longer reachable in a straight line: use the new one
-    plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor);
+    plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor,
+                                                plan.local_corridor_box, &plan.reused_corridors);
   }
   if (!corridor::usable(plan.local_corridor_status)) {
     // The first path corridor contains p_c: the safe fallback for the first G stages.
@@ -281,15 +290,95 @@ bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEn
 }
 
 corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
-                                                  const Eigen::Vector3d& b,
-                                                  corridor::Corridor& out) {
-  const Eigen::Vector3d lo = a.cwiseMin(b).array() - config_.corridor_margin;
-  const Eigen::Vector3d hi = a.cwiseMax(b).array() + config_.corridor_margin;
+                                                  const Eigen::Vector3d& b, corridor::Corridor& out,
+                                                  Eigen::AlignedBox3d& box, int* reused) {
+  if (reuse_corridor(a, b, out, box)) {
+    if (reused != nullptr) ++*reused;
+    return out.status;
+  }
+  const Eigen::Vector3d margin(config_.corridor_margin, config_.corridor_margin,
+                               config_.corridor_margin_z);
+  const Eigen::Vector3d lo = a.cwiseMin(b) - margin;
+  const Eigen::Vector3d hi = a.cwiseMax(b) + margin;
+  box = Eigen::AlignedBox3d(lo, hi);
   // Points up to r outside the box are not separated by its faces: pass them too, so the
   // certificate covers every map point, not only those inside the box.
   const double r = config_.corridor.robot_radius;
   map_.queryBox(lo.array() - r, hi.array() + r, crop_);  // finite: checked by cycle()
   return corridor_builder_.build(a, b, crop_, lo, hi, config_.corridor, out);
+}
+
+namespace {
+
+bool contains_segment(const corridor::Polytope& p, const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b) {
+  for (const corridor::Halfspace& h : p.faces)
+    if (h.a.dot(a) > h.b || h.a.dot(b) > h.b) return false;
+  return true;
+}
+
+// The CIRI certificate: some face keeps the ball B(o, r) outside, for every point o (same
+// rounding allowance as the construction).
+bool certifies(const corridor::Polytope& p, const std::vector<Eigen::Vector3d>& points, double r) {
+  const double need = r - 1e-12;
+  for (const Eigen::Vector3d& o : points) {
+    bool separated = false;
+    for (const corridor::Halfspace& h : p.faces) {
+      if (h.a.dot(o) - h.b >= need) {
+        separated = true;
+        break;
+      }
+    }
+    if (!separated) return false;
+  }
+  return true;
+}
+
+void copy_corridor(const corridor::Corridor& from, corridor::Corridor& to) {
+  to.status = from.status;
+  to.full.faces = from.full.faces;  // capacity reserved: no allocation
+  to.mpcc.faces = from.mpcc.faces;
+  to.ellipsoid = from.ellipsoid;
+  to.rounds = 0;  // nothing was inflated this cycle
+  to.mvie_newton_steps = 0;
+}
+
+}  // namespace
+
+bool FrontEnd::reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              corridor::Corridor& out, Eigen::AlignedBox3d& box) {
+  if (!config_.corridor_reuse || !have_plan_) return false;
+  const FrontEndPlan& prev = plans_[current_];
+  if (prev.braking) return false;
+  const auto candidate = [&](const corridor::Corridor& c, int index) {
+    return reuse_taken_[static_cast<std::size_t>(index)] == 0 && corridor::usable(c.status) &&
+           c.mpcc.size() > 0 && contains_segment(c.full, a, b) && contains_segment(c.mpcc, a, b);
+  };
+  const corridor::Corridor* pick = nullptr;
+  const Eigen::AlignedBox3d* pick_box = nullptr;
+  int pick_index = -1;
+  for (int i = 0; i < prev.num_segments && pick == nullptr; ++i) {
+    if (candidate(prev.corridors[i], i)) {
+      pick = &prev.corridors[i];
+      pick_box = &prev.corridor_boxes[i];
+      pick_index = i;
+    }
+  }
+  if (pick == nullptr && candidate(prev.local_corridor, config_.max_segments)) {
+    pick = &prev.local_corridor;
+    pick_box = &prev.local_corridor_box;
+    pick_index = config_.max_segments;
+  }
+  if (pick == nullptr) return false;
+  // Re-certify on the current map: exactly the points a fresh build of the old seed would get
+  // (its crop box + r), so new obstacles since the last cycle are seen.
+  const double r = config_.corridor.robot_radius;
+  map_.queryBox(pick_box->min().array() - r, pick_box->max().array() + r, crop_);
+  if (!certifies(pick->mpcc, crop_, r) || !certifies(pick->full, crop_, r)) return false;
+  copy_corridor(*pick, out);
+  box = *pick_box;
+  reuse_taken_[static_cast<std::size_t>(pick_index)] = 1;
+  return true;
 }
 
 void FrontEnd::build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vector3d& velocity,
@@ -322,8 +411,10 @@ void FrontEnd::build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vect
     s.tangent = tangent;
     s.curvature = 0.0;
   }
-  plan.local_corridor_status = build_corridor(
-      hold, hold + config_.braking_box_half_width * 0.5 * tangent, plan.local_corridor);
+  plan.reused_corridors = 0;
+  plan.local_corridor_status =
+      build_corridor(hold, hold + config_.braking_box_half_width * 0.5 * tangent,
+                     plan.local_corridor, plan.local_corridor_box);
   if (!corridor::usable(plan.local_corridor_status)) {
     // No certified corridor around the hold point: a small box (the MPCC rows stay finite).
     plan.local_corridor.full.clear();

@@ -95,9 +95,13 @@ class FrontEnd {
  private:
   FrontEndStatus plan_into(const FrontEndInput& in, FrontEndPlan& plan, FrontEndTimings& t,
                            FrontEndResult& result);
-  // Corridor of seed a -> b on the map points cropped to the seed box +- margin.
+  // Corridor of seed a -> b on the map points cropped to the seed box +- margin (box: the crop
+  // box used), or a re-certified corridor of the previous plan that contains the seed.
   corridor::CorridorStatus build_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                          corridor::Corridor& out);
+                                          corridor::Corridor& out, Eigen::AlignedBox3d& box,
+                                          int* reused = nullptr);
+  bool reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b, corridor::Corridor& out,
+                      Eigen::AlignedBox3d& box);
   // Durations and MINCO through the plan's waypoints: MLP first (when loaded), heuristic else.
   bool allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
                           FrontEndTimings& t, FrontEndResult& result);
@@ -116,6 +120,10 @@ class FrontEnd {
   Eigen::VectorXd mlp_features_;
   Eigen::Matrix3Xd mlp_rel_;  // waypoints relative to p_c (M columns)
   std::vector<Eigen::Vector3d> crop_;
+  // Previous-plan corridors already reused by this plan's path (index max_segments: the local
+  // corridor): each is taken at most once, since a repeated corridor gives coinciding overlap
+  // waypoints (overlap(A, B) = overlap(B, A)).
+  std::vector<char> reuse_taken_;
   // Double buffer: the cycle writes plans_[1 - current_] and flips on success, so a failure
   // leaves the previous plan (its arc-length table points at its own curve) untouched.
   FrontEndPlan plans_[2];

@@ -18,6 +18,8 @@ void validate(const FrontEndConfig& c) {
           "astar.heuristic_weight", "must be finite and >= 1");
   require(std::isfinite(c.corridor_margin) && c.corridor_margin > 0.0, "corridor_margin",
           "must be finite and positive");
+  require(std::isfinite(c.corridor_margin_z) && c.corridor_margin_z > 0.0, "corridor_margin_z",
+          "must be finite and positive");
   require(std::isfinite(c.corridor.robot_radius) && c.corridor.robot_radius >= 0.0,
           "corridor.robot_radius", "must be finite and non-negative");
   require(c.max_segments >= 1 && c.max_segments <= 1000, "max_segments", "must be in 1..1000");

@@ -21,7 +21,15 @@ struct FrontEndConfig {
   // robot_radius + resolution * sqrt(3) so that segments between free voxel centres keep r
   // clearance to raw points (each raw point is up to resolution*sqrt(3)/2 from its voxel centre).
   corridor::CorridorOptions corridor;
-  double corridor_margin = 2.5;  // crop/bounding box = seed bounding box +- margin [m]
+  // Crop/bounding box = seed bounding box +- margin horizontally, +- corridor_margin_z
+  // vertically [m]. The smaller vertical margin keeps the ground (most of a forest map's points)
+  // out of the crop when flying a metre or more above it: 3x fewer points per CIRI call on the
+  // SUPER map; the corridor is bounded by the box faces either way.
+  double corridor_margin = 2.5;
+  double corridor_margin_z = 1.0;
+  // Reuse a corridor of the previous plan when it contains the new seed and is re-certified on
+  // the current map points of its own crop box (the same guarantee as a fresh build).
+  bool corridor_reuse = true;
   corridor::WaypointMode waypoint_mode = corridor::WaypointMode::kChebyshevCenter;
   trajectory::HeuristicAllocationParams allocation;
   // Learned time allocation: weights file of the MLP (runtime/trajectory/weights/); empty = the

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct FrontEndPlan {
   std::vector<Eigen::Vector3d> path;              // p_c + shortened path (truncated to horizon)
   int num_segments = 0;                           // corridors = MINCO segments
   std::vector<corridor::Corridor> corridors;      // corridor i contains path[i] -> path[i+1]
+  // Bounding box of the points each corridor is certified against (its crop box), so a later
+  // cycle can re-certify it on the current map and reuse it.
+  std::vector<Eigen::AlignedBox3d> corridor_boxes;
+  int reused_corridors = 0;    // path + local corridors taken over from the previous plan
   Eigen::Matrix3Xd waypoints;  // columns 0..num_segments: p_c, overlap waypoints, path end
   Eigen::VectorXd durations;   // entries 0..num_segments-1
   int waypoint_fallbacks = 0;  // overlaps where the shared seed vertex was used instead
@@ -32,6 +37,7 @@ struct FrontEndPlan {
   trajectory::ArcLengthTable arc_length;
   std::vector<trajectory::PathSample> stages;  // N+1 samples (p_d, unit tangent) per stage
   corridor::Corridor local_corridor;           // stages 1..G, seed p_c -> p_G
+  Eigen::AlignedBox3d local_corridor_box;
   corridor::CorridorStatus local_corridor_status = corridor::CorridorStatus::kInvalidInput;
 };
 

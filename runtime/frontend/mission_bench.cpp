@@ -45,6 +45,7 @@ MissionBenchTimes run_mission_bench(const std::vector<Eigen::Vector3d>& cloud,
     if (r.status == FrontEndStatus::kOk && !r.plan->braking) {
       ++out.planned_ok;
       out.segments += r.plan->num_segments;
+      out.reused_corridors += r.plan->reused_corridors;
       if (r.allocation == AllocationSource::kMlp) ++out.mlp_allocations;
       // Reuse only a p_G ahead of the next position (the walk does not follow the plan).
       p_G =

@@ -30,8 +30,9 @@ struct MissionBenchTimes {
   std::vector<double> total;
   int cycles = 0;
   int planned_ok = 0;
-  int mlp_allocations = 0;  // cycles whose durations came from the MLP
-  int segments = 0;         // path segments (= corridors besides the local one) over all cycles
+  int mlp_allocations = 0;   // cycles whose durations came from the MLP
+  int segments = 0;          // path segments (= corridors besides the local one) over all cycles
+  int reused_corridors = 0;  // corridors taken over (re-certified) from the previous cycle
 };
 
 // Throws std::invalid_argument on a bad config or a non-positive step.
