@@ -351,6 +351,15 @@ static int lrti_apply_step(LRTI_FN(solver) * s, double alpha) {
       max_slack = lrti_fmax(max_slack, v);
       if (v > s->opts.slack_tol) ++active;
     }
+  /* The attitude is a unit quaternion; a linearised step leaves the sphere by O(|dq|^2), and
+   * R(q) of a non-unit q scales the thrust by |q|^2. Project the plan back (x_0 is the
+   * measured state and stays as it is). */
+  for (k = 1; k <= RN; ++k) {
+    double* q = s->x[k] + LRTI_IDX_Q;
+    const double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (n > 0.0)
+      for (i = 0; i < 4; ++i) q[i] /= n;
+  }
   s->stats.step_inf = step;
   s->stats.max_slack = max_slack;
   s->stats.n_slack_active = active;
