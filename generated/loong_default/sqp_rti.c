@@ -322,7 +322,12 @@ static int lrti_apply_step(LRTI_FN(solver) * s) {
   return 1;
 }
 
-int LRTI_FN(feedback)(LRTI_FN(solver) * s) {
+/* One QP and its step. An RTI step (feedback, rti_step) solves its QP to qp_tol relative to the
+ * cost-gradient size in stationarity and complementarity (see LQP_FN(options).tol_scaled): the
+ * cost weights reach 1e4 and the slack weights 1e6, so an absolute qp_tol would ask for about
+ * 1e-12 relative accuracy and cost ~6 extra IPM iterations per step. solve() drives the NLP's
+ * absolute KKT residuals below kkt_tol, so its QPs keep qp_tol absolute. */
+static int lrti_feedback(LRTI_FN(solver) * s, int tol_scaled) {
   LQP_FN(solver)* qp = &s->qp;
   const double t0 = lrti_now(s);
   int i, qst, status;
@@ -344,6 +349,7 @@ int LRTI_FN(feedback)(LRTI_FN(solver) * s) {
   qp->opts.max_iter = s->opts.qp_max_iter;
   qp->opts.tol_stat = qp->opts.tol_eq = qp->opts.tol_ineq = qp->opts.tol_comp = s->opts.qp_tol;
   qp->opts.warm_start = s->opts.qp_warm_start;
+  qp->opts.tol_scaled = tol_scaled;
   qst = LQP_FN(solve)(qp);
   s->stats.qp_status = qst;
   s->stats.qp_iter = qp->stats.iter;
@@ -367,6 +373,8 @@ int LRTI_FN(feedback)(LRTI_FN(solver) * s) {
   s->stats.feedback_time = lrti_now(s) - t0;
   return status;
 }
+
+int LRTI_FN(feedback)(LRTI_FN(solver) * s) { return lrti_feedback(s, 1); }
 
 int LRTI_FN(rti_step)(LRTI_FN(solver) * s) {
   const int st = LRTI_FN(preparation)(s);
@@ -394,7 +402,7 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
       status = LRTI_STATUS_MAX_ITER;
       break;
     }
-    last = LRTI_FN(feedback)(s);
+    last = lrti_feedback(s, 0);
     total += s->stats.qp_iter;
     if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {
       status = last;

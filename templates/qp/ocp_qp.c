@@ -118,12 +118,14 @@ void LQP_FN(default_options)(LQP_FN(options) * opts) {
   opts->warm_start = 0;
   opts->warm_start_min = 1e-8;
   opts->tau_min = 0.995;
+  opts->tol_scaled = 0;
 }
 
 void LQP_FN(rti_options)(LQP_FN(options) * opts) {
   LQP_FN(default_options)(opts);
   opts->tol_stat = opts->tol_eq = opts->tol_ineq = opts->tol_comp = LQP_RTI_TOL;
   opts->warm_start = 1;
+  opts->tol_scaled = 1;
 }
 
 void LQP_FN(init)(LQP_FN(solver) * qp) {
@@ -1095,20 +1097,45 @@ static void lqp_write_solution(LQP_FN(solver) * qp) {
 }
 
 /* Push every enabled slack and multiplier to at least the size of the residuals at a warm
- * point: a warm point of a changed QP sits on the boundary of the old active set, and this
- * gives the Newton steps room to change it, while a warm start from an optimum stays put. */
+ * point (capped at LQP_WARM_SHIFT_MAX): a warm point of a changed QP sits on the boundary of the
+ * old active set, and this gives the Newton steps room to change it, while a warm start from an
+ * optimum stays put. The slack s >= 0 of a soft row is the exception: its multiplier is the slack
+ * weight (1e6 for an exact penalty) whenever the row holds, and pushing s up as well would start
+ * that pair with lam*s ~ 1e6 * shift, so far off the central path that the first iterations only
+ * take tiny steps. It is pushed to lam*s >= shift^2 instead, like a pair with unit scale. */
+#ifndef LQP_WARM_SHIFT_MAX
+#define LQP_WARM_SHIFT_MAX 0.1
+#endif
 static void lqp_shift_warm_point(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
   const lqp_residuals res = lqp_compute_residuals(qp);
   double shift = lqp_max(lqp_max(res.stat, res.eq), res.ineq);
   int k, i;
-  if (!(shift < 1.0)) shift = 1.0;
-  for (k = 0; k <= NN; ++k)
-    for (i = 0; i < NI; ++i)
+  if (!(shift < LQP_WARM_SHIFT_MAX)) shift = LQP_WARM_SHIFT_MAX;
+  for (k = 0; k <= NN; ++k) {
+    for (i = 0; i < OFF_S; ++i)
       if (w->m[k][i] > 0.0) {
         w->t[k][i] = lqp_max(w->t[k][i], shift);
         w->lam[k][i] = lqp_max(w->lam[k][i], shift);
       }
+    for (i = OFF_S; i < NI; ++i)
+      if (w->m[k][i] > 0.0) {
+        w->lam[k][i] = lqp_max(w->lam[k][i], shift);
+        w->t[k][i] = lqp_max(w->t[k][i], shift * shift / w->lam[k][i]);
+      }
+  }
+}
+
+/* Tolerances of the stopping test: stationarity and complementarity are in units of the cost
+ * (gradient, gradient x distance); with tol_scaled they are relative to the size of the
+ * gradient, max(1, |H z + h|_inf), so that a QP with weights of 1e4 is not asked for 1e-12
+ * relative accuracy. Dynamics and inequality residuals are in the units of the states and
+ * stay absolute (a bound is never violated by more than tol_ineq). */
+static void lqp_effective_tolerances(const LQP_FN(solver) * qp, double* tol_stat,
+                                     double* tol_comp) {
+  const double scale = qp->opts.tol_scaled ? qp->ws.grad_scale : 1.0;
+  *tol_stat = qp->opts.tol_stat * scale;
+  *tol_comp = qp->opts.tol_comp * scale;
 }
 
 /* Interior-point iterations from the current point; returns the status, *iter the count. */
@@ -1119,13 +1146,15 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
   lqp_residuals res;
   for (;;) {
     double alpha, alpha_aff, mu_aff, sigma, tau, target, refine_tol, sum = 0.0;
+    double tol_stat, tol_comp;
     res = lqp_compute_residuals(qp);
     if (!lqp_finite(res.stat + res.eq + res.ineq + res.comp)) {
       status = LQP_STATUS_FACTORIZATION_FAILED;
       break;
     }
-    if (res.stat <= o->tol_stat && res.eq <= o->tol_eq && res.ineq <= o->tol_ineq &&
-        res.comp <= o->tol_comp) {
+    lqp_effective_tolerances(qp, &tol_stat, &tol_comp);
+    if (res.stat <= tol_stat && res.eq <= o->tol_eq && res.ineq <= o->tol_ineq &&
+        res.comp <= tol_comp) {
       status = LQP_STATUS_SOLVED;
       break;
     }
@@ -1152,9 +1181,9 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
      * makes W = lam/t so large that the Riccati recursion loses the stationarity accuracy. */
     /* Refine only when the linear-solve error could matter against the residual to be
      * removed (in practice: in the last iterations, where W = lam/t is large). */
-    refine_tol = 1e-2 * lqp_max(res.stat, o->tol_stat);
+    refine_tol = 1e-2 * lqp_max(res.stat, tol_stat);
     target = sigma * res.mu;
-    if (target < 0.1 * o->tol_comp && res.mu > 0.1 * o->tol_comp) target = 0.1 * o->tol_comp;
+    if (target < 0.1 * tol_comp && res.mu > 0.1 * tol_comp) target = 0.1 * tol_comp;
     for (k = 0; k <= NN; ++k)
       for (i = 0; i < NI; ++i)
         w->rc[k][i] =

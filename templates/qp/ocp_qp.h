@@ -55,11 +55,14 @@
  *
  * Disabled bounds/rows cost nothing numerically (their data, even Inf/NaN, is never used).
  * Warm start: qp.sol of the previous solve is the starting point; slacks and multipliers are
- * pushed into the interior by the size of the new residuals, and if the warm run has not
+ * pushed into the interior by the size of the new residuals (at most 0.1; the soft-row slack
+ * s only as far as lam_s * s >= that squared), and if the warm run has not
  * converged after max_iter/2 iterations the solver restarts cold (stats.iter counts both).
  * Tolerances: inf-norms of stationarity, dynamics, inequality residual and max lam*t; the
- * default 1e-10 is for validation; an RTI loop runs with 1e-6..1e-8: LQP_FN(rti_options) sets
- * all four to LQP_RTI_TOL and turns the warm start on (about 2 iterations fewer per solve).
+ * default 1e-10 (absolute) is for validation; an RTI loop runs with 1e-6..1e-8:
+ * LQP_FN(rti_options) sets all four to LQP_RTI_TOL, turns the warm start on and makes the two
+ * dual-side tolerances (stationarity, lam*t: cost units) relative to the gradient size
+ * max(1, |H z + h|_inf) via opts.tol_scaled; dynamics and inequalities stay absolute.
  * On LQP_STATUS_NAN_DATA / _INVALID_DATA / _FACTORIZATION_FAILED, qp.sol is left untouched.
  * On LQP_STATUS_MAX_ITER, qp.sol holds the last iterate (constraints violated by up to
  * stats.res_ineq, dynamics by stats.res_eq).
@@ -148,6 +151,7 @@ typedef struct {
   int warm_start;        /* 1: start from sol (pushed into the interior), 0: cold start */
   double warm_start_min; /* warm start pushes slacks/multipliers to at least this value */
   double tau_min;        /* fraction-to-boundary factor (step = tau * max step), e.g. 0.995 */
+  int tol_scaled;        /* 1: tol_stat, tol_comp relative to max(1, |H z + h|_inf), 0: absolute */
 } LQP_FN(options);
 
 /* Primal-dual solution (also the warm-start point). Disabled entries read 0. */

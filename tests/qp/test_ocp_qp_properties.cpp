@@ -343,9 +343,10 @@ TEST(OcpQpProperties, EntryOutsideSparsityPatternIsInvalidData) {
   EXPECT_EQ(solver.solve(), kSolved);
 }
 
-// rti_options: tolerances LQP_RTI_TOL and warm start on; the warm-started solve of a perturbed
-// QP meets that tolerance, needs no more iterations than the 1e-10 default and lands within a
-// small multiple of the tolerance of the tight solution.
+// rti_options: tolerances LQP_RTI_TOL (stationarity and complementarity relative to the cost
+// gradient, dynamics and inequalities absolute) and warm start on; the warm-started solve of a
+// perturbed QP meets that tolerance, needs no more iterations than the 1e-10 default and lands
+// within a small multiple of the tolerance of the tight solution.
 TEST(OcpQpProperties, RtiOptionsGiveLooserToleranceAndWarmStart) {
   const qp_instance* inst = qp_sparse_instance();
   ASSERT_GE(inst->rti_tol, 1e-8);
@@ -371,12 +372,18 @@ TEST(OcpQpProperties, RtiOptionsGiveLooserToleranceAndWarmStart) {
     EXPECT_EQ(*solver.view().warm_start, 1);
     EXPECT_EQ(*solver.view().tol_stat, inst->rti_tol);
     EXPECT_EQ(*solver.view().tol_comp, inst->rti_tol);
+    EXPECT_EQ(*solver.view().tol_scaled, 1);
     ASSERT_EQ(solver.solve(), kSolved);
     const Solution loose = solver.read();
-    EXPECT_LE(loose.res_stat, inst->rti_tol);
+    const double scale = cost_gradient_scale(p, loose);
+    EXPECT_LE(loose.res_stat, inst->rti_tol * scale);
     EXPECT_LE(loose.res_eq, inst->rti_tol);
     EXPECT_LE(loose.res_ineq, inst->rti_tol);
-    EXPECT_LE(loose.res_comp, inst->rti_tol);
+    EXPECT_LE(loose.res_comp, inst->rti_tol * scale);
+    // The solver's own residuals, recomputed from the data.
+    const KktResiduals kkt = kkt_residuals(p, loose);
+    EXPECT_LE(kkt.stat, 10 * inst->rti_tol * scale);
+    EXPECT_LE(kkt.comp, 10 * inst->rti_tol * scale);
     EXPECT_LE(loose.iter, tight.iter);
     EXPECT_LE(max_difference(loose, tight), 1e3 * inst->rti_tol * std::max(1.0, max_abs(tight)));
   }
