@@ -13,9 +13,10 @@
 #include <random>
 #include <vector>
 
-#include "bench_qp_random.hpp"
 #include "cfg_bench_sparse.h"
 #include "ocp_qp.c"
+// After the solver (it uses LQP_FN); a separate include block so that sorting keeps the order.
+#include "bench_qp_random.hpp"
 
 namespace {
 

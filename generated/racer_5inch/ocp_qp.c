@@ -133,17 +133,31 @@ void LQP_FN(init)(LQP_FN(solver) * qp) {
   LQP_FN(default_options)(&qp->opts);
 }
 
+/* IEEE double bit fields (finiteness tests on the bit patterns, see lqp_all_finite). */
+#define LQP_EXP_BITS 0x7ff0000000000000ULL
+#define LQP_EXP_LSB 0x0010000000000000ULL
+
 #ifdef LQP_SPARSE_BA
+static int lqp_all_finite(const double* v, int n);
+
 /* With a declared pattern, an entry of A or B outside it would be silently dropped by the
- * sparse products: reject it (and any pattern index out of range) instead. */
-static int lqp_check_pattern(const LQP_FN(data) * d) {
+ * sparse products: reject it (and any pattern index out of range) instead. The same pass over
+ * A and B tells whether they are finite (*nonfinite). */
+static int lqp_check_pattern(const LQP_FN(data) * d, int* nonfinite) {
   unsigned char on[LQP_NX][LQP_NZ];
   int k, i, j, n;
+  /* Only for a pattern index out of range (a broken configuration), before returning early. */
+#define LQP_BAD_PATTERN                                           \
+  do {                                                            \
+    *nonfinite = !lqp_all_finite(&d->A[0][0][0], NN * NX * NX) || \
+                 !lqp_all_finite(&d->B[0][0][0], NN * NX * NU);   \
+    return 1;                                                     \
+  } while (0)
   memset(on, 0, sizeof(on));
 #ifdef LQP_A_PATTERN
   for (n = 0; n < LQP_A_NNZ; ++n) {
     const int r = lqp_a_pattern[n][0], c = lqp_a_pattern[n][1];
-    if (r < 0 || r >= NX || c < 0 || c >= NX) return 1;
+    if (r < 0 || r >= NX || c < 0 || c >= NX) LQP_BAD_PATTERN;
     on[r][NU + c] = 1;
   }
 #else
@@ -153,7 +167,7 @@ static int lqp_check_pattern(const LQP_FN(data) * d) {
 #ifdef LQP_B_PATTERN
   for (n = 0; n < LQP_B_NNZ; ++n) {
     const int r = lqp_b_pattern[n][0], c = lqp_b_pattern[n][1];
-    if (r < 0 || r >= NX || c < 0 || c >= NU) return 1;
+    if (r < 0 || r >= NX || c < 0 || c >= NU) LQP_BAD_PATTERN;
     on[r][c] = 1;
   }
 #else
@@ -163,21 +177,32 @@ static int lqp_check_pattern(const LQP_FN(data) * d) {
   {
     /* Outside the pattern an entry must be +-0.0: all bits but the sign zero. Masked integer
      * ORs over the bit patterns, branch-free so that they vectorise. */
-    uint64_t offa[LQP_NX * LQP_NX], offb[LQP_NX * LQP_NU], bad = 0;
+    uint64_t offa[LQP_NX * LQP_NX], offb[LQP_NX * LQP_NU], bad = 0, fin = 0;
     for (i = 0; i < NX; ++i) {
       for (j = 0; j < NX; ++j) offa[i * NX + j] = on[i][NU + j] ? 0 : 0x7fffffffffffffffULL;
       for (j = 0; j < NU; ++j) offb[i * NU + j] = on[i][j] ? 0 : 0x7fffffffffffffffULL;
     }
     for (k = 0; k < NN; ++k) {
-      uint64_t ua[LQP_NX * LQP_NX], ub[LQP_NX * LQP_NU];
-      memcpy(ua, d->A[k], sizeof(ua));
-      memcpy(ub, d->B[k], sizeof(ub));
-      for (i = 0; i < NX * NX; ++i) bad |= ua[i] & offa[i];
-      for (i = 0; i < NX * NU; ++i) bad |= ub[i] & offb[i];
+      const double* a = &d->A[k][0][0];
+      const double* b = &d->B[k][0][0];
+      for (i = 0; i < NX * NX; ++i) {
+        uint64_t u;
+        memcpy(&u, a + i, sizeof(u));
+        bad |= u & offa[i];
+        fin |= (u & LQP_EXP_BITS) + LQP_EXP_LSB; /* see lqp_all_finite */
+      }
+      for (i = 0; i < NX * NU; ++i) {
+        uint64_t u;
+        memcpy(&u, b + i, sizeof(u));
+        bad |= u & offb[i];
+        fin |= (u & LQP_EXP_BITS) + LQP_EXP_LSB;
+      }
     }
     (void)n;
+    *nonfinite = (int)(fin >> 63);
     return bad != 0;
   }
+#undef LQP_BAD_PATTERN
 }
 
 /* Column lists of [B A] (z = [u; x]) from the patterns; a matrix without a pattern is listed
@@ -215,23 +240,31 @@ static void lqp_build_ba_columns(LQP_FN(workspace) * w) {
 /* 1 when every entry is finite: an IEEE double is Inf/NaN iff its exponent bits are all ones.
  * Integer tests on the bit patterns vectorise (floating compares into an int flag do not), and
  * these whole-array checks run on every solve. */
-#define LQP_EXP_BITS 0x7ff0000000000000ULL
+/* The exponent field plus one unit carries into the sign bit exactly when it is all ones: an
+ * and, an add and an or per entry, all plain 64-bit SIMD integer ops (a 64-bit compare is not
+ * in SSE2, and with one the loop stayed scalar). */
 static int lqp_all_finite(const double* v, int n) {
   uint64_t bad = 0;
   int i;
   for (i = 0; i < n; ++i) {
     uint64_t u;
     memcpy(&u, v + i, sizeof(u));
-    bad |= (uint64_t)((u & LQP_EXP_BITS) == LQP_EXP_BITS);
+    bad |= (u & LQP_EXP_BITS) + LQP_EXP_LSB;
   }
-  return bad == 0;
+  return (bad >> 63) == 0;
 }
 
 static int lqp_check_data(const LQP_FN(data) * d) {
   int bad = 0, k, i, j;
   bad |= !lqp_all_finite(d->x0, NX);
+#ifdef LQP_SPARSE_BA
+  int nonfinite_ba = 0;
+  const int off_pattern = lqp_check_pattern(d, &nonfinite_ba);
+  bad |= nonfinite_ba;
+#else
   bad |= !lqp_all_finite(&d->A[0][0][0], NN * NX * NX);
   bad |= !lqp_all_finite(&d->B[0][0][0], NN * NX * NU);
+#endif
   bad |= !lqp_all_finite(&d->c[0][0], NN * NX);
   bad |= !lqp_all_finite(&d->S[0][0][0], NN * NU * NX);
   bad |= !lqp_all_finite(&d->r[0][0], NN * NU);
@@ -258,7 +291,7 @@ static int lqp_check_data(const LQP_FN(data) * d) {
     }
   if (bad) return LQP_STATUS_NAN_DATA;
 #ifdef LQP_SPARSE_BA
-  if (lqp_check_pattern(d) != 0) return LQP_STATUS_INVALID_DATA;
+  if (off_pattern) return LQP_STATUS_INVALID_DATA;
 #endif
 
   for (k = 0; k < NN; ++k)
@@ -343,15 +376,17 @@ static void lqp_setup(LQP_FN(solver) * qp) {
     for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
 }
 
-/* out[0..NXP) = init[0..NXP) + sum_{j < cnt} coef[j] * row_j, row_j = base + NXP * (idx ? idx[j]
- * : j). The accumulators stay in registers over all rows; out may equal init. The body is
- * instantiated twice (row list / consecutive rows) so that the inner loop has no test. */
+/* out[0..len) = init[0..len) + sum_{j < cnt} coef[j] * row_j[0..len), row_j = base + NXP * (idx ?
+ * idx[j] : j); len is a multiple of 4, at most NXP (NXP: whole padded rows). The accumulators stay
+ * in registers over all rows; out may equal init. The body is instantiated twice (row list /
+ * consecutive rows) so that the inner loop has no test. */
 #define LQP_ROW_OF(j) idx[j]
 static void lqp_combine_idx(double* out, const double* init, const double* LQP_RESTRICT base,
-                            const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt) {
+                            const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt,
+                            int len) {
   int i0 = 0, j;
 #if defined(LQP_SIMD_AVX)
-  for (; i0 + 8 <= NXP; i0 += 8) {
+  for (; i0 + 8 <= len; i0 += 8) {
     __m256d a0 = _mm256_loadu_pd(init + i0), a1 = _mm256_loadu_pd(init + i0 + 4);
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -362,7 +397,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
     _mm256_storeu_pd(out + i0, a0);
     _mm256_storeu_pd(out + i0 + 4, a1);
   }
-  for (; i0 < NXP; i0 += 4) {
+  for (; i0 < len; i0 += 4) {
     __m256d a0 = _mm256_loadu_pd(init + i0);
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -371,7 +406,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
     _mm256_storeu_pd(out + i0, a0);
   }
 #elif defined(LQP_SIMD_SSE2)
-  for (; i0 + 8 <= NXP; i0 += 8) {
+  for (; i0 + 8 <= len; i0 += 8) {
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     __m128d a2 = _mm_loadu_pd(init + i0 + 4), a3 = _mm_loadu_pd(init + i0 + 6);
     for (j = 0; j < cnt; ++j) {
@@ -387,7 +422,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
     _mm_storeu_pd(out + i0 + 4, a2);
     _mm_storeu_pd(out + i0 + 6, a3);
   }
-  for (; i0 < NXP; i0 += 4) { /* NXP is a multiple of 4 */
+  for (; i0 < len; i0 += 4) { /* NXP is a multiple of 4 */
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -399,7 +434,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
     _mm_storeu_pd(out + i0 + 2, a1);
   }
 #else
-  for (; i0 < NXP; i0 += 4) {
+  for (; i0 < len; i0 += 4) {
     double a0 = init[i0], a1 = init[i0 + 1], a2 = init[i0 + 2], a3 = init[i0 + 3];
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -420,10 +455,10 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
 #undef LQP_ROW_OF
 #define LQP_ROW_OF(j) (j)
 static void lqp_combine_rows(double* out, const double* init, const double* LQP_RESTRICT base,
-                             const double* LQP_RESTRICT coef, int cnt) {
+                             const double* LQP_RESTRICT coef, int cnt, int len) {
   int i0 = 0, j;
 #if defined(LQP_SIMD_AVX)
-  for (; i0 + 8 <= NXP; i0 += 8) {
+  for (; i0 + 8 <= len; i0 += 8) {
     __m256d a0 = _mm256_loadu_pd(init + i0), a1 = _mm256_loadu_pd(init + i0 + 4);
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -434,7 +469,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
     _mm256_storeu_pd(out + i0, a0);
     _mm256_storeu_pd(out + i0 + 4, a1);
   }
-  for (; i0 < NXP; i0 += 4) {
+  for (; i0 < len; i0 += 4) {
     __m256d a0 = _mm256_loadu_pd(init + i0);
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -443,7 +478,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
     _mm256_storeu_pd(out + i0, a0);
   }
 #elif defined(LQP_SIMD_SSE2)
-  for (; i0 + 8 <= NXP; i0 += 8) {
+  for (; i0 + 8 <= len; i0 += 8) {
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     __m128d a2 = _mm_loadu_pd(init + i0 + 4), a3 = _mm_loadu_pd(init + i0 + 6);
     for (j = 0; j < cnt; ++j) {
@@ -459,7 +494,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
     _mm_storeu_pd(out + i0 + 4, a2);
     _mm_storeu_pd(out + i0 + 6, a3);
   }
-  for (; i0 < NXP; i0 += 4) { /* NXP is a multiple of 4 */
+  for (; i0 < len; i0 += 4) { /* NXP is a multiple of 4 */
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -471,7 +506,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
     _mm_storeu_pd(out + i0 + 2, a1);
   }
 #else
-  for (; i0 < NXP; i0 += 4) {
+  for (; i0 < len; i0 += 4) {
     double a0 = init[i0], a1 = init[i0 + 1], a2 = init[i0 + 2], a3 = init[i0 + 3];
     for (j = 0; j < cnt; ++j) {
       const double* p = base + NXP * LQP_ROW_OF(j) + i0;
@@ -491,11 +526,12 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
 
 #undef LQP_ROW_OF
 static void lqp_combine(double* out, const double* init, const double* LQP_RESTRICT base,
-                        const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt) {
+                        const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt,
+                        int len) {
   if (idx)
-    lqp_combine_idx(out, init, base, idx, coef, cnt);
+    lqp_combine_idx(out, init, base, idx, coef, cnt, len);
   else
-    lqp_combine_rows(out, init, base, coef, cnt);
+    lqp_combine_rows(out, init, base, coef, cnt, len);
 }
 
 /* Matrix-vector kernels. Dense products are written as row updates (y += row * scalar) over
@@ -505,7 +541,7 @@ static void lqp_combine(double* out, const double* init, const double* LQP_RESTR
 /* y[0..NXP) += P x for a full symmetric padded P (row j of P = column j). */
 static inline void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP], const double* LQP_RESTRICT x,
                                   double* y) {
-  lqp_combine_rows(y, y, &P[0][0], x, NX);
+  lqp_combine_rows(y, y, &P[0][0], x, NX, NXP);
 }
 
 /* y[0..NX) += [B A]_k z over the stored entries (one scatter per entry). */
@@ -553,7 +589,7 @@ static void lqp_hess_mv_add(const LQP_FN(workspace) * w, int k, const double* LQ
       for (j = 0; j < NX; ++j) s += hu[j] * zx[j];
       y[i] += s;
     }
-    lqp_combine_rows(yx, yx, &w->Hux[k][0][0], z, NU);
+    lqp_combine_rows(yx, yx, &w->Hux[k][0][0], z, NU, NXP);
   }
   if (k > 0) lqp_sym_mv_add((const double(*)[NXP])w->Hxx[k], zx, yx);
   for (i = 0; i < NX; ++i) y[NU + i] += yx[i];
@@ -779,6 +815,9 @@ static int lqp_input_cholesky(double (*LQP_RESTRICT L)[NU], double* LQP_RESTRICT
 
 /* Stage k < N, with P_{k+1} ready: forms M_k into Luu/Lxu/P_k and factorises it. Stage 0
  * (x_0 fixed) needs only the input block. */
+/* Columns 0..r of a padded row, rounded up to the SIMD block of 4. */
+#define LQP_TRI_LEN(r) (((r) + 4) / 4 * 4)
+
 static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
   LQP_FN(workspace)* w = &qp->ws;
   const double(*LQP_RESTRICT P1)[NXP] = (const double(*)[NXP])w->P[k + 1];
@@ -793,7 +832,7 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
   for (i = 0; i < NXP; ++i) zero[i] = 0.0;
   for (c = 0; c < ncol; ++c) {
     const int b0 = LQP_COL_BEGIN(w, c);
-    lqp_combine(Ft[c], zero, &P1[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0);
+    lqp_combine(Ft[c], zero, &P1[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0, NXP);
   }
   for (i = 0; i < NX; ++i)
     for (c = 0; c < NU; ++c) w->Fu[i][c] = Ft[c][i];
@@ -817,26 +856,34 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
     double(*LQP_RESTRICT Pk)[NXP] = w->P[k];
     for (i = 0; i < NX; ++i)
       for (j = 0; j < NX; ++j) Fx[i][j] = Ft[NU + j][i];
-    /* M_ux = S + B' (P A) and M_xx = Q + A' (P A), row by row over the columns of [B A]. */
+    /* M_ux = S + B' (P A) and M_xx = Q + A' (P A), row by row over the columns of [B A]. M_xx
+     * and P_k are symmetric: their rows are formed only up to the diagonal (in blocks of 4) and
+     * mirrored once at the end, which saves about a quarter of the stage's flops. */
     for (c = 0; c < NZ; ++c) {
       const int b0 = LQP_COL_BEGIN(w, c);
       const double* h0 = c < NU ? w->Hux[k][c] : w->Hxx[k][c - NU];
       double* out = c < NU ? Lx[c] : Pk[c - NU];
-      lqp_combine(out, h0, &Fx[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0);
+      lqp_combine(out, h0, &Fx[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0,
+                  c < NU ? NXP : LQP_TRI_LEN(c - NU));
     }
     lqp_add_state_barrier(qp, k, Pk);
     /* L21' rows: Lx[c] = (M_ux[c] - sum_{j<c} L[c][j] Lx[j]) / L[c][c]. */
     for (c = 0; c < NU; ++c) {
       double coef[NU];
       for (j = 0; j < c; ++j) coef[j] = -L[c][j];
-      lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c);
+      lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c, NXP);
       for (i = 0; i < NXP; ++i) Lx[c][i] *= dinv[c];
     }
-    /* P_k = M_xx - L21 L21', full rows (the next stage reads P by rows). */
+    /* P_k = M_xx - L21 L21' on the lower triangle, then mirrored to full rows (the next stage
+     * and the solves read P by rows; the padding columns stay zero). */
     for (i = 0; i < NX; ++i) {
       double coef[NU];
       for (c = 0; c < NU; ++c) coef[c] = -Lx[c][i];
-      lqp_combine_rows(Pk[i], Pk[i], &Lx[0][0], coef, NU);
+      lqp_combine_rows(Pk[i], Pk[i], &Lx[0][0], coef, NU, LQP_TRI_LEN(i));
+    }
+    for (i = 0; i < NX; ++i) {
+      for (j = i + 1; j < NX; ++j) Pk[i][j] = Pk[j][i];
+      for (j = NX; j < NXP; ++j) Pk[i][j] = 0.0;
     }
   }
   return 0;
@@ -894,7 +941,7 @@ static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e
       for (i = 0; i < NX; ++i) acc[i] = mv[NU + i];
       for (i = NX; i < NXP; ++i) acc[i] = 0.0;
       for (j = 0; j < NU; ++j) coef[j] = -lt[j];
-      lqp_combine_rows(w->pv[k], acc, &w->Lxu[k][0][0], coef, NU);
+      lqp_combine_rows(w->pv[k], acc, &w->Lxu[k][0][0], coef, NU, NXP);
     }
   }
   /* du_k = -L11^{-T} (L21' dx_k + lt_k), dx_{k+1} = [B A] dz_k + e_k, pi_k = P dx_{k+1} + p. */
@@ -1138,8 +1185,18 @@ static void lqp_effective_tolerances(const LQP_FN(solver) * qp, double* tol_stat
   *tol_comp = qp->opts.tol_comp * scale;
 }
 
-/* Interior-point iterations from the current point; returns the status, *iter the count. */
-static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out) {
+/* Distance from convergence: the largest residual in units of its tolerance. */
+static double lqp_distance(const LQP_FN(options) * o, const lqp_residuals* r, double tol_stat,
+                           double tol_comp) {
+  return lqp_max(lqp_max(r->stat / tol_stat, r->eq / o->tol_eq),
+                 lqp_max(r->ineq / o->tol_ineq, r->comp / tol_comp));
+}
+
+/* Interior-point iterations from the current point; returns the status, *iter the count,
+ * *res the residuals and *dist0, *dist (optional) the distance from convergence at the first
+ * and the last iterate. */
+static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out,
+                       double* dist0, double* dist) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(options)* o = &qp->opts;
   int status = LQP_STATUS_MAX_ITER, iter = 0, k, i;
@@ -1153,6 +1210,8 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
       break;
     }
     lqp_effective_tolerances(qp, &tol_stat, &tol_comp);
+    if (dist) *dist = lqp_distance(o, &res, tol_stat, tol_comp);
+    if (dist0 && iter == 0) *dist0 = lqp_distance(o, &res, tol_stat, tol_comp);
     if (res.stat <= tol_stat && res.eq <= o->tol_eq && res.ineq <= o->tol_ineq &&
         res.comp <= tol_comp) {
       status = LQP_STATUS_SOLVED;
@@ -1238,21 +1297,28 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
   lqp_setup(qp);
   if (qp->opts.warm_start) {
     /* Mehrotra's method can cycle from a warm point when the active set changes; after half
-     * the iteration budget without convergence, restart cold with the rest of it. */
-    int warm_iter = 0;
+     * the iteration budget without convergence, restart cold with the rest of it -- unless the
+     * warm run has come 1e3 times closer to convergence: then it is not cycling but slow (an
+     * active-set change with multipliers of 1e5 takes many short steps), and a cold start of
+     * such a QP takes longer still, so the warm run goes on. */
+    int warm_iter = 0, more = 0;
+    double dist0 = 0.0, dist = 0.0;
     lqp_initial_point(qp, 1);
     lqp_shift_warm_point(qp);
-    status = lqp_iterate(qp, max_iter / 2 > 0 ? max_iter / 2 : 1, &warm_iter, &res);
+    status = lqp_iterate(qp, max_iter / 2 > 0 ? max_iter / 2 : 1, &warm_iter, &res, &dist0, &dist);
     if (status == LQP_STATUS_SOLVED) {
       iter = warm_iter;
+    } else if (status == LQP_STATUS_MAX_ITER && dist < 1e-3 * dist0) {
+      status = lqp_iterate(qp, max_iter - warm_iter, &more, &res, NULL, NULL);
+      iter = warm_iter + more;
     } else {
       lqp_initial_point(qp, 0);
-      status = lqp_iterate(qp, max_iter - warm_iter, &iter, &res);
-      iter += warm_iter;
+      status = lqp_iterate(qp, max_iter - warm_iter, &more, &res, NULL, NULL);
+      iter = warm_iter + more;
     }
   } else {
     lqp_initial_point(qp, 0);
-    status = lqp_iterate(qp, max_iter, &iter, &res);
+    status = lqp_iterate(qp, max_iter, &iter, &res, NULL, NULL);
   }
   st->iter = iter;
   st->status = status;
@@ -1289,7 +1355,9 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
 #undef OFF_G
 #undef OFF_S
 #undef LQP_RESTRICT
+#undef LQP_TRI_LEN
 #undef LQP_EXP_BITS
+#undef LQP_EXP_LSB
 #undef LQP_SIMD_AVX
 #undef LQP_SIMD_SSE2
 #undef LQP_SPARSE_BA
