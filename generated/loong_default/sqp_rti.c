@@ -481,6 +481,7 @@ static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
   }
   /* Zero multipliers are no warm start: the first QP after init/reset/failure starts cold. */
   qp->opts.warm_start = s->opts.qp_warm_start && s->have_multipliers;
+  qp->opts.tol_scaled = 0; /* scaled here, with the gradient scale of the whole problem */
   qst = LQP_FN(solve)(qp);
   s->stats.qp_status = qst;
   s->stats.qp_iter = qp->stats.iter;
