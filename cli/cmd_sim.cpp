@@ -1,0 +1,166 @@
+// `loong sim`: closed-loop flights in the reference simulator (CVODE plant, LiDAR, world truth):
+// one or more trials start -> goal, the paper's metrics as a summary, JSON and a report folder.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "airframe/airframe.hpp"
+#include "cli_io.hpp"
+#include "commands.hpp"
+#include "plot/atomic_file.hpp"
+#include "scenario/flight_report.hpp"
+#include "scenario/point_mass_bound.hpp"
+#include "scenario/scenario_runner.hpp"
+#include "scenario/tracking_controller.hpp"
+#include "sim/world_spec.hpp"
+
+namespace loong::cli {
+
+namespace {
+
+struct SimArgs {
+  std::string world, start, goal, airframe, json, report;
+  std::string controller = "tracking";
+  std::string lidar = "mid360";
+  int trials = 1;
+  std::uint64_t seed = 1;
+  double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
+  double cruise_speed = 5.0;  // tracking controller only
+  bool quiet = false;
+};
+
+// An output path whose folder does not exist is an error before the (possibly long) run, not
+// after it.
+void require_writable_parent(const std::string& path, const char* option) {
+  if (path.empty()) return;
+  const std::filesystem::path parent =
+      std::filesystem::absolute(std::filesystem::path(path)).parent_path();
+  if (!std::filesystem::is_directory(parent))
+    throw std::runtime_error(
+        fmt::format("{}: folder '{}' does not exist", option, parent.string()));
+}
+
+std::unique_ptr<scenario::Controller> make_controller(const SimArgs& args,
+                                                      const airframe::Airframe& af) {
+  if (args.controller == "tracking") {
+    scenario::TrackingConfig tc;
+    tc.cruise_speed = args.cruise_speed;
+    tc.body_rate_max = af.limits.body_rate_max;
+    return std::make_unique<scenario::TrackingController>(af.params, tc);
+  }
+  throw std::runtime_error("--controller must be 'tracking' or 'mpcc', got '" + args.controller +
+                           "'");
+}
+
+int run_sim(const SimArgs& args) {
+  const Eigen::Vector3d start = parse_point(args.start, "--start");
+  const Eigen::Vector3d goal = parse_point(args.goal, "--goal");
+  if (args.trials < 1) throw std::runtime_error("--trials must be >= 1");
+  if (!(args.time_limit > 0.0)) throw std::runtime_error("--time-limit must be > 0");
+  if (args.lidar != "mid360" && args.lidar != "uniform" && args.lidar != "off")
+    throw std::runtime_error("--lidar must be mid360, uniform or off, got '" + args.lidar + "'");
+  require_writable_parent(args.json, "--json");
+  require_writable_parent(args.report, "--report");
+
+  const sim::WorldSpec spec = sim::parse_world_spec(args.world);
+  const std::unique_ptr<sim::World> world = sim::make_world(spec);
+  const airframe::Airframe af = args.airframe.empty() ? airframe::Airframe::paper_default()
+                                                      : airframe::load_airframe(args.airframe);
+  if (af.params.name != "loong_default")
+    throw std::runtime_error("--airframe " + args.airframe +
+                             ": the plant of this build links only the default airframe's model");
+  std::unique_ptr<scenario::Controller> controller = make_controller(args, af);
+
+  scenario::RunnerConfig rc;
+  rc.plant.params = af.params;
+  rc.body_rate_max = af.limits.body_rate_max;
+  rc.time_limit = args.time_limit;
+  rc.goal_radius = args.goal_radius;
+  rc.goal_speed = args.goal_speed;
+  rc.robot_radius = args.robot_radius;
+  rc.lidar_enabled = args.lidar != "off";
+  if (args.lidar == "uniform") rc.lidar.pattern = sim::LidarPattern::uniform360;
+  const scenario::ScenarioRunner runner(*world, rc);
+
+  scenario::Mission nominal;
+  nominal.start = start;
+  nominal.goal = goal;
+  nominal.yaw = scenario::heading_to_goal(start, goal);
+  scenario::validate_mission(nominal, *world, args.robot_radius);
+
+  const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
+  const scenario::CampaignResult result = runner.run_campaign(
+      *controller, nominal, args.trials, args.seed, {}, [&](int i, const scenario::TrialResult& t) {
+        if (progress)
+          fmt::print(stderr, "trial {}/{}: {} after {:.2f} s\n", i + 1, args.trials,
+                     scenario::to_string(t.log.outcome), t.log.end_time);
+      });
+
+  scenario::ReportContext ctx;
+  ctx.world_spec = args.world;
+  ctx.world_description = world->describe();
+  ctx.airframe = af.params.name + " (" + af.source + ")";
+  ctx.controller = controller->name();
+  ctx.start = start;
+  ctx.goal = goal;
+  ctx.seed = args.seed;
+  ctx.robot_radius = args.robot_radius;
+  ctx.mass = af.params.mass;
+  double f_max = 0.0;
+  for (const auto& r : af.params.rotors) f_max += r.thrust_max;
+  ctx.collective_limit = f_max / af.params.mass;
+  ctx.body_rate_limit = af.limits.body_rate_max;
+  // Straight-line yardstick: level flight, horizontal body drag, the progress-speed cap.
+  if (ctx.collective_limit > af.params.gravity)
+    ctx.bound = scenario::min_time_rest_to_rest(
+        (goal - start).norm(),
+        {.accel_max = scenario::level_flight_accel_max(ctx.collective_limit, af.params.gravity),
+         .drag = af.params.drag.x(),
+         .speed_max = af.limits.progress_speed_max});
+
+  if (!args.json.empty())
+    plot::write_file_atomically(args.json, scenario::campaign_json(result, ctx).dump(2) + "\n");
+  if (!args.report.empty()) scenario::write_report_folder(args.report, result, ctx, *world);
+  if (!args.quiet) fmt::print("{}", scenario::summary_markdown(result, ctx));
+  return 0;
+}
+
+}  // namespace
+
+void register_sim(CLI::App& app, CommandList& commands) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* sub = app.add_subcommand("sim", "closed-loop flights in the reference simulator");
+  sub->add_option("--world", args->world,
+                  "empty | map:PATH.pcd | forest:seed=S[,density=D,radius=A-B,height=A-B,"
+                  "size=XxY] | time-critical:seed=S")
+      ->required();
+  sub->add_option("--start", args->start, "start position X,Y,Z [m]")->required();
+  sub->add_option("--goal", args->goal, "goal position X,Y,Z [m]")->required();
+  sub->add_option("--trials", args->trials, "trials; > 1 perturbs the start (2 m, 10 deg)")
+      ->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed of the start perturbation")->capture_default_str();
+  sub->add_option("--airframe", args->airframe, "airframe file (default: the built-in default)");
+  sub->add_option("--controller", args->controller, "tracking (geometric test double) | mpcc")
+      ->capture_default_str();
+  sub->add_option("--lidar", args->lidar, "mid360 | uniform | off")->capture_default_str();
+  sub->add_option("--time-limit", args->time_limit, "s per trial")->capture_default_str();
+  sub->add_option("--goal-radius", args->goal_radius, "m")->capture_default_str();
+  sub->add_option("--goal-speed", args->goal_speed, "arrival speed bound, m/s")
+      ->capture_default_str();
+  sub->add_option("--robot-radius", args->robot_radius, "m, collision truth")
+      ->capture_default_str();
+  sub->add_option("--cruise-speed", args->cruise_speed, "m/s, tracking controller")
+      ->capture_default_str();
+  sub->add_option("--json", args->json, "write metrics and per-trial records as JSON");
+  sub->add_option("--report", args->report, "folder for SVG pictures and a Markdown summary");
+  sub->add_flag("--quiet", args->quiet, "no summary, no progress");
+  commands.emplace_back(sub, [args] { return run_sim(*args); });
+}
+
+}  // namespace loong::cli

@@ -1,0 +1,56 @@
+// The seam between the scenario runner and whatever flies the vehicle. The runner owns the
+// plant, the LiDAR and the collision truth; a Controller sees only what a flight computer would:
+// time, the estimated state, and the sensed points (all of them, and the frame that arrived on
+// this tick). It answers with a command for the plant (body rates + collective thrust for the
+// rate-loop FCU, or rotor thrusts) and optionally the corridor its plan is confined to, which
+// the runner checks against the true position (the corridor-violation metric).
+//
+// The runner measures the thread CPU time of step(): that is the "computation time per control
+// cycle" of the paper, so a controller should do all its per-cycle work inside step().
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "corridor/polytope.hpp"
+#include "plant/plant.hpp"
+#include "scenario/mission.hpp"
+#include "scenario/sensed_cloud.hpp"
+#include "sim/lidar.hpp"
+
+namespace loong::scenario {
+
+struct ControllerInput {
+  double time = 0.0;                       // s since the trial started
+  const Eigen::VectorXd* state = nullptr;  // estimated state (plant layout, plant noise)
+  const SensedCloud* sensed = nullptr;     // every return so far, de-duplicated
+  const sim::LidarFrame* frame = nullptr;  // the frame taken on this tick, nullptr if none
+};
+
+enum class ControllerStatus {
+  kOk,
+  kFallback,  // the planner failed this cycle; the command is a safe fallback (shifted plan, hover)
+  kFailed,    // nothing sensible can be commanded: the runner ends the trial (solver failure)
+};
+
+const char* to_string(ControllerStatus s);
+
+struct ControllerOutput {
+  ControllerStatus status = ControllerStatus::kOk;
+  std::string message;          // why, for kFallback / kFailed
+  plant::PlantCommand command;  // must be finite and sized for the plant's input mode
+  corridor::Polytope corridor;  // the plan's corridor (stages 1..G); empty = none
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual plant::InputMode input_mode() const = 0;
+  virtual std::string name() const = 0;
+  // Called once before each trial, with the trial's mission and initial true state.
+  virtual void reset(const Mission& mission, const Eigen::VectorXd& initial_state) = 0;
+  // One control cycle. `out` is reused between calls (its buffers keep their capacity).
+  virtual void step(const ControllerInput& in, ControllerOutput& out) = 0;
+};
+
+}  // namespace loong::scenario
