@@ -10,10 +10,13 @@ add_library(loong_scenario
   tracking_controller.cpp
   point_mass_bound.cpp
   flight_report.cpp
+  polyline_reference.cpp
+  mpcc_controller.cpp
+  terminal_braking.cpp
 )
 target_include_directories(loong_scenario PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_scenario
-  PUBLIC loong_plant loong_sim loong_corridor loong_frontend loong_plot Eigen3::Eigen
+  PUBLIC loong_plant loong_sim loong_corridor loong_frontend loong_plot loong_solver Eigen3::Eigen
          nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 loong_warnings(loong_scenario)

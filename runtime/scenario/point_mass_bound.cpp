@@ -42,6 +42,12 @@ double level_flight_accel_max(double collective_max, double gravity) {
   return std::sqrt(collective_max * collective_max - gravity * gravity);
 }
 
+double level_flight_drag(double drag_xy, double drag_z, double collective_max, double gravity) {
+  level_flight_accel_max(collective_max, gravity);  // same checks
+  const double c = gravity / collective_max;
+  return drag_xy * c * c + drag_z * (1.0 - c * c);
+}
+
 PointMassBound min_time_rest_to_rest(double distance, const PointMassLimits& lim) {
   require(std::isfinite(distance) && distance > 0.0, "distance", "must be finite and > 0");
   require(std::isfinite(lim.accel_max) && lim.accel_max > 0.0, "accel_max",

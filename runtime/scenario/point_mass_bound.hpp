@@ -38,4 +38,10 @@ PointMassBound min_time_rest_to_rest(double distance, const PointMassLimits& lim
 // Horizontal acceleration bound of level flight: sqrt(c_max^2 - g^2). Throws if c_max <= g.
 double level_flight_accel_max(double collective_max, double gravity);
 
+// Drag along the flight direction of a body in full-thrust level flight: its thrust axis is
+// tilted by phi from vertical with cos(phi) = g / c_max, so a horizontal velocity has the
+// components v cos(phi) on a horizontal body axis and v sin(phi) on the thrust axis, and the
+// linear body drag R D R^T v has the component (d_xy cos^2 phi + d_z sin^2 phi) v along v.
+double level_flight_drag(double drag_xy, double drag_z, double collective_max, double gravity);
+
 }  // namespace loong::scenario

@@ -114,5 +114,11 @@ TEST(PointMassBound, RejectsBadInputNamingTheField) {
   EXPECT_THROW(level_flight_accel_max(9.0, 9.81), std::invalid_argument);
 }
 
+TEST(PointMassBound, LevelFlightDragMixesBodyDragsByTheTilt) {
+  // c = 2 g: tilt 60 deg, cos^2 = 1/4: 0.25 * 0.3 + 0.75 * 0.5.
+  EXPECT_NEAR(level_flight_drag(0.3, 0.5, 2.0 * 9.81, 9.81), 0.45, 1e-12);
+  EXPECT_NEAR(level_flight_drag(0.3, 0.3, 33.0, 9.81), 0.3, 1e-12);
+}
+
 }  // namespace
 }  // namespace loong::scenario

@@ -1,0 +1,196 @@
+#include "scenario/mpcc_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace loong::scenario {
+
+namespace {
+
+bool usable(solver::SolverStatus s) {
+  return s == solver::SolverStatus::kSolved || s == solver::SolverStatus::kMaxIter ||
+         s == solver::SolverStatus::kSoftened;
+}
+
+}  // namespace
+
+MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& reference,
+                               MpccControllerConfig config)
+    : solver_(solver), reference_(reference), config_(std::move(config)), I_(solver.iface()) {
+  if (!(config_.control_period > 0.0))
+    throw std::invalid_argument("mpcc controller: control_period must be > 0");
+  const double ratio = I_.dt / config_.control_period;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
+    throw std::invalid_argument("mpcc controller: the control period must divide the solver dt");
+  ticks_per_stage_ = static_cast<int>(std::round(ratio));
+  mass_ = I_.mass;
+  x0_.resize(I_.nx);
+  plan_.resize(I_.nx, I_.n + 1);
+  params_.resize(static_cast<std::size_t>(I_.np));
+  D_.resize(I_.ng, I_.ng_cols);
+  d_.resize(I_.ng);
+}
+
+void MpccController::set_stage_data(const Eigen::VectorXd& est, double time) {
+  Eigen::Vector3d p, t;
+  // Terminal braking: distance left from the true position's projection, speed along the path.
+  double theta_p = 0.0, v0 = 0.0, a_brake = 0.0, hold = 0.0;
+  const BrakingModel& bm = config_.braking;
+  if (bm.accel_max > 0.0) {
+    theta_p = reference_.project(est.segment<3>(0));
+    const double left = reference_.remaining(theta_p);
+    reference_.sample(theta_p, p, t);
+    v0 = std::max(0.0, t.squaredNorm() > 0.0 ? est.segment<3>(7).dot(t) : est.segment<3>(7).norm());
+    if (!braking_ && std::isfinite(left) &&
+        left <= v0 * bm.turn_time + stopping_distance(v0, bm.eta * bm.accel_max, bm.drag)) {
+      braking_ = true;
+      brake_start_ = time;
+    }
+    if (braking_) {
+      hold = std::max(0.0, bm.turn_time - (time - brake_start_));
+      a_brake = braking_decel(v0, left - v0 * hold, bm.drag, bm.cap * bm.accel_max);
+    }
+  }
+  for (int k = 0; k <= I_.n; ++k) {
+    double th = solver_.x(k)[I_.idx_theta];
+    if (braking_) {
+      const double tk = k * I_.dt;
+      th = theta_p + v0 * std::min(tk, hold) + braking_distance_at(tk - hold, v0, a_brake, bm.drag);
+      reference_.sample(th, p, t);
+      t.setZero();  // a fixed point per stage: track the braking profile in time
+    } else {
+      reference_.sample(th, p, t);
+    }
+    params_[I_.par_theta_hat] = th;
+    for (int i = 0; i < 3; ++i) {
+      params_[I_.par_path_point + i] = p[i];
+      params_[I_.par_tangent + i] = t[i];
+    }
+    solver_.set_params(k, params_);
+  }
+  const corridor::Polytope& poly = reference_.corridor();
+  const int rows = std::min(poly.size(), I_.ng);
+  for (int r = 0; r < rows; ++r) {
+    D_.row(r) = poly.faces[r].a.transpose();
+    d_[r] = poly.faces[r].b;
+  }
+  for (int k = I_.g_first; k <= I_.g_last; ++k)
+    solver_.set_corridor(k, D_.topRows(rows), d_.head(rows));
+}
+
+void MpccController::store_plan(double time) {
+  for (int k = 0; k <= I_.n; ++k) {
+    const auto xk = solver_.x(k);
+    for (int i = 0; i < I_.nx; ++i) plan_(i, k) = xk[i];
+  }
+  plan_time_ = time;
+  have_plan_ = true;
+}
+
+Eigen::VectorXd MpccController::plan_state(double t) const {
+  const double s = std::max(0.0, (t - plan_time_) / I_.dt);
+  const int k = std::min(static_cast<int>(std::floor(s)), I_.n - 1);
+  const double a = std::min(1.0, s - k);
+  Eigen::VectorXd x = (1.0 - a) * plan_.col(k) + a * plan_.col(k + 1);
+  // Renormalise the interpolated quaternion (only used for consistency; commands use w, f).
+  x.segment<4>(I_.idx_q).normalize();
+  return x;
+}
+
+void MpccController::command_from_plan(double t, ControllerOutput& out) const {
+  const Eigen::VectorXd x = plan_state(t);
+  const auto f = x.segment(I_.idx_f, I_.n_rotors);
+  if (config_.command == plant::InputMode::kRotorThrust) {
+    out.command.rotor_thrusts = f;
+  } else {
+    out.command.body_rate =
+        x.segment<3>(I_.idx_w).cwiseMax(-config_.body_rate_max).cwiseMin(config_.body_rate_max);
+    out.command.collective = f.sum() / mass_;
+  }
+}
+
+void MpccController::reset(const Mission& mission, const Eigen::VectorXd& x_init) {
+  if (x_init.size() != I_.nx)
+    throw std::invalid_argument("mpcc controller: initial state has the wrong size");
+  goal_ = mission.goal;
+  reference_.reset(mission, x_init);
+  Eigen::VectorXd x = x_init;
+  x[I_.idx_theta] = 0.0;
+  x[I_.idx_vtheta] = 0.0;
+  solver_.init();
+  solver_.reset(std::span<const double>(x.data(), std::size_t(x.size())));
+  // Warm-up: iterate the SQP to convergence from hover, so the first cycle starts from a plan.
+  SensedCloud none;
+  ControllerInput in;
+  in.state = &x;
+  in.sensed = &none;
+  reference_.update(in, 0.0, x.segment<3>(0));
+  braking_ = false;
+  set_stage_data(x, 0.0);
+  solver_.set_x0(std::span<const double>(x.data(), std::size_t(x.size())));
+  solver_.solve(config_.warmup_iterations);
+  cycle_ = 0;
+  have_plan_ = false;
+  x0_ = x;
+  store_plan(0.0);
+}
+
+void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
+  const Eigen::VectorXd& est = *in.state;
+  if (cycle_ > 0 && cycle_ % ticks_per_stage_ == 0) solver_.shift();
+  ++cycle_;
+  // x0: the physical part from the estimate, thrusts and progress from the plan at this time.
+  x0_ = have_plan_ ? plan_state(in.time) : est;
+  x0_.segment(0, I_.idx_f) = est.segment(0, I_.idx_f);
+  if (!have_plan_) {
+    x0_[I_.idx_theta] = 0.0;
+    x0_[I_.idx_vtheta] = 0.0;
+  }
+  const Eigen::Vector3d p_G(solver_.x(I_.g_last)[I_.idx_p], solver_.x(I_.g_last)[I_.idx_p + 1],
+                            solver_.x(I_.g_last)[I_.idx_p + 2]);
+  const bool ref_ok = reference_.update(in, x0_[I_.idx_theta], p_G);
+  out.corridor = reference_.corridor();
+  solver::SolverStatus st = solver::SolverStatus::kInvalidArgument;
+  if (ref_ok) {
+    set_stage_data(est, in.time);
+    solver_.preparation();
+    solver_.set_x0(std::span<const double>(x0_.data(), std::size_t(x0_.size())));
+    st = solver_.feedback();
+  }
+  last_status_ = st;
+  if (usable(st)) {
+    store_plan(in.time);
+    out.status = ControllerStatus::kOk;
+  } else {
+    out.status = ControllerStatus::kFallback;
+    out.message = ref_ok ? std::string("solver: ") + solver::to_string(st)
+                         : std::string("no usable reference");
+  }
+  if (have_plan_ && in.time - plan_time_ < I_.n * I_.dt) {
+    command_from_plan(in.time + config_.control_period, out);
+  } else {
+    // Hover: level rates, weight-carrying collective (the last resort of the fallback).
+    out.command.body_rate.setZero();
+    out.command.collective = I_.gravity;
+    out.command.rotor_thrusts =
+        Eigen::VectorXd::Constant(I_.n_rotors, mass_ * I_.gravity / I_.n_rotors);
+  }
+}
+
+}  // namespace loong::scenario
+
+namespace loong::scenario {
+
+plant::GeneratedModelFunctions plant_model_of(const loong_solver_interface& I) {
+  plant::GeneratedModelFunctions m;
+  m.f = I.model_f;
+  m.jac_x = I.model_jac_x;
+  m.jac_x_sparsity = I.model_jac_x_sparsity;
+  m.nx = I.nx;
+  m.nu = I.nu;
+  m.work_size = I.model_work_size;
+  return m;
+}
+
+}  // namespace loong::scenario

@@ -1,0 +1,90 @@
+// The generated MPCC (SQP-RTI, any airframe, through solver::MpccSolver) as a scenario
+// Controller. Per control cycle (100 Hz; the solver's stages are dt = 30 ms apart):
+//   1. shift the previous plan one stage when a stage's worth of control periods has passed
+//      (otherwise the previous plan, 10 or 20 ms old, is the warm start as it is);
+//   2. x0 = the estimate's p, q, v, w with the plan's own rotor thrusts, theta and v_theta
+//      (a rate-loop FCU does not report rotor thrusts, and the progress states exist only in
+//      the MPCC): the previous plan evaluated one control period on;
+//   3. the reference source updates (path, corridor); stage k's parameters are the path point
+//      and unit tangent at theta_hat_k = x_k[theta] of the warm start;
+//      Near the goal the references switch to a braking profile (terminal_braking.hpp).
+//   4. corridor rows on stages G_FIRST..G_LAST; preparation, set_x0, feedback;
+//   5. command: body rates and collective thrust (or the rotor thrusts) of the plan interpolated
+//      one control period ahead. A NaN-input or failed QP (or an unusable reference) gives
+//      kFallback: the last good plan continued in time, then hover once it runs out.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "scenario/controller.hpp"
+#include "scenario/reference_source.hpp"
+#include "scenario/terminal_braking.hpp"
+#include "solver/mpcc_solver.hpp"
+
+namespace loong::scenario {
+
+struct MpccControllerConfig {
+  // Rotor thrusts are the MPCC's own actuation (its model has f as states): flown directly they
+  // match the plan. kBodyRate sends the plan's w and sum(f)/m to the plant's rate-loop FCU, whose
+  // 50 ms rate response the MPCC does not model: on the 100 m mission it tumbled (measured).
+  plant::InputMode command = plant::InputMode::kRotorThrust;
+  double control_period = 0.01;                    // s, the runner's tick
+  Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, clamp of the rate command
+  int warmup_iterations = 20;  // full SQP iterations at reset (from hover at the start)
+  BrakingModel braking;        // accel_max 0: no terminal braking (the path end is open)
+};
+
+class MpccController final : public Controller {
+ public:
+  // Keeps references to the solver and the reference source. Throws std::invalid_argument for a
+  // control period that does not divide the solver's dt or is not positive.
+  MpccController(solver::MpccSolver& solver, ReferenceSource& reference,
+                 MpccControllerConfig config);
+
+  plant::InputMode input_mode() const override { return config_.command; }
+  std::string name() const override { return "mpcc/" + reference_.name(); }
+  void reset(const Mission& mission, const Eigen::VectorXd& initial_state) override;
+  void step(const ControllerInput& in, ControllerOutput& out) override;
+
+  bool braking() const { return braking_; }
+  // Statistics of the last cycle.
+  solver::SolverStatus last_status() const { return last_status_; }
+  int last_qp_iterations() const { return solver_.stats().qp_iter; }
+
+ private:
+  void set_stage_data(const Eigen::VectorXd& estimate, double time);
+  void store_plan(double time);
+  // The stored plan's state at time t (linear between stages, held after the horizon).
+  Eigen::VectorXd plan_state(double t) const;
+  void command_from_plan(double t, ControllerOutput& out) const;
+
+  solver::MpccSolver& solver_;
+  ReferenceSource& reference_;
+  MpccControllerConfig config_;
+  const loong_solver_interface& I_;
+  int ticks_per_stage_ = 3;
+  long cycle_ = 0;
+  double mass_ = 1.0;
+  Eigen::VectorXd x0_;
+  Eigen::MatrixXd plan_;  // nx x (N+1), last good plan
+  double plan_time_ = 0.0;
+  bool have_plan_ = false;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  std::vector<double> params_;
+  Eigen::MatrixXd D_;
+  Eigen::VectorXd d_;
+  solver::SolverStatus last_status_ = solver::SolverStatus::kSolved;
+  bool braking_ = false;
+  double brake_start_ = 0.0;
+};
+
+}  // namespace loong::scenario
+
+namespace loong::scenario {
+
+// The plant model of the solver's airframe (the continuous model the generator emitted with
+// it), so that the CVODE plant and the MPCC describe the same vehicle for any airframe.
+plant::GeneratedModelFunctions plant_model_of(const loong_solver_interface& iface);
+
+}  // namespace loong::scenario

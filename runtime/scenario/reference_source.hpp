@@ -1,0 +1,39 @@
+// Where the MPCC controller gets its path and corridor each cycle. The controller works in its
+// own progress coordinate theta (the MPCC state, growing from 0 at the trial start); a source
+// maps theta to a path point and unit tangent, and gives the corridor rows for stages 1..G.
+// Sources that re-plan (the front end) re-anchor their new path at the theta of the current
+// position, so the MPCC's progress states never jump.
+//
+// Past the end of the path the tangent is zero: the stage's reference is the fixed end point,
+// the lag term vanishes and the contour term pulls the plan to the goal, so the MPCC brakes
+// instead of chasing progress beyond the goal.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "corridor/polytope.hpp"
+#include "scenario/controller.hpp"
+
+namespace loong::scenario {
+
+class ReferenceSource {
+ public:
+  virtual ~ReferenceSource() = default;
+  virtual std::string name() const = 0;
+  virtual void reset(const Mission& mission, const Eigen::VectorXd& initial_state) = 0;
+  // Once per cycle, before sampling. theta_0: progress of the current state; p_G: the planned
+  // position at the last corridor stage G (trajectory reuse, corridor seed end). Returns false
+  // when this cycle has no usable reference (the controller then falls back).
+  virtual bool update(const ControllerInput& in, double theta_0, const Eigen::Vector3d& p_G) = 0;
+  virtual void sample(double theta, Eigen::Vector3d& point, Eigen::Vector3d& tangent) const = 0;
+  // Corridor for stages 1..G (empty: none this cycle).
+  virtual const corridor::Polytope& corridor() const = 0;
+  // Progress of the path point nearest to p (the controller's terminal braking measures the
+  // distance left from the true position, not from the MPCC's progress state).
+  virtual double project(const Eigen::Vector3d& p) const = 0;
+  // Path length from progress theta to the goal; +infinity while the path does not yet end there.
+  virtual double remaining(double theta) const = 0;
+};
+
+}  // namespace loong::scenario
