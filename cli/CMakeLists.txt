@@ -6,8 +6,10 @@ add_executable(loong main.cpp commands.cpp cli_io.cpp
   cmd_plan.cpp
   cmd_sim.cpp
 )
-target_link_libraries(loong PRIVATE loong_generator loong_solver_codegen loong_corridor loong_frontend loong_sim loong_scenario loong_airframe CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(loong PRIVATE loong_generator loong_solver_codegen loong_corridor loong_frontend loong_sim loong_scenario loong_airframe loong_solver CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)
+target_compile_definitions(loong PRIVATE
+  LOONG_DEFAULT_AIRFRAME="${PROJECT_SOURCE_DIR}/airframes/default.yaml")
 
 # Rewrites the checked-in generated code of the default airframe (the tests diff against it).
 add_custom_target(regenerate

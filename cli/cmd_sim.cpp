@@ -9,24 +9,30 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "airframe/airframe.hpp"
 #include "cli_io.hpp"
 #include "commands.hpp"
 #include "plot/atomic_file.hpp"
 #include "scenario/flight_report.hpp"
+#include "scenario/frontend_reference.hpp"
+#include "scenario/mpcc_controller.hpp"
 #include "scenario/point_mass_bound.hpp"
+#include "scenario/polyline_reference.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "scenario/tracking_controller.hpp"
 #include "sim/world_spec.hpp"
+#include "solver/mpcc_solver.hpp"
 
 namespace loong::cli {
 
 namespace {
 
 struct SimArgs {
-  std::string world, start, goal, airframe, json, report;
-  std::string controller = "tracking";
+  std::string world, start, goal, airframe, json, report, waypoints;
+  std::string controller = "mpcc";
+  std::string reference = "straight";
   std::string lidar = "mid360";
   int trials = 1;
   std::uint64_t seed = 1;
@@ -46,16 +52,73 @@ void require_writable_parent(const std::string& path, const char* option) {
         fmt::format("{}: folder '{}' does not exist", option, parent.string()));
 }
 
-std::unique_ptr<scenario::Controller> make_controller(const SimArgs& args,
-                                                      const airframe::Airframe& af) {
+// Everything a controller needs that must outlive the campaign (solver, reference source).
+struct ControllerSetup {
+  std::unique_ptr<solver::MpccSolver> solver;
+  std::unique_ptr<scenario::ReferenceSource> reference;
+  std::unique_ptr<scenario::Controller> controller;
+};
+
+// "X,Y,Z;X,Y,Z;..." -> points (empty text: none).
+std::vector<Eigen::Vector3d> parse_waypoints(const std::string& text) {
+  std::vector<Eigen::Vector3d> out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find(';', pos), text.size());
+    out.push_back(parse_point(text.substr(pos, end - pos), "--waypoints"));
+    pos = end + 1;
+  }
+  return out;
+}
+
+ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af,
+                                const std::string& airframe_path) {
+  ControllerSetup c;
   if (args.controller == "tracking") {
+    if (af.params.name != "loong_default")
+      throw std::runtime_error(
+          "--controller tracking flies the linked default model only; use "
+          "--controller mpcc for airframe '" +
+          af.params.name + "'");
     scenario::TrackingConfig tc;
     tc.cruise_speed = args.cruise_speed;
     tc.body_rate_max = af.limits.body_rate_max;
-    return std::make_unique<scenario::TrackingController>(af.params, tc);
+    c.controller = std::make_unique<scenario::TrackingController>(af.params, tc);
+    return c;
   }
-  throw std::runtime_error("--controller must be 'tracking' or 'mpcc', got '" + args.controller +
-                           "'");
+  if (args.controller != "mpcc")
+    throw std::runtime_error("--controller must be 'mpcc' or 'tracking', got '" + args.controller +
+                             "'");
+  c.solver = std::make_unique<solver::MpccSolver>(solver::MpccSolver::from_airframe(airframe_path));
+  scenario::PolylineReferenceConfig prc;
+  prc.corridor.robot_radius = args.robot_radius;
+  prc.corridor.max_faces = c.solver->iface().ng;
+  if (args.reference == "frontend") {
+    scenario::FrontEndReferenceConfig fc;
+    fc.front_end.horizon_N = c.solver->horizon();
+    fc.front_end.stage_dt = c.solver->dt();
+    fc.front_end.corridor_G = c.solver->iface().g_last;
+    fc.front_end.corridor.max_faces = c.solver->iface().ng;
+    fc.front_end.corridor.robot_radius = args.robot_radius;
+    fc.map.inflation_radius = args.robot_radius + fc.map.resolution * std::sqrt(3.0);
+    c.reference = std::make_unique<scenario::FrontEndReference>(fc);
+  } else if (args.reference == "straight") {
+    c.reference =
+        std::make_unique<scenario::PolylineReference>(parse_waypoints(args.waypoints), prc);
+  } else {
+    throw std::runtime_error("--reference must be 'straight' or 'frontend', got '" +
+                             args.reference + "'");
+  }
+  scenario::MpccControllerConfig mc;
+  mc.body_rate_max = af.limits.body_rate_max;
+  double f_max = 0.0;
+  for (const auto& r : af.params.rotors) f_max += r.thrust_max;
+  if (f_max / af.params.mass > af.params.gravity)
+    mc.braking.accel_max =
+        scenario::level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
+  mc.braking.drag = af.params.drag.x();
+  c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
+  return c;
 }
 
 int run_sim(const SimArgs& args) {
@@ -70,15 +133,22 @@ int run_sim(const SimArgs& args) {
 
   const sim::WorldSpec spec = sim::parse_world_spec(args.world);
   const std::unique_ptr<sim::World> world = sim::make_world(spec);
-  const airframe::Airframe af = args.airframe.empty() ? airframe::Airframe::paper_default()
-                                                      : airframe::load_airframe(args.airframe);
-  if (af.params.name != "loong_default")
-    throw std::runtime_error("--airframe " + args.airframe +
-                             ": the plant of this build links only the default airframe's model");
-  std::unique_ptr<scenario::Controller> controller = make_controller(args, af);
+  scenario::Mission nominal;
+  nominal.start = start;
+  nominal.goal = goal;
+  nominal.yaw = scenario::heading_to_goal(start, goal);
+  // Before the (possibly slow) solver build: a bad start fails at once.
+  scenario::validate_mission(nominal, *world, args.robot_radius);
+  const std::string airframe_path =
+      args.airframe.empty() ? std::string(LOONG_DEFAULT_AIRFRAME) : args.airframe;
+  const airframe::Airframe af = airframe::load_airframe(airframe_path);
+  ControllerSetup setup = make_controller(args, af, airframe_path);
+  scenario::Controller& controller = *setup.controller;
 
   scenario::RunnerConfig rc;
   rc.plant.params = af.params;
+  // The plant integrates the model generated with the solver: the same airframe either way.
+  if (setup.solver) rc.model = scenario::plant_model_of(setup.solver->iface());
   rc.body_rate_max = af.limits.body_rate_max;
   rc.time_limit = args.time_limit;
   rc.goal_radius = args.goal_radius;
@@ -88,15 +158,9 @@ int run_sim(const SimArgs& args) {
   if (args.lidar == "uniform") rc.lidar.pattern = sim::LidarPattern::uniform360;
   const scenario::ScenarioRunner runner(*world, rc);
 
-  scenario::Mission nominal;
-  nominal.start = start;
-  nominal.goal = goal;
-  nominal.yaw = scenario::heading_to_goal(start, goal);
-  scenario::validate_mission(nominal, *world, args.robot_radius);
-
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
   const scenario::CampaignResult result = runner.run_campaign(
-      *controller, nominal, args.trials, args.seed, {}, [&](int i, const scenario::TrialResult& t) {
+      controller, nominal, args.trials, args.seed, {}, [&](int i, const scenario::TrialResult& t) {
         if (progress)
           fmt::print(stderr, "trial {}/{}: {} after {:.2f} s\n", i + 1, args.trials,
                      scenario::to_string(t.log.outcome), t.log.end_time);
@@ -106,7 +170,7 @@ int run_sim(const SimArgs& args) {
   ctx.world_spec = args.world;
   ctx.world_description = world->describe();
   ctx.airframe = af.params.name + " (" + af.source + ")";
-  ctx.controller = controller->name();
+  ctx.controller = controller.name();
   ctx.start = start;
   ctx.goal = goal;
   ctx.seed = args.seed;
@@ -145,9 +209,16 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--trials", args->trials, "trials; > 1 perturbs the start (2 m, 10 deg)")
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "seed of the start perturbation")->capture_default_str();
-  sub->add_option("--airframe", args->airframe, "airframe file (default: the built-in default)");
-  sub->add_option("--controller", args->controller, "tracking (geometric test double) | mpcc")
+  sub->add_option("--airframe", args->airframe, "airframe file (default: airframes/default.yaml)");
+  sub->add_option("--controller", args->controller,
+                  "mpcc (generated solver on the straight segment or --waypoints) | tracking "
+                  "(geometric test double, default airframe only)")
       ->capture_default_str();
+  sub->add_option("--reference", args->reference,
+                  "straight (segment start -> goal, or --waypoints) | frontend (the planning "
+                  "front end on the sensed map)")
+      ->capture_default_str();
+  sub->add_option("--waypoints", args->waypoints, "reference waypoints X,Y,Z;X,Y,Z;... (mpcc)");
   sub->add_option("--lidar", args->lidar, "mid360 | uniform | off")->capture_default_str();
   sub->add_option("--time-limit", args->time_limit, "s per trial")->capture_default_str();
   sub->add_option("--goal-radius", args->goal_radius, "m")->capture_default_str();

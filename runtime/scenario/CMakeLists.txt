@@ -13,6 +13,7 @@ add_library(loong_scenario
   polyline_reference.cpp
   mpcc_controller.cpp
   terminal_braking.cpp
+  frontend_reference.cpp
 )
 target_include_directories(loong_scenario PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_scenario

@@ -8,3 +8,8 @@ loong_add_test(scenario_runner_test SOURCES scenario_runner_test.cpp sensed_clou
 # Closed loop with the generated MPCC (compiled at run time from the default airframe).
 loong_add_test(scenario_mpcc_test SOURCES mpcc_mission_test.cpp LIBS loong_scenario
   LABELS "scenario;long")
+# `loong sim` end to end (runs the executable).
+loong_add_test(scenario_sim_cli_test SOURCES sim_cli_test.cpp LIBS loong_sim
+  nlohmann_json::nlohmann_json LABELS scenario)
+target_compile_definitions(scenario_sim_cli_test PRIVATE LOONG_EXE="$<TARGET_FILE:loong>")
+add_dependencies(scenario_sim_cli_test loong)
