@@ -12,6 +12,7 @@ void register_all(CLI::App& app, CommandList& commands) {
   register_plan(app, commands);
   register_train_timealloc(app, commands);
   register_bench(app, commands);
+  register_sim(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {
