@@ -37,6 +37,7 @@ add_library(loong_ocp
   ocp/ocp_problem.cpp
   ocp/stage_functions.cpp
   ocp/quadrotor_mpcc.cpp
+  ocp/nlp_functions.cpp
 )
 target_link_libraries(loong_ocp PUBLIC loong_codegen loong_airframe PRIVATE fmt::fmt)
 loong_warnings(loong_ocp)

@@ -1,0 +1,304 @@
+#include "validation/mpcc_nlp.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
+namespace loong::validation {
+namespace {
+
+using Eigen::VectorXd;
+
+// Index bookkeeping of the NLP variables and constraints.
+struct Layout {
+  int nx, nu, np, n, nz;
+  int first_g = 1, cols = 0;
+  std::vector<int> rows;         // enabled corridor rows per corridor stage
+  std::vector<int> slack_start;  // first slack variable of each corridor stage
+  int n_slack = 0;
+
+  Layout(const ocp::OcpProblem& pb, const MpccCase& c)
+      : nx(pb.nx()), nu(pb.nu()), np(pb.np()), n(pb.horizon), nz(pb.nx() + pb.nu()) {
+    const ocp::SoftRows& sr = pb.soft_rows;
+    if (c.x0.size() != nx) throw std::invalid_argument("case " + c.name + ": x0 has wrong size");
+    if (c.params.rows() != np || c.params.cols() != n + 1) {
+      throw std::invalid_argument("case " + c.name + ": params must be np x (N + 1)");
+    }
+    if (c.D.size() != c.d.size()) throw std::invalid_argument("case " + c.name + ": D/d sizes");
+    const int n_stages = sr.rows > 0 ? sr.last_stage - sr.first_stage + 1 : 0;
+    if (static_cast<int>(c.D.size()) > n_stages) {
+      throw std::invalid_argument("case " + c.name + ": corridor on more stages than the OCP has");
+    }
+    first_g = sr.first_stage;
+    cols = sr.cols;
+    for (std::size_t i = 0; i < c.D.size(); ++i) {
+      const int r = static_cast<int>(c.D[i].rows());
+      if (r > sr.rows || c.D[i].cols() != cols || c.d[i].size() != r) {
+        throw std::invalid_argument("case " + c.name + ": corridor stage " +
+                                    std::to_string(first_g + static_cast<int>(i)) +
+                                    " has a D/d of the wrong shape or too many rows");
+      }
+      slack_start.push_back(slack_vars());
+      rows.push_back(r);
+      n_slack += r;
+    }
+  }
+  int slack_vars() const { return n_slack; }
+  int var_x(int k) const { return k * nz; }
+  int var_u(int k) const { return k * nz + nx; }
+  int var_s0() const { return n * nz + nx; }
+  int n_vars() const { return var_s0() + n_slack; }
+  int n_dyn() const { return n * nx; }
+  int n_cons() const { return n_dyn() + n_slack; }
+};
+
+struct StageCall {
+  double cost = 0.0;
+  VectorXd grad, F, jac, hess;
+};
+
+// Evaluates the NLP stage function; `need` selects outputs (cost, grad, F, J, H).
+StageCall stage_call(const ReferenceCode& ref, const Layout& L, const VectorXd& w,
+                     const MpccCase& c, int k, double sigma, const double* lambda,
+                     std::array<bool, 5> need) {
+  StageCall r;
+  r.grad.resize(L.nz);
+  r.F.resize(L.nx);
+  r.jac.resize(ref.nlp_jac.nnz());
+  r.hess.resize(ref.nlp_hess.nnz());
+  const VectorXd p = c.params.col(k);
+  const VectorXd zero = VectorXd::Zero(L.nx);
+  const double* in[5] = {w.data() + L.var_x(k), w.data() + L.var_u(k), p.data(), &sigma,
+                         lambda != nullptr ? lambda : zero.data()};
+  double* out[5] = {need[0] ? &r.cost : nullptr, need[1] ? r.grad.data() : nullptr,
+                    need[2] ? r.F.data() : nullptr, need[3] ? r.jac.data() : nullptr,
+                    need[4] ? r.hess.data() : nullptr};
+  ref.nlp_stage(in, out);
+  return r;
+}
+
+StageCall terminal_call(const ReferenceCode& ref, const Layout& L, const VectorXd& w,
+                        const MpccCase& c, double sigma, std::array<bool, 3> need) {
+  StageCall r;
+  r.grad.resize(L.nx);
+  r.hess.resize(ref.nlp_terminal_hess.nnz());
+  const VectorXd p = c.params.col(L.n);
+  const double* in[3] = {w.data() + L.var_x(L.n), p.data(), &sigma};
+  double* out[3] = {need[0] ? &r.cost : nullptr, need[1] ? r.grad.data() : nullptr,
+                    need[2] ? r.hess.data() : nullptr};
+  ref.nlp_terminal(in, out);
+  return r;
+}
+
+double slack_cost(const ocp::SoftRows& sr, const VectorXd& w, const Layout& L) {
+  double s = 0.0;
+  for (int i = 0; i < L.n_slack; ++i) {
+    const double v = w[L.var_s0() + i];
+    s += sr.l1_weight * v + 0.5 * sr.l2_weight * v * v;
+  }
+  return s;
+}
+
+double objective(const ReferenceCode& ref, const Layout& L, const MpccCase& c, const VectorXd& w) {
+  double f = 0.0;
+  for (int k = 0; k < L.n; ++k) {
+    f += stage_call(ref, L, w, c, k, 1.0, nullptr, {true, false, false, false, false}).cost;
+  }
+  f += terminal_call(ref, L, w, c, 1.0, {true, false, false}).cost;
+  return f + slack_cost(ref.mpcc.problem.soft_rows, w, L);
+}
+
+VectorXd pack(const Layout& L, const Eigen::MatrixXd& x, const Eigen::MatrixXd& u,
+              const std::vector<VectorXd>& slack) {
+  VectorXd w = VectorXd::Zero(L.n_vars());
+  for (int k = 0; k <= L.n; ++k) w.segment(L.var_x(k), L.nx) = x.col(k);
+  for (int k = 0; k < L.n; ++k) w.segment(L.var_u(k), L.nu) = u.col(k);
+  for (std::size_t i = 0; i < slack.size() && i < L.rows.size(); ++i) {
+    const int r = std::min<int>(L.rows[i], static_cast<int>(slack[i].size()));
+    w.segment(L.var_s0() + L.slack_start[i], r) = slack[i].head(r);
+  }
+  return w;
+}
+
+}  // namespace
+
+reference::IpoptOptions reference_ipopt_options() {
+  reference::IpoptOptions o;
+  o.tolerance = 1e-12;
+  o.max_iterations = 500;
+  o.string_options.emplace_back("hessian_approximation", "exact");
+  o.string_options.emplace_back("mu_strategy", "adaptive");
+  return o;
+}
+
+double mpcc_objective(const ReferenceCode& ref, const MpccCase& c, const Eigen::MatrixXd& x,
+                      const Eigen::MatrixXd& u, const std::vector<VectorXd>& slack) {
+  const Layout L(ref.mpcc.problem, c);
+  return objective(ref, L, c, pack(L, x, u, slack));
+}
+
+MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
+                               const reference::IpoptOptions& options) {
+  const ocp::OcpProblem& pb = ref.mpcc.problem;
+  const Layout L(pb, c);
+  const ocp::SoftRows& sr = pb.soft_rows;
+  const double inf = reference::kNlpInfinity;
+
+  reference::NlpProblem nlp;
+  nlp.n = L.n_vars();
+  nlp.m = L.n_cons();
+  nlp.x_lower = VectorXd::Constant(nlp.n, -inf);
+  nlp.x_upper = VectorXd::Constant(nlp.n, inf);
+  nlp.x_lower.segment(0, L.nx) = c.x0;
+  nlp.x_upper.segment(0, L.nx) = c.x0;
+  for (int k = 1; k <= L.n; ++k) {
+    for (const ocp::BoxBound& b : pb.state_bounds) {
+      nlp.x_lower[L.var_x(k) + b.index] = b.lower;
+      nlp.x_upper[L.var_x(k) + b.index] = b.upper;
+    }
+  }
+  for (int k = 0; k < L.n; ++k) {
+    for (const ocp::BoxBound& b : pb.input_bounds) {
+      nlp.x_lower[L.var_u(k) + b.index] = b.lower;
+      nlp.x_upper[L.var_u(k) + b.index] = b.upper;
+    }
+  }
+  for (int i = 0; i < L.n_slack; ++i) nlp.x_lower[L.var_s0() + i] = 0.0;
+  nlp.g_lower = VectorXd::Zero(nlp.m);
+  nlp.g_upper = VectorXd::Zero(nlp.m);
+  for (std::size_t i = 0; i < L.rows.size(); ++i) {
+    for (int r = 0; r < L.rows[i]; ++r) {
+      const int row = L.n_dyn() + L.slack_start[i] + r;
+      nlp.g_lower[row] = -inf;
+      nlp.g_upper[row] = c.d[i][r];
+    }
+  }
+
+  // Start: the rollout of u = 0 (thrusts held) from x0, slacks 0.
+  {
+    Eigen::MatrixXd x(L.nx, L.n + 1), u = Eigen::MatrixXd::Zero(L.nu, L.n);
+    x.col(0) = c.x0;
+    VectorXd w = VectorXd::Zero(nlp.n);
+    for (int k = 0; k < L.n; ++k) {
+      w.segment(L.var_x(k), L.nx) = x.col(k);
+      x.col(k + 1) = stage_call(ref, L, w, c, k, 0.0, nullptr, {false, false, true, false, false}).F;
+    }
+    nlp.x0 = pack(L, x, u, {});
+  }
+
+  // Jacobian structure: stage blocks dF/dz and -I, then the corridor rows.
+  const sym::Sparsity& js = ref.nlp_jac;
+  for (int k = 0; k < L.n; ++k) {
+    for (int col = 0; col < js.cols; ++col) {
+      for (int e = js.colptr[col]; e < js.colptr[col + 1]; ++e) {
+        nlp.jacobian_structure.rows.push_back(k * L.nx + js.rowind[e]);
+        nlp.jacobian_structure.cols.push_back(L.var_x(k) + col);
+      }
+    }
+    for (int i = 0; i < L.nx; ++i) {
+      nlp.jacobian_structure.rows.push_back(k * L.nx + i);
+      nlp.jacobian_structure.cols.push_back(L.var_x(k + 1) + i);
+    }
+  }
+  for (std::size_t i = 0; i < L.rows.size(); ++i) {
+    const int k = L.first_g + static_cast<int>(i);
+    for (int r = 0; r < L.rows[i]; ++r) {
+      const int row = L.n_dyn() + L.slack_start[i] + r;
+      for (int j = 0; j < L.cols; ++j) {
+        nlp.jacobian_structure.rows.push_back(row);
+        nlp.jacobian_structure.cols.push_back(L.var_x(k) + j);
+      }
+      nlp.jacobian_structure.rows.push_back(row);
+      nlp.jacobian_structure.cols.push_back(L.var_s0() + L.slack_start[i] + r);
+    }
+  }
+  // Hessian structure (lower triangle): stage blocks, terminal block, slack diagonal.
+  auto add_block = [&](const sym::Sparsity& s, int offset) {
+    for (int col = 0; col < s.cols; ++col) {
+      for (int e = s.colptr[col]; e < s.colptr[col + 1]; ++e) {
+        nlp.hessian_structure.rows.push_back(offset + s.rowind[e]);
+        nlp.hessian_structure.cols.push_back(offset + col);
+      }
+    }
+  };
+  for (int k = 0; k < L.n; ++k) add_block(ref.nlp_hess, L.var_x(k));
+  add_block(ref.nlp_terminal_hess, L.var_x(L.n));
+  for (int i = 0; i < L.n_slack; ++i) {
+    nlp.hessian_structure.rows.push_back(L.var_s0() + i);
+    nlp.hessian_structure.cols.push_back(L.var_s0() + i);
+  }
+
+  nlp.objective = [&](const VectorXd& w) { return objective(ref, L, c, w); };
+  nlp.gradient = [&](const VectorXd& w, Eigen::Ref<VectorXd> g) {
+    g.setZero();
+    for (int k = 0; k < L.n; ++k) {
+      g.segment(L.var_x(k), L.nz) +=
+          stage_call(ref, L, w, c, k, 1.0, nullptr, {false, true, false, false, false}).grad;
+    }
+    g.segment(L.var_x(L.n), L.nx) += terminal_call(ref, L, w, c, 1.0, {false, true, false}).grad;
+    for (int i = 0; i < L.n_slack; ++i) {
+      g[L.var_s0() + i] = sr.l1_weight + sr.l2_weight * w[L.var_s0() + i];
+    }
+  };
+  nlp.constraints = [&](const VectorXd& w, Eigen::Ref<VectorXd> g) {
+    for (int k = 0; k < L.n; ++k) {
+      g.segment(k * L.nx, L.nx) =
+          stage_call(ref, L, w, c, k, 0.0, nullptr, {false, false, true, false, false}).F -
+          w.segment(L.var_x(k + 1), L.nx);
+    }
+    for (std::size_t i = 0; i < L.rows.size(); ++i) {
+      const int k = L.first_g + static_cast<int>(i);
+      for (int r = 0; r < L.rows[i]; ++r) {
+        const int sv = L.var_s0() + L.slack_start[i] + r;
+        g[L.n_dyn() + L.slack_start[i] + r] =
+            c.D[i].row(r).dot(w.segment(L.var_x(k), L.cols)) - w[sv];
+      }
+    }
+  };
+  nlp.jacobian_values = [&](const VectorXd& w, double* values) {
+    int at = 0;
+    for (int k = 0; k < L.n; ++k) {
+      const StageCall s =
+          stage_call(ref, L, w, c, k, 0.0, nullptr, {false, false, false, true, false});
+      for (Eigen::Index e = 0; e < s.jac.size(); ++e) values[at++] = s.jac[e];
+      for (int i = 0; i < L.nx; ++i) values[at++] = -1.0;
+    }
+    for (std::size_t i = 0; i < L.rows.size(); ++i) {
+      for (int r = 0; r < L.rows[i]; ++r) {
+        for (int j = 0; j < L.cols; ++j) values[at++] = c.D[i](r, j);
+        values[at++] = -1.0;
+      }
+    }
+  };
+  nlp.hessian_values = [&](const VectorXd& w, double sigma, const VectorXd& lambda,
+                           double* values) {
+    int at = 0;
+    for (int k = 0; k < L.n; ++k) {
+      const StageCall s = stage_call(ref, L, w, c, k, sigma, lambda.data() + k * L.nx,
+                                     {false, false, false, false, true});
+      for (Eigen::Index e = 0; e < s.hess.size(); ++e) values[at++] = s.hess[e];
+    }
+    const StageCall t = terminal_call(ref, L, w, c, sigma, {false, false, true});
+    for (Eigen::Index e = 0; e < t.hess.size(); ++e) values[at++] = t.hess[e];
+    for (int i = 0; i < L.n_slack; ++i) values[at++] = sigma * sr.l2_weight;
+  };
+
+  const reference::IpoptResult r = reference::solveWithIpopt(nlp, options);
+  MpccNlpSolution out;
+  out.ok = r.status == reference::IpoptStatus::kSolveSucceeded;
+  out.status_text = r.status_text;
+  if (!r.callback_error.empty()) out.status_text += " (callback: " + r.callback_error + ")";
+  out.iterations = r.iterations;
+  out.x.resize(L.nx, L.n + 1);
+  out.u.resize(L.nu, L.n);
+  for (int k = 0; k <= L.n; ++k) out.x.col(k) = r.x.segment(L.var_x(k), L.nx);
+  for (int k = 0; k < L.n; ++k) out.u.col(k) = r.x.segment(L.var_u(k), L.nu);
+  for (std::size_t i = 0; i < L.rows.size(); ++i) {
+    out.slack.push_back(r.x.segment(L.var_s0() + L.slack_start[i], L.rows[i]));
+    if (L.rows[i] > 0) out.max_slack = std::max(out.max_slack, out.slack.back().maxCoeff());
+  }
+  out.cost = r.objective;
+  return out;
+}
+
+}  // namespace loong::validation

@@ -1,0 +1,78 @@
+#include "validation/reference_code.hpp"
+
+#include <chrono>
+
+#include "codegen/c_emitter.hpp"
+#include "models/quadrotor.hpp"
+#include "ocp/nlp_functions.hpp"
+#include "ocp/stage_functions.hpp"
+
+namespace loong::validation {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The airframe's MPCC with the integrator forced, renamed so both variants link into one object.
+ocp::OcpProblem forced(const airframe::Airframe& af, airframe::Integrator integrator,
+                       const std::string& suffix) {
+  airframe::Airframe copy = af;
+  copy.mpcc.integrator = integrator;
+  ocp::OcpProblem pb = ocp::build_quadrotor_mpcc(copy).problem;
+  pb.name += suffix;
+  return pb;
+}
+
+}  // namespace
+
+reference::SparsityCsc to_csc(const sym::Sparsity& s) {
+  reference::SparsityCsc c;
+  c.rows = s.rows;
+  c.cols = s.cols;
+  c.col_ptr = s.colptr;
+  c.row_idx = s.rowind;
+  return c;
+}
+
+ReferenceCode build_reference(const airframe::Airframe& af, const std::filesystem::path& dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ReferenceCode ref;
+  ref.mpcc = ocp::build_quadrotor_mpcc(af);
+  const std::string name = af.params.name;
+  const std::filesystem::path src = dir / "src";
+
+  codegen::CModule model(name + "_ref_model");
+  const models::QuadrotorModel quad = models::build_quadrotor(af.params);
+  for (const sym::Function& f : models::model_functions(quad, name)) {
+    if (f.name() == name + "_f" || f.name() == name + "_jac_x") model.add(f);
+    if (f.name() == name + "_jac_x") ref.jac_x_pattern = to_csc(f.outputs()[0].sparsity);
+  }
+  model.write(src);
+
+  codegen::CModule stages(name + "_ref_stages");
+  ocp::emit_ocp_stage_functions(forced(af, airframe::Integrator::Euler, "_euler"), stages);
+  ocp::emit_ocp_stage_functions(forced(af, airframe::Integrator::RK4, "_rk4"), stages);
+  stages.write(src);
+
+  codegen::CModule nlp(name + "_ref_nlp");
+  ocp::emit_nlp_functions(ref.mpcc.problem, nlp);
+  ref.nlp_jac = nlp.functions()[0].output_sparsity[ocp::kNlpJac];
+  ref.nlp_hess = nlp.functions()[0].output_sparsity[ocp::kNlpHess];
+  ref.nlp_terminal_hess = nlp.functions()[1].output_sparsity[ocp::kNlpTermHess];
+  nlp.write(src);
+  ref.generation_seconds = seconds_since(t0);
+
+  const auto t1 = std::chrono::steady_clock::now();
+  ref.code = CompiledCode::compile_folder(src, dir / "build");
+  ref.compile_seconds = seconds_since(t1);
+  ref.model_f = ref.code.function(name + "_f");
+  ref.model_jac_x = ref.code.function(name + "_jac_x");
+  ref.euler_stage = ref.code.function(name + "_euler_stage");
+  ref.rk4_stage = ref.code.function(name + "_rk4_stage");
+  ref.nlp_stage = ref.code.function(name + "_nlp_stage");
+  ref.nlp_terminal = ref.code.function(name + "_nlp_terminal");
+  return ref;
+}
+
+}  // namespace loong::validation

@@ -1,0 +1,38 @@
+#pragma once
+// The reference side of `loong validate`, generated fresh from the airframe file by the symbolic
+// engine and compiled on its own: it never shares a file with the code under test, so an error
+// in (or an edit of) a generated folder cannot hide in both sides at once.
+//
+//   <name>_f, <name>_jac_x           continuous model x' = f(x, u) and df/dx (CVODE's rhs, KLU)
+//   <name>_euler_stage, _rk4_stage   stage functions with the integrator forced to Euler / RK4
+//   <name>_nlp_stage, _nlp_terminal  exact NLP derivatives (ocp/nlp_functions.hpp) of the MPCC
+//                                    with the airframe's own integrator (the Ipopt reference)
+#include <filesystem>
+
+#include "airframe/airframe.hpp"
+#include "ocp/quadrotor_mpcc.hpp"
+#include "reference/sparse_csc.hpp"
+#include "symbolic/sparsity.hpp"
+#include "validation/compiled_code.hpp"
+
+namespace loong::validation {
+
+struct ReferenceCode {
+  ocp::QuadrotorMpcc mpcc;  // the airframe's MPCC (its own integrator): bounds, rows, weights
+  CompiledCode code;
+  CFunction model_f, model_jac_x;
+  reference::SparsityCsc jac_x_pattern;
+  CFunction euler_stage, rk4_stage;  // out[0] = F
+  CFunction nlp_stage, nlp_terminal;
+  sym::Sparsity nlp_jac, nlp_hess, nlp_terminal_hess;
+  double generation_seconds = 0.0, compile_seconds = 0.0;
+};
+
+// Writes the reference modules into dir/src, compiles them into dir/build. Throws
+// std::runtime_error (compiler output) or the airframe/OCP validation errors.
+ReferenceCode build_reference(const airframe::Airframe& airframe,
+                              const std::filesystem::path& dir);
+
+reference::SparsityCsc to_csc(const sym::Sparsity& s);
+
+}  // namespace loong::validation
