@@ -4,8 +4,9 @@ add_executable(loong main.cpp commands.cpp cli_io.cpp
   cmd_demo.cpp
   cmd_corridor.cpp
   cmd_plan.cpp
+  cmd_validate.cpp
 )
-target_link_libraries(loong PRIVATE loong_generator loong_corridor loong_frontend loong_sim CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(loong PRIVATE loong_generator loong_corridor loong_frontend loong_sim loong_validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)
 
 # Rewrites the checked-in generated code of the default airframe (the tests diff against it).

@@ -10,6 +10,7 @@ void register_all(CLI::App& app, CommandList& commands) {
   register_demo(app, commands);
   register_corridor(app, commands);
   register_plan(app, commands);
+  register_validate(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

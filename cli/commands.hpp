@@ -19,6 +19,7 @@ void register_generate(CLI::App& app, CommandList& commands);
 void register_demo(CLI::App& app, CommandList& commands);
 void register_corridor(CLI::App& app, CommandList& commands);
 void register_plan(CLI::App& app, CommandList& commands);
+void register_validate(CLI::App& app, CommandList& commands);
 
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
 int run_selected(CLI::App& app, const CommandList& commands);

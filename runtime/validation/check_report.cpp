@@ -31,7 +31,8 @@ Check& Report::add(const std::string& key, double value, double tolerance, bool 
   c.value = value;
   c.tolerance = tolerance;
   c.gated = gated;
-  c.pass = !std::isnan(value) && value <= tolerance;
+  // A report-only check passes whenever it was measured.
+  c.pass = !std::isnan(value) && (!gated || value <= tolerance);
   c.detail = std::move(detail);
   checks_.push_back(std::move(c));
   return checks_.back();
@@ -68,10 +69,10 @@ nlohmann::json Report::to_json() const {
   for (const Check& c : checks_) {
     const auto [group, name] = split_key(c.key);
     j[group][name] = number_or_null(c.value);
-    j[group][name + "_tolerance"] = c.tolerance;
+    j[group][name + "_tolerance"] = c.gated ? number_or_null(c.tolerance) : nullptr;
     j[group][name + "_pass"] = c.pass;
     nlohmann::json e = {{"key", c.key},     {"value", number_or_null(c.value)},
-                        {"tolerance", c.tolerance}, {"gated", c.gated},
+                        {"tolerance", c.gated ? number_or_null(c.tolerance) : nullptr}, {"gated", c.gated},
                         {"pass", c.pass},   {"detail", c.detail}};
     if (!c.extra.is_null()) e["extra"] = c.extra;
     j["checks"].push_back(std::move(e));
@@ -87,9 +88,9 @@ std::string Report::markdown_table() const {
     std::string detail = c.detail;
     std::replace(detail.begin(), detail.end(), '\n', ' ');
     std::replace(detail.begin(), detail.end(), '|', '/');
-    s += fmt::format("| `{}` | {} | {:.1e} | {} | {} | {} |\n", c.key, value, c.tolerance,
-                     c.gated ? "yes" : "no (reported)",
-                     c.pass ? "pass" : (c.gated ? "**FAIL**" : "above"), detail);
+    const std::string tol = c.gated ? fmt::format("{:.1e}", c.tolerance) : "-";
+    s += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", c.key, value, tol,
+                     c.gated ? "yes" : "no (reported)", c.pass ? "pass" : "**FAIL**", detail);
   }
   return s;
 }

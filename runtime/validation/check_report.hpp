@@ -13,7 +13,7 @@ namespace loong::validation {
 struct Check {
   std::string key;         // "integrator.rk4_step_max_err": group before the first dot
   double value = 0.0;      // the measured value (NaN when it could not be measured)
-  double tolerance = 0.0;  // pass when value <= tolerance (gated checks only)
+  double tolerance = 0.0;  // gated: pass when value <= tolerance; report-only: unused
   bool gated = true;
   bool pass = false;
   std::string detail;      // what was measured, or why it failed
@@ -22,7 +22,8 @@ struct Check {
 
 class Report {
  public:
-  // A measured value; pass = value <= tolerance (a NaN value never passes).
+  // A measured value; pass = value <= tolerance for gated checks, value measured (not NaN) for
+  // report-only ones, whose tolerance is not written.
   Check& add(const std::string& key, double value, double tolerance, bool gated,
              std::string detail = {});
   // A measurement that could not be made: value NaN, fails when gated, reason = the tool's text.

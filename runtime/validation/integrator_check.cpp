@@ -110,7 +110,6 @@ DiscreteComparison compare_discrete(const CFunction& stage, int nx, int np,
                                     const CvodeReference& cvode) {
   DiscreteComparison out;
   out.ok = true;
-  out.per_state = nlohmann::json::object();
   for (std::size_t s = 0; s < states.size(); ++s) {
     const CvodeReference::PerState& ref = cvode.states[s];
     Eigen::MatrixXd pred(nx, cvode.steps + 1);
@@ -119,25 +118,61 @@ DiscreteComparison compare_discrete(const CFunction& stage, int nx, int np,
       pred.col(k + 1) = eval_stage_F(stage, nx, np, pred.col(k), ref.inputs.col(k));
     }
     out.predicted.push_back(pred);
-    if (!ref.ok) {
-      if (out.ok) out.failure = ref.failure;
-      out.ok = false;
-      continue;
-    }
+    out.names.push_back(ref.state);
     BlockErrors step, horizon;
-    step.update(eval_stage_F(stage, nx, np, states[s].x, states[s].u) - ref.step);
-    for (int k = 1; k <= cvode.steps; ++k) horizon.update(pred.col(k) - ref.horizon.col(k));
-    out.per_state[ref.state] = {{"step", step.to_json()}, {"horizon", horizon.to_json()}};
-    for (BlockErrors* agg : {&out.step, &out.horizon}) {
-      const BlockErrors& one = agg == &out.step ? step : horizon;
-      agg->p = std::max(agg->p, one.p);
-      agg->q = std::max(agg->q, one.q);
-      agg->v = std::max(agg->v, one.v);
-      agg->w = std::max(agg->w, one.w);
-      agg->rest = std::max(agg->rest, one.rest);
+    if (ref.ok) {
+      step.update(eval_stage_F(stage, nx, np, states[s].x, states[s].u) - ref.step);
+      for (int k = 1; k <= cvode.steps; ++k) horizon.update(pred.col(k) - ref.horizon.col(k));
+    } else if (out.ok) {
+      out.ok = false;
+      out.failure = ref.failure;
     }
+    out.step.push_back(step);
+    out.horizon.push_back(horizon);
   }
   return out;
+}
+
+namespace {
+
+bool selected(const FlightState& s, int gated) {
+  return gated < 0 || s.rk4_gated == (gated == 1);
+}
+
+BlockErrors max_of(const std::vector<BlockErrors>& e, const std::vector<FlightState>& states,
+                   int gated) {
+  BlockErrors m;
+  for (std::size_t i = 0; i < e.size() && i < states.size(); ++i) {
+    if (!selected(states[i], gated)) continue;
+    m.p = std::max(m.p, e[i].p);
+    m.q = std::max(m.q, e[i].q);
+    m.v = std::max(m.v, e[i].v);
+    m.w = std::max(m.w, e[i].w);
+    m.rest = std::max(m.rest, e[i].rest);
+  }
+  return m;
+}
+
+}  // namespace
+
+BlockErrors DiscreteComparison::max_step(const std::vector<FlightState>& states,
+                                         int gated) const {
+  return max_of(step, states, gated);
+}
+
+BlockErrors DiscreteComparison::max_horizon(const std::vector<FlightState>& states,
+                                            int gated) const {
+  return max_of(horizon, states, gated);
+}
+
+nlohmann::json DiscreteComparison::per_state(const std::vector<FlightState>& states,
+                                             int gated) const {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < names.size() && i < states.size(); ++i) {
+    if (!selected(states[i], gated)) continue;
+    j[names[i]] = {{"step", step[i].to_json()}, {"horizon", horizon[i].to_json()}};
+  }
+  return j;
 }
 
 double scheme_max_err(const CFunction& stage, int np, const ContinuousModel& ref, bool rk4,

@@ -50,9 +50,14 @@ CvodeReference run_cvode(const ContinuousModel& model, const std::vector<FlightS
 struct DiscreteComparison {
   bool ok = false;      // every CVODE run succeeded
   std::string failure;  // first CVODE failure
-  BlockErrors step, horizon;
-  nlohmann::json per_state;               // {state: {step: {...}, horizon: {...}}}
-  std::vector<Eigen::MatrixXd> predicted;  // per state: nx x (N + 1) from F
+  std::vector<std::string> names;            // per state
+  std::vector<BlockErrors> step, horizon;    // per state
+  std::vector<Eigen::MatrixXd> predicted;    // per state: nx x (N + 1) from F
+  // Max over the states with rk4_gated == gated (or over all of them).
+  BlockErrors max_step(const std::vector<FlightState>& states, int gated = -1) const;
+  BlockErrors max_horizon(const std::vector<FlightState>& states, int gated = -1) const;
+  // {state: {"step": {...}, "horizon": {...}}} for the same selection.
+  nlohmann::json per_state(const std::vector<FlightState>& states, int gated = -1) const;
 };
 
 // `stage`: in {x, u, p}, out[0] = F; `np` parameters (F does not depend on them: zeros).

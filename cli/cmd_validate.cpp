@@ -1,0 +1,69 @@
+// `loong validate`: generated code of an airframe against CVODE, Ipopt and a SuiteSparse KKT
+// oracle (runtime/validation). Prints the checks, optionally writes JSON and a Markdown + SVG
+// report; exits 1 when a gated check fails.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "plot/atomic_file.hpp"
+#include "validation/validate.hpp"
+
+namespace loong::cli {
+
+namespace {
+
+struct ValidateArgs {
+  std::string airframe, json, report, generated, work_dir;
+  bool keep = false;
+};
+
+int run_validate(const ValidateArgs& a) {
+  validation::ValidateOptions o;
+  o.airframe = a.airframe;
+  o.generated_dir = a.generated;
+  o.work_dir = a.work_dir;
+  o.keep_work_dir = a.keep || !a.work_dir.empty();
+  const validation::ValidationResult r = validation::validate(o);
+  std::cout << fmt::format("loong validate: {} ({}, integrator {})\n", r.airframe_name,
+                           r.airframe_source, r.integrator);
+  for (const validation::Check& c : r.report.checks()) {
+    const std::string value = std::isnan(c.value) ? "n/a" : fmt::format("{:.3e}", c.value);
+    const std::string tol = c.gated ? fmt::format("<= {:.1e}", c.tolerance) : "(reported)";
+    std::cout << fmt::format("  {:<6} {:<38} {:>10} {:>12}  {}\n", c.pass ? "ok" : "FAIL", c.key,
+                             value, tol, c.detail);
+  }
+  std::cout << fmt::format("{} in {:.1f} s\n", r.report.pass() ? "PASS" : "FAIL", r.seconds);
+  if (!a.json.empty()) {
+    nlohmann::json j = r.report.to_json();
+    j["airframe"] = r.airframe_name;
+    j["integrator"] = r.integrator;
+    j["seconds"] = r.seconds;
+    plot::write_file_atomically(a.json, j.dump(2) + "\n");
+  }
+  if (!a.report.empty()) validation::write_report(r, a.report);
+  return r.report.pass() ? 0 : 1;
+}
+
+}  // namespace
+
+void register_validate(CLI::App& app, CommandList& commands) {
+  auto* sub = app.add_subcommand(
+      "validate", "check an airframe's generated code against CVODE, Ipopt and a KKT oracle");
+  auto args = std::make_shared<ValidateArgs>();
+  sub->add_option("--airframe", args->airframe,
+                  "airframe file (YAML); default: the built-in paper platform");
+  sub->add_option("--json", args->json, "write the checks as JSON here");
+  sub->add_option("--report", args->report, "write report.md and SVG plots into this folder");
+  sub->add_option("--generated", args->generated,
+                  "validate this generated folder instead of generating one (the reference is "
+                  "always generated fresh from --airframe)");
+  sub->add_option("--work-dir", args->work_dir, "scratch folder (kept); default: a temp folder");
+  sub->add_flag("--keep-work-dir", args->keep, "keep the temporary scratch folder");
+  commands.emplace_back(sub, [args] { return run_validate(*args); });
+}
+
+}  // namespace loong::cli

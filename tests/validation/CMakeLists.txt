@@ -1,0 +1,6 @@
+# `loong validate` end to end on the shipped airframes, its failure reporting and mutation tests
+# (a perturbed generated copy must fail against the fresh reference).
+loong_add_test(validation_airframes_test
+  SOURCES validate_airframes_test.cpp
+  LIBS loong_validation
+  LABELS validation)
