@@ -10,12 +10,11 @@ add_library(loong_validation
   mpcc_nlp.cpp
   generated_folder.cpp
   solver_check.cpp
+  qp_kkt_check.cpp
   validate.cpp
 )
 target_include_directories(loong_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(loong_validation
-  PUBLIC loong_reference loong_jit loong_ocp loong_generator loong_plot loong_models Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC loong_reference loong_jit loong_ocp loong_generator loong_solver loong_solver_codegen loong_plot loong_models Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 loong_warnings(loong_validation)
-# Where a generated solver folder's template headers live (if it includes them).
-target_compile_definitions(loong_validation PRIVATE LOONG_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")

@@ -23,7 +23,7 @@ void CFunction::operator()(const double* const* in, double* const* out) const {
 
 CompiledCode CompiledCode::compile_folder(const std::filesystem::path& dir,
                                           const std::filesystem::path& build_dir,
-                                          const std::vector<std::filesystem::path>& include_dirs,
+                                          const std::vector<std::string>& units,
                                           const std::string& optimisation) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) {
@@ -31,8 +31,14 @@ CompiledCode CompiledCode::compile_folder(const std::filesystem::path& dir,
   }
   std::vector<fs::path> sources, metadata;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() == ".c") sources.push_back(entry.path());
+    if (units.empty() && entry.path().extension() == ".c") sources.push_back(entry.path());
     if (entry.path().extension() == ".json") metadata.push_back(entry.path());
+  }
+  for (const std::string& u : units) {
+    if (!fs::exists(dir / u)) {
+      throw std::runtime_error("generated code folder '" + dir.string() + "' has no " + u);
+    }
+    sources.push_back(dir / u);
   }
   if (sources.empty()) {
     throw std::runtime_error("generated code folder '" + dir.string() + "' holds no .c file");
@@ -54,8 +60,7 @@ CompiledCode CompiledCode::compile_folder(const std::filesystem::path& dir,
   fs::create_directories(build_dir);
   jit::CompileOptions options;
   options.optimisation = optimisation;
-  options.include_dirs = include_dirs;
-  options.include_dirs.insert(options.include_dirs.begin(), dir);
+  options.include_dirs = {dir};
   const fs::path so = build_dir / (dir.filename().string() + ".so");
   jit::compile_shared_object(sources, so, options);
   code.library_ = std::make_shared<jit::SharedLibrary>(so);

@@ -32,12 +32,13 @@ class CFunction {
 
 class CompiledCode {
  public:
-  // Compiles every .c file in `dir` (headers found in `dir` and `include_dirs`) into
-  // build_dir/<stem>.so and loads it. Work sizes come from every <module>.json in `dir`.
-  // Throws std::runtime_error with the compiler output, or naming the missing folder.
+  // Compiles the compile units `units` of `dir` (every .c file when empty; headers found in
+  // `dir`) into build_dir/<folder name>.so and loads it. Work sizes come from every
+  // <module>.json in `dir`. Throws std::runtime_error with the compiler output, or naming the
+  // missing folder or unit.
   static CompiledCode compile_folder(const std::filesystem::path& dir,
                                      const std::filesystem::path& build_dir,
-                                     const std::vector<std::filesystem::path>& include_dirs = {},
+                                     const std::vector<std::string>& units = {},
                                      const std::string& optimisation = "-O1");
 
   bool has(const std::string& name) const;

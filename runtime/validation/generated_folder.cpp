@@ -1,16 +1,18 @@
 #include "validation/generated_folder.hpp"
 
-#include "model_codegen.hpp"
-#include "ocp/quadrotor_mpcc.hpp"
-#include "ocp/stage_functions.hpp"
+#include "solver/solver_codegen.hpp"
 
 namespace loong::validation {
 
 void generate_folder(const airframe::Airframe& af, const std::filesystem::path& dir) {
-  generate_model_code(af.params).module.write(dir);
-  codegen::CModule stages(af.params.name + "_stages");
-  ocp::emit_ocp_stage_functions(ocp::build_quadrotor_mpcc(af).problem, stages);
-  stages.write(dir);
+  generate_solver_code(af).write(dir);
+}
+
+CompiledCode compile_generated_folder(const std::filesystem::path& dir, const std::string& name,
+                                      const std::filesystem::path& build_dir) {
+  return CompiledCode::compile_folder(dir, build_dir,
+                                      {name + "_model.c", name + "_ocp.c", name + "_solver.c"},
+                                      "-O2");
 }
 
 }  // namespace loong::validation

@@ -8,7 +8,12 @@
 
 namespace loong::validation {
 
-// Generates the airframe's code into dir, exactly as `loong generate` does.
+// Generates the airframe's solver folder into dir, exactly as `loong generate` does.
 void generate_folder(const airframe::Airframe& airframe, const std::filesystem::path& dir);
+
+// Compiles a generated folder's units (<name>_model.c, <name>_ocp.c, <name>_solver.c) into
+// build_dir with the strict C99 flags and loads them.
+CompiledCode compile_generated_folder(const std::filesystem::path& dir, const std::string& name,
+                                      const std::filesystem::path& build_dir);
 
 }  // namespace loong::validation

@@ -64,7 +64,8 @@ ReferenceCode build_reference(const airframe::Airframe& af, const std::filesyste
   ref.generation_seconds = seconds_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
-  ref.code = CompiledCode::compile_folder(src, dir / "build");
+  // -O0: the reference's RK4 Hessians are large and run only a few hundred times.
+  ref.code = CompiledCode::compile_folder(src, dir / "build", {}, "-O0");
   ref.compile_seconds = seconds_since(t1);
   ref.model_f = ref.code.function(name + "_f");
   ref.model_jac_x = ref.code.function(name + "_jac_x");

@@ -2,31 +2,147 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "models/quadrotor.hpp"
+#include "solver/mpcc_solver.hpp"
 #include "validation/mpcc_nlp.hpp"
+#include "validation/qp_kkt_check.hpp"
 
 namespace loong::validation {
+namespace {
 
-std::vector<std::filesystem::path> solver_include_dirs() {
-  return {std::filesystem::path(LOONG_TEMPLATE_DIR) / "sqp",
-          std::filesystem::path(LOONG_TEMPLATE_DIR) / "qp"};
+struct SqpRun {
+  bool ok = false;
+  std::string failure;
+  Eigen::MatrixXd x, u;
+  std::vector<Eigen::VectorXd> slack;
+  double reported_cost = 0.0;
+  int sqp_iter = 0;
+  std::vector<QpKktCheck> qps;  // first linearisation, and at the converged point
+};
+
+std::string dimension_mismatch(const loong_solver_interface& i, const ocp::OcpProblem& pb) {
+  const ocp::SoftRows& sr = pb.soft_rows;
+  if (i.nx != pb.nx() || i.nu != pb.nu() || i.n != pb.horizon || i.np != pb.np()) {
+    return fmt::format("generated solver has nx {} nu {} N {} np {}, the airframe {} {} {} {}",
+                       i.nx, i.nu, i.n, i.np, pb.nx(), pb.nu(), pb.horizon, pb.np());
+  }
+  if (i.ng != sr.rows || (sr.rows > 0 && (i.g_first != sr.first_stage ||
+                                          i.g_last != sr.last_stage || i.ng_cols != sr.cols))) {
+    return fmt::format("generated solver has {} corridor rows on stages {}..{}, the airframe {} "
+                       "on {}..{}",
+                       i.ng, i.g_first, i.g_last, sr.rows, sr.first_stage, sr.last_stage);
+  }
+  if (std::abs(i.dt - pb.dt) > 1e-15) return fmt::format("dt {} vs {}", i.dt, pb.dt);
+  return {};
 }
 
+QpKktCheck qp_of(const solver::MpccSolver& s) {
+  lrti_qp_view view{};
+  s.iface().qp_view(const_cast<solver::MpccSolver&>(s).raw(), &view);
+  return check_qp(view);
+}
+
+SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& pb,
+               int max_iter) {
+  SqpRun r;
+  s.init();
+  lrti_options& opts = s.options();
+  opts.qp_tol = 1e-11;
+  opts.qp_max_iter = 200;
+  opts.kkt_tol = 1e-10;
+  opts.qp_warm_start = 0;
+  std::vector<double> x0(c.x0.data(), c.x0.data() + c.x0.size());
+  auto fail = [&](const std::string& what, solver::SolverStatus st) {
+    r.failure = fmt::format("{}: {}", what, solver::to_string(st));
+    return r;
+  };
+  if (auto st = s.reset(x0); st != solver::SolverStatus::kSolved) return fail("reset", st);
+  for (int k = 0; k <= pb.horizon; ++k) {
+    const Eigen::VectorXd p = c.params.col(k);
+    if (auto st = s.set_params(k, std::vector<double>(p.data(), p.data() + p.size()));
+        st != solver::SolverStatus::kSolved) {
+      return fail("set_params", st);
+    }
+  }
+  s.clear_corridor();
+  for (std::size_t i = 0; i < c.D.size(); ++i) {
+    const int k = pb.soft_rows.first_stage + static_cast<int>(i);
+    if (auto st = s.set_corridor(k, c.D[i], c.d[i]); st != solver::SolverStatus::kSolved) {
+      return fail("set_corridor", st);
+    }
+  }
+  if (auto st = s.set_x0(x0); st != solver::SolverStatus::kSolved) return fail("set_x0", st);
+  // The first QP: the real linearisation at the cold start.
+  if (auto st = s.preparation(); st != solver::SolverStatus::kSolved) {
+    return fail("preparation", st);
+  }
+  const solver::SolverStatus first = s.feedback();
+  if (first != solver::SolverStatus::kSolved && first != solver::SolverStatus::kSoftened) {
+    return fail("first feedback", first);
+  }
+  r.qps.push_back(qp_of(s));
+  const solver::SolverStatus st = s.solve(max_iter);
+  r.sqp_iter = s.stats().sqp_iter;
+  if (st != solver::SolverStatus::kSolved && st != solver::SolverStatus::kSoftened) {
+    return fail(fmt::format("solve after {} SQP iterations (KKT stat {:.1e}, eq {:.1e}, ineq "
+                            "{:.1e}, comp {:.1e})",
+                            r.sqp_iter, s.stats().kkt_stat, s.stats().kkt_eq, s.stats().kkt_ineq,
+                            s.stats().kkt_comp),
+                st);
+  }
+  r.reported_cost = s.stats().cost;
+  r.x.resize(pb.nx(), pb.horizon + 1);
+  r.u.resize(pb.nu(), pb.horizon);
+  for (int k = 0; k <= pb.horizon; ++k) {
+    r.x.col(k) = Eigen::Map<const Eigen::VectorXd>(s.x(k).data(), pb.nx());
+  }
+  for (int k = 0; k < pb.horizon; ++k) {
+    r.u.col(k) = Eigen::Map<const Eigen::VectorXd>(s.u(k).data(), pb.nu());
+  }
+  for (std::size_t i = 0; i < c.D.size(); ++i) {
+    const auto sl = s.slack(pb.soft_rows.first_stage + static_cast<int>(i));
+    r.slack.push_back(Eigen::Map<const Eigen::VectorXd>(sl.data(), c.D[i].rows()));
+  }
+  // One more QP at the converged point: the linearisation with the optimum's active set.
+  if (s.preparation() == solver::SolverStatus::kSolved) {
+    const solver::SolverStatus last = s.feedback();
+    if (last == solver::SolverStatus::kSolved || last == solver::SolverStatus::kSoftened) {
+      r.qps.push_back(qp_of(s));
+    }
+  }
+  r.ok = true;
+  return r;
+}
+
+std::vector<double> row(const Eigen::MatrixXd& m, int r) {
+  std::vector<double> v(static_cast<std::size_t>(m.cols()));
+  for (Eigen::Index c = 0; c < m.cols(); ++c) v[static_cast<std::size_t>(c)] = m(r, c);
+  return v;
+}
+
+}  // namespace
+
 void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
-                   const CompiledCode& under, const std::filesystem::path& generated_dir,
-                   const std::vector<MpccCase>& cases, const ValidateOptions& o,
-                   ValidationResult& res) {
-  (void)generated_dir;
+                   const CompiledCode& under, const std::vector<MpccCase>& cases,
+                   const ValidateOptions& o, ValidationResult& res) {
   Report& r = res.report;
+  const ocp::OcpProblem& pb = ref.mpcc.problem;
+  const std::string name = af.params.name;
+  const Tolerances& t = o.tol;
+
+  std::vector<MpccNlpSolution> ipopt;
   int failed = 0;
   std::string failures;
   nlohmann::json per_case = nlohmann::json::object();
   for (const MpccCase& c : cases) {
-    const MpccNlpSolution ip = solve_mpcc_nlp(ref, c, o.ipopt);
-    per_case[c.name] = {{"status", ip.status_text},
-                        {"iterations", ip.iterations},
-                        {"cost", ip.cost},
-                        {"max_slack", ip.max_slack}};
-    res.notes.push_back(fmt::format("Ipopt on `{}` ({}): {} in {} iterations, cost {:.9g}, max "
+    ipopt.push_back(solve_mpcc_nlp(ref, c, o.ipopt));
+    const MpccNlpSolution& ip = ipopt.back();
+    per_case[c.name] = {{"status", ip.status_text}, {"iterations", ip.iterations},
+                        {"cost", ip.cost},          {"max_slack", ip.max_slack}};
+    res.notes.push_back(fmt::format("Ipopt on `{}` ({}): {} in {} iterations, cost {:.10g}, max "
                                     "slack {:.3g}",
                                     c.name, c.description, ip.status_text, ip.iterations, ip.cost,
                                     ip.max_slack));
@@ -39,14 +155,116 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
                     failed == 0 ? fmt::format("Ipopt solved all {} cases", cases.size())
                                 : failures);
   ck.extra = per_case;
-  const std::string name = af.params.name;
+
+  auto fail_all = [&](const std::string& why) {
+    r.add_failure("nlp.max_abs_diff_x", t.nlp_x, true, why);
+    r.add_failure("nlp.max_abs_diff_u", t.nlp_u, true, why);
+    r.add_failure("nlp.rel_cost_gap", t.nlp_rel_cost, true, why);
+    r.add_failure("qp.max_kkt_residual", t.qp_kkt, true, why);
+    r.add_failure("qp.max_solution_diff", t.qp_solution, true, why);
+  };
   if (!under.has(name + "_interface")) {
-    const std::string why = "the generated folder has no " + name + "_interface (no SQP solver)";
-    r.add_failure("nlp.max_abs_diff_x", o.tol.nlp_x, true, why);
-    r.add_failure("nlp.max_abs_diff_u", o.tol.nlp_u, true, why);
-    r.add_failure("nlp.rel_cost_gap", o.tol.nlp_rel_cost, true, why);
-    r.add_failure("qp.max_kkt_residual", o.tol.qp_kkt, true, why);
+    fail_all("the generated folder has no " + name + "_interface (no SQP solver)");
+    return;
   }
+  using InterfaceFn = const loong_solver_interface* (*)();
+  const loong_solver_interface* iface =
+      reinterpret_cast<InterfaceFn>(under.symbol(name + "_interface"))();
+  if (iface == nullptr || iface->abi_version != LOONG_SOLVER_ABI_VERSION) {
+    fail_all(fmt::format("{}_interface: ABI version {} (expected {})", name,
+                         iface ? iface->abi_version : -1, LOONG_SOLVER_ABI_VERSION));
+    return;
+  }
+  if (const std::string why = dimension_mismatch(*iface, pb); !why.empty()) {
+    fail_all(why);
+    return;
+  }
+  solver::MpccSolver sqp(iface);  // `under` keeps the code loaded
+
+  double dx = 0.0, du = 0.0, gap = 0.0, kkt = 0.0, qp_diff = 0.0;
+  std::string first_failure, qp_failure;
+  nlohmann::json nlp_cases = nlohmann::json::object(), qp_cases = nlohmann::json::object();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const MpccCase& c = cases[i];
+    const SqpRun run = run_sqp(sqp, c, pb, o.sqp_max_iter);
+    if (!run.ok) {
+      if (first_failure.empty()) first_failure = c.name + ": generated SQP " + run.failure;
+      continue;
+    }
+    const MpccNlpSolution& ip = ipopt[i];
+    if (!ip.ok) {
+      if (first_failure.empty()) first_failure = c.name + ": Ipopt " + ip.status_text;
+      continue;
+    }
+    const double cx = (run.x - ip.x).cwiseAbs().maxCoeff();
+    const double cu = (run.u - ip.u).cwiseAbs().maxCoeff();
+    const double at_sqp = mpcc_objective(ref, c, run.x, run.u, run.slack);
+    const double scale = std::max(1.0, std::abs(ip.cost));
+    const double cgap =
+        std::max(std::abs(at_sqp - ip.cost), std::abs(run.reported_cost - ip.cost)) / scale;
+    dx = std::max(dx, cx);
+    du = std::max(du, cu);
+    gap = std::max(gap, cgap);
+    nlp_cases[c.name] = {{"max_abs_diff_x", cx},       {"max_abs_diff_u", cu},
+                         {"rel_cost_gap", cgap},       {"sqp_iterations", run.sqp_iter},
+                         {"sqp_cost", run.reported_cost}, {"ipopt_cost", ip.cost}};
+    for (std::size_t q = 0; q < run.qps.size(); ++q) {
+      const QpKktCheck& qc = run.qps[q];
+      const std::string label = c.name + (q == 0 ? "/first" : "/converged");
+      if (!qc.ok) {
+        if (qp_failure.empty()) qp_failure = label + ": " + qc.failure;
+        continue;
+      }
+      kkt = std::max(kkt, qc.max_residual());
+      qp_diff = std::max(qp_diff, qc.max_solution_diff);
+      qp_cases[label] = {{"stat", qc.stat},     {"dyn", qc.dyn},
+                         {"primal", qc.primal}, {"dual", qc.dual},
+                         {"comp", qc.comp},     {"solution_diff", qc.max_solution_diff},
+                         {"active", qc.n_active}, {"kkt_dimension", qc.dimension}};
+    }
+
+    PlotSeries p;
+    p.file = "nlp_" + c.name + ".svg";
+    p.title = fmt::format("{}: '{}', generated SQP vs Ipopt", name, c.name);
+    p.x_label = "stage k";
+    p.y_label = "position [m], progress speed [m/s]";
+    const models::StateLayout L(af.params.n_rotors());
+    std::vector<double> ks(static_cast<std::size_t>(pb.horizon + 1));
+    for (int k = 0; k <= pb.horizon; ++k) ks[static_cast<std::size_t>(k)] = k;
+    const std::pair<int, const char*> rows[] = {
+        {L.p, "p_x"}, {L.p + 1, "p_y"}, {L.p + 2, "p_z"}, {L.v_theta, "v_theta"}};
+    for (const auto& [idx, label] : rows) {
+      p.names.push_back(fmt::format("Ipopt {}", label));
+      p.y.push_back(row(ip.x, idx));
+      p.names.push_back(fmt::format("SQP {}", label));
+      p.y.push_back(row(run.x, idx));
+    }
+    p.x.assign(p.y.size(), ks);
+    res.plots.push_back(std::move(p));
+  }
+  auto add = [&](const std::string& key, double v, double tol, const std::string& detail,
+                 const std::string& failure, const nlohmann::json& extra) {
+    Check& c = failure.empty() ? r.add(key, v, tol, true, detail)
+                               : r.add_failure(key, tol, true, failure);
+    c.extra = extra;
+  };
+  const std::string over = fmt::format("over {} MPCC cases", cases.size());
+  add("nlp.max_abs_diff_x", dx, t.nlp_x, "generated SQP vs Ipopt, states " + over,
+      first_failure, nlp_cases);
+  add("nlp.max_abs_diff_u", du, t.nlp_u, "generated SQP vs Ipopt, inputs " + over,
+      first_failure, nlp_cases);
+  add("nlp.rel_cost_gap", gap, t.nlp_rel_cost,
+      "|cost - cost_Ipopt| / max(1, |cost_Ipopt|), SQP's reported cost and the reference's at "
+      "the SQP point",
+      first_failure, nlp_cases);
+  const std::string qp_failures = !first_failure.empty() ? first_failure : qp_failure;
+  add("qp.max_kkt_residual", kkt, t.qp_kkt,
+      "stationarity, dynamics, feasibility, complementarity of the generated QP's solution, "
+      "first and converged linearisation of every case",
+      qp_failures, qp_cases);
+  add("qp.max_solution_diff", qp_diff, t.qp_solution,
+      "generated QP vs UMFPACK fixed-active-set KKT solve (relative primal difference)",
+      qp_failures, qp_cases);
 }
 
 }  // namespace loong::validation

@@ -13,13 +13,8 @@
 
 namespace loong::validation {
 
-// Headers a generated solver folder may include from the templates (if it is not
-// self-contained).
-std::vector<std::filesystem::path> solver_include_dirs();
-
 void solver_checks(const airframe::Airframe& airframe, const ReferenceCode& ref,
-                   const CompiledCode& under, const std::filesystem::path& generated_dir,
-                   const std::vector<MpccCase>& cases, const ValidateOptions& options,
+                   const CompiledCode& under, const std::vector<MpccCase>& cases, const ValidateOptions& options,
                    ValidationResult& result);
 
 }  // namespace loong::validation

@@ -184,7 +184,7 @@ ValidationResult validate(const ValidateOptions& o) {
     generate_folder(af, tested_dir);
   }
   const CompiledCode under =
-      CompiledCode::compile_folder(tested_dir, work.path() / "under_test", solver_include_dirs());
+      compile_generated_folder(tested_dir, af.params.name, work.path() / "under_test");
   res.notes.push_back(fmt::format("code under test: `{}`{}", tested_dir.string(),
                                   o.generated_dir.empty() ? " (generated fresh)" : ""));
   res.notes.push_back(fmt::format(
@@ -197,7 +197,7 @@ ValidationResult validate(const ValidateOptions& o) {
   if (o.max_cases >= 0 && o.max_cases < static_cast<int>(cases.size())) {
     cases.resize(static_cast<std::size_t>(o.max_cases));
   }
-  solver_checks(af, ref, under, tested_dir, cases, o, res);
+  solver_checks(af, ref, under, cases, o, res);
 
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

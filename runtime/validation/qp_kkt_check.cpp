@@ -1,0 +1,299 @@
+#include "validation/qp_kkt_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "reference/sparse_csc.hpp"
+#include "reference/umfpack_solver.hpp"
+
+namespace loong::validation {
+namespace {
+
+enum class Kind { kLbu, kUbu, kLbx, kUbx, kG, kS };
+
+// Index helpers over the view's flat row-major arrays.
+struct View {
+  const lrti_qp_view& v;
+  int gs() const { return v.g_last - v.g_first + 1; }
+  double A(int k, int i, int j) const { return v.A[(k * v.nx + i) * v.nx + j]; }
+  double B(int k, int i, int j) const { return v.B[(k * v.nx + i) * v.nu + j]; }
+  double Q(int k, int i, int j) const {  // lower triangle is the one the QP reads
+    return i >= j ? v.Q[(k * v.nx + i) * v.nx + j] : v.Q[(k * v.nx + j) * v.nx + i];
+  }
+  double R(int k, int i, int j) const {
+    return i >= j ? v.R[(k * v.nu + i) * v.nu + j] : v.R[(k * v.nu + j) * v.nu + i];
+  }
+  double S(int k, int i, int j) const { return v.S[(k * v.nu + i) * v.nx + j]; }
+  int bu(int k, int i) const { return k * v.nu + i; }
+  int bx(int k, int i) const { return k * v.nbx_a + i; }
+  bool has_g(int k) const { return v.ng > 0 && k >= v.g_first && k <= v.g_last; }
+  int g(int k, int i) const { return (k - v.g_first) * v.ng_a + i; }
+  double D(int k, int i, int j) const { return v.D[g(k, i) * v.ngc_a + j]; }
+  double x(int k, int i) const { return v.x[k * v.nx + i]; }
+  double u(int k, int i) const { return v.u[k * v.nu + i]; }
+  double pi(int k, int i) const { return v.pi[k * v.nx + i]; }
+};
+
+void for_each_inequality(const View& w, const std::function<void(Kind, int, int)>& f) {
+  const lrti_qp_view& v = w.v;
+  for (int k = 0; k < v.n; ++k)
+    for (int i = 0; i < v.nu; ++i) {
+      if (v.mask_lbu[w.bu(k, i)]) f(Kind::kLbu, k, i);
+      if (v.mask_ubu[w.bu(k, i)]) f(Kind::kUbu, k, i);
+    }
+  for (int k = 1; k <= v.n; ++k)
+    for (int i = 0; i < v.nbx; ++i) {
+      if (v.mask_lbx[w.bx(k, i)]) f(Kind::kLbx, k, i);
+      if (v.mask_ubx[w.bx(k, i)]) f(Kind::kUbx, k, i);
+    }
+  for (int k = 1; k <= v.n; ++k)
+    if (w.has_g(k))
+      for (int i = 0; i < v.ng; ++i)
+        if (v.mask_g[w.g(k, i)]) {
+          f(Kind::kG, k, i);
+          f(Kind::kS, k, i);
+        }
+}
+
+// Value c >= 0 of an inequality at the view's solution, and its multiplier.
+double constraint_value(const View& w, Kind kind, int k, int i) {
+  const lrti_qp_view& v = w.v;
+  switch (kind) {
+    case Kind::kLbu:
+      return w.u(k, i) - v.lbu[w.bu(k, i)];
+    case Kind::kUbu:
+      return v.ubu[w.bu(k, i)] - w.u(k, i);
+    case Kind::kLbx:
+      return w.x(k, v.idxbx[i]) - v.lbx[w.bx(k, i)];
+    case Kind::kUbx:
+      return v.ubx[w.bx(k, i)] - w.x(k, v.idxbx[i]);
+    case Kind::kG: {
+      double c = v.d[w.g(k, i)] + v.s[w.g(k, i)];
+      for (int j = 0; j < v.ngc; ++j) c -= w.D(k, i, j) * w.x(k, j);
+      return c;
+    }
+    case Kind::kS:
+      return v.s[w.g(k, i)];
+  }
+  return 0.0;
+}
+
+double multiplier(const View& w, Kind kind, int k, int i) {
+  const lrti_qp_view& v = w.v;
+  switch (kind) {
+    case Kind::kLbu:
+      return v.lam_lbu[w.bu(k, i)];
+    case Kind::kUbu:
+      return v.lam_ubu[w.bu(k, i)];
+    case Kind::kLbx:
+      return v.lam_lbx[w.bx(k, i)];
+    case Kind::kUbx:
+      return v.lam_ubx[w.bx(k, i)];
+    case Kind::kG:
+      return v.lam_g[w.g(k, i)];
+    case Kind::kS:
+      return v.lam_s[w.g(k, i)];
+  }
+  return 0.0;
+}
+
+void residuals(const View& w, QpKktCheck& out) {
+  const lrti_qp_view& v = w.v;
+  const int nx = v.nx, nu = v.nu, n = v.n;
+  std::vector<double> ru(static_cast<std::size_t>(n * nu)), rx(static_cast<std::size_t>((n + 1) * nx));
+  std::vector<double> rs(static_cast<std::size_t>(std::max(1, w.gs() * v.ng_a)), 0.0);
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < nu; ++i) {
+      double r = v.r[k * nu + i];
+      for (int j = 0; j < nu; ++j) r += w.R(k, i, j) * w.u(k, j);
+      for (int j = 0; j < nx; ++j) r += w.S(k, i, j) * w.x(k, j) + w.B(k, j, i) * w.pi(k, j);
+      ru[static_cast<std::size_t>(k * nu + i)] = r;
+    }
+  for (int k = 1; k <= n; ++k)
+    for (int i = 0; i < nx; ++i) {
+      double r = v.q[k * nx + i] - w.pi(k - 1, i);
+      for (int j = 0; j < nx; ++j) r += w.Q(k, i, j) * w.x(k, j);
+      if (k < n) {
+        for (int j = 0; j < nu; ++j) r += w.S(k, j, i) * w.u(k, j);
+        for (int j = 0; j < nx; ++j) r += w.A(k, j, i) * w.pi(k, j);
+      }
+      rx[static_cast<std::size_t>(k * nx + i)] = r;
+    }
+  for_each_inequality(w, [&](Kind kind, int k, int i) {
+    const double l = multiplier(w, kind, k, i);
+    switch (kind) {
+      case Kind::kLbu:
+        ru[static_cast<std::size_t>(w.bu(k, i))] -= l;
+        break;
+      case Kind::kUbu:
+        ru[static_cast<std::size_t>(w.bu(k, i))] += l;
+        break;
+      case Kind::kLbx:
+        rx[static_cast<std::size_t>(k * nx + v.idxbx[i])] -= l;
+        break;
+      case Kind::kUbx:
+        rx[static_cast<std::size_t>(k * nx + v.idxbx[i])] += l;
+        break;
+      case Kind::kG:
+        for (int j = 0; j < v.ngc; ++j) rx[static_cast<std::size_t>(k * nx + j)] += w.D(k, i, j) * l;
+        rs[static_cast<std::size_t>(w.g(k, i))] +=
+            v.zl[w.g(k, i)] + v.Zl[w.g(k, i)] * v.s[w.g(k, i)] - l;
+        break;
+      case Kind::kS:
+        rs[static_cast<std::size_t>(w.g(k, i))] -= l;
+        break;
+    }
+    const double c = constraint_value(w, kind, k, i);
+    out.primal = std::max(out.primal, -c);
+    out.dual = std::max(out.dual, -l);
+    out.comp = std::max(out.comp, std::abs(l * c));
+  });
+  for (const auto* r : {&ru, &rx, &rs})
+    for (double e : *r) out.stat = std::max(out.stat, std::abs(e));
+  for (int i = 0; i < nx; ++i) out.dyn = std::max(out.dyn, std::abs(w.x(0, i) - v.x0[i]));
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < nx; ++i) {
+      double e = v.c[k * nx + i] - w.x(k + 1, i);
+      for (int j = 0; j < nx; ++j) e += w.A(k, i, j) * w.x(k, j);
+      for (int j = 0; j < nu; ++j) e += w.B(k, i, j) * w.u(k, j);
+      out.dyn = std::max(out.dyn, std::abs(e));
+    }
+}
+
+}  // namespace
+
+double QpKktCheck::max_residual() const {
+  return std::max({stat, dyn, primal, dual, comp});
+}
+
+QpKktCheck check_qp(const lrti_qp_view& view) {
+  const View w{view};
+  const lrti_qp_view& v = view;
+  const int nx = v.nx, nu = v.nu, n = v.n, stage = nx + nu;
+  QpKktCheck out;
+  residuals(w, out);
+
+  // Unknowns: [u_0 | x_1 u_1 | ... | x_{N-1} u_{N-1} | x_N], then slacks, then multipliers.
+  auto iu = [&](int k, int i) { return k * stage + i; };
+  auto ix = [&](int k, int i) { return (k - 1) * stage + nu + i; };
+  int nvar = n * stage;
+  std::vector<int> is(static_cast<std::size_t>(std::max(1, w.gs() * v.ng_a)), -1);
+  for (int k = 1; k <= n; ++k)
+    if (w.has_g(k))
+      for (int i = 0; i < v.ng; ++i)
+        if (v.mask_g[w.g(k, i)]) is[static_cast<std::size_t>(w.g(k, i))] = nvar++;
+  std::vector<int> ti, tj;
+  std::vector<double> tv, rhs(static_cast<std::size_t>(nvar), 0.0);
+  auto add = [&](int i, int j, double val) {
+    if (val == 0.0) return;
+    ti.push_back(i);
+    tj.push_back(j);
+    tv.push_back(val);
+  };
+  auto add_sym = [&](int r, int c, double val) {
+    add(r, c, val);
+    add(c, r, val);
+  };
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < nu; ++i) {
+      double g = v.r[k * nu + i];
+      for (int j = 0; j < nu; ++j) add(iu(k, i), iu(k, j), w.R(k, i, j));
+      for (int j = 0; j < nx; ++j) {
+        if (k == 0) {
+          g += w.S(k, i, j) * v.x0[j];
+        } else {
+          add_sym(iu(k, i), ix(k, j), w.S(k, i, j));
+        }
+      }
+      rhs[static_cast<std::size_t>(iu(k, i))] = -g;
+    }
+  for (int k = 1; k <= n; ++k)
+    for (int i = 0; i < nx; ++i) {
+      for (int j = 0; j < nx; ++j) add(ix(k, i), ix(k, j), w.Q(k, i, j));
+      rhs[static_cast<std::size_t>(ix(k, i))] = -v.q[k * nx + i];
+    }
+  for (std::size_t a = 0; a < is.size(); ++a)
+    if (is[a] >= 0) {
+      add(is[a], is[a], v.Zl[a]);
+      rhs[static_cast<std::size_t>(is[a])] = -v.zl[a];
+    }
+  int row = nvar;
+  std::vector<double> b;
+  for (int k = 0; k < n; ++k)  // A x_k + B u_k - x_{k+1} = -c_k
+    for (int i = 0; i < nx; ++i) {
+      double bi = -v.c[k * nx + i];
+      for (int j = 0; j < nx; ++j) {
+        if (k == 0) {
+          bi -= w.A(k, i, j) * v.x0[j];
+        } else {
+          add_sym(row, ix(k, j), w.A(k, i, j));
+        }
+      }
+      for (int j = 0; j < nu; ++j) add_sym(row, iu(k, j), w.B(k, i, j));
+      add_sym(row, ix(k + 1, i), -1.0);
+      b.push_back(bi);
+      ++row;
+    }
+  // Active inequalities (multiplier above the constraint value) as equalities.
+  for_each_inequality(w, [&](Kind kind, int k, int i) {
+    if (!(multiplier(w, kind, k, i) > constraint_value(w, kind, k, i))) return;
+    double bi = 0.0;
+    switch (kind) {
+      case Kind::kLbu:
+        add_sym(row, iu(k, i), 1.0);
+        bi = v.lbu[w.bu(k, i)];
+        break;
+      case Kind::kUbu:
+        add_sym(row, iu(k, i), 1.0);
+        bi = v.ubu[w.bu(k, i)];
+        break;
+      case Kind::kLbx:
+        add_sym(row, ix(k, v.idxbx[i]), 1.0);
+        bi = v.lbx[w.bx(k, i)];
+        break;
+      case Kind::kUbx:
+        add_sym(row, ix(k, v.idxbx[i]), 1.0);
+        bi = v.ubx[w.bx(k, i)];
+        break;
+      case Kind::kG:
+        for (int j = 0; j < v.ngc; ++j) add_sym(row, ix(k, j), w.D(k, i, j));
+        add_sym(row, is[static_cast<std::size_t>(w.g(k, i))], -1.0);
+        bi = v.d[w.g(k, i)];
+        break;
+      case Kind::kS:
+        add_sym(row, is[static_cast<std::size_t>(w.g(k, i))], 1.0);
+        break;
+    }
+    b.push_back(bi);
+    ++out.n_active;
+    ++row;
+  });
+  out.dimension = row;
+  rhs.insert(rhs.end(), b.begin(), b.end());
+  const reference::SparseMatrixCsc kkt =
+      reference::SparseMatrixCsc::fromTriplets(row, row, ti, tj, tv);
+  const reference::SparseSolveResult sol = reference::solveSparseUmfpack(
+      kkt, Eigen::Map<const Eigen::VectorXd>(rhs.data(), static_cast<Eigen::Index>(rhs.size())));
+  if (!sol.success) {
+    out.failure = "UMFPACK on the fixed-active-set KKT system: " + sol.message;
+    return out;
+  }
+  out.ok = true;
+  double diff = 0.0, scale = 1.0;
+  auto cmp = [&](double ipm, double lu) {
+    diff = std::max(diff, std::abs(ipm - lu));
+    scale = std::max(scale, std::abs(lu));
+  };
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < nu; ++i) cmp(w.u(k, i), sol.solution[iu(k, i)]);
+  for (int k = 1; k <= n; ++k)
+    for (int i = 0; i < nx; ++i) cmp(w.x(k, i), sol.solution[ix(k, i)]);
+  for (std::size_t a = 0; a < is.size(); ++a)
+    if (is[a] >= 0) cmp(v.s[a], sol.solution[is[a]]);
+  out.max_solution_diff = diff / scale;
+  return out;
+}
+
+}  // namespace loong::validation

@@ -1,0 +1,27 @@
+#pragma once
+// Independent check of one QP the generated solver built and solved (its lrti_qp_view, delta
+// form, conventions of templates/qp/ocp_qp.h):
+//  * KKT residuals of the returned primal-dual point, computed from the problem data: stationarity,
+//    dynamics, primal and dual feasibility, complementarity (inf-norms);
+//  * the same QP solved by UMFPACK as one sparse KKT system with the active set taken from the
+//    returned point (a general LU that knows nothing of the stage structure), and the largest
+//    difference of the primal solutions (x, u, slacks).
+#include <string>
+
+#include "loong_solver_interface.h"
+
+namespace loong::validation {
+
+struct QpKktCheck {
+  bool ok = false;      // the UMFPACK solve succeeded
+  std::string failure;  // UMFPACK's status text otherwise
+  double stat = 0, dyn = 0, primal = 0, dual = 0, comp = 0;
+  double max_residual() const;
+  double max_solution_diff = 0.0;  // |primal IPM - primal UMFPACK|_inf / max(1, |primal|_inf)
+  int n_active = 0;
+  int dimension = 0;  // of the KKT system
+};
+
+QpKktCheck check_qp(const lrti_qp_view& view);
+
+}  // namespace loong::validation
