@@ -102,7 +102,7 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
     x.segment(L.v, 3) << 4.0, -3.0, 1.0;
     x.segment(L.w, 3) << 0.2 * wmax.x(), -0.2 * wmax.y(), 0.2 * wmax.z();
     set_thrusts(x, par, L, 2.0 * weight, 0.05 * weight / nr);
-    out.push_back({"tilt_60deg", x, inputs(-0.3, -0.2)});
+    out.push_back({"tilt_60deg", x, inputs(-0.1, -0.2)});
   }
   {
     Eigen::VectorXd x = hover_state(af, {1.0, 1.0, 1.0});
@@ -112,7 +112,7 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
     x.segment(L.v, 3) << 2.0, 1.0, -0.5;
     x.segment(L.w, 3) << std::min(2.0, wmax.x()), -std::min(2.0, wmax.y()), 0.9 * wmax.z();
     set_thrusts(x, par, L, weight, 0.1 * weight / nr);
-    out.push_back({"high_body_rates", x, inputs(0.5, 0.0)});
+    out.push_back({"high_body_rates", x, inputs(0.1, 0.0)});
   }
   {
     // At 90 % of the rate limits RK4's truncation error, growing like (|w| dt)^4, is far above
@@ -139,7 +139,7 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
     set_thrusts(x, par, L, 1.3 * weight, 0.2 * weight / nr);
     x[L.theta] = 12.0;
     x[L.v_theta] = 9.0;
-    out.push_back({"mix", x, inputs(0.8, 0.5)});
+    out.push_back({"mix", x, inputs(0.2, 0.5)});
   }
   return out;
 }

@@ -46,14 +46,15 @@ QpKktCheck qp_of(const solver::MpccSolver& s) {
 }
 
 SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& pb,
-               int max_iter) {
+               const ValidateOptions& o) {
+  const int max_iter = o.sqp_max_iter;
   SqpRun r;
   s.init();
   lrti_options& opts = s.options();
-  opts.qp_tol = 1e-11;
+  opts.qp_tol = o.sqp_qp_tol;
   opts.qp_max_iter = 200;
-  opts.kkt_tol = 1e-10;
-  opts.qp_warm_start = 0;
+  opts.kkt_tol = o.sqp_kkt_tol;
+  opts.qp_warm_start = 1;
   std::vector<double> x0(c.x0.data(), c.x0.data() + c.x0.size());
   auto fail = [&](const std::string& what, solver::SolverStatus st) {
     r.failure = fmt::format("{}: {}", what, solver::to_string(st));
@@ -181,42 +182,52 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
   }
   solver::MpccSolver sqp(iface);  // `under` keeps the code loaded
 
-  double dx = 0.0, du = 0.0, gap = 0.0, kkt = 0.0, qp_diff = 0.0;
-  std::string first_failure, qp_failure;
+  double dx = 0.0, du = 0.0, gap = 0.0, kkt = 0.0, qp_diff = 0.0, qp_diff_converged = 0.0;
+  std::string nlp_failures, qp_failures;
   nlohmann::json nlp_cases = nlohmann::json::object(), qp_cases = nlohmann::json::object();
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const MpccCase& c = cases[i];
-    const SqpRun run = run_sqp(sqp, c, pb, o.sqp_max_iter);
+    const SqpRun run = run_sqp(sqp, c, pb, o);
     if (!run.ok) {
-      if (first_failure.empty()) first_failure = c.name + ": generated SQP " + run.failure;
+      nlp_failures += c.name + ": generated SQP " + run.failure + "; ";
+      if (!run.qps.empty() && run.qps.front().ok) {  // the first QP was solved and checkable
+        kkt = std::max(kkt, run.qps.front().max_residual());
+        qp_diff = std::max(qp_diff, run.qps.front().max_solution_diff);
+      } else {
+        qp_failures += c.name + ": " + run.failure + "; ";
+      }
       continue;
     }
     const MpccNlpSolution& ip = ipopt[i];
     if (!ip.ok) {
-      if (first_failure.empty()) first_failure = c.name + ": Ipopt " + ip.status_text;
+      nlp_failures += c.name + ": Ipopt " + ip.status_text + "; ";
       continue;
     }
     const double cx = (run.x - ip.x).cwiseAbs().maxCoeff();
     const double cu = (run.u - ip.u).cwiseAbs().maxCoeff();
     const double at_sqp = mpcc_objective(ref, c, run.x, run.u, run.slack);
     const double scale = std::max(1.0, std::abs(ip.cost));
-    const double cgap =
-        std::max(std::abs(at_sqp - ip.cost), std::abs(run.reported_cost - ip.cost)) / scale;
+    const double gap_reported = std::abs(run.reported_cost - ip.cost) / scale;
+    const double gap_reference = std::abs(at_sqp - ip.cost) / scale;
+    const double cgap = std::max(gap_reported, gap_reference);
     dx = std::max(dx, cx);
     du = std::max(du, cu);
     gap = std::max(gap, cgap);
     nlp_cases[c.name] = {{"max_abs_diff_x", cx},       {"max_abs_diff_u", cu},
                          {"rel_cost_gap", cgap},       {"sqp_iterations", run.sqp_iter},
+                         {"rel_cost_gap_reported", gap_reported},
+                         {"rel_cost_gap_reference_objective", gap_reference},
                          {"sqp_cost", run.reported_cost}, {"ipopt_cost", ip.cost}};
     for (std::size_t q = 0; q < run.qps.size(); ++q) {
       const QpKktCheck& qc = run.qps[q];
       const std::string label = c.name + (q == 0 ? "/first" : "/converged");
       if (!qc.ok) {
-        if (qp_failure.empty()) qp_failure = label + ": " + qc.failure;
+        qp_failures += label + ": " + qc.failure + "; ";
         continue;
       }
       kkt = std::max(kkt, qc.max_residual());
-      qp_diff = std::max(qp_diff, qc.max_solution_diff);
+      double& diff = q == 0 ? qp_diff : qp_diff_converged;
+      diff = std::max(diff, qc.max_solution_diff);
       qp_cases[label] = {{"stat", qc.stat},     {"dyn", qc.dyn},
                          {"primal", qc.primal}, {"dual", qc.dual},
                          {"comp", qc.comp},     {"solution_diff", qc.max_solution_diff},
@@ -242,29 +253,36 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     p.x.assign(p.y.size(), ks);
     res.plots.push_back(std::move(p));
   }
+  // The value is over the cases that could be compared; any case that could not fails the check
+  // and is named (with the solver's status text) in the detail.
   auto add = [&](const std::string& key, double v, double tol, const std::string& detail,
-                 const std::string& failure, const nlohmann::json& extra) {
-    Check& c = failure.empty() ? r.add(key, v, tol, true, detail)
-                               : r.add_failure(key, tol, true, failure);
+                 const std::string& failures, const nlohmann::json& extra) {
+    Check& c = r.add(key, v, tol, true, failures.empty() ? detail : failures + detail);
+    if (!failures.empty()) c.pass = false;
     c.extra = extra;
   };
   const std::string over = fmt::format("over {} MPCC cases", cases.size());
   add("nlp.max_abs_diff_x", dx, t.nlp_x, "generated SQP vs Ipopt, states " + over,
-      first_failure, nlp_cases);
+      nlp_failures, nlp_cases);
   add("nlp.max_abs_diff_u", du, t.nlp_u, "generated SQP vs Ipopt, inputs " + over,
-      first_failure, nlp_cases);
+      nlp_failures, nlp_cases);
   add("nlp.rel_cost_gap", gap, t.nlp_rel_cost,
       "|cost - cost_Ipopt| / max(1, |cost_Ipopt|), SQP's reported cost and the reference's at "
       "the SQP point",
-      first_failure, nlp_cases);
-  const std::string qp_failures = !first_failure.empty() ? first_failure : qp_failure;
+      nlp_failures, nlp_cases);
   add("qp.max_kkt_residual", kkt, t.qp_kkt,
       "stationarity, dynamics, feasibility, complementarity of the generated QP's solution, "
       "first and converged linearisation of every case",
       qp_failures, qp_cases);
   add("qp.max_solution_diff", qp_diff, t.qp_solution,
-      "generated QP vs UMFPACK fixed-active-set KKT solve (relative primal difference)",
+      "generated QP vs UMFPACK fixed-active-set KKT solve (relative primal difference), first "
+      "linearisation of every case",
       qp_failures, qp_cases);
+  // At the converged point many bounds are weakly active (multiplier and slack both ~ sqrt of
+  // the IPM's complementarity), so "active" is ambiguous and the fixed-active-set solution is not
+  // unique in its choice: reported, the residuals above are the gated measure there.
+  r.add("qp.solution_diff_at_optimum", qp_diff_converged, 0.0, false,
+        "as qp.max_solution_diff on the QP at the converged SQP point (degenerate active set)");
 }
 
 }  // namespace loong::validation

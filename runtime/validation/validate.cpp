@@ -175,6 +175,10 @@ ValidationResult validate(const ValidateOptions& o) {
   res.airframe_name = af.params.name;
   res.airframe_source = af.source;
   res.integrator = af.mpcc.integrator == airframe::Integrator::RK4 ? "rk4" : "euler";
+  if (!o.generated_dir.empty() && !fs::is_directory(o.generated_dir)) {
+    throw std::runtime_error("--generated: folder '" + o.generated_dir.string() +
+                             "' does not exist");
+  }
   WorkDir work(o.work_dir, af.params.name, o.keep_work_dir);
 
   const ReferenceCode ref = build_reference(af, work.path() / "reference");

@@ -43,6 +43,10 @@ struct ValidateOptions {
   int max_states = -1;  // use only the first n flight states (tests); -1: all
   int max_cases = -1;   // use only the first n MPCC cases; -1: all
   int sqp_max_iter = 100;
+  // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
+  // SQP's KKT stopping tolerance.
+  double sqp_qp_tol = 1e-8;
+  double sqp_kkt_tol = 1e-8;
   Tolerances tol;
   reference::CvodeOptions cvode = reference_cvode_options();
   reference::IpoptOptions ipopt = reference_ipopt_options();

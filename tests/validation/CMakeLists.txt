@@ -4,3 +4,7 @@ loong_add_test(validation_airframes_test
   SOURCES validate_airframes_test.cpp
   LIBS loong_validation
   LABELS validation)
+loong_add_test(validation_mutation_test
+  SOURCES validate_mutation_test.cpp
+  LIBS loong_validation
+  LABELS validation)

@@ -21,9 +21,7 @@ void print(const ValidationResult& r) {
   for (const Check& c : r.report.checks()) {
     std::cout << c.key << " = " << c.value << " (tol " << c.tolerance << ", "
               << (c.pass ? "pass" : "FAIL") << ") " << c.detail << "\n";
-    if (c.key.rfind("integrator.", 0) == 0 && !c.extra.is_null()) {
-      std::cout << "    " << c.extra["per_state"].dump() << "\n";
-    }
+    if (!c.extra.is_null()) std::cout << "    " << c.extra.dump() << "\n";
   }
   for (const std::string& n : r.notes) std::cout << "  " << n << "\n";
 }

@@ -1,0 +1,168 @@
+// Validation must catch errors in generated code: a copy of a generated folder with the drag
+// term's sign flipped, and one generated with two rotors swapped (their thrust columns of the
+// torque map exchanged), both fail against the reference generated fresh from the true airframe,
+// while the unmodified copy passes the same checks. CVODE and Ipopt failures are failed checks
+// carrying the solver's own status text, never a crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "airframe/airframe.hpp"
+#include "validation/generated_folder.hpp"
+#include "validation/validate.hpp"
+
+namespace loong::validation {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+fs::path scratch(const std::string& tag) {
+  const fs::path d = fs::path(LOONG_BINARY_DIR) / "validation_mutation" / tag;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Replaces every `from` by `to`; returns the number of replacements.
+int replace_all(std::string& s, const std::string& from, const std::string& to) {
+  int n = 0;
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+    ++n;
+  }
+  return n;
+}
+
+// The default airframe with drag coefficients whose C literals appear nowhere else.
+fs::path distinct_drag_airframe(const fs::path& dir) {
+  std::string yaml = read(fs::path(LOONG_SOURCE_DIR) / "airframes" / "default.yaml");
+  const std::size_t at = yaml.find("\ndrag:");
+  EXPECT_NE(at, std::string::npos);
+  yaml.replace(at, yaml.find('\n', at + 1) - at, "\ndrag: [0.3141, 0.2718, 0.5772]");
+  const fs::path f = dir / "drag_airframe.yaml";
+  write(f, yaml);
+  return f;
+}
+
+ValidateOptions quick(const fs::path& airframe, const fs::path& generated) {
+  ValidateOptions o;
+  o.airframe = airframe;
+  o.generated_dir = generated;
+  o.max_cases = 1;  // hover start: the same code path as the full set, one problem
+  return o;
+}
+
+const Check& check(const ValidationResult& r, const std::string& key) {
+  const Check* c = r.report.find(key);
+  if (c == nullptr) throw std::runtime_error("no check " + key);
+  return *c;
+}
+
+void print(const ValidationResult& r) {
+  for (const Check& c : r.report.checks()) {
+    std::cout << c.key << " = " << c.value << (c.pass ? " pass " : " FAIL ") << c.detail << "\n";
+  }
+}
+
+TEST(ValidateMutation, FlippedDragSignFailsWhileTheUntouchedCopyPasses) {
+  const fs::path dir = scratch("drag");
+  const fs::path af = distinct_drag_airframe(dir);
+  const fs::path gen = dir / "generated";
+  generate_folder(airframe::load_airframe(af.string()), gen);
+
+  const ValidationResult clean = validate(quick(af, gen));
+  EXPECT_TRUE(check(clean, "integrator.generated_scheme_max_err").pass);
+  EXPECT_TRUE(check(clean, "model.f_max_err").pass);
+  EXPECT_LE(check(clean, "integrator.generated_scheme_max_err").value, 1e-12);
+
+  // -D in the generated dynamics: every drag literal negated (model and stage functions).
+  for (const char* file : {"loong_default_ocp.c", "loong_default_model.c"}) {
+    std::string c = read(gen / file);
+    int n = 0;
+    for (const char* lit : {"0.3141", "0.2718", "0.5772"}) {
+      n += replace_all(c, std::string("(") + lit + " *", std::string("(-") + lit + " *");
+    }
+    ASSERT_GE(n, 3) << "drag literals not found in " << file << ": the mutation did nothing";
+    write(gen / file, c);
+  }
+  const ValidationResult bad = validate(quick(af, gen));
+  print(bad);
+  EXPECT_FALSE(bad.report.pass());
+  EXPECT_FALSE(check(bad, "integrator.generated_scheme_max_err").pass);
+  EXPECT_FALSE(check(bad, "model.f_max_err").pass);
+  // Drag acts at speed: the 20 m/s state alone moves v by 2 * 0.3141 * 20 * dt ~ 0.4 m/s.
+  EXPECT_GT(check(bad, "integrator.generated_scheme_max_err").value, 1e-3);
+}
+
+TEST(ValidateMutation, SwappedRotorsFail) {
+  const fs::path dir = scratch("rotors");
+  const fs::path truth = fs::path(LOONG_SOURCE_DIR) / "airframes" / "default.yaml";
+  // The same file with rotor entries 0 and 1 exchanged: their thrust states now drive each
+  // other's arm, i.e. two columns of the torque map swapped in the generated code.
+  std::string yaml = read(truth);
+  std::vector<std::string> lines;  // each "\n  - {position: ...}" rotor entry
+  for (std::size_t at = yaml.find("\n  - {position:"); at != std::string::npos;
+       at = yaml.find("\n  - {position:", at + 1)) {
+    lines.push_back(yaml.substr(at, yaml.find('\n', at + 1) - at));
+  }
+  ASSERT_EQ(lines.size(), 4u);
+  const std::string swapped = lines[1] + lines[0];
+  ASSERT_EQ(replace_all(yaml, lines[0] + lines[1], swapped), 1);
+  write(dir / "swapped.yaml", yaml);
+  const fs::path gen = dir / "generated";
+  generate_folder(airframe::load_airframe((dir / "swapped.yaml").string()), gen);
+
+  const ValidationResult bad = validate(quick(truth, gen));
+  print(bad);
+  EXPECT_FALSE(bad.report.pass());
+  EXPECT_FALSE(check(bad, "integrator.generated_scheme_max_err").pass);
+  EXPECT_FALSE(check(bad, "model.f_max_err").pass);
+}
+
+TEST(ValidateFailures, CvodeAndIpoptFailuresAreFailedChecksWithTheirStatusText) {
+  ValidateOptions o = quick(fs::path(LOONG_SOURCE_DIR) / "airframes" / "default.yaml", {});
+  o.cvode.max_steps = 1;       // CVODE cannot reach t = dt: CV_TOO_MUCH_WORK
+  o.ipopt.max_iterations = 1;  // Ipopt stops: Maximum Number of Iterations Exceeded
+  const ValidationResult r = validate(o);
+  print(r);
+  EXPECT_FALSE(r.report.pass());
+  const Check& rk4 = check(r, "integrator.rk4_step_max_err");
+  EXPECT_FALSE(rk4.pass);
+  EXPECT_NE(rk4.detail.find("CV_TOO_MUCH_WORK"), std::string::npos) << rk4.detail;
+  const Check& ip = check(r, "nlp.ipopt_failures");
+  EXPECT_FALSE(ip.pass);
+  EXPECT_EQ(ip.value, 1.0);
+  EXPECT_NE(ip.detail.find("Maximum Number of Iterations Exceeded"), std::string::npos)
+      << ip.detail;
+  // The integrator checks that need no CVODE still ran.
+  EXPECT_TRUE(check(r, "integrator.generated_scheme_max_err").pass);
+}
+
+TEST(ValidateFailures, MissingGeneratedFolderIsAClearError) {
+  ValidateOptions o;
+  o.generated_dir = fs::path(LOONG_BINARY_DIR) / "no_such_generated_folder";
+  try {
+    validate(o);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_generated_folder"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace loong::validation
