@@ -17,9 +17,9 @@ Mat stack(const Mat& a, const Mat& b) {
 // 1/2 r'Wr + c_x'x (+ c_u'u): the exact objective term (W diagonal).
 Expr least_squares_cost(const Mat& r, const Mat& w, const Mat& cx, const Mat& x, const Mat& cu,
                         const Mat& u) {
-  Expr half_rwr = 0.0;
-  for (int i = 0; i < r.size(); ++i) half_rwr = half_rwr + w[i] * r[i] * r[i];
-  Expr cost = 0.5 * half_rwr + dot(cx, x);
+  Expr weighted_sq = 0.0;
+  for (int i = 0; i < r.size(); ++i) weighted_sq = weighted_sq + w[i] * r[i] * r[i];
+  Expr cost = 0.5 * weighted_sq + dot(cx, x);
   if (u.size() > 0) cost = cost + dot(cu, u);
   return cost;
 }
@@ -30,13 +30,16 @@ sym::Function nlp_stage_function(const OcpProblem& pb) {
   validate(pb);
   const Mat z = stack(pb.x, pb.u);
   const Mat f = pb.discrete_dynamics();
-  const Expr cost = least_squares_cost(pb.stage_residual, pb.stage_weight, pb.stage_linear_x,
-                                       pb.x, pb.stage_linear_u, pb.u);
+  const Expr cost = least_squares_cost(pb.stage_residual, pb.stage_weight, pb.stage_linear_x, pb.x,
+                                       pb.stage_linear_u, pb.u);
   const Mat sigma = Mat::symbols(pb.name + "_nlp_sigma", 1);
   const Mat lambda = Mat::symbols(pb.name + "_nlp_lambda", pb.nx());
   sym::Function fn(pb.name + "_nlp_stage");
-  fn.input("x", pb.x).input("u", pb.u).input("p", pb.p).input("sigma", sigma).input("lambda",
-                                                                                   lambda);
+  fn.input("x", pb.x)
+      .input("u", pb.u)
+      .input("p", pb.p)
+      .input("sigma", sigma)
+      .input("lambda", lambda);
   fn.output_dense("cost", Mat{cost})
       .output_dense("grad", sym::gradient(cost, z))
       .output_dense("F", f)

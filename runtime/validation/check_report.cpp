@@ -71,9 +71,12 @@ nlohmann::json Report::to_json() const {
     j[group][name] = number_or_null(c.value);
     j[group][name + "_tolerance"] = c.gated ? number_or_null(c.tolerance) : nullptr;
     j[group][name + "_pass"] = c.pass;
-    nlohmann::json e = {{"key", c.key},     {"value", number_or_null(c.value)},
-                        {"tolerance", c.gated ? number_or_null(c.tolerance) : nullptr}, {"gated", c.gated},
-                        {"pass", c.pass},   {"detail", c.detail}};
+    nlohmann::json e = {{"key", c.key},
+                        {"value", number_or_null(c.value)},
+                        {"tolerance", c.gated ? number_or_null(c.tolerance) : nullptr},
+                        {"gated", c.gated},
+                        {"pass", c.pass},
+                        {"detail", c.detail}};
     if (!c.extra.is_null()) e["extra"] = c.extra;
     j["checks"].push_back(std::move(e));
   }

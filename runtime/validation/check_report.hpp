@@ -16,8 +16,8 @@ struct Check {
   double tolerance = 0.0;  // gated: pass when value <= tolerance; report-only: unused
   bool gated = true;
   bool pass = false;
-  std::string detail;      // what was measured, or why it failed
-  nlohmann::json extra;    // per-block / per-case breakdown
+  std::string detail;    // what was measured, or why it failed
+  nlohmann::json extra;  // per-block / per-case breakdown
 };
 
 class Report {

@@ -16,8 +16,7 @@ void CFunction::operator()(const double* const* in, double* const* out) const {
   if (fn_ == nullptr) throw std::runtime_error("generated function '" + name_ + "' not loaded");
   const int code = fn_(in, out, work_.data());
   if (code != 0) {
-    throw std::runtime_error("generated function '" + name_ + "' returned " +
-                             std::to_string(code));
+    throw std::runtime_error("generated function '" + name_ + "' returned " + std::to_string(code));
   }
 }
 

@@ -96,9 +96,9 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
   }
   {
     Eigen::VectorXd x = hover_state(af, {0.0, 2.0, 3.0});
-    set_attitude(x, L,
-                 Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 3.0, Eigen::Vector3d(1, 0.3, 0)
-                                                                    .normalized())));
+    set_attitude(
+        x, L,
+        Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 3.0, Eigen::Vector3d(1, 0.3, 0).normalized())));
     x.segment(L.v, 3) << 4.0, -3.0, 1.0;
     x.segment(L.w, 3) << 0.2 * wmax.x(), -0.2 * wmax.y(), 0.2 * wmax.z();
     set_thrusts(x, par, L, 2.0 * weight, 0.05 * weight / nr);
@@ -106,9 +106,9 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
   }
   {
     Eigen::VectorXd x = hover_state(af, {1.0, 1.0, 1.0});
-    set_attitude(x, L,
-                 Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1, 0.1)
-                                                               .normalized())));
+    set_attitude(
+        x, L,
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1, 0.1).normalized())));
     x.segment(L.v, 3) << 2.0, 1.0, -0.5;
     x.segment(L.w, 3) << std::min(2.0, wmax.x()), -std::min(2.0, wmax.y()), 0.9 * wmax.z();
     set_thrusts(x, par, L, weight, 0.1 * weight / nr);
@@ -119,9 +119,9 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
     // 1e-7 at dt = 0.03 whatever the code: reported (and checked against the exact RK4 map by the
     // scheme check), not gated.
     Eigen::VectorXd x = hover_state(af, {0.0, -1.0, 1.0});
-    set_attitude(x, L,
-                 Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 0.5, 0.2)
-                                                               .normalized())));
+    set_attitude(
+        x, L,
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 0.5, 0.2).normalized())));
     x.segment(L.v, 3) << 1.0, 2.0, 0.5;
     x.segment(L.w, 3) << 0.9 * wmax.x(), -0.9 * wmax.y(), 0.9 * wmax.z();
     set_thrusts(x, par, L, weight, 0.1 * weight / nr);
@@ -131,9 +131,9 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
   }
   {
     Eigen::VectorXd x = hover_state(af, {-3.0, 4.0, 1.5});
-    set_attitude(x, L,
-                 Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d(-0.5, 0.7, 0.4)
-                                                               .normalized())));
+    set_attitude(
+        x, L,
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d(-0.5, 0.7, 0.4).normalized())));
     x.segment(L.v, 3) << 8.0, -6.0, 2.5;
     x.segment(L.w, 3) << std::min(1.5, wmax.x()), std::min(1.2, wmax.y()), -0.6 * wmax.z();
     set_thrusts(x, par, L, 1.3 * weight, 0.2 * weight / nr);
@@ -144,8 +144,7 @@ std::vector<FlightState> flight_states(const airframe::Airframe& af) {
   return out;
 }
 
-Eigen::MatrixXd varying_inputs(const airframe::Airframe& af, const Eigen::VectorXd& u0,
-                               int steps) {
+Eigen::MatrixXd varying_inputs(const airframe::Airframe& af, const Eigen::VectorXd& u0, int steps) {
   const models::QuadrotorParams& par = af.params;
   const int nr = par.n_rotors();
   // One period of thrust-rate waves over the horizon: a collective part that swings each rotor's
@@ -156,8 +155,7 @@ Eigen::MatrixXd varying_inputs(const airframe::Airframe& af, const Eigen::Vector
   const double omega = 2.0 * kPi / horizon;
   const double hover = par.mass * par.gravity / nr;
   const double collective = std::min(0.5 * af.limits.thrust_rate_max, 0.5 * hover * omega);
-  const double diff =
-      af.limits.thrust_rate_max * differential_scale(af, horizon / 2.0, 0.2);
+  const double diff = af.limits.thrust_rate_max * differential_scale(af, horizon / 2.0, 0.2);
   Eigen::MatrixXd u(u0.size(), steps);
   for (int k = 0; k < steps; ++k) {
     const double t = k * af.mpcc.dt;

@@ -10,9 +10,8 @@ void generate_folder(const airframe::Airframe& af, const std::filesystem::path& 
 
 CompiledCode compile_generated_folder(const std::filesystem::path& dir, const std::string& name,
                                       const std::filesystem::path& build_dir) {
-  return CompiledCode::compile_folder(dir, build_dir,
-                                      {name + "_model.c", name + "_ocp.c", name + "_solver.c"},
-                                      "-O2");
+  return CompiledCode::compile_folder(
+      dir, build_dir, {name + "_model.c", name + "_ocp.c", name + "_solver.c"}, "-O2");
 }
 
 }  // namespace loong::validation

@@ -45,7 +45,8 @@ double BlockErrors::max() const {
 void BlockErrors::update(const Eigen::VectorXd& e) {
   auto seg = [&](int first, int n) {
     double m = 0.0;
-    for (int i = first; i < first + n; ++i) m = std::max(m, std::isnan(e[i]) ? INFINITY : std::abs(e[i]));
+    for (int i = first; i < first + n; ++i)
+      m = std::max(m, std::isnan(e[i]) ? INFINITY : std::abs(e[i]));
     return m;
   };
   const int n = static_cast<int>(e.size());
@@ -72,13 +73,12 @@ CvodeReference run_cvode(const ContinuousModel& model, const std::vector<FlightS
       [&f, nx](double, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                Eigen::Ref<Eigen::VectorXd> xdot) { xdot = eval_f(f, nx, x, u); },
       options);
-  cvode.setSparseJacobian(model.jac_x_pattern,
-                          [&jac](double, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
-                                 double* values) {
-                            const double* in[2] = {x.data(), u.data()};
-                            double* out[1] = {values};
-                            jac(in, out);
-                          });
+  cvode.setSparseJacobian(model.jac_x_pattern, [&jac](double, const Eigen::VectorXd& x,
+                                                      const Eigen::VectorXd& u, double* values) {
+    const double* in[2] = {x.data(), u.data()};
+    double* out[1] = {values};
+    jac(in, out);
+  });
   CvodeReference ref;
   ref.dt = dt;
   ref.steps = inputs.empty() ? 0 : static_cast<int>(inputs.front().cols());
@@ -155,8 +155,7 @@ BlockErrors max_of(const std::vector<BlockErrors>& e, const std::vector<FlightSt
 
 }  // namespace
 
-BlockErrors DiscreteComparison::max_step(const std::vector<FlightState>& states,
-                                         int gated) const {
+BlockErrors DiscreteComparison::max_step(const std::vector<FlightState>& states, int gated) const {
   return max_of(step, states, gated);
 }
 

@@ -27,10 +27,10 @@ struct CvodeReference {
   struct PerState {
     std::string state;
     bool ok = false;
-    std::string failure;        // CVODE's flag name and message when !ok
-    Eigen::VectorXd step;       // x(dt) under u held
-    Eigen::MatrixXd inputs;     // nu x N
-    Eigen::MatrixXd horizon;    // nx x (N + 1)
+    std::string failure;      // CVODE's flag name and message when !ok
+    Eigen::VectorXd step;     // x(dt) under u held
+    Eigen::MatrixXd inputs;   // nu x N
+    Eigen::MatrixXd horizon;  // nx x (N + 1)
   };
   double dt = 0.0;
   int steps = 0;
@@ -48,11 +48,11 @@ CvodeReference run_cvode(const ContinuousModel& model, const std::vector<FlightS
                          const reference::CvodeOptions& options);
 
 struct DiscreteComparison {
-  bool ok = false;      // every CVODE run succeeded
-  std::string failure;  // first CVODE failure
-  std::vector<std::string> names;            // per state
-  std::vector<BlockErrors> step, horizon;    // per state
-  std::vector<Eigen::MatrixXd> predicted;    // per state: nx x (N + 1) from F
+  bool ok = false;                         // every CVODE run succeeded
+  std::string failure;                     // first CVODE failure
+  std::vector<std::string> names;          // per state
+  std::vector<BlockErrors> step, horizon;  // per state
+  std::vector<Eigen::MatrixXd> predicted;  // per state: nx x (N + 1) from F
   // Max over the states with rk4_gated == gated (or over all of them).
   BlockErrors max_step(const std::vector<FlightState>& states, int gated = -1) const;
   BlockErrors max_horizon(const std::vector<FlightState>& states, int gated = -1) const;

@@ -71,16 +71,22 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
     return x;
   };
 
-  MpccCase hover{"hover_start", "hover, straight path along +x", hover_state(af, origin),
-                 path_params(pb, straight(origin, {1, 0, 0}), 0.0, 2.0), {}, {}};
+  MpccCase hover{"hover_start",
+                 "hover, straight path along +x",
+                 hover_state(af, origin),
+                 path_params(pb, straight(origin, {1, 0, 0}), 0.0, 2.0),
+                 {},
+                 {}};
   out.push_back(hover);
 
-  MpccCase line{"straight", "5 m/s along a climbing straight line", moving(5.0),
-                path_params(pb, straight(origin, {1, 0, 0.2}), 0.0, 5.0), {}, {}};
+  MpccCase line{"straight",  "5 m/s along a climbing straight line",
+                moving(5.0), path_params(pb, straight(origin, {1, 0, 0.2}), 0.0, 5.0),
+                {},          {}};
   out.push_back(line);
 
-  MpccCase curve{"curved", "4 m/s into a 6 m radius left turn", moving(4.0),
-                 path_params(pb, circle(origin, 6.0), 0.0, 4.0), {}, {}};
+  MpccCase curve{"curved",    "4 m/s into a 6 m radius left turn",
+                 moving(4.0), path_params(pb, circle(origin, 6.0), 0.0, 4.0),
+                 {},          {}};
   out.push_back(curve);
 
   if (pb.soft_rows.rows > 0) {

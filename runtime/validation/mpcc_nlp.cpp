@@ -181,7 +181,8 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
     VectorXd w = VectorXd::Zero(nlp.n);
     for (int k = 0; k < L.n; ++k) {
       w.segment(L.var_x(k), L.nx) = x.col(k);
-      x.col(k + 1) = stage_call(ref, L, w, c, k, 0.0, nullptr, {false, false, true, false, false}).F;
+      x.col(k + 1) =
+          stage_call(ref, L, w, c, k, 0.0, nullptr, {false, false, true, false, false}).F;
     }
     nlp.x0 = pack(L, x, u, {});
   }

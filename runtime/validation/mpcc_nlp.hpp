@@ -19,13 +19,13 @@
 namespace loong::validation {
 
 struct MpccNlpSolution {
-  bool ok = false;            // Ipopt reported Solve_Succeeded
-  std::string status_text;    // Ipopt's own EXIT text (and a callback error, if any)
+  bool ok = false;          // Ipopt reported Solve_Succeeded
+  std::string status_text;  // Ipopt's own EXIT text (and a callback error, if any)
   int iterations = 0;
-  Eigen::MatrixXd x;          // nx x (N + 1)
-  Eigen::MatrixXd u;          // nu x N
+  Eigen::MatrixXd x;                   // nx x (N + 1)
+  Eigen::MatrixXd u;                   // nu x N
   std::vector<Eigen::VectorXd> slack;  // per corridor stage (its enabled rows)
-  double cost = 0.0;          // objective incl. slack penalties
+  double cost = 0.0;                   // objective incl. slack penalties
   double max_slack = 0.0;
 };
 

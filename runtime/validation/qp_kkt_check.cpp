@@ -102,7 +102,8 @@ double multiplier(const View& w, Kind kind, int k, int i) {
 void residuals(const View& w, QpKktCheck& out) {
   const lrti_qp_view& v = w.v;
   const int nx = v.nx, nu = v.nu, n = v.n;
-  std::vector<double> ru(static_cast<std::size_t>(n * nu)), rx(static_cast<std::size_t>((n + 1) * nx));
+  std::vector<double> ru(static_cast<std::size_t>(n * nu)),
+      rx(static_cast<std::size_t>((n + 1) * nx));
   std::vector<double> rs(static_cast<std::size_t>(std::max(1, w.gs() * v.ng_a)), 0.0);
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < nu; ++i) {
@@ -137,7 +138,8 @@ void residuals(const View& w, QpKktCheck& out) {
         rx[static_cast<std::size_t>(k * nx + v.idxbx[i])] += l;
         break;
       case Kind::kG:
-        for (int j = 0; j < v.ngc; ++j) rx[static_cast<std::size_t>(k * nx + j)] += w.D(k, i, j) * l;
+        for (int j = 0; j < v.ngc; ++j)
+          rx[static_cast<std::size_t>(k * nx + j)] += w.D(k, i, j) * l;
         rs[static_cast<std::size_t>(w.g(k, i))] +=
             v.zl[w.g(k, i)] + v.Zl[w.g(k, i)] * v.s[w.g(k, i)] - l;
         break;

@@ -30,8 +30,7 @@ struct ReferenceCode {
 
 // Writes the reference modules into dir/src, compiles them into dir/build. Throws
 // std::runtime_error (compiler output) or the airframe/OCP validation errors.
-ReferenceCode build_reference(const airframe::Airframe& airframe,
-                              const std::filesystem::path& dir);
+ReferenceCode build_reference(const airframe::Airframe& airframe, const std::filesystem::path& dir);
 
 reference::SparsityCsc to_csc(const sym::Sparsity& s);
 

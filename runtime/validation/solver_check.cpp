@@ -31,9 +31,10 @@ std::string dimension_mismatch(const loong_solver_interface& i, const ocp::OcpPr
   }
   if (i.ng != sr.rows || (sr.rows > 0 && (i.g_first != sr.first_stage ||
                                           i.g_last != sr.last_stage || i.ng_cols != sr.cols))) {
-    return fmt::format("generated solver has {} corridor rows on stages {}..{}, the airframe {} "
-                       "on {}..{}",
-                       i.ng, i.g_first, i.g_last, sr.rows, sr.first_stage, sr.last_stage);
+    return fmt::format(
+        "generated solver has {} corridor rows on stages {}..{}, the airframe {} "
+        "on {}..{}",
+        i.ng, i.g_first, i.g_last, sr.rows, sr.first_stage, sr.last_stage);
   }
   if (std::abs(i.dt - pb.dt) > 1e-15) return fmt::format("dt {} vs {}", i.dt, pb.dt);
   return {};
@@ -141,20 +142,22 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
   for (const MpccCase& c : cases) {
     ipopt.push_back(solve_mpcc_nlp(ref, c, o.ipopt));
     const MpccNlpSolution& ip = ipopt.back();
-    per_case[c.name] = {{"status", ip.status_text}, {"iterations", ip.iterations},
-                        {"cost", ip.cost},          {"max_slack", ip.max_slack}};
-    res.notes.push_back(fmt::format("Ipopt on `{}` ({}): {} in {} iterations, cost {:.10g}, max "
-                                    "slack {:.3g}",
-                                    c.name, c.description, ip.status_text, ip.iterations, ip.cost,
-                                    ip.max_slack));
+    per_case[c.name] = {{"status", ip.status_text},
+                        {"iterations", ip.iterations},
+                        {"cost", ip.cost},
+                        {"max_slack", ip.max_slack}};
+    res.notes.push_back(
+        fmt::format("Ipopt on `{}` ({}): {} in {} iterations, cost {:.10g}, max "
+                    "slack {:.3g}",
+                    c.name, c.description, ip.status_text, ip.iterations, ip.cost, ip.max_slack));
     if (!ip.ok) {
       ++failed;
       failures += c.name + ": " + ip.status_text + "; ";
     }
   }
-  Check& ck = r.add("nlp.ipopt_failures", failed, 0.0, true,
-                    failed == 0 ? fmt::format("Ipopt solved all {} cases", cases.size())
-                                : failures);
+  Check& ck =
+      r.add("nlp.ipopt_failures", failed, 0.0, true,
+            failed == 0 ? fmt::format("Ipopt solved all {} cases", cases.size()) : failures);
   ck.extra = per_case;
 
   auto fail_all = [&](const std::string& why) {
@@ -213,11 +216,14 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     dx = std::max(dx, cx);
     du = std::max(du, cu);
     gap = std::max(gap, cgap);
-    nlp_cases[c.name] = {{"max_abs_diff_x", cx},       {"max_abs_diff_u", cu},
-                         {"rel_cost_gap", cgap},       {"sqp_iterations", run.sqp_iter},
+    nlp_cases[c.name] = {{"max_abs_diff_x", cx},
+                         {"max_abs_diff_u", cu},
+                         {"rel_cost_gap", cgap},
+                         {"sqp_iterations", run.sqp_iter},
                          {"rel_cost_gap_reported", gap_reported},
                          {"rel_cost_gap_reference_objective", gap_reference},
-                         {"sqp_cost", run.reported_cost}, {"ipopt_cost", ip.cost}};
+                         {"sqp_cost", run.reported_cost},
+                         {"ipopt_cost", ip.cost}};
     for (std::size_t q = 0; q < run.qps.size(); ++q) {
       const QpKktCheck& qc = run.qps[q];
       const std::string label = c.name + (q == 0 ? "/first" : "/converged");
@@ -228,9 +234,9 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
       kkt = std::max(kkt, qc.max_residual());
       double& diff = q == 0 ? qp_diff : qp_diff_converged;
       diff = std::max(diff, qc.max_solution_diff);
-      qp_cases[label] = {{"stat", qc.stat},     {"dyn", qc.dyn},
-                         {"primal", qc.primal}, {"dual", qc.dual},
-                         {"comp", qc.comp},     {"solution_diff", qc.max_solution_diff},
+      qp_cases[label] = {{"stat", qc.stat},       {"dyn", qc.dyn},
+                         {"primal", qc.primal},   {"dual", qc.dual},
+                         {"comp", qc.comp},       {"solution_diff", qc.max_solution_diff},
                          {"active", qc.n_active}, {"kkt_dimension", qc.dimension}};
     }
 
@@ -262,10 +268,10 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     c.extra = extra;
   };
   const std::string over = fmt::format("over {} MPCC cases", cases.size());
-  add("nlp.max_abs_diff_x", dx, t.nlp_x, "generated SQP vs Ipopt, states " + over,
-      nlp_failures, nlp_cases);
-  add("nlp.max_abs_diff_u", du, t.nlp_u, "generated SQP vs Ipopt, inputs " + over,
-      nlp_failures, nlp_cases);
+  add("nlp.max_abs_diff_x", dx, t.nlp_x, "generated SQP vs Ipopt, states " + over, nlp_failures,
+      nlp_cases);
+  add("nlp.max_abs_diff_u", du, t.nlp_u, "generated SQP vs Ipopt, inputs " + over, nlp_failures,
+      nlp_cases);
   add("nlp.rel_cost_gap", gap, t.nlp_rel_cost,
       "|cost - cost_Ipopt| / max(1, |cost_Ipopt|), SQP's reported cost and the reference's at "
       "the SQP point",

@@ -14,7 +14,7 @@
 namespace loong::validation {
 
 void solver_checks(const airframe::Airframe& airframe, const ReferenceCode& ref,
-                   const CompiledCode& under, const std::vector<MpccCase>& cases, const ValidateOptions& options,
-                   ValidationResult& result);
+                   const CompiledCode& under, const std::vector<MpccCase>& cases,
+                   const ValidateOptions& options, ValidationResult& result);
 
 }  // namespace loong::validation

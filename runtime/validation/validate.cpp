@@ -116,8 +116,7 @@ void integrator_checks(const airframe::Airframe& af, const ReferenceCode& ref,
                   rk4_src + ", body rates at 90 % of the limits (RK4 truncation error)");
   add_block_check(r, "integrator.rk4_horizon_err_at_rate_limit", cr, states, 0, true, 0.0, false,
                   rk4_src + ", body rates at 90 % of the limits");
-  add_block_check(r, "integrator.euler_step_max_err", ce, states, -1, false, 0.0, false,
-                  euler_src);
+  add_block_check(r, "integrator.euler_step_max_err", ce, states, -1, false, 0.0, false, euler_src);
   add_block_check(r, "integrator.euler_horizon_max_err", ce, states, -1, true, 0.0, false,
                   euler_src);
 
@@ -191,9 +190,9 @@ ValidationResult validate(const ValidateOptions& o) {
       compile_generated_folder(tested_dir, af.params.name, work.path() / "under_test");
   res.notes.push_back(fmt::format("code under test: `{}`{}", tested_dir.string(),
                                   o.generated_dir.empty() ? " (generated fresh)" : ""));
-  res.notes.push_back(fmt::format(
-      "reference: generated fresh from the airframe in {:.2f} s, compiled in {:.2f} s",
-      ref.generation_seconds, ref.compile_seconds));
+  res.notes.push_back(
+      fmt::format("reference: generated fresh from the airframe in {:.2f} s, compiled in {:.2f} s",
+                  ref.generation_seconds, ref.compile_seconds));
 
   integrator_checks(af, ref, under, o, res);
 
@@ -222,7 +221,8 @@ void write_report(const ValidationResult& res, const fs::path& dir) {
     lp.title = p.title;
     lp.x_label = p.x_label;
     lp.y_label = p.y_label;
-    for (std::size_t i = 0; i < p.y.size(); ++i) lp.series.push_back({p.names[i], p.x[i], p.y[i], {}});
+    for (std::size_t i = 0; i < p.y.size(); ++i)
+      lp.series.push_back({p.names[i], p.x[i], p.y[i], {}});
     lp.save((dir / p.file).string());
     md += fmt::format("![{}]({})\n\n", p.title, p.file);
   }

@@ -22,14 +22,14 @@
 namespace loong::validation {
 
 struct Tolerances {
-  double rk4_step = 1e-7;        // issue 4: rk4 one-step max error at dt = 0.03
-  double rk4_horizon = 1e-4;     // rk4 over the N-step horizon with a varying input (accumulated)
-  double scheme = 1e-10;         // generated F vs the same scheme on the reference model (rel.)
-  double model = 1e-12;          // generated f vs reference f (relative)
+  double rk4_step = 1e-7;     // issue 4: rk4 one-step max error at dt = 0.03
+  double rk4_horizon = 1e-4;  // rk4 over the N-step horizon with a varying input (accumulated)
+  double scheme = 1e-10;      // generated F vs the same scheme on the reference model (rel.)
+  double model = 1e-12;       // generated f vs reference f (relative)
   double nlp_x = 1e-5, nlp_u = 1e-5;
   double nlp_rel_cost = 1e-7;
   double qp_kkt = 1e-8;
-  double qp_solution = 1e-6;     // IPM vs fixed-active-set UMFPACK solve (relative to scale)
+  double qp_solution = 1e-6;  // IPM vs fixed-active-set UMFPACK solve (relative to scale)
 };
 
 // Adams at rtol 1e-12 / atol 1e-14: the reference must be far below the 1e-7 it judges.

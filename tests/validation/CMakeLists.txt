@@ -8,3 +8,7 @@ loong_add_test(validation_mutation_test
   SOURCES validate_mutation_test.cpp
   LIBS loong_validation
   LABELS validation)
+loong_add_test(validation_nlp_functions_test
+  SOURCES nlp_functions_test.cpp
+  LIBS loong_validation
+  LABELS validation)
