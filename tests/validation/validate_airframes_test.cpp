@@ -36,6 +36,10 @@ struct AirframeCase {
   double rk4_step_tol;
 };
 
+void PrintTo(const AirframeCase& c, std::ostream* os) {
+  *os << c.stem;
+}
+
 class ValidateAirframe : public ::testing::TestWithParam<AirframeCase> {};
 
 // The code-correctness gates hold on every shipped airframe. The SQP-vs-Ipopt comparison is run
