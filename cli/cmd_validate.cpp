@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -40,8 +40,10 @@ int run_validate(const ValidateArgs& a) {
   if (!a.json.empty()) {
     nlohmann::json j = r.report.to_json();
     j["airframe"] = r.airframe_name;
-    j["integrator"] = r.integrator;
+    j["airframe_integrator"] = r.integrator;  // "integrator" is the group of checks
     j["seconds"] = r.seconds;
+    const std::filesystem::path parent = std::filesystem::path(a.json).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
     plot::write_file_atomically(a.json, j.dump(2) + "\n");
   }
   if (!a.report.empty()) validation::write_report(r, a.report);
