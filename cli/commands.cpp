@@ -13,6 +13,7 @@ void register_all(CLI::App& app, CommandList& commands) {
   register_train_timealloc(app, commands);
   register_bench(app, commands);
   register_sim(app, commands);
+  register_validate(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

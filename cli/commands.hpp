@@ -22,6 +22,7 @@ void register_plan(CLI::App& app, CommandList& commands);
 void register_train_timealloc(CLI::App& app, CommandList& commands);
 void register_bench(CLI::App& app, CommandList& commands);
 void register_sim(CLI::App& app, CommandList& commands);
+void register_validate(CLI::App& app, CommandList& commands);
 
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
 int run_selected(CLI::App& app, const CommandList& commands);

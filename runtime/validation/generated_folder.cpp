@@ -1,0 +1,17 @@
+#include "validation/generated_folder.hpp"
+
+#include "solver/solver_codegen.hpp"
+
+namespace loong::validation {
+
+void generate_folder(const airframe::Airframe& af, const std::filesystem::path& dir) {
+  generate_solver_code(af).write(dir);
+}
+
+CompiledCode compile_generated_folder(const std::filesystem::path& dir, const std::string& name,
+                                      const std::filesystem::path& build_dir) {
+  return CompiledCode::compile_folder(
+      dir, build_dir, {name + "_model.c", name + "_ocp.c", name + "_solver.c"}, "-O2");
+}
+
+}  // namespace loong::validation

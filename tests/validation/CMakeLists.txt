@@ -1,0 +1,14 @@
+# `loong validate` end to end on the shipped airframes, its failure reporting and mutation tests
+# (a perturbed generated copy must fail against the fresh reference).
+loong_add_test(validation_airframes_test
+  SOURCES validate_airframes_test.cpp
+  LIBS loong_validation
+  LABELS validation)
+loong_add_test(validation_mutation_test
+  SOURCES validate_mutation_test.cpp
+  LIBS loong_validation
+  LABELS validation)
+loong_add_test(validation_nlp_functions_test
+  SOURCES nlp_functions_test.cpp
+  LIBS loong_validation
+  LABELS validation)
