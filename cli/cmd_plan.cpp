@@ -29,13 +29,13 @@ struct PlanArgs {
   std::string map, from, to, json, report;
   double window = 40.0;
   double band = 0.5;  // half-height of the map slice drawn in the top view [m]
+  std::string weights = LOONG_TIMEALLOC_WEIGHTS;  // the shipped time-allocation MLP
+  bool heuristic = false;
 };
-
 
 nlohmann::json xyz(const Eigen::Vector3d& p) {
   return {p.x(), p.y(), p.z()};
 }
-
 
 nlohmann::json plan_json(const frontend::FrontEndResult& r) {
   const frontend::FrontEndPlan& p = *r.plan;
@@ -43,6 +43,7 @@ nlohmann::json plan_json(const frontend::FrontEndResult& r) {
   j["status"] = frontend::to_string(r.status);
   j["braking"] = p.braking;
   j["astar_status"] = mapping::toString(r.astar_status);
+  j["time_allocation"] = frontend::to_string(r.allocation);
   for (const char* k : {"astar_path", "path", "waypoints", "corridors", "samples", "stages"})
     j[k] = nlohmann::json::array();
   for (const auto& v : p.astar_path) j["astar_path"].push_back(xyz(v));
@@ -144,6 +145,7 @@ int run_plan(const PlanArgs& args) {
   mapping::SlidingVoxelMap map(mcfg, from);
   const mapping::InsertStats ins = map.insert(cloud);
   frontend::FrontEndConfig cfg;
+  if (!args.heuristic) cfg.time_allocation_weights = args.weights;
   frontend::FrontEnd fe(map, cfg);
   frontend::FrontEndInput in;
   in.position = from;
@@ -160,9 +162,9 @@ int run_plan(const PlanArgs& args) {
       "A* path {:.2f} m ({} voxels), shortened {:.2f} m, {} corridors, {} waypoint fallbacks\n",
       mapping::polylineLength(p.astar_path), p.astar_path.size(), mapping::polylineLength(p.path),
       p.num_segments, p.waypoint_fallbacks);
-  fmt::print("trajectory duration {:.3f} s, local corridor {} faces ({})\n",
-             p.braking ? 0.0 : p.trajectory.total_duration(), p.local_corridor.mpcc.size(),
-             corridor::to_string(p.local_corridor_status));
+  fmt::print("trajectory duration {:.3f} s (time allocation: {}), local corridor {} faces ({})\n",
+             p.braking ? 0.0 : p.trajectory.total_duration(), frontend::to_string(r.allocation),
+             p.local_corridor.mpcc.size(), corridor::to_string(p.local_corridor_status));
   const frontend::FrontEndTimings& t = r.timings;
   fmt::print(
       "CPU ms: A* {:.3f}, shorten {:.3f}, corridors {:.3f}, waypoints {:.3f}, allocation {:.3f}, "
@@ -190,6 +192,8 @@ void register_plan(CLI::App& app, CommandList& commands) {
   sub->add_option("--window", args->window, "sliding map window edge (m)")->capture_default_str();
   sub->add_option("--json", args->json, "write path, corridors, waypoints, polynomial as JSON");
   sub->add_option("--report", args->report, "directory for the SVG top view");
+  sub->add_option("--weights", args->weights, "time-allocation MLP weights")->capture_default_str();
+  sub->add_flag("--heuristic", args->heuristic, "heuristic time allocation instead of the MLP");
   commands.emplace_back(sub, [args] { return run_plan(*args); });
 }
 

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -32,6 +33,7 @@ struct TrainArgs {
   int batch = 64;
   double learning_rate = 1e-3;
   double tolerance = 1e-5;
+  double weight_decay = 1e-4;
   std::string out, dataset;
 };
 
@@ -144,32 +146,59 @@ int run_train(const TrainArgs& a) {
   }
   if (data.size() < 20) throw std::runtime_error("fewer than 20 solved problems");
 
-  // Held-out test set: the last 10 % (samples are i.i.d., so the tail is a random split).
+  // Held-out test set: the last 10 % (samples are i.i.d., so the tail is a random split); of the
+  // rest, the last 10 % is the validation set that picks the epoch (early stopping).
   const std::size_t n_test = std::max<std::size_t>(1, data.size() / 10);
-  const std::vector<trajectory::TimeAllocationSample> train(data.begin(), data.end() - n_test);
-  const std::vector<trajectory::TimeAllocationSample> test(data.end() - n_test, data.end());
+  const std::size_t n_val = std::max<std::size_t>(1, (data.size() - n_test) / 10);
+  const auto test_begin = data.end() - static_cast<std::ptrdiff_t>(n_test);
+  const auto val_begin = test_begin - static_cast<std::ptrdiff_t>(n_val);
+  std::vector<trajectory::TimeAllocationSample> train(data.begin(), val_begin);
+  const std::vector<trajectory::TimeAllocationSample> val(val_begin, test_begin);
+  const std::vector<trajectory::TimeAllocationSample> test(test_begin, data.end());
+  // Mirror augmentation: reflecting y maps a problem to one with the same minimum-time durations
+  // (drag and the roll/pitch rate limits are symmetric), doubling the training set for free.
+  const std::size_t n_orig = train.size();
+  for (std::size_t i = 0; i < n_orig; ++i) {
+    trajectory::TimeAllocationSample m = train[i];
+    m.problem.waypoints.row(1) *= -1.0;
+    m.problem.v0.y() = -m.problem.v0.y();
+    m.problem.a0.y() = -m.problem.a0.y();
+    train.push_back(std::move(m));
+  }
 
   trajectory::TimeAllocationMlp net(a.max_segments, a.hidden, a.seed);
-  Eigen::MatrixXd x, y, mask, xt, yt, mt;
+  Eigen::MatrixXd x, y, mask, xv, yv, mv, xt, yt, mt;
   trajectory::dataset_matrices(net, train, &x, &y, &mask);
+  trajectory::dataset_matrices(net, val, &xv, &yv, &mv);
   trajectory::dataset_matrices(net, test, &xt, &yt, &mt);
   net.fit_normalisation(x);
 
   const double t0 = cpu_seconds();
   trajectory::AdamOptions opt;
   opt.batch_size = a.batch;
+  opt.weight_decay = a.weight_decay;
   double train_loss = 0.0;
+  double best_val = std::numeric_limits<double>::infinity();
+  int best_epoch = 0;
+  Eigen::VectorXd best = net.parameters();
   for (int e = 0; e < a.epochs; ++e) {
     // Cosine decay to 5 % of the initial rate: large steps early, fine convergence at the end.
     const double phase = static_cast<double>(e) / a.epochs;
     opt.learning_rate = a.learning_rate * (0.05 + 0.95 * 0.5 * (1.0 + std::cos(M_PI * phase)));
     train_loss = net.train_epoch(x, y, mask, opt);
+    const double v = net.loss(xv, yv, mv);
+    if (v < best_val) {
+      best_val = v;
+      best_epoch = e + 1;
+      best = net.parameters();
+    }
     if ((e + 1) % 10 == 0 || e + 1 == a.epochs) {
-      fmt::print("epoch {:4d}  train {:.5f}  test {:.5f}\n", e + 1, train_loss,
-                 net.loss(xt, yt, mt));
+      fmt::print("epoch {:4d}  train {:.5f}  validation {:.5f}\n", e + 1, train_loss, v);
       std::fflush(stdout);
     }
   }
+  net.set_parameters(best);
+  fmt::print("best validation loss {:.5f} at epoch {}\n", best_val, best_epoch);
   const double train_cpu = cpu_seconds() - t0;
   train_loss = net.loss(x, y, mask);
   const double test_loss = net.loss(xt, yt, mt);
@@ -195,6 +224,10 @@ int run_train(const TrainArgs& a) {
                       {"batch", a.batch},
                       {"learning_rate", a.learning_rate},
                       {"ipopt_tolerance", a.tolerance},
+                      {"weight_decay", a.weight_decay},
+                      {"validation_samples", val.size()},
+                      {"best_epoch", best_epoch},
+                      {"validation_loss", best_val},
                       {"ipopt_attempted", stats.attempted},
                       {"ipopt_cpu_s", stats.cpu_seconds},
                       {"training_cpu_s", train_cpu},
@@ -211,16 +244,19 @@ int run_train(const TrainArgs& a) {
   md << fmt::format(
       "# Time-allocation MLP training summary\n\n"
       "| quantity | value |\n|---|---|\n"
-      "| samples (train / test) | {} / {} |\n| network | {} inputs, 2 x {} ReLU, {} outputs |\n"
-      "| epochs, batch, initial lr | {}, {}, {} |\n| Ipopt CPU [s] (attempted) | {:.1f} ({}) |\n"
+      "| samples (train incl. mirrored / validation / test) | {} / {} / {} |\n| network | {} "
+      "inputs, 2 x {} ReLU, {} outputs |\n"
+      "| epochs (best), batch, initial lr, weight decay | {} ({}), {}, {}, {} |\n| Ipopt CPU [s] "
+      "(attempted) | {:.1f} ({}) |\n"
       "| training CPU [s] | {:.1f} |\n| train / test loss (MSE of log T) | {:.5f} / {:.5f} |\n"
       "| test total time / optimum, mean (median) | {:.4f} ({:.4f}) |\n"
       "| test thrust violation, mean (median, max) | {:.4f} ({:.4f}, {:.4f}) |\n"
       "| test problems over 5 % thrust | {:.1f} % |\n",
-      train.size(), test.size(), net.num_inputs(), a.hidden, a.max_segments, a.epochs, a.batch,
-      a.learning_rate, stats.cpu_seconds, stats.attempted, train_cpu, train_loss, test_loss,
-      cmp.mean_time_ratio, cmp.median_time_ratio, cmp.mean_thrust_violation,
-      cmp.median_thrust_violation, cmp.max_thrust_violation, 100.0 * cmp.fraction_thrust_over_5pct);
+      train.size(), val.size(), test.size(), net.num_inputs(), a.hidden, a.max_segments, a.epochs,
+      best_epoch, a.batch, a.learning_rate, a.weight_decay, stats.cpu_seconds, stats.attempted,
+      train_cpu, train_loss, test_loss, cmp.mean_time_ratio, cmp.median_time_ratio,
+      cmp.mean_thrust_violation, cmp.median_thrust_violation, cmp.max_thrust_violation,
+      100.0 * cmp.fraction_thrust_over_5pct);
   return 0;
 }
 
@@ -242,6 +278,8 @@ void register_train_timealloc(CLI::App& app, CommandList& commands) {
   // 1e-5 (normalised constraints) halves the Ipopt time against 1e-7; the returned durations
   // are scaled to be feasible at every sample either way.
   sub->add_option("--tolerance", a->tolerance, "Ipopt tolerance of the data set solves")
+      ->capture_default_str();
+  sub->add_option("--weight-decay", a->weight_decay, "decoupled (AdamW) weight decay")
       ->capture_default_str();
   sub->add_option("--dataset", a->dataset,
                   "data set cache: read if the file exists, else written after solving");

@@ -91,8 +91,13 @@ Status TimeAllocationMlp::features(const Eigen::Vector3d& v, const Eigen::Vector
   x.setZero();
   put(0, v.x(), v.y(), v.z());
   put(3, a.x(), a.y(), a.z());
-  for (int i = 0; i < k; ++i)
-    put(6 + 3 * i, rel_waypoints(0, i), rel_waypoints(1, i), rel_waypoints(2, i));
+  // Segment vectors q_i - q_{i-1} (q_0 = p) rather than cumulative positions: each duration
+  // depends mostly on its own and the neighbouring segments, which the network then sees directly.
+  for (int i = 0; i < k; ++i) {
+    const Eigen::Vector3d d = i == 0 ? rel_waypoints.col(0).eval()
+                                     : (rel_waypoints.col(i) - rel_waypoints.col(i - 1)).eval();
+    put(6 + 3 * i, d.x(), d.y(), d.z());
+  }
   return Status::kOk;
 }
 
@@ -269,9 +274,14 @@ double TimeAllocationMlp::train_epoch(const Eigen::Ref<const Eigen::MatrixXd>& i
     adam_v_ = options.beta2 * adam_v_ + (1.0 - options.beta2) * grad.cwiseAbs2();
     const double c1 = 1.0 - std::pow(options.beta1, static_cast<double>(adam_step_));
     const double c2 = 1.0 - std::pow(options.beta2, static_cast<double>(adam_step_));
-    const Eigen::VectorXd step = options.learning_rate * (adam_m_ / c1).array() /
-                                 ((adam_v_ / c2).array().sqrt() + options.epsilon);
-    set_parameters(parameters() - step);
+    const Eigen::VectorXd theta = parameters();
+    // Decoupled weight decay (AdamW, Loshchilov & Hutter 2019) against over-fitting small sets.
+    const Eigen::VectorXd step =
+        options.learning_rate *
+        ((adam_m_ / c1).array() / ((adam_v_ / c2).array().sqrt() + options.epsilon) +
+         options.weight_decay * theta.array())
+            .matrix();
+    set_parameters(theta - step);
   }
   return total / batches;
 }

@@ -6,6 +6,7 @@
 // Predicting log-durations keeps every output duration positive and makes the squared error
 // relative. Padded segments are masked out of the loss.
 //
+// The waypoint part of x holds the segment vectors q_i - q_{i-1} (q_0 = p) in that frame.
 // Inputs are standardised with per-feature mean/std fitted on the training set (stored in the
 // model). Training: mini-batch Adam on the masked mean squared error, backpropagation written
 // out with Eigen. Inference uses buffers reserved at construction (matrix-vector products with
@@ -26,6 +27,7 @@ struct AdamOptions {
   double beta2 = 0.999;
   double epsilon = 1e-8;
   int batch_size = 64;
+  double weight_decay = 0.0;  // decoupled (AdamW), per unit learning rate
 };
 
 class TimeAllocationMlp {

@@ -90,6 +90,10 @@ void make_dataset(int m, int n, unsigned seed, TimeAllocationMlp* net, Eigen::Ma
     ASSERT_NEAR(x->col(s)[6], wp.col(1).head<2>().norm(), 1e-12);
     ASSERT_NEAR(x->col(s)[7], 0.0, 1e-12);
     ASSERT_EQ(x->col(s)[8], wp(2, 1));
+    // Segment vectors: rotation keeps the second segment's length.
+    if (k >= 2) {
+      ASSERT_NEAR(x->col(s).segment<3>(9).norm(), (wp.col(2) - wp.col(1)).norm(), 1e-12);
+    }
     ASSERT_NEAR(y->col(s)[0], std::log(d[0]), 1e-15);
     ASSERT_EQ(mask->col(s).sum(), k);
     if (k < m) {
