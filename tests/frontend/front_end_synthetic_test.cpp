@@ -179,5 +179,38 @@ TEST(FrontEndConfigTest, BadConfigNamesTheField) {
   }
 }
 
+// Corridor reuse: an unchanged scene reuses the previous plan's corridors; a new obstacle point
+// inside a reused corridor must not slip through (re-certification on the current map), checked
+// exhaustively against every map point.
+TEST_F(Fixture, CorridorReuseIsReCertifiedOnTheCurrentMap) {
+  cfg.max_segments = 20;
+  cfg.astar.node_budget = 400000;
+  FrontEnd fe(map, cfg);
+  ASSERT_EQ(fe.cycle(input()).status, FrontEndStatus::kOk);
+  const FrontEndResult second = fe.cycle(input());
+  ASSERT_EQ(second.status, FrontEndStatus::kOk);
+  EXPECT_GT(second.plan->reused_corridors, 0);
+  test::expect_valid_plan(map, cfg, *second.plan);
+
+  // A point strictly inside the first corridor, 0.6-1.2 m beside its seed.
+  const FrontEndPlan& p2 = *second.plan;
+  const corridor::Polytope old = p2.corridors[0].full;
+  const Eigen::Vector3d mid = 0.5 * (p2.path[0] + p2.path[1]);
+  const Eigen::Vector3d dir = (p2.path[1] - p2.path[0]).normalized();
+  const Eigen::Vector3d side = dir.cross(Eigen::Vector3d::UnitZ()).normalized();
+  std::vector<Eigen::Vector3d> obstacle;
+  for (double off : {1.2, -1.2, 0.9, -0.9, 0.6, -0.6})
+    if (old.max_excess(mid + off * side) < -0.05) {
+      obstacle.push_back(mid + off * side);
+      break;
+    }
+  ASSERT_EQ(obstacle.size(), 1u) << "no interior test point";
+  map.insert(obstacle);
+  ASSERT_LT(old.max_excess(obstacle[0]), cfg.corridor.robot_radius);  // old corridor now unsafe
+  const FrontEndResult third = fe.cycle(input());
+  ASSERT_EQ(third.status, FrontEndStatus::kOk) << to_string(third.status);
+  test::expect_valid_plan(map, cfg, *third.plan);  // includes the new point
+}
+
 }  // namespace
 }  // namespace loong::frontend
