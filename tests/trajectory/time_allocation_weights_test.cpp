@@ -122,7 +122,7 @@ TEST(TimeAllocationWeights, BadFilesGiveClearErrors) {
   expect_load_error(bad, "wrong size");
 
   b = bytes;
-  b.resize(b.size() - 4);
+  b.assign(bytes.begin(), bytes.end() - 4);
   write_bytes(bad, b);
   expect_load_error(bad, "truncated");
 
