@@ -1,6 +1,7 @@
-// `loong demo`: the main job on its defaults. Until the closed-loop flight demo lands, it
-// generates the default airframe's model code, checks it numerically against the symbolic
-// interpreter at a few flight states, prints the result table and writes a short report.
+// `loong demo`: the main job on its defaults. It generates the default airframe's model code,
+// checks it numerically against the symbolic interpreter at a few flight states, then flies the
+// closed-loop 100 m mission with the generated MPCC on the CVODE plant (loong sim), prints the
+// result tables and writes the report (report.md, flight.json, flight/).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -90,9 +91,17 @@ void register_demo(CLI::App& app, CommandList& commands) {
         << "`: generated model code in `generated/` (" << gen_ms
         << " ms including writing).\n\n```\n";
     print_codegen_table(r, rep);
-    rep << table << "```\n";
+    rep << table << "```\n\n";
+    // The closed-loop flight: generated solver, CVODE plant, empty world, 100 m mission.
+    std::cout << "\nloong demo: closed-loop flight of the generated MPCC (default airframe, "
+                 "100 m straight mission, CVODE plant)\n";
+    const int flight = run_demo_flight(*out);
+    rep << "## Closed-loop flight\n\nThe default airframe's generated SQP-RTI MPCC flies "
+           "(0,-50,1.5) -> (0,50,1.5) on the CVODE plant: metrics in `flight.json`, pictures and "
+           "summary in `flight/` (`top_view.svg`, `speed.svg`, `thrust.svg`, `summary.md`).\n";
+    rep.close();
     std::cout << "\nreport: " << (std::filesystem::path(*out) / "report.md").string() << "\n";
-    return 0;
+    return flight;
   });
 }
 

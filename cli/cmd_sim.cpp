@@ -197,6 +197,18 @@ int run_sim(const SimArgs& args) {
 
 }  // namespace
 
+int run_demo_flight(const std::string& out_dir) {
+  SimArgs a;
+  a.world = "empty";
+  a.start = "0,-50,1.5";
+  a.goal = "0,50,1.5";
+  a.airframe = LOONG_DEFAULT_AIRFRAME;
+  std::filesystem::create_directories(out_dir);
+  a.json = (std::filesystem::path(out_dir) / "flight.json").string();
+  a.report = (std::filesystem::path(out_dir) / "flight").string();
+  return run_sim(a);
+}
+
 void register_sim(CLI::App& app, CommandList& commands) {
   auto args = std::make_shared<SimArgs>();
   CLI::App* sub = app.add_subcommand("sim", "closed-loop flights in the reference simulator");

@@ -22,6 +22,9 @@ void register_plan(CLI::App& app, CommandList& commands);
 void register_train_timealloc(CLI::App& app, CommandList& commands);
 void register_bench(CLI::App& app, CommandList& commands);
 void register_sim(CLI::App& app, CommandList& commands);
+// The demo's flight: the default airframe's generated MPCC flies the 100 m straight mission
+// (0,-50,1.5) -> (0,50,1.5) on the CVODE plant; JSON and pictures into out_dir (cmd_sim.cpp).
+int run_demo_flight(const std::string& out_dir);
 void register_validate(CLI::App& app, CommandList& commands);
 
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.

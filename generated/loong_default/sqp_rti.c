@@ -164,15 +164,16 @@ static double lrti_gradient_scale(const LRTI_FN(solver) * s) {
   return scale;
 }
 
-/* The path tangent of every stage must be a unit vector (to 1e-3): a zero-length path (zero
- * tangent) leaves the MPCC without a direction to progress along, and a wrong scale distorts
- * the lag/contour split. The caller then holds its previous plan or hovers. */
+/* The path tangent of every stage must be a unit vector (to 1e-3) or exactly zero. Zero means
+ * "no direction": the stage's path point is a fixed point (past the end of a path, or a
+ * zero-length path), the lag term vanishes and the contour term pulls to the point. Any other
+ * scale distorts the lag/contour split: INVALID_ARGUMENT, and the caller keeps its plan. */
 static int lrti_tangents_unit(const LRTI_FN(solver) * s) {
   int k;
   for (k = 0; k <= RN; ++k) {
     const double* t = s->p[k] + LRTI_PAR_TANGENT;
     const double n2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
-    if (!(fabs(n2 - 1.0) <= 2e-3)) return 0;
+    if (!(fabs(n2 - 1.0) <= 2e-3) && n2 != 0.0) return 0;
   }
   return 1;
 }

@@ -43,8 +43,8 @@
  * iterate is finite and nearly feasible); SOFTENED (solved, but a corridor row needed its slack
  * above opts.slack_tol: the corridor was infeasible or contradictory for the dynamics);
  * NAN_INPUT (x0 or a parameter or corridor datum not finite: nothing is updated);
- * INVALID_ARGUMENT (also: a stage's path tangent LRTI_PAR_TANGENT is not a unit vector, e.g. a
- * zero-length path: nothing is updated);
+ * INVALID_ARGUMENT (also: a stage's path tangent LRTI_PAR_TANGENT is neither a unit vector nor
+ * zero -- zero marks a fixed point, e.g. past the end of the path: nothing is updated);
  * QP_FAILED (factorisation failure or divergence: nothing is updated); INVALID_ARGUMENT.
  * Whenever the status is NAN_INPUT or QP_FAILED, s.x and s.u keep the previous (shifted) plan,
  * which is finite: the defined fallback output. Right after init it is the hover trajectory

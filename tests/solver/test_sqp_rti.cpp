@@ -268,25 +268,39 @@ TEST(SqpRtiBadInput, ContradictoryCorridorIsSoftenedNotInfeasible) {
   EXPECT_TRUE(all_finite(plan_of(r.s)));
 }
 
-TEST(SqpRtiBadInput, EmptyCorridorSolvesAndZeroLengthPathKeepsThePlan) {
+TEST(SqpRtiBadInput, EmptyCorridorZeroLengthPathAndBadTangent) {
   Prepared r = hover_solver();
   r.s.clear_corridor();
   r.s.shift();
   set_fixed_path(r.s, false);
   r.s.set_x0(r.x0);
   EXPECT_EQ(r.s.rti_step(), SolverStatus::kSolved) << "no corridor rows at all";
-  // A zero-length path: the path point is the hold point, the tangent zero. No direction to
-  // progress along: a status, and the previous plan stays the output (the caller hovers).
+  // A tangent that is neither unit nor zero: a status, and the previous plan stays the output.
   r.s.shift();
   const std::vector<double> before = plan_of(r.s);
   std::vector<double> p(r.s.np(), 0.0);
   const auto& I = r.s.iface();
   for (int i = 0; i < 3; ++i) p[I.par_path_point + i] = r.x0[I.idx_p + i];
-  for (int k = 0; k <= r.s.horizon(); ++k) r.s.set_params(k, p);
+  p[I.par_tangent + 1] = 2.0;
+  r.s.set_params(4, p);
   r.s.set_x0(r.x0);
   EXPECT_EQ(r.s.rti_step(), SolverStatus::kInvalidArgument);
   EXPECT_EQ(plan_of(r.s), before);
-  EXPECT_TRUE(all_finite(plan_of(r.s)));
+  // A zero-length path: every stage's path point is the hold point, the tangent zero (a fixed
+  // point, as references mark the stages past their end). The MPCC holds there: finite plans,
+  // no failure, the drone stays within a metre of the point over 1.5 s.
+  p[I.par_tangent + 1] = 0.0;
+  std::vector<double> x = r.x0;
+  for (int step = 0; step < 50; ++step) {
+    r.s.shift();
+    for (int k = 0; k <= r.s.horizon(); ++k) r.s.set_params(k, p);
+    r.s.set_x0(x);
+    const SolverStatus st = r.s.rti_step();
+    ASSERT_TRUE(st == SolverStatus::kSolved || st == SolverStatus::kMaxIter) << to_string(st);
+    x.assign(r.s.x(1).begin(), r.s.x(1).end());
+    ASSERT_TRUE(all_finite(plan_of(r.s)));
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(x[I.idx_p + i], r.x0[I.idx_p + i], 1.0);
 }
 
 TEST(SqpRtiBadInput, OutOfRangeArgumentsAreRejected) {
