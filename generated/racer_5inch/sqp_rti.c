@@ -326,7 +326,7 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
 
 /* Applies alpha times the QP step to the plan (and moves the slacks as far) when the step is
  * finite; returns 0 if it is not. */
-static int lrti_apply_step(LRTI_FN(solver) * s, double alpha) {
+static int lrti_apply_step(LRTI_FN(solver) * s, double alpha, int project) {
   const LQP_FN(solution)* sol = &s->qp.sol;
   double step = 0.0, max_slack = 0.0;
   int k, i, active = 0;
@@ -352,10 +352,12 @@ static int lrti_apply_step(LRTI_FN(solver) * s, double alpha) {
       max_slack = lrti_fmax(max_slack, v);
       if (v > s->opts.slack_tol) ++active;
     }
-  /* The attitude is a unit quaternion; a linearised step leaves the sphere by O(|dq|^2), and
-   * R(q) of a non-unit q scales the thrust by |q|^2. Project the plan back (x_0 is the
-   * measured state and stays as it is). */
-  for (k = 1; k <= RN; ++k) {
+  /* RTI only (project != 0): the attitude is a unit quaternion, a linearised step leaves the
+   * sphere by O(|dq|^2), and R(q) of a non-unit q scales the thrust by |q|^2; over many cycles
+   * of one step each, an agile airframe's plan drifts off the sphere. Project the plan back
+   * (x_0 is the measured state and stays). solve() does not: it converges to the NLP's own KKT
+   * point, whose discretised quaternions are not exactly unit. */
+  for (k = 1; project && k <= RN; ++k) {
     double* q = s->x[k] + LRTI_IDX_Q;
     const double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (n > 0.0)
@@ -489,7 +491,7 @@ static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
   if (qst == LQP_STATUS_SOLVED ||
       (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&
        qp->stats.res_ineq <= s->opts.accept_tol)) {
-    if (!lrti_apply_step(s, line_search ? lrti_line_search(s) : 1.0)) {
+    if (!lrti_apply_step(s, line_search ? lrti_line_search(s) : 1.0, !line_search)) {
       lrti_clear_multipliers(s);
       status = LRTI_STATUS_QP_FAILED;
     } else {
