@@ -15,11 +15,8 @@
 
 #include "cfg_bench_sparse.h"
 #include "ocp_qp.c"
-<<<<<<< HEAD
-// After the solver instance: the generator fills its types.
-=======
+
 // After the solver (it uses LQP_FN); a separate include block so that sorting keeps the order.
->>>>>>> qp2
 #include "bench_qp_random.hpp"
 
 namespace {
