@@ -167,7 +167,7 @@ void residuals(const View& w, QpKktCheck& out) {
 }  // namespace
 
 double QpKktCheck::max_residual() const {
-  return std::max({stat, dyn, primal, dual, comp});
+  return std::max({stat / gradient_scale, dyn, primal, dual, comp / gradient_scale});
 }
 
 QpKktCheck check_qp(const lrti_qp_view& view) {
@@ -176,6 +176,12 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
   const int nx = v.nx, nu = v.nu, n = v.n, stage = nx + nu;
   QpKktCheck out;
   residuals(w, out);
+  for (int k = 1; k <= n; ++k)
+    for (int i = 0; i < nx; ++i)
+      out.gradient_scale = std::max(out.gradient_scale, std::abs(v.q[k * nx + i]));
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < nu; ++i)
+      out.gradient_scale = std::max(out.gradient_scale, std::abs(v.r[k * nu + i]));
 
   // Unknowns: [u_0 | x_1 u_1 | ... | x_{N-1} u_{N-1} | x_N], then slacks, then multipliers.
   auto iu = [&](int k, int i) { return k * stage + i; };

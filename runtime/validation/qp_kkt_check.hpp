@@ -15,7 +15,12 @@ namespace loong::validation {
 struct QpKktCheck {
   bool ok = false;      // the UMFPACK solve succeeded
   std::string failure;  // UMFPACK's status text otherwise
-  double stat = 0, dyn = 0, primal = 0, dual = 0, comp = 0;
+  double stat = 0, dyn = 0, primal = 0, dual = 0, comp = 0;  // absolute
+  // max(1, largest |q_k|, |r_k|): stationarity and complementarity are in cost units, and the
+  // generated solver stops its QPs relative to this scale (sqp_rti.c), as Ipopt scales its
+  // optimality error; dynamics and feasibility are in SI units.
+  double gradient_scale = 1.0;
+  // max(stat / scale, dyn, primal, dual, comp / scale): the residual the QP's tolerance bounds.
   double max_residual() const;
   double max_solution_diff = 0.0;  // |primal IPM - primal UMFPACK|_inf / max(1, |primal|_inf)
   int n_active = 0;

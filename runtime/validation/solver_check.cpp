@@ -277,8 +277,9 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
       "the SQP point",
       nlp_failures, nlp_cases);
   add("qp.max_kkt_residual", kkt, t.qp_kkt,
-      "stationarity, dynamics, feasibility, complementarity of the generated QP's solution, "
-      "first and converged linearisation of every case",
+      "stationarity and complementarity relative to max(1, |gradient|_inf), dynamics and "
+      "feasibility absolute, of the generated QP's solution, first and converged linearisation "
+      "of every case",
       qp_failures, qp_cases);
   add("qp.max_solution_diff", qp_diff, t.qp_solution,
       "generated QP vs UMFPACK fixed-active-set KKT solve (relative primal difference), first "
