@@ -30,15 +30,22 @@ namespace {
 // Explicit Euler or RK4 of the continuous model, matching the solver's discretisation is the
 // caller's business; the solver plans with F, and the "plant" here is F itself when the
 // airframe uses Euler (the default). For RK4 airframes the plant is RK4 as well.
+// Scratch of plant_step, sized once per run (the loop itself does not allocate).
+struct PlantScratch {
+  explicit PlantScratch(const loong_solver_interface& I)
+      : work(std::max(1, I.model_work_size)), k1(I.nx), k2(I.nx), k3(I.nx), k4(I.nx), tmp(I.nx) {}
+  std::vector<double> work, k1, k2, k3, k4, tmp;
+};
+
 void plant_step(const loong_solver_interface& I, const double* x, const double* u, double* xn,
-                std::vector<double>& work, bool rk4) {
+                PlantScratch& sc, bool rk4) {
   const int nx = I.nx;
   auto f = [&](const double* xs, double* out) {
     const double* in[2] = {xs, u};
     double* o[1] = {out};
-    I.model_f(in, o, work.data());
+    I.model_f(in, o, sc.work.data());
   };
-  std::vector<double> k1(nx), k2(nx), k3(nx), k4(nx), tmp(nx);
+  std::vector<double>&k1 = sc.k1, &k2 = sc.k2, &k3 = sc.k3, &k4 = sc.k4, &tmp = sc.tmp;
   f(x, k1.data());
   if (!rk4) {
     for (int i = 0; i < nx; ++i) xn[i] = x[i] + I.dt * k1[i];
@@ -61,7 +68,7 @@ CircleRunLog run_circle(MpccSolver& s, const CircleScenario& sc, const std::vect
   const loong_solver_interface& I = s.iface();
   const int nx = I.nx, N = I.n, rows = sc.corridor_rows < 0 ? I.ng : sc.corridor_rows;
   CircleRunLog log;
-  std::vector<double> work(std::max(1, I.model_work_size));
+  PlantScratch scratch(I);
   // Start from the solver's hover state (init), keeping the caller's options.
   const lrti_options options = s.options();
   s.init();
@@ -131,7 +138,7 @@ CircleRunLog run_circle(MpccSolver& s, const CircleScenario& sc, const std::vect
       log.max_bound_violation =
           std::max({log.max_bound_violation, u_lo[i] - u0[i], u0[i] - u_hi[i]});
     }
-    plant_step(I, x.data(), u0.data(), xn.data(), work, rk4);
+    plant_step(I, x.data(), u0.data(), xn.data(), scratch, rk4);
     x = xn;
     for (int i = 0; i < nx; ++i) {
       log.max_bound_violation = std::max({log.max_bound_violation, x_lo[i] - x[i], x[i] - x_hi[i]});

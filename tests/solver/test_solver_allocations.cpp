@@ -6,19 +6,13 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/c_build.hpp"
 #include "jit/c_compiler.hpp"
 
 namespace {
 
 const std::filesystem::path kGenerated =
     std::filesystem::path(LOONG_SOURCE_DIR) / "generated" / "loong_default";
-
-std::filesystem::path scratch(const std::string& name) {
-  auto d = std::filesystem::path(LOONG_BINARY_DIR) / "test-scratch" / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
 
 std::string units() {
   std::string s;
@@ -29,7 +23,7 @@ std::string units() {
 }
 
 TEST(SolverAllocations, ObjectsReferenceNoAllocator) {
-  const auto dir = scratch("solver_nm");
+  const auto dir = loong::test::scratch_dir("solver_nm");
   for (const char* u : {"loong_default_model", "loong_default_ocp", "loong_default_solver"}) {
     const auto obj = dir / (std::string(u) + ".o");
     loong::jit::run_command("cc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -c " +
@@ -45,7 +39,7 @@ TEST(SolverAllocations, ObjectsReferenceNoAllocator) {
 }
 
 TEST(SolverAllocations, ZeroAllocationsAfterInitUnderACountingHook) {
-  const auto dir = scratch("solver_alloc_hook");
+  const auto dir = loong::test::scratch_dir("solver_alloc_hook");
   const auto exe = dir / "count_allocations";
   loong::jit::run_command("cc -std=c99 -O2 -I" + kGenerated.string() + " " + LOONG_SOURCE_DIR +
                           "/tests/solver/fixtures/count_allocations.c" + units() + " -o " +
