@@ -1,5 +1,5 @@
 # The one `loong` executable; each subcommand is one file cmd_<name>.cpp.
-add_executable(loong main.cpp commands.cpp cli_io.cpp
+add_executable(loong main.cpp commands.cpp cli_io.cpp shipped_files.cpp
   cmd_generate.cpp
   cmd_demo.cpp
   cmd_corridor.cpp
@@ -10,12 +10,10 @@ add_executable(loong main.cpp commands.cpp cli_io.cpp
   cmd_validate.cpp
 )
 target_link_libraries(loong PRIVATE loong_generator loong_solver_codegen loong_solver loong_corridor loong_frontend loong_trajectory loong_sim loong_scenario loong_validation loong_airframe CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-# The shipped time-allocation MLP (loong bench / plan use it unless told otherwise).
-target_compile_definitions(loong PRIVATE
-  LOONG_TIMEALLOC_WEIGHTS="${PROJECT_SOURCE_DIR}/runtime/trajectory/weights/timealloc_mlp.bin")
 loong_warnings(loong)
-target_compile_definitions(loong PRIVATE
-  LOONG_DEFAULT_AIRFRAME="${PROJECT_SOURCE_DIR}/airframes/default.yaml")
+# The build tree's fallback for the shipped data files (cli/shipped_files.cpp); an installed
+# executable uses <prefix>/share/loong instead.
+target_compile_definitions(loong PRIVATE LOONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Rewrites the checked-in generated code of the default airframe (the tests diff against it).
 add_custom_target(regenerate

@@ -15,6 +15,7 @@
 #include "airframe/airframe.hpp"
 #include "commands.hpp"
 #include "frontend/mission_bench.hpp"
+#include "shipped_files.hpp"
 #include "sim/pcd.hpp"
 #include "solver/airframe_bounds.hpp"
 #include "solver/mpcc_solver.hpp"
@@ -29,7 +30,7 @@ struct BenchArgs {
   std::string airframe;
   int repeats = 5;
   std::string map, json;
-  std::string weights = LOONG_TIMEALLOC_WEIGHTS;  // the shipped MLP
+  std::string weights = timealloc_weights_path();  // the shipped MLP
   bool heuristic = false;
 };
 

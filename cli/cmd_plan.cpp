@@ -19,6 +19,7 @@
 #include "frontend/polytope_slice.hpp"
 #include "loong/mapping/path_shortening.hpp"
 #include "plot/top_view_plot.hpp"
+#include "shipped_files.hpp"
 #include "sim/pcd.hpp"
 
 namespace loong::cli {
@@ -29,7 +30,7 @@ struct PlanArgs {
   std::string map, from, to, json, report;
   double window = 40.0;
   double band = 0.5;  // half-height of the map slice drawn in the top view [m]
-  std::string weights = LOONG_TIMEALLOC_WEIGHTS;  // the shipped time-allocation MLP
+  std::string weights = timealloc_weights_path();  // the shipped time-allocation MLP
   bool heuristic = false;
 };
 

@@ -22,6 +22,7 @@
 #include "scenario/polyline_reference.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "scenario/tracking_controller.hpp"
+#include "shipped_files.hpp"
 #include "sim/world_spec.hpp"
 #include "solver/mpcc_solver.hpp"
 
@@ -139,8 +140,7 @@ int run_sim(const SimArgs& args) {
   nominal.yaw = scenario::heading_to_goal(start, goal);
   // Before the (possibly slow) solver build: a bad start fails at once.
   scenario::validate_mission(nominal, *world, args.robot_radius);
-  const std::string airframe_path =
-      args.airframe.empty() ? std::string(LOONG_DEFAULT_AIRFRAME) : args.airframe;
+  const std::string airframe_path = args.airframe.empty() ? default_airframe_path() : args.airframe;
   const airframe::Airframe af = airframe::load_airframe(airframe_path);
   ControllerSetup setup = make_controller(args, af, airframe_path);
   scenario::Controller& controller = *setup.controller;
@@ -202,7 +202,7 @@ int run_demo_flight(const std::string& out_dir) {
   a.world = "empty";
   a.start = "0,-50,1.5";
   a.goal = "0,50,1.5";
-  a.airframe = LOONG_DEFAULT_AIRFRAME;
+  a.airframe = default_airframe_path();
   std::filesystem::create_directories(out_dir);
   a.json = (std::filesystem::path(out_dir) / "flight.json").string();
   a.report = (std::filesystem::path(out_dir) / "flight").string();
