@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -114,9 +115,12 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   double f_max = 0.0;
   for (const auto& r : af.params.rotors) f_max += r.thrust_max;
   if (f_max / af.params.mass > af.params.gravity)
-    mc.braking.accel_max =
-        scenario::level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
-  mc.braking.drag = af.params.drag.x();
+    mc.braking.body = {.collective_max = f_max / af.params.mass,
+                       .gravity = af.params.gravity,
+                       .drag_xy = af.params.drag.x(),
+                       .drag_z = af.params.drag.z()};
+  mc.braking.speed_max = af.limits.progress_speed_max;
+  if (const char* e = std::getenv("TMP_ETA")) mc.braking.eta = std::atof(e);  // TUNING ONLY
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
 }

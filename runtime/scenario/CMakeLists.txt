@@ -9,6 +9,7 @@ add_library(loong_scenario
   scenario_runner.cpp
   tracking_controller.cpp
   point_mass_bound.cpp
+  level_flight_bound.cpp
   flight_report.cpp
   polyline_reference.cpp
   mpcc_controller.cpp

@@ -17,7 +17,11 @@ bool usable(solver::SolverStatus s) {
 
 MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& reference,
                                MpccControllerConfig config)
-    : solver_(solver), reference_(reference), config_(std::move(config)), I_(solver.iface()) {
+    : solver_(solver),
+      reference_(reference),
+      config_(std::move(config)),
+      I_(solver.iface()),
+      braking_profile_(config_.braking) {
   if (!(config_.control_period > 0.0))
     throw std::invalid_argument("mpcc controller: control_period must be > 0");
   const double ratio = I_.dt / config_.control_period;
@@ -32,31 +36,22 @@ MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& refe
   d_.resize(I_.ng);
 }
 
-void MpccController::set_stage_data(const Eigen::VectorXd& est, double time) {
+void MpccController::set_stage_data(const Eigen::VectorXd& est) {
   Eigen::Vector3d p, t;
   // Terminal braking: distance left from the true position's projection, speed along the path.
-  double theta_p = 0.0, v0 = 0.0, a_brake = 0.0, hold = 0.0;
-  const BrakingModel& bm = config_.braking;
-  if (bm.accel_max > 0.0) {
-    theta_p = reference_.project(est.segment<3>(0));
+  if (config_.braking.enabled()) {
+    const double theta_p = reference_.project(est.segment<3>(0));
     const double left = reference_.remaining(theta_p);
     reference_.sample(theta_p, p, t);
-    v0 = std::max(0.0, t.squaredNorm() > 0.0 ? est.segment<3>(7).dot(t) : est.segment<3>(7).norm());
-    if (!braking_ && std::isfinite(left) &&
-        left <= v0 * bm.turn_time + stopping_distance(v0, bm.eta * bm.accel_max, bm.drag)) {
+    const double v0 = t.squaredNorm() > 0.0 ? est.segment<3>(7).dot(t) : est.segment<3>(7).norm();
+    if (std::isfinite(left) &&
+        braking_profile_.plan(theta_p, v0, theta_p + left, I_.dt, I_.n, brake_s_))
       braking_ = true;
-      brake_start_ = time;
-    }
-    if (braking_) {
-      hold = std::max(0.0, bm.turn_time - (time - brake_start_));
-      a_brake = braking_decel(v0, left - v0 * hold, bm.drag, bm.cap * bm.accel_max);
-    }
   }
   for (int k = 0; k <= I_.n; ++k) {
     double th = solver_.x(k)[I_.idx_theta];
     if (braking_) {
-      const double tk = k * I_.dt;
-      th = theta_p + v0 * std::min(tk, hold) + braking_distance_at(tk - hold, v0, a_brake, bm.drag);
+      th = brake_s_[static_cast<std::size_t>(k)];
       reference_.sample(th, p, t);
       t.setZero();  // a fixed point per stage: track the braking profile in time
     } else {
@@ -127,7 +122,7 @@ void MpccController::reset(const Mission& mission, const Eigen::VectorXd& x_init
   in.sensed = &none;
   reference_.update(in, 0.0, x.segment<3>(0));
   braking_ = false;
-  set_stage_data(x, 0.0);
+  set_stage_data(x);
   solver_.set_x0(std::span<const double>(x.data(), std::size_t(x.size())));
   solver_.solve(config_.warmup_iterations);
   cycle_ = 0;
@@ -153,7 +148,7 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
   out.corridor = reference_.corridor();
   solver::SolverStatus st = solver::SolverStatus::kInvalidArgument;
   if (ref_ok) {
-    set_stage_data(est, in.time);
+    set_stage_data(est);
     solver_.preparation();
     solver_.set_x0(std::span<const double>(x0_.data(), std::size_t(x0_.size())));
     st = solver_.feedback();

@@ -32,7 +32,7 @@ struct MpccControllerConfig {
   double control_period = 0.01;                    // s, the runner's tick
   Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, clamp of the rate command
   int warmup_iterations = 20;  // full SQP iterations at reset (from hover at the start)
-  BrakingModel braking;        // accel_max 0: no terminal braking (the path end is open)
+  BrakingModel braking;        // disabled by default: no terminal braking (open path end)
 };
 
 class MpccController final : public Controller {
@@ -53,7 +53,7 @@ class MpccController final : public Controller {
   int last_qp_iterations() const { return solver_.stats().qp_iter; }
 
  private:
-  void set_stage_data(const Eigen::VectorXd& estimate, double time);
+  void set_stage_data(const Eigen::VectorXd& estimate);
   void store_plan(double time);
   // The stored plan's state at time t (linear between stages, held after the horizon).
   Eigen::VectorXd plan_state(double t) const;
@@ -75,8 +75,9 @@ class MpccController final : public Controller {
   Eigen::MatrixXd D_;
   Eigen::VectorXd d_;
   solver::SolverStatus last_status_ = solver::SolverStatus::kSolved;
+  BrakingProfile braking_profile_;
+  std::vector<double> brake_s_;  // reference arc length per stage while braking
   bool braking_ = false;
-  double brake_start_ = 0.0;
 };
 
 }  // namespace loong::scenario

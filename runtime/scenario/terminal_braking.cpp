@@ -2,37 +2,88 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace loong::scenario {
 
-double stopping_distance(double v, double a, double d) {
-  if (v <= 0.0) return 0.0;
-  if (d <= 0.0) return v * v / (2.0 * a);
-  return v / d - a * std::log1p(d * v / a) / (d * d);
+namespace {
+
+// Speed table points: the tables are smooth in v, linear interpolation on 600 points is far
+// below the controller's own errors.
+constexpr int kPoints = 600;
+// Integration steps per stage of the reference (dt = 30 ms -> 5 ms).
+constexpr int kSubsteps = 6;
+
+// Linear interpolation of table f (on v_i = top i / (size - 1)) at v, clamped to the table.
+double lookup(const std::vector<double>& f, double top, double v) {
+  const int n = static_cast<int>(f.size()) - 1;
+  const double x = std::clamp(v / top * n, 0.0, double(n));
+  const int i = std::min(static_cast<int>(x), n - 1);
+  return f[i] + (x - i) * (f[i + 1] - f[i]);
 }
 
-double braking_decel(double v, double D, double d, double a_cap) {
-  if (v <= 0.0) return a_cap;
-  if (D <= 0.0 || stopping_distance(v, a_cap, d) >= D) return a_cap;
-  // stopping_distance decreases in a: bisection on a in (0, a_cap].
-  double lo = 1e-6, hi = a_cap;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (stopping_distance(v, mid, d) > D ? lo : hi) = mid;
+}  // namespace
+
+BrakingProfile::BrakingProfile(const BrakingModel& model) : model_(model) {
+  if (!model_.enabled()) return;
+  if (!(model_.eta > 0.0 && model_.eta <= 1.0))
+    throw std::invalid_argument("terminal braking: eta must be in (0, 1]");
+  if (!(model_.accel_eta > 0.0 && model_.accel_eta <= 1.0))
+    throw std::invalid_argument("terminal braking: accel_eta must be in (0, 1]");
+  if (!(model_.speed_max > 0.0))
+    throw std::invalid_argument("terminal braking: speed_max must be > 0");
+  // Above the cap too: a vehicle may overshoot it a little, the envelope must still answer.
+  v_top_ = std::isfinite(model_.speed_max) ? 1.5 * model_.speed_max : 150.0;
+  d_env_.assign(kPoints + 1, 0.0);
+  a_up_.resize(kPoints + 1);
+  a_down_.resize(kPoints + 1);
+  for (int i = 0; i <= kPoints; ++i) {
+    const double v = v_top_ * i / kPoints;
+    a_up_[i] = std::max(0.0, level_flight_accel(model_.body, v, false));
+    a_down_[i] = level_flight_accel(model_.body, v, true);
+    if (i > 0) {
+      const double vp = v_top_ * (i - 1) / kPoints;
+      d_env_[i] = d_env_[i - 1] + 0.5 * (v - vp) * (v / a_down_[i] + vp / a_down_[i - 1]) /
+                                      model_.eta;
+    }
   }
-  return hi;
 }
 
-double braking_distance_at(double t, double v, double a, double d) {
-  if (v <= 0.0 || t <= 0.0) return 0.0;
-  if (d <= 0.0) {
-    const double ts = v / a;
-    const double tt = std::min(t, ts);
-    return v * tt - 0.5 * a * tt * tt;
+double BrakingProfile::accel(double v) const { return lookup(a_up_, v_top_, v); }
+double BrakingProfile::full_decel(double v) const { return lookup(a_down_, v_top_, v); }
+
+double BrakingProfile::envelope(double D) const {
+  if (d_env_.empty() || D >= d_env_.back()) return v_top_;
+  if (D <= 0.0) return 0.0;
+  const auto it = std::upper_bound(d_env_.begin(), d_env_.end(), D);
+  const int i = static_cast<int>(it - d_env_.begin());  // d_env_[i-1] <= D < d_env_[i]
+  const double w = (D - d_env_[i - 1]) / (d_env_[i] - d_env_[i - 1]);
+  return v_top_ * (i - 1 + w) / kPoints;
+}
+
+bool BrakingProfile::plan(double s0, double v0, double length, double dt, int n,
+                          std::vector<double>& s) const {
+  s.assign(static_cast<std::size_t>(n) + 1, s0);
+  if (d_env_.empty()) return false;
+  bool binds = false;
+  double x = std::min(s0, length), v = std::max(0.0, v0);
+  const double h = dt / kSubsteps;
+  for (int k = 1; k <= n; ++k) {
+    for (int j = 0; j < kSubsteps; ++j) {
+      // Free step (speed up to the cap), then the envelope at the point it reaches.
+      double v_next = std::min(v + model_.accel_eta * accel(v) * h, model_.speed_max);
+      const double limit = envelope(length - (x + 0.5 * (v + v_next) * h));
+      if (v_next > limit) {
+        binds = true;
+        // Above the envelope (late): the full deceleration, never below the envelope.
+        v_next = std::max(limit, v - full_decel(v) * h);
+      }
+      x = std::min(length, x + 0.5 * (v + v_next) * h);
+      v = x >= length ? 0.0 : v_next;
+    }
+    s[static_cast<std::size_t>(k)] = x;
   }
-  const double ts = std::log1p(d * v / a) / d;
-  const double tt = std::min(t, ts);
-  return (v + a / d) * (-std::expm1(-d * tt)) / d - a / d * tt;
+  return binds;
 }
 
 }  // namespace loong::scenario

@@ -1,39 +1,58 @@
 // Terminal braking of the MPCC controller. A contouring MPCC rewards progress and sees only its
 // horizon (N dt = 0.6 s, 27 m at 45 m/s), less than the distance it needs to stop from top
-// speed (about 30 m at 31 m/s^2): left alone it reaches the path end too fast to stop. So when
-// the path left to the goal comes within the stopping distance of a point mass braking at
-// `eta` times the thrust-limited deceleration, the stage references become a time-parameterised
-// braking profile along the path that comes to rest exactly at the goal: each cycle the
-// deceleration a is re-solved from the current speed v0 and the distance left D (x_b(v0, a) = D,
-// so errors are corrected instead of accumulated), and stage k tracks the profile's position at
-// k dt (tangent zero: a fixed point per stage, i.e. trajectory tracking). The profile first
-// holds the speed for what is left of `turn_time` since the trigger (re-orienting the thrust
-// takes time the point mass does not need), then decelerates. Defaults measured on the default
-// airframe's 100 m mission (eta, turn, cap -> flight time): 0.9/0.3/1.0 over-rotated and
-// overshot the goal; 0.6/0.5/1.0 4.64 s; 0.75/0.4/0.85 4.51 s; 0.8/0.4/0.9 4.46 s.
-// Point mass with linear drag d under constant deceleration a (see point_mass_bound.hpp):
-//   s(t) = (v0 + a/d)(1 - e^{-dt})/d - (a/d) t  until t_stop = ln(1 + d v0 / a) / d.
+// speed: left alone it reaches the path end too fast to stop. The fix is a progress-speed limit
+// from the distance left: the speed envelope v_env(D) from which the vehicle can still stop
+// within D braking at `eta` times its level-flight deceleration (level_flight_bound.hpp: thrust
+// tilted back, the body drag and its lift help). Each cycle a reference progress s(t) over the
+// horizon is integrated from the vehicle's own arc length and speed along the path (so errors
+// are corrected, not accumulated): it speeds up at the level-flight acceleration while below
+// the envelope and the cap, and follows the envelope once it meets it. As soon as the envelope
+// binds anywhere in the horizon, the stage references become these points (tangent zero: a
+// fixed point per stage, i.e. trajectory tracking) and stay so to the goal.
+//
+// Why tracking rather than a bound on v_theta: the generated solver has no per-stage progress
+// bound, and tracking a profile that starts at the vehicle needs none. Why this is better than
+// a constant re-solved deceleration: below the envelope the optimum keeps its speed (or speeds
+// up) and brakes late at full deceleration; a constant deceleration that stops exactly at the
+// goal brakes early and gently, and each cycle behind it makes the next one gentler still.
 #pragma once
+
+#include <vector>
+
+#include "scenario/level_flight_bound.hpp"
 
 namespace loong::scenario {
 
 struct BrakingModel {
-  double accel_max = 0.0;  // m/s^2, thrust-limited horizontal deceleration (level flight)
-  double drag = 0.0;       // 1/s
-  double eta = 0.8;        // fraction of accel_max the trigger plans with
-  // s: the vehicle must first turn its thrust from forward to backward (about 150 deg of
-  // pitch); the profile holds the speed for this long after the trigger before decelerating.
-  double turn_time = 0.4;
-  // Fraction of accel_max the re-solved deceleration may use (the rest is margin for attitude
-  // control: demanding all of it made the RTI over-rotate the vehicle).
-  double cap = 0.9;
+  LevelFlightBody body;      // collective_max 0: no terminal braking (the path end is open)
+  double speed_max = 50.0;   // m/s, the progress-speed cap
+  double eta = 0.85;         // fraction of the level-flight deceleration the envelope uses
+  double accel_eta = 1.0;    // fraction of the level-flight acceleration below the envelope
+  bool enabled() const { return body.collective_max > 0.0; }
 };
 
-// Stopping distance from speed v at deceleration a.
-double stopping_distance(double v, double a, double drag);
-// Deceleration that stops from v within distance D (capped at a_cap when D is too short).
-double braking_decel(double v, double D, double drag, double a_cap);
-// Distance covered after time t of braking from v at deceleration a (constant after the stop).
-double braking_distance_at(double t, double v, double a, double drag);
+class BrakingProfile {
+ public:
+  // Tabulates the envelope and the acceleration of `model` (throws std::invalid_argument from
+  // level_flight_bound for a body that cannot fly level). A disabled model gives an empty
+  // profile whose plan() never binds.
+  explicit BrakingProfile(const BrakingModel& model);
+
+  // Speed from which a stop within distance D is still possible (0 for D <= 0).
+  double envelope(double D) const;
+
+  // Reference arc length s[k] at k dt (k = 0..n) from arc length s0 at speed v0 on a path of
+  // `length`, s[0] = s0, never past `length`. Returns whether the envelope binds within it.
+  bool plan(double s0, double v0, double length, double dt, int n, std::vector<double>& s) const;
+
+ private:
+  BrakingModel model_;
+  double v_top_ = 0.0;  // top of the tables
+  std::vector<double> d_env_;   // stopping distance at speed v_i (increasing)
+  std::vector<double> a_up_;    // acceleration at v_i
+  std::vector<double> a_down_;  // full deceleration at v_i
+  double accel(double v) const;
+  double full_decel(double v) const;
+};
 
 }  // namespace loong::scenario

@@ -36,8 +36,9 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
   double f_max = 0.0;
   for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
   const double a_max = level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
-  mc.braking.accel_max = a_max;
-  mc.braking.drag = af.params.drag.x();
+  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
+                     af.params.drag.z()};
+  mc.braking.speed_max = af.limits.progress_speed_max;
   MpccController ctl(solver, ref, mc);
 
   Mission m;
