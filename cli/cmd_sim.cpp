@@ -5,7 +5,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -18,6 +17,7 @@
 #include "plot/atomic_file.hpp"
 #include "scenario/flight_report.hpp"
 #include "scenario/frontend_reference.hpp"
+#include "scenario/level_flight_bound.hpp"
 #include "scenario/mpcc_controller.hpp"
 #include "scenario/point_mass_bound.hpp"
 #include "scenario/polyline_reference.hpp"
@@ -120,7 +120,9 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
                        .drag_xy = af.params.drag.x(),
                        .drag_z = af.params.drag.z()};
   mc.braking.speed_max = af.limits.progress_speed_max;
-  if (const char* e = std::getenv("TMP_ETA")) mc.braking.eta = std::atof(e);  // TUNING ONLY
+  if (mc.braking.enabled())
+    mc.braking.turn_time = scenario::braking_turn_time(
+        mc.braking.body, mc.braking.speed_max, af.limits.body_rate_max.head<2>().minCoeff());
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
 }
@@ -184,13 +186,24 @@ int run_sim(const SimArgs& args) {
   for (const auto& r : af.params.rotors) f_max += r.thrust_max;
   ctx.collective_limit = f_max / af.params.mass;
   ctx.body_rate_limit = af.limits.body_rate_max;
-  // Straight-line yardstick: level flight, horizontal body drag, the progress-speed cap.
-  if (ctx.collective_limit > af.params.gravity)
+  // Straight-line yardsticks, rest to rest, the progress-speed cap: level flight with the
+  // horizontal body drag along the path (closed form), and the thrust-vector point mass with the
+  // body's anisotropic drag (level_flight_bound.hpp, the tighter one).
+  if (ctx.collective_limit > af.params.gravity) {
+    const double L = (goal - start).norm();
     ctx.bound = scenario::min_time_rest_to_rest(
-        (goal - start).norm(),
-        {.accel_max = scenario::level_flight_accel_max(ctx.collective_limit, af.params.gravity),
-         .drag = af.params.drag.x(),
-         .speed_max = af.limits.progress_speed_max});
+        L, {.accel_max = scenario::level_flight_accel_max(ctx.collective_limit, af.params.gravity),
+            .drag = af.params.drag.x(),
+            .speed_max = af.limits.progress_speed_max});
+    const scenario::LevelFlightBody body{.collective_max = ctx.collective_limit,
+                                         .gravity = af.params.gravity,
+                                         .drag_xy = af.params.drag.x(),
+                                         .drag_z = af.params.drag.z()};
+    ctx.body_drag_bound = scenario::min_time_level_flight(L, body, af.limits.progress_speed_max);
+    scenario::LevelFlightBody isotropic = body;
+    isotropic.drag_z = body.drag_xy;
+    ctx.bound_profile = scenario::min_time_level_flight(L, isotropic, af.limits.progress_speed_max);
+  }
 
   if (!args.json.empty())
     plot::write_file_atomically(args.json, scenario::campaign_json(result, ctx).dump(2) + "\n");

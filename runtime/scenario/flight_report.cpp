@@ -125,6 +125,12 @@ void write_folder_contents(const std::filesystem::path& dir, const CampaignResul
     speed.series.push_back(std::move(sv));
     thrust.series.push_back(std::move(st));
   }
+  // The yardsticks' optimal speed profiles, for where the flight loses time against them.
+  const auto overlay = [&](const std::optional<LevelFlightBound>& b, const std::string& name) {
+    if (b) speed.series.push_back(plot::Series{.name = name, .x = b->t, .y = b->v});
+  };
+  overlay(ctx.bound_profile, "point-mass bound (horizontal drag)");
+  overlay(ctx.body_drag_bound, "point-mass bound (body drag)");
   view.save((dir / "top_view.svg").string());
   speed.save((dir / "speed.svg").string());
   thrust.save((dir / "thrust.svg").string());
@@ -174,6 +180,15 @@ nlohmann::json campaign_json(const CampaignResult& r, const ReportContext& ctx) 
                              {"brake_time", b.brake_time}};
     if (m.avg_flight_time) j["flight_time_over_bound"] = *m.avg_flight_time / b.time;
   }
+  if (ctx.body_drag_bound) {
+    const LevelFlightBound& b = *ctx.body_drag_bound;
+    j["body_drag_bound"] = {{"time", b.time},
+                            {"peak_speed", b.peak_speed},
+                            {"accel_time", b.accel_time},
+                            {"cruise_time", b.cruise_time},
+                            {"brake_time", b.brake_time}};
+    if (m.avg_flight_time) j["flight_time_over_body_drag_bound"] = *m.avg_flight_time / b.time;
+  }
   j["per_trial"] = nlohmann::json::array();
   for (std::size_t i = 0; i < r.trials.size(); ++i)
     j["per_trial"].push_back(trial_json(static_cast<int>(i), r.trials[i]));
@@ -214,6 +229,13 @@ std::string summary_markdown(const CampaignResult& r, const ReportContext& ctx) 
     s += fmt::format("| point-mass bound (rest to rest) | {:.3f} s |\n", ctx.bound->time);
     if (m.avg_flight_time)
       s += fmt::format("| flight time / bound | {:.3f} |\n", *m.avg_flight_time / ctx.bound->time);
+  }
+  if (ctx.body_drag_bound) {
+    s += fmt::format("| point-mass bound with the body drag (rest to rest) | {:.3f} s |\n",
+                     ctx.body_drag_bound->time);
+    if (m.avg_flight_time)
+      s += fmt::format("| flight time / body-drag bound | {:.3f} |\n",
+                       *m.avg_flight_time / ctx.body_drag_bound->time);
   }
   s += "\n| trial | outcome | time [s] | avg / peak speed [m/s] | compute mean / p99 [ms] |\n";
   s += "|---|---|---|---|---|\n";

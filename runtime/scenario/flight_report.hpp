@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "scenario/level_flight_bound.hpp"
 #include "scenario/point_mass_bound.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "sim/world.hpp"
@@ -27,6 +28,10 @@ struct ReportContext {
   double collective_limit = 0.0;  // m/s^2, sum(thrust_max) / mass
   Eigen::Vector3d body_rate_limit = Eigen::Vector3d::Zero();
   std::optional<PointMassBound> bound;  // straight start -> goal, if computed
+  // The thrust-vector point mass with the body's anisotropic drag (tighter), if computed.
+  std::optional<LevelFlightBound> body_drag_bound;
+  // Speed over time of `bound` (overlaid on speed.svg), if computed.
+  std::optional<LevelFlightBound> bound_profile;
 };
 
 nlohmann::json campaign_json(const CampaignResult& result, const ReportContext& context);

@@ -10,8 +10,7 @@ namespace loong::scenario {
 namespace {
 
 void require(bool ok, const char* field, const std::string& reason) {
-  if (!ok)
-    throw std::invalid_argument(std::string("level-flight bound: ") + field + " " + reason);
+  if (!ok) throw std::invalid_argument(std::string("level-flight bound: ") + field + " " + reason);
 }
 
 void check(const LevelFlightBody& b) {
@@ -24,11 +23,11 @@ void check(const LevelFlightBody& b) {
 
 // Speed grid of the phase integrals: fine enough that the trapezoid rule is exact to ~1e-8
 // relative on these smooth integrands (checked against the closed form in the tests).
-constexpr int kGrid = 20000;
+constexpr int kGrid = 4000;
 
 }  // namespace
 
-double level_flight_accel(const LevelFlightBody& b, double v, bool braking) {
+double level_flight_tilt(const LevelFlightBody& b, double v, bool braking) {
   check(b);
   require(std::isfinite(v) && v >= 0.0, "v", "must be finite and >= 0");
   const double sigma = braking ? -1.0 : 1.0;
@@ -39,7 +38,7 @@ double level_flight_accel(const LevelFlightBody& b, double v, bool braking) {
   };
   // The largest feasible tilt is the last root below 90 deg: step down from the top until the
   // thrust fits, then bisect (excess(0) = g - c_max < 0, so a root exists).
-  const double top = 0.5 * M_PI - 1e-9, step = 0.5 * M_PI / 512.0;
+  const double top = 0.5 * M_PI - 1e-9, step = 0.5 * M_PI / 128.0;
   double hi = top, lo = top;
   while (lo > 0.0 && excess(lo) > 0.0) {
     hi = lo;
@@ -49,7 +48,11 @@ double level_flight_accel(const LevelFlightBody& b, double v, bool braking) {
     const double mid = 0.5 * (lo + hi);
     (excess(mid) > 0.0 ? hi : lo) = mid;
   }
-  const double along = b.gravity * std::tan(lo);
+  return lo;
+}
+
+double level_flight_accel(const LevelFlightBody& b, double v, bool braking) {
+  const double along = b.gravity * std::tan(level_flight_tilt(b, v, braking));
   return braking ? along + b.drag_xy * v : along - b.drag_xy * v;
 }
 

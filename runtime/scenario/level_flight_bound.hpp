@@ -33,6 +33,8 @@ struct LevelFlightBody {
 // Best along-path acceleration (braking = false) or deceleration (braking = true) at speed v.
 // Throws std::invalid_argument naming the field for c_max <= g, negative drag or v < 0.
 double level_flight_accel(const LevelFlightBody& body, double v, bool braking);
+// The tilt of the thrust axis from vertical (rad) that gives it.
+double level_flight_tilt(const LevelFlightBody& body, double v, bool braking);
 
 struct LevelFlightBound {
   double time = 0.0, peak_speed = 0.0;

@@ -43,9 +43,14 @@ void MpccController::set_stage_data(const Eigen::VectorXd& est) {
     const double theta_p = reference_.project(est.segment<3>(0));
     const double left = reference_.remaining(theta_p);
     reference_.sample(theta_p, p, t);
-    const double v0 = t.squaredNorm() > 0.0 ? est.segment<3>(7).dot(t) : est.segment<3>(7).norm();
+    const Eigen::Vector3d v = est.segment<3>(I_.idx_v);
+    const double v0 = t.squaredNorm() > 0.0 ? v.dot(t) : v.norm();
+    const double a0 = t.squaredNorm() > 0.0
+                          ? path_acceleration(config_.braking.body, est.segment<4>(I_.idx_q), v,
+                                              est.segment(I_.idx_f, I_.n_rotors).sum() / mass_, t)
+                          : 0.0;
     if (std::isfinite(left) &&
-        braking_profile_.plan(theta_p, v0, theta_p + left, I_.dt, I_.n, brake_s_))
+        braking_profile_.plan(theta_p, v0, a0, theta_p + left, I_.dt, I_.n, brake_s_))
       braking_ = true;
   }
   for (int k = 0; k <= I_.n; ++k) {
@@ -148,7 +153,7 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
   out.corridor = reference_.corridor();
   solver::SolverStatus st = solver::SolverStatus::kInvalidArgument;
   if (ref_ok) {
-    set_stage_data(est);
+    set_stage_data(x0_);  // the estimate with the plan's rotor thrusts
     solver_.preparation();
     solver_.set_x0(std::span<const double>(x0_.data(), std::size_t(x0_.size())));
     st = solver_.feedback();

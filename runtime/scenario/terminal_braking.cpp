@@ -43,14 +43,18 @@ BrakingProfile::BrakingProfile(const BrakingModel& model) : model_(model) {
     a_down_[i] = level_flight_accel(model_.body, v, true);
     if (i > 0) {
       const double vp = v_top_ * (i - 1) / kPoints;
-      d_env_[i] = d_env_[i - 1] + 0.5 * (v - vp) * (v / a_down_[i] + vp / a_down_[i - 1]) /
-                                      model_.eta;
+      d_env_[i] =
+          d_env_[i - 1] + 0.5 * (v - vp) * (v / a_down_[i] + vp / a_down_[i - 1]) / model_.eta;
     }
   }
 }
 
-double BrakingProfile::accel(double v) const { return lookup(a_up_, v_top_, v); }
-double BrakingProfile::full_decel(double v) const { return lookup(a_down_, v_top_, v); }
+double BrakingProfile::accel(double v) const {
+  return lookup(a_up_, v_top_, v);
+}
+double BrakingProfile::full_decel(double v) const {
+  return lookup(a_down_, v_top_, v);
+}
 
 double BrakingProfile::envelope(double D) const {
   if (d_env_.empty() || D >= d_env_.back()) return v_top_;
@@ -61,29 +65,68 @@ double BrakingProfile::envelope(double D) const {
   return v_top_ * (i - 1 + w) / kPoints;
 }
 
-bool BrakingProfile::plan(double s0, double v0, double length, double dt, int n,
+bool BrakingProfile::plan(double s0, double v0, double a0, double length, double dt, int n,
                           std::vector<double>& s) const {
   s.assign(static_cast<std::size_t>(n) + 1, s0);
   if (d_env_.empty()) return false;
-  bool binds = false;
+  bool binds = false, on_envelope = false;
   double x = std::min(s0, length), v = std::max(0.0, v0);
+  double a = std::clamp(a0, -full_decel(v), accel(v));
   const double h = dt / kSubsteps;
   for (int k = 1; k <= n; ++k) {
     for (int j = 0; j < kSubsteps; ++j) {
-      // Free step (speed up to the cap), then the envelope at the point it reaches.
-      double v_next = std::min(v + model_.accel_eta * accel(v) * h, model_.speed_max);
-      const double limit = envelope(length - (x + 0.5 * (v + v_next) * h));
-      if (v_next > limit) {
-        binds = true;
-        // Above the envelope (late): the full deceleration, never below the envelope.
-        v_next = std::max(limit, v - full_decel(v) * h);
+      double v_next;
+      if (!on_envelope) {
+        // Would a ramp from a down to the envelope's deceleration, started now, end above the
+        // envelope? Then start it (a point-mass estimate at constant jerk).
+        const double a_end = -model_.eta * full_decel(v);
+        const double a_free = model_.accel_eta * accel(v);
+        const bool ramps = model_.turn_time > 0.0;
+        const double jerk = ramps ? (accel(v) + full_decel(v)) / model_.turn_time : 0.0;
+        const double tau = ramps ? std::max(0.0, a - a_end) / jerk : 0.0;
+        const double v_ramp = v + a * tau - 0.5 * jerk * tau * tau;
+        const double x_ramp = v * tau + 0.5 * a * tau * tau - jerk * tau * tau * tau / 6.0;
+        if (v_ramp > envelope(length - x - x_ramp)) {
+          binds = true;
+          a = ramps ? std::max(a_end, a - jerk * h) : a_end;
+          if (a <= a_end) on_envelope = true;
+        } else {
+          a = ramps ? std::min(a_free, a + jerk * h) : a_free;
+        }
+        v_next = std::min(v + a * h, model_.speed_max);
+        // The envelope itself is never exceeded (a late start brakes at the full deceleration).
+        const double limit = envelope(length - (x + 0.5 * (v + v_next) * h));
+        if (v_next > limit) {
+          binds = on_envelope = true;
+          v_next = std::max(limit, v - full_decel(v) * h);
+        }
+      } else {
+        // Braking: follow the envelope (the full deceleration if above it).
+        v_next = std::min(v + model_.accel_eta * accel(v) * h, model_.speed_max);
+        const double limit = envelope(length - (x + 0.5 * (v + v_next) * h));
+        if (v_next > limit) v_next = std::max(limit, v - full_decel(v) * h);
       }
       x = std::min(length, x + 0.5 * (v + v_next) * h);
-      v = x >= length ? 0.0 : v_next;
+      v = x >= length ? 0.0 : std::max(0.0, v_next);
     }
     s[static_cast<std::size_t>(k)] = x;
   }
   return binds;
+}
+
+double braking_turn_time(const LevelFlightBody& body, double v, double rate_max) {
+  if (!(rate_max > 0.0)) throw std::invalid_argument("terminal braking: rate_max must be > 0");
+  return (level_flight_tilt(body, v, false) + level_flight_tilt(body, v, true)) / rate_max;
+}
+
+double path_acceleration(const LevelFlightBody& b, const Eigen::Vector4d& q,
+                         const Eigen::Vector3d& v, double c, const Eigen::Vector3d& t) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const Eigen::Vector3d zb(2.0 * (x * z + w * y), 2.0 * (y * z - w * x),
+                           1.0 - 2.0 * (x * x + y * y));
+  const Eigen::Vector3d acc = c * zb - Eigen::Vector3d(0.0, 0.0, b.gravity) - b.drag_xy * v -
+                              (b.drag_z - b.drag_xy) * zb.dot(v) * zb;
+  return acc.dot(t);
 }
 
 }  // namespace loong::scenario

@@ -17,6 +17,7 @@
 // goal brakes early and gently, and each cycle behind it makes the next one gentler still.
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "scenario/level_flight_bound.hpp"
@@ -24,12 +25,29 @@
 namespace loong::scenario {
 
 struct BrakingModel {
-  LevelFlightBody body;      // collective_max 0: no terminal braking (the path end is open)
-  double speed_max = 50.0;   // m/s, the progress-speed cap
-  double eta = 0.85;         // fraction of the level-flight deceleration the envelope uses
-  double accel_eta = 1.0;    // fraction of the level-flight acceleration below the envelope
+  LevelFlightBody body;     // collective_max 0: no terminal braking (the path end is open)
+  double speed_max = 50.0;  // m/s, the progress-speed cap
+  // Fraction of the level-flight deceleration the envelope plans with. Measured on the default
+  // airframe's 100 m mission (eta -> flight time, turn_time from braking_turn_time): 0.85 4.32 s,
+  // 0.9 4.29 s, 0.95 4.19 s (stops 0.06 m past the goal), 1.0 4.19 s; with a constant re-solved
+  // deceleration instead (the previous scheme) 0.91 and more made the RTI over-rotate and fail.
+  double eta = 0.95;
+  double accel_eta = 1.0;  // fraction of the level-flight acceleration below the envelope
+  // s, time to turn the thrust from full forward to full backward tilt (braking_turn_time()):
+  // the profile's acceleration changes at most by (a_accel + a_brake) / turn_time per second.
+  double turn_time = 0.0;
   bool enabled() const { return body.collective_max > 0.0; }
 };
+
+// Thrust-axis turn from the forward tilt of full level acceleration to the backward tilt of full
+// level braking at speed v, at the body-rate limit: (phi_accel + phi_brake) / rate_max.
+double braking_turn_time(const LevelFlightBody& body, double v, double rate_max);
+
+// Acceleration along unit tangent t of the airframe at attitude q = (w, x, y, z), velocity v and
+// collective thrust c (m/s^2): the model's c z_B - g e_z - R D R^T v with D = diag(d_xy, d_xy,
+// d_z), i.e. R D R^T v = d_xy v + (d_z - d_xy)(z_B . v) z_B.
+double path_acceleration(const LevelFlightBody& body, const Eigen::Vector4d& q,
+                         const Eigen::Vector3d& v, double c, const Eigen::Vector3d& t);
 
 class BrakingProfile {
  public:
@@ -41,13 +59,16 @@ class BrakingProfile {
   // Speed from which a stop within distance D is still possible (0 for D <= 0).
   double envelope(double D) const;
 
-  // Reference arc length s[k] at k dt (k = 0..n) from arc length s0 at speed v0 on a path of
-  // `length`, s[0] = s0, never past `length`. Returns whether the envelope binds within it.
-  bool plan(double s0, double v0, double length, double dt, int n, std::vector<double>& s) const;
+  // Reference arc length s[k] at k dt (k = 0..n) from arc length s0, speed v0 and acceleration
+  // a0 along a path of `length`, s[0] = s0, never past `length`. The acceleration ramps (see
+  // turn_time): braking starts early enough that the ramp ends on the envelope. Returns whether
+  // braking starts within the horizon.
+  bool plan(double s0, double v0, double a0, double length, double dt, int n,
+            std::vector<double>& s) const;
 
  private:
   BrakingModel model_;
-  double v_top_ = 0.0;  // top of the tables
+  double v_top_ = 0.0;          // top of the tables
   std::vector<double> d_env_;   // stopping distance at speed v_i (increasing)
   std::vector<double> a_up_;    // acceleration at v_i
   std::vector<double> a_down_;  // full deceleration at v_i

@@ -1,13 +1,15 @@
 // The generated MPCC in closed loop on the CVODE plant: the empty-world 100 m straight mission
 // (0, -50, 1.5) -> (0, 50, 1.5) against the point-mass minimum time with the same thrust limit,
-// drag and progress-speed cap. Issue 5's target is 15 %; measured: 4.46 s = 1.22 x the bound
-// with the horizontal body drag (3.653 s), 1.18 x the bound with the drag of the full-thrust
-// attitude (3.786 s). The test guards what is reached (25 %) until the gap is closed.
+// drag and progress-speed cap (issue 5: within 15 %). Two yardsticks, both rest to rest in level
+// flight: the closed form with the horizontal body drag along the path (3.653 s) and the
+// thrust-vector point mass with the body's anisotropic drag (3.799 s, tighter; no flight of the
+// line can beat it). Measured: 4.19 s = 1.147 x 3.653 s = 1.103 x 3.799 s.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "airframe/airframe.hpp"
+#include "scenario/level_flight_bound.hpp"
 #include "scenario/mpcc_controller.hpp"
 #include "scenario/point_mass_bound.hpp"
 #include "scenario/polyline_reference.hpp"
@@ -39,6 +41,8 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
   mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
                      af.params.drag.z()};
   mc.braking.speed_max = af.limits.progress_speed_max;
+  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
+                                           af.limits.body_rate_max.head<2>().minCoeff());
   MpccController ctl(solver, ref, mc);
 
   Mission m;
@@ -49,13 +53,10 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
 
   const PointMassBound bound =
       min_time_rest_to_rest(100.0, {a_max, af.params.drag.x(), af.limits.progress_speed_max});
-  const PointMassBound bound_tilted =
-      min_time_rest_to_rest(100.0, {a_max,
-                                    level_flight_drag(af.params.drag.x(), af.params.drag.z(),
-                                                      f_max / af.params.mass, af.params.gravity),
-                                    af.limits.progress_speed_max});
-  std::printf("bound with the full-thrust attitude's drag %.3f s, ratio %.3f\n", bound_tilted.time,
-              r.log.end_time / bound_tilted.time);
+  const LevelFlightBound body_bound =
+      min_time_level_flight(100.0, mc.braking.body, af.limits.progress_speed_max);
+  std::printf("bound with the body drag %.3f s, ratio %.3f\n", body_bound.time,
+              r.log.end_time / body_bound.time);
   std::printf(
       "flight %.3f s (%s), bound %.3f s, ratio %.3f, peak %.2f m/s, avg %.2f m/s, "
       "compute mean %.3f ms p99 %.3f ms, thrust ratio %.3f, rate ratio %.3f, "
@@ -65,8 +66,9 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
       r.metrics.compute_ms_p99, r.metrics.max_thrust_ratio, r.metrics.max_body_rate_ratio,
       r.metrics.corridor_violations, r.metrics.max_corridor_excess);
   ASSERT_EQ(r.log.outcome, TrialOutcome::kGoal) << r.log.message;
-  EXPECT_GE(r.log.end_time, 0.97 * bound.time);  // a bound: no flight may beat it by much
-  EXPECT_LE(r.log.end_time, 1.25 * bound.time);
+  // A lower bound: the arrival ball (1 m, 1 m/s) is worth less than 0.1 s of it.
+  EXPECT_GE(r.log.end_time, body_bound.time - 0.1);
+  EXPECT_LE(r.log.end_time, 1.15 * bound.time);       // issue 5, against the looser yardstick
   EXPECT_LE(r.metrics.max_thrust_ratio, 1.0 + 1e-9);  // the plant enforces the limit
   EXPECT_EQ(r.metrics.corridor_violations, 0);
 }

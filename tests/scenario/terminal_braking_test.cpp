@@ -1,42 +1,102 @@
-// Terminal braking profile: stopping distance equals the point-mass brake phase, the re-solved
-// deceleration stops exactly within the distance left, the profile ends at rest at that distance.
+// Terminal braking: the envelope is the stopping curve at eta times the level-flight
+// deceleration (independent RK4 check), the planned reference never passes the path end nor the
+// envelope, starts braking earlier when the thrust needs time to turn, and the path acceleration
+// is the model's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "scenario/point_mass_bound.hpp"
 #include "scenario/terminal_braking.hpp"
 
 namespace loong::scenario {
 namespace {
 
-TEST(TerminalBraking, StoppingDistanceMatchesThePointMassBrakePhase) {
-  // Rest-to-rest bound with a huge acceleration: the brake phase from the peak is what we check.
-  EXPECT_NEAR(stopping_distance(20.0, 10.0, 0.0), 20.0, 1e-12);  // v^2 / 2a
-  const double v = 30.0, a = 25.0, d = 0.4;
-  // Integrate v' = -a - d v to rest (RK4, tiny step) as an independent check.
-  double s = 0.0, w = v;
-  const double h = 1e-5;
-  while (w > 0.0) {
-    const auto f = [&](double x) { return -a - d * x; };
-    const double k1 = f(w), k2 = f(w + 0.5 * h * k1), k3 = f(w + 0.5 * h * k2), k4 = f(w + h * k3);
-    s += h * (w + h * (k1 + k2 + k3) / 6.0);
-    w += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
-  }
-  EXPECT_NEAR(stopping_distance(v, a, d), s, 1e-3);
-  EXPECT_NEAR(braking_distance_at(100.0, v, a, d), stopping_distance(v, a, d), 1e-9);
-  EXPECT_DOUBLE_EQ(braking_distance_at(0.0, v, a, d), 0.0);
+BrakingModel model(double turn_time) {
+  BrakingModel m;
+  m.body = {.collective_max = 33.0, .gravity = 9.81, .drag_xy = 0.3, .drag_z = 0.5};
+  m.speed_max = 50.0;
+  m.eta = 0.9;
+  m.turn_time = turn_time;
+  return m;
 }
 
-TEST(TerminalBraking, ResolvedDecelerationStopsWithinTheDistanceLeft) {
-  const double v = 40.0, d = 0.3, cap = 28.0;
-  for (double D : {40.0, 60.0, 120.0}) {
-    const double a = braking_decel(v, D, d, cap);
-    EXPECT_LE(a, cap);
-    EXPECT_NEAR(stopping_distance(v, a, d), D, 1e-6 * D) << D;
+TEST(TerminalBraking, EnvelopeStopsWithinTheDistance) {
+  const BrakingModel m = model(0.0);
+  const BrakingProfile p(m);
+  EXPECT_DOUBLE_EQ(p.envelope(0.0), 0.0);
+  for (double D : {1.0, 10.0, 30.0}) {
+    // RK4 of v' = -eta a_brake(v) from the envelope speed to rest: the distance is D.
+    double v = p.envelope(D), s = 0.0;
+    const double h = 1e-4;
+    const auto f = [&](double w) {
+      return -m.eta * level_flight_accel(m.body, std::max(w, 0.0), true);
+    };
+    while (v > 0.0) {
+      const double k1 = f(v), k2 = f(v + 0.5 * h * k1), k3 = f(v + 0.5 * h * k2),
+                   k4 = f(v + h * k3);
+      s += h * (v + h * (k1 + k2 + k3) / 6.0);
+      v += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
+    }
+    EXPECT_NEAR(s, D, 2e-3 * D + 1e-3) << D;
   }
-  // Too short to stop at the cap: the cap is returned.
-  EXPECT_DOUBLE_EQ(braking_decel(v, 5.0, d, cap), cap);
+  // Monotone in D.
+  EXPECT_LT(p.envelope(5.0), p.envelope(6.0));
+}
+
+TEST(TerminalBraking, PlanStaysOnThePathAndUnderTheEnvelope) {
+  const BrakingProfile p(model(0.26));
+  std::vector<double> s;
+  // Far from the end: no braking, the reference speeds up from 40 m/s towards the cap.
+  EXPECT_FALSE(p.plan(0.0, 40.0, 0.0, 1000.0, 0.03, 20, s));
+  ASSERT_EQ(s.size(), 21u);
+  EXPECT_DOUBLE_EQ(s[0], 0.0);
+  EXPECT_GT(s[20], 40.0 * 0.6);
+  EXPECT_LT(s[20], 50.0 * 0.6 + 1e-9);
+  // 30 m from the end at 43 m/s: it brakes, never passes the end, never exceeds the envelope.
+  EXPECT_TRUE(p.plan(70.0, 43.0, 10.0, 100.0, 0.03, 20, s));
+  for (int k = 1; k <= 20; ++k) {
+    EXPECT_LE(s[k], 100.0);
+    EXPECT_GE(s[k], s[k - 1]);
+    const double v_mid = (s[k] - s[k - 1]) / 0.03;
+    EXPECT_LE(v_mid, 50.0 + 1e-9);
+  }
+  // At the end at rest: the reference stays there.
+  p.plan(100.0, 0.0, 0.0, 100.0, 0.03, 20, s);
+  EXPECT_DOUBLE_EQ(s[20], 100.0);
+}
+
+TEST(TerminalBraking, TurnTimeStartsBrakingEarlier) {
+  // The distance from the end at 43 m/s (accelerating) where braking first binds in the horizon.
+  const auto trigger = [](double turn) {
+    const BrakingProfile p(model(turn));
+    std::vector<double> s;
+    for (double D = 100.0; D > 0.0; D -= 0.1)
+      if (p.plan(0.0, 43.0, 10.0, D, 0.03, 20, s)) return D;
+    return 0.0;
+  };
+  const double no_turn = trigger(0.0), turn = trigger(0.3);
+  EXPECT_GT(turn, no_turn + 3.0);  // about v t_turn / 2 = 6 m earlier
+  EXPECT_LT(turn, no_turn + 15.0);
+}
+
+TEST(TerminalBraking, PathAccelerationIsTheModel) {
+  const LevelFlightBody b = model(0.0).body;
+  const Eigen::Vector3d x(1.0, 0.0, 0.0);
+  // Hover: level, weight-carrying thrust, at rest.
+  EXPECT_NEAR(
+      path_acceleration(b, {1, 0, 0, 0}, Eigen::Vector3d::Zero(), 9.81, Eigen::Vector3d(0, 0, 1)),
+      0.0, 1e-12);
+  // Pitched by phi about +y (nose down, thrust forward), at rest: c sin(phi) along x.
+  const double phi = 0.7;
+  const Eigen::Vector4d q(std::cos(phi / 2), 0.0, std::sin(phi / 2), 0.0);
+  EXPECT_NEAR(path_acceleration(b, q, Eigen::Vector3d::Zero(), 20.0, x), 20.0 * std::sin(phi),
+              1e-12);
+  // Level, moving along x: the horizontal body drag only.
+  EXPECT_NEAR(path_acceleration(b, {1, 0, 0, 0}, 10.0 * x, 9.81, x), -3.0, 1e-12);
+  // The turn time is the two tilts at the rate limit.
+  EXPECT_NEAR(braking_turn_time(b, 50.0, 10.0),
+              (level_flight_tilt(b, 50.0, false) + level_flight_tilt(b, 50.0, true)) / 10.0, 1e-15);
+  EXPECT_GT(braking_turn_time(b, 50.0, 10.0), 0.2);
 }
 
 }  // namespace
