@@ -24,7 +24,8 @@ out = sys.argv[1]
 e = json.load(open(f"{out}/empty_100m.json"))
 s = json.load(open(f"{out}/super.json"))
 print(f"empty 100 m: flight {e['avg_flight_time']} s, bound {e['point_mass_bound']['time']:.3f} s, "
-      f"ratio {e.get('flight_time_over_bound')}")
+      f"ratio {e.get('flight_time_over_bound')}; body-drag bound {e['body_drag_bound']['time']:.3f} s, "
+      f"ratio {e.get('flight_time_over_body_drag_bound')}")
 print(f"SUPER map: {s['successes']}/{s['trials']} ({s['per_trial'][0]['outcome']}), "
       f"real-time ratio wall {s['real_time_ratio']:.2f}, CPU {s['real_time_ratio_cpu']:.2f}, "
       f"compute {s['compute_ms_mean']:.2f} / p99 {s['compute_ms_p99']:.2f} ms")

@@ -29,8 +29,9 @@ struct BrakingModel {
   double speed_max = 50.0;  // m/s, the progress-speed cap
   // Fraction of the level-flight deceleration the envelope plans with. Measured on the default
   // airframe's 100 m mission (eta -> flight time, turn_time from braking_turn_time): 0.85 4.32 s,
-  // 0.9 4.29 s, 0.95 4.19 s (stops 0.06 m past the goal), 1.0 4.19 s; with a constant re-solved
-  // deceleration instead (the previous scheme) 0.91 and more made the RTI over-rotate and fail.
+  // 0.9 4.29 s, 0.95 4.19 s (stops ~0.1 m past the goal), 1.0 4.19 s. Without the turn ramp
+  // (turn_time 0) the vehicle fell behind the turn: 0.9 overshot by 0.7 m, 0.91 lost the QP,
+  // 0.92 and more over-rotated (4.8-5.3 s). turn_time 0.15-0.4 s at eta 0.95: 4.18-4.26 s.
   double eta = 0.95;
   double accel_eta = 1.0;  // fraction of the level-flight acceleration below the envelope
   // s, time to turn the thrust from full forward to full backward tilt (braking_turn_time()):
