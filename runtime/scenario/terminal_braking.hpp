@@ -18,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "scenario/level_flight_bound.hpp"
@@ -25,8 +26,8 @@
 namespace loong::scenario {
 
 struct BrakingModel {
-  LevelFlightBody body;     // collective_max 0: no terminal braking (the path end is open)
-  double speed_max = 50.0;  // m/s, the progress-speed cap
+  LevelFlightBody body;  // collective_max 0: no terminal braking (the path end is open)
+  double speed_max = std::numeric_limits<double>::infinity();  // m/s, progress-speed cap
   // Fraction of the level-flight deceleration the envelope plans with. Measured on the default
   // airframe's 100 m mission (eta -> flight time, turn_time from braking_turn_time): 0.85 4.32 s,
   // 0.9 4.29 s, 0.95 4.19 s (stops ~0.1 m past the goal), 1.0 4.19 s. Without the turn ramp
