@@ -19,6 +19,10 @@ namespace {
 struct ValidateArgs {
   std::string airframe, json, report, generated, work_dir;
   bool keep = false;
+  bool gauss_newton = false;
+  bool qp_tol_absolute = validation::ValidateOptions{}.sqp_qp_tol_absolute;
+  double sqp_qp_tol = validation::ValidateOptions{}.sqp_qp_tol;
+  double sqp_kkt_tol = validation::ValidateOptions{}.sqp_kkt_tol;
 };
 
 int run_validate(const ValidateArgs& a) {
@@ -27,6 +31,10 @@ int run_validate(const ValidateArgs& a) {
   o.generated_dir = a.generated;
   o.work_dir = a.work_dir;
   o.keep_work_dir = a.keep || !a.work_dir.empty();
+  o.sqp_exact_hessian = !a.gauss_newton;
+  o.sqp_qp_tol = a.sqp_qp_tol;
+  o.sqp_qp_tol_absolute = a.qp_tol_absolute;
+  o.sqp_kkt_tol = a.sqp_kkt_tol;
   const validation::ValidationResult r = validation::validate(o);
   std::cout << fmt::format("loong validate: {} ({}, integrator {})\n", r.airframe_name,
                            r.airframe_source, r.integrator);
@@ -65,6 +73,16 @@ void register_validate(CLI::App& app, CommandList& commands) {
                   "always generated fresh from --airframe)");
   sub->add_option("--work-dir", args->work_dir, "scratch folder (kept); default: a temp folder");
   sub->add_flag("--keep-work-dir", args->keep, "keep the temporary scratch folder");
+  sub->add_flag("--gauss-newton", args->gauss_newton,
+                "run the generated SQP with its Gauss-Newton Hessian (default: exact Hessian)");
+  sub->add_option("--sqp-qp-tol", args->sqp_qp_tol,
+                  "QP tolerance of the generated SQP in the comparison with Ipopt")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--sqp-qp-tol-absolute", args->qp_tol_absolute,
+                  "1: that QP tolerance is absolute, 0: stationarity and complementarity relative "
+                  "to the gradient scale");
+  sub->add_option("--sqp-kkt-tol", args->sqp_kkt_tol, "KKT stopping tolerance of that SQP")
+      ->check(CLI::PositiveNumber);
   commands.emplace_back(sub, [args] { return run_validate(*args); });
 }
 

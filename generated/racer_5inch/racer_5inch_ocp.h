@@ -50,6 +50,32 @@ int racer_5inch_terminal(const double* const* LOONG_RESTRICT in, double* const* 
 /* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
 const int* racer_5inch_terminal_sparsity_out(int k);
 
+/* racer_5inch_stage_hess: 4 inputs, 3 outputs; 21842 operations (116043345059 without sharing). */
+#define RACER_5INCH_STAGE_HESS_N_IN 4
+#define RACER_5INCH_STAGE_HESS_N_OUT 3
+#define RACER_5INCH_STAGE_HESS_WORK_SIZE 1203
+#define RACER_5INCH_STAGE_HESS_IN0_SIZE 19 /* x */
+#define RACER_5INCH_STAGE_HESS_IN1_SIZE 5 /* u */
+#define RACER_5INCH_STAGE_HESS_IN2_SIZE 7 /* p */
+#define RACER_5INCH_STAGE_HESS_IN3_SIZE 19 /* lambda */
+#define RACER_5INCH_STAGE_HESS_OUT0_NNZ 361 /* Q: 19x19 */
+#define RACER_5INCH_STAGE_HESS_OUT1_NNZ 95 /* S: 19x5 */
+#define RACER_5INCH_STAGE_HESS_OUT2_NNZ 25 /* R: 5x5 */
+int racer_5inch_stage_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* racer_5inch_stage_hess_sparsity_out(int k);
+
+/* racer_5inch_terminal_hess: 2 inputs, 1 outputs; 206 operations (2330 without sharing). */
+#define RACER_5INCH_TERMINAL_HESS_N_IN 2
+#define RACER_5INCH_TERMINAL_HESS_N_OUT 1
+#define RACER_5INCH_TERMINAL_HESS_WORK_SIZE 17
+#define RACER_5INCH_TERMINAL_HESS_IN0_SIZE 19 /* x */
+#define RACER_5INCH_TERMINAL_HESS_IN1_SIZE 7 /* p */
+#define RACER_5INCH_TERMINAL_HESS_OUT0_NNZ 361 /* Q: 19x19 */
+int racer_5inch_terminal_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* racer_5inch_terminal_hess_sparsity_out(int k);
+
 #ifdef __cplusplus
 }
 #endif

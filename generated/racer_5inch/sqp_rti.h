@@ -9,6 +9,9 @@
  *   LRTI_STAGE_WORK        doubles of work the stage function needs (>= 1)
  *   LRTI_TERMINAL_EVAL     int f(in {x,p}, out {Q,q,cost}, work)
  *   LRTI_TERMINAL_WORK
+ *   LRTI_STAGE_HESS_EVAL   int f(in {x,u,p,lambda}, out {Q,S,R}, work): Hessian of the stage
+ *                          Lagrangian l + lambda'F (exact-Hessian solve()), LRTI_STAGE_HESS_WORK
+ *   LRTI_TERMINAL_HESS_EVAL  int f(in {x,p}, out {Q}, work), LRTI_TERMINAL_HESS_WORK
  *   LRTI_NBU, LRTI_IDXBU, LRTI_LBU, LRTI_UBU     input boxes (k = 0..N-1) as brace lists
  *   LRTI_NBX, LRTI_IDXBX, LRTI_LBX, LRTI_UBX     state boxes (k = 1..N), idx increasing
  *   LRTI_NG, LRTI_NG_COLS, LRTI_G_FIRST, LRTI_G_LAST   soft rows D x[0..cols) <= d (corridor)
@@ -108,6 +111,10 @@ typedef struct {
   int have_multipliers;  /* the QP solution holds multipliers worth warm-starting from */
   double stage_work[LQP_MAX1(LRTI_STAGE_WORK)];
   double terminal_work[LQP_MAX1(LRTI_TERMINAL_WORK)];
+  double hess_work[LQP_MAX1(LRTI_STAGE_HESS_WORK > LRTI_TERMINAL_HESS_WORK
+                                ? LRTI_STAGE_HESS_WORK
+                                : LRTI_TERMINAL_HESS_WORK)];
+  double hess_reg_last;  /* exact-Hessian mode: the last regularisation that worked (0: none) */
   double fx[LRTI_NX];    /* F(x_k, u_k) of the last preparation (scratch) */
   double xt[LRTI_N + 1][LRTI_NX]; /* line-search trial point of solve() */
   double ut[LRTI_N][LRTI_NU];
@@ -135,6 +142,11 @@ int LRTI_FN(rti_step)(LRTI_FN(solver) * s);
  * final preparation measures it). Unlike feedback(), each step is globalised by a backtracking
  * line search on the exact L1 merit function cost + rho * |dynamics residual|_1 (rho above the
  * largest multiplier), so a start far from the optimum does not diverge.
+ * With opts.exact_hessian the QP's Q, S, R are the exact Hessian of the Lagrangian at the
+ * iterate (multipliers of the previous QP; the first iteration after a cold start stays
+ * Gauss-Newton), so the iteration is Newton's method on the KKT conditions and converges
+ * quadratically near the solution; a Hessian that is not positive definite on the QP's null
+ * space is regularised (see lrti_qp_solve_regularised in sqp_rti.c).
  * Returns SOLVED, SOFTENED or MAX_ITER (or a failure status). */
 int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter);
 /* Plan one stage ahead: x_k <- x_{k+1}, u_k <- u_{k+1}, last input repeated, last state

@@ -75,6 +75,40 @@ sym::Function stage_function(const OcpProblem& pb) {
   return fn;
 }
 
+sym::Function stage_hessian_function(const OcpProblem& pb) {
+  validate(pb);
+  const int nx = pb.nx(), nu = pb.nu();
+  Mat z = pb.x;
+  {
+    std::vector<Expr> v = pb.x.elements();
+    v.insert(v.end(), pb.u.elements().begin(), pb.u.elements().end());
+    z = Mat::column(v);
+  }
+  const LeastSquares ls = gauss_newton_model(pb.stage_residual, pb.stage_weight, pb.x, pb.u,
+                                             pb.stage_linear_x, pb.stage_linear_u);
+  const Mat lambda = Mat::symbols(pb.name + "_hess_lambda", nx);
+  // d2/dz2 (l + lambda'F): the cost's own curvature (exact, not J'WJ) plus the dynamics'.
+  const Mat h = sym::hessian_lagrangian(ls.cost, pb.discrete_dynamics(), z, Expr(1.0), lambda);
+  sym::Function fn(pb.name + "_stage_hess");
+  fn.input("x", pb.x).input("u", pb.u).input("p", pb.p).input("lambda", lambda);
+  // Transposes as in stage_function: row-major for the QP. Lower triangles mirrored so that the
+  // emitted blocks are exactly symmetric.
+  fn.output_dense("Q", symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
+      .output_dense("S", h.block(nx, 0, nu, nx).transpose())
+      .output_dense("R", symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+  return fn;
+}
+
+sym::Function terminal_hessian_function(const OcpProblem& pb) {
+  validate(pb);
+  const LeastSquares ls = gauss_newton_model(pb.terminal_residual, pb.terminal_weight, pb.x, Mat(),
+                                             pb.terminal_linear_x, Mat());
+  sym::Function fn(pb.name + "_terminal_hess");
+  fn.input("x", pb.x).input("p", pb.p);
+  fn.output_dense("Q", symmetric_from_lower(sym::hessian(ls.cost, pb.x)).transpose());
+  return fn;
+}
+
 sym::Function terminal_function(const OcpProblem& pb) {
   validate(pb);
   LeastSquares ls = gauss_newton_model(pb.terminal_residual, pb.terminal_weight, pb.x, Mat(),
@@ -92,6 +126,8 @@ void emit_ocp_stage_functions(const OcpProblem& pb, codegen::CModule& module) {
   options.work_array = true;  // RK4 Jacobians have thousands of temporaries: keep them off stack
   module.add(stage_function(pb), options);
   module.add(terminal_function(pb), options);
+  module.add(stage_hessian_function(pb), options);
+  module.add(terminal_hessian_function(pb), options);
 }
 
 }  // namespace loong::ocp

@@ -32,14 +32,25 @@
 
 namespace loong::ocp {
 
+// The exact-Hessian SQP mode of solve() (templates/sqp/sqp_rti.c) replaces Q, S, R by the stage
+// Hessian of the Lagrangian l + lambda'F (lambda: the multiplier of x_{k+1} = F(x_k, u_k)),
+// i.e. the cost's exact second derivatives plus the discrete dynamics' curvature:
+//
+//   <name>_stage_hess(in = {x, u, p, lambda}, out = {Q, S, R})      stages 0..N-1
+//   <name>_terminal_hess(in = {x, p}, out = {Q})                    stage N (cost only)
+//
+// Same layout as the stage function's Q, S, R (dense, row-major, Q and R exactly symmetric).
+//
 // Output positions of the stage and terminal functions.
 enum StageOutput { kF = 0, kA, kB, kQ, kS, kR, kQVec, kRVec, kStageCost };
 enum TerminalOutput { kTermQ = 0, kTermQVec, kTermCost };
 
 sym::Function stage_function(const OcpProblem& problem);     // named <name>_stage
 sym::Function terminal_function(const OcpProblem& problem);  // named <name>_terminal
+sym::Function stage_hessian_function(const OcpProblem& problem);     // <name>_stage_hess
+sym::Function terminal_hessian_function(const OcpProblem& problem);  // <name>_terminal_hess
 
-// Validates the problem, then adds both functions to `module` (work arrays for large ones).
+// Validates the problem, then adds the four functions to `module` (work arrays for large ones).
 void emit_ocp_stage_functions(const OcpProblem& problem, codegen::CModule& module);
 
 }  // namespace loong::ocp

@@ -125,6 +125,11 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
       "{1}_TERMINAL_WORK_SIZE\n",
       n, N);
   h += fmt::format(
+      "#define LRTI_STAGE_HESS_EVAL {0}_stage_hess\n#define LRTI_STAGE_HESS_WORK "
+      "{1}_STAGE_HESS_WORK_SIZE\n#define LRTI_TERMINAL_HESS_EVAL {0}_terminal_hess\n"
+      "#define LRTI_TERMINAL_HESS_WORK {1}_TERMINAL_HESS_WORK_SIZE\n",
+      n, N);
+  h += fmt::format(
       "#define LRTI_NBU {}\n#define LRTI_IDXBU {}\n#define LRTI_LBU {}\n#define LRTI_UBU {}\n",
       idxbu.size(), int_list(idxbu), double_list(lbu), double_list(ubu));
   h += fmt::format(

@@ -128,6 +128,10 @@ reference::IpoptOptions reference_ipopt_options() {
   o.max_iterations = 500;
   o.string_options.emplace_back("hessian_approximation", "exact");
   o.string_options.emplace_back("mu_strategy", "adaptive");
+  // Ipopt relaxes every bound by default by 1e-8 max(1, |bound|): the corridor slacks could
+  // then go to -1e-8, which an L1 penalty of 1e6 per row rewards with -0.01 of cost per row (a
+  // 1e-6 relative cost gap on the active-corridor case). The reference solves the exact NLP.
+  o.numeric_options.emplace_back("bound_relax_factor", 0.0);
   return o;
 }
 

@@ -56,6 +56,8 @@ SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& 
   opts.qp_max_iter = 200;
   opts.kkt_tol = o.sqp_kkt_tol;
   opts.qp_warm_start = 1;
+  opts.exact_hessian = o.sqp_exact_hessian ? 1 : 0;
+  opts.qp_tol_absolute = o.sqp_qp_tol_absolute ? 1 : 0;
   std::vector<double> x0(c.x0.data(), c.x0.data() + c.x0.size());
   auto fail = [&](const std::string& what, solver::SolverStatus st) {
     r.failure = fmt::format("{}: {}", what, solver::to_string(st));

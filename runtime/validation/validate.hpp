@@ -47,6 +47,8 @@ struct ValidateOptions {
   // SQP's KKT stopping tolerance.
   double sqp_qp_tol = 1e-8;
   double sqp_kkt_tol = 1e-8;
+  bool sqp_exact_hessian = true;  // Newton SQP (quadratic); false: Gauss-Newton
+  bool sqp_qp_tol_absolute = false;  // sqp_qp_tol absolute (lam * t in cost units)
   Tolerances tol;
   reference::CvodeOptions cvode = reference_cvode_options();
   reference::IpoptOptions ipopt = reference_ipopt_options();

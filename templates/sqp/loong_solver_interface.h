@@ -23,11 +23,17 @@ typedef struct {
   int qp_max_iter;   /* IPM iteration cap per QP (default 50; a warm start gets half) */
   double qp_tol;     /* QP tolerance (default LQP_RTI_TOL): dynamics and inequalities in SI units,
                         and complementarity, stationarity relative to the largest gradient entry */
+  int qp_tol_absolute; /* 1: qp_tol is absolute for all four residuals, not relative to the
+                          gradient scale for stationarity and complementarity (default 0; the
+                          validation's tight solves, where lam*t must be small in cost units) */
   int qp_warm_start; /* 1: warm-start the QP from the shifted multipliers (default 1) */
   double accept_tol; /* QP iterates at the iteration cap with dynamics/inequality residuals below
                         this are still applied (default 1e-4) */
   double slack_tol;  /* corridor slack above this -> SOFTENED (default 1e-6) */
   double kkt_tol;    /* solve(): stop when all four KKT residuals are below (default 1e-9) */
+  int exact_hessian; /* solve() only: 1 = Newton SQP on the exact Hessian of the Lagrangian
+                        (quadratic convergence, regularised when not convex, see sqp_rti.c),
+                        0 = Gauss-Newton (default; feedback() is always Gauss-Newton) */
 } lrti_options;
 
 typedef struct {
@@ -46,6 +52,7 @@ typedef struct {
   int n_slack_active; /* corridor rows with slack > slack_tol */
   double step_inf;    /* inf-norm of the last applied primal step */
   double prep_time, feedback_time; /* seconds of the last phases (needs a clock, see sqp_rti.h) */
+  double hess_reg; /* exact-Hessian mode: delta of the last QP's regularisation (0: none) */
 } lrti_stats;
 
 /* Zero-copy view of the QP the last preparation() built (delta form: variables are the steps

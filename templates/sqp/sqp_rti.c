@@ -54,9 +54,11 @@ static void lrti_default_options(LRTI_FN(options) * o) {
   o->qp_max_iter = 50;
   o->qp_tol = LQP_RTI_TOL;
   o->qp_warm_start = 1;
+  o->qp_tol_absolute = 0;
   o->accept_tol = 1e-4;
   o->slack_tol = 1e-6;
   o->kkt_tol = 1e-9;
+  o->exact_hessian = 0;
 }
 
 /* Fixed QP data: which bounds exist and the slack weights. */
@@ -447,12 +449,95 @@ static double lrti_line_search(LRTI_FN(solver) * s) {
   return alpha;
 }
 
+/* Exact-Hessian mode of solve(): Q_k, S_k, R_k <- the Hessian of the Lagrangian l_k + pi_k'F_k
+ * at the linearisation point, with the dynamics multipliers pi_k of the last QP (the NLP's
+ * multiplier estimates, see the top of this file), and Q_N <- the terminal cost's Hessian.
+ * The QP's gradients stay the NLP's, so its step is the Newton step on the KKT conditions.
+ * Returns 0 if a Hessian function fails or returns a non-finite entry. */
+static int lrti_exact_hessian(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  int k;
+  for (k = 0; k < RN; ++k) {
+    const double* in[4];
+    double* out[3];
+    in[0] = s->x[k];
+    in[1] = s->u[k];
+    in[2] = s->p[k];
+    in[3] = s->qp.sol.pi[k];
+    out[0] = &d->Q[k][0][0];
+    out[1] = &d->S[k][0][0];
+    out[2] = &d->R[k][0][0];
+    if (LRTI_STAGE_HESS_EVAL(in, out, s->hess_work) != 0) return 0;
+  }
+  {
+    const double* in[2];
+    double* out[1];
+    in[0] = s->x[RN];
+    in[1] = s->p[RN];
+    out[0] = &d->Q[RN][0][0];
+    if (LRTI_TERMINAL_HESS_EVAL(in, out, s->hess_work) != 0) return 0;
+  }
+  return lrti_all_finite(&d->Q[0][0][0], (RN + 1) * RNX * RNX) &&
+         lrti_all_finite(&d->S[0][0][0], RN * RNU * RNX) &&
+         lrti_all_finite(&d->R[0][0][0], RN * RNU * RNU);
+}
+
+/* Adds delta to the diagonal of every Q_k (k = 1..N) and R_k: the Hessian H + delta I. */
+static void lrti_add_diagonal(LRTI_FN(solver) * s, double delta) {
+  LQP_FN(data)* d = &s->qp.data;
+  int k, i;
+  for (k = 0; k <= RN; ++k) {
+    if (k > 0)
+      for (i = 0; i < RNX; ++i) d->Q[k][i][i] += delta;
+    if (k < RN)
+      for (i = 0; i < RNU; ++i) d->R[k][i][i] += delta;
+  }
+}
+
+/* The QP solve; with an exact Hessian, inertia correction. The Riccati recursion factorises
+ * R_k + B_k'P_{k+1}B_k (+ barrier terms) by Cholesky, and every pivot is positive exactly when
+ * the QP's Hessian is positive definite on the null space of the dynamics (the state
+ * elimination): a failed factorisation is the sign of a non-convex QP, whose "solution" would be
+ * a saddle point. Then the QP is solved again with H + delta I (warm start untouched: on
+ * FACTORIZATION_FAILED the QP solver leaves its solution as it was). The rule (Ipopt's,
+ * Waechter & Biegler 2006, Alg. IC): the first delta is 1e-4 (cost units; the smallest weight
+ * of the default airframe is 1e-2) or, if an earlier QP needed one, a third of the last delta
+ * that worked (at least 1e-20); each further failure multiplies delta by 8 (by 100 after a
+ * first trial from 1e-4); above 1e10 the QP fails. Near a strict local minimum of the NLP the
+ * Hessian is positive definite on the null space, delta = 0 works and the convergence is
+ * quadratic. */
+static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterations) {
+  LQP_FN(solver)* qp = &s->qp;
+  double delta = 0.0;
+  int qst = LQP_FN(solve)(qp), tries = 0;
+  *iterations = qp->stats.iter;
+  while (exact && qst == LQP_STATUS_FACTORIZATION_FAILED) {
+    double next;
+    if (delta == 0.0) {
+      next = s->hess_reg_last > 0.0 ? lrti_fmax(1e-20, s->hess_reg_last / 3.0) : 1e-4;
+    } else {
+      next = (tries == 1 && s->hess_reg_last == 0.0) ? 100.0 * delta : 8.0 * delta;
+    }
+    if (next > 1e10) break;
+    lrti_add_diagonal(s, next - delta);
+    delta = next;
+    ++tries;
+    qst = LQP_FN(solve)(qp);
+    *iterations += qp->stats.iter;
+  }
+  if (exact) {
+    s->stats.hess_reg = delta;
+    if (qst != LQP_STATUS_FACTORIZATION_FAILED) s->hess_reg_last = delta;
+  }
+  return qst;
+}
+
 /* feedback() with an optional line search (solve()). */
-static int lrti_feedback(LRTI_FN(solver) * s, int line_search);
+static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact);
 
-int LRTI_FN(feedback)(LRTI_FN(solver) * s) { return lrti_feedback(s, 0); }
+int LRTI_FN(feedback)(LRTI_FN(solver) * s) { return lrti_feedback(s, 0, 0); }
 
-static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
+static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact) {
   LQP_FN(solver)* qp = &s->qp;
   const double t0 = lrti_now(s);
   int i, qst, status;
@@ -478,16 +563,15 @@ static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
      * relative accuracy: with multipliers ~1e4, lam * t <= 1e-10 needs slacks t ~ 1e-14 that
      * round-off in t = c(z) cannot represent, and the IPM breaks down. Feasibility is in SI
      * units and stays absolute. */
-    const double scale = s->stats.kkt_scale;
+    const double scale = s->opts.qp_tol_absolute ? 1.0 : s->stats.kkt_scale;
     qp->opts.tol_eq = qp->opts.tol_ineq = s->opts.qp_tol;
     qp->opts.tol_stat = qp->opts.tol_comp = s->opts.qp_tol * scale;
   }
   /* Zero multipliers are no warm start: the first QP after init/reset/failure starts cold. */
   qp->opts.warm_start = s->opts.qp_warm_start && s->have_multipliers;
   qp->opts.tol_scaled = 0; /* scaled here, with the gradient scale of the whole problem */
-  qst = LQP_FN(solve)(qp);
+  qst = lrti_qp_solve_regularised(s, exact, &s->stats.qp_iter);
   s->stats.qp_status = qst;
-  s->stats.qp_iter = qp->stats.iter;
   if (qst == LQP_STATUS_SOLVED ||
       (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&
        qp->stats.res_ineq <= s->opts.accept_tol)) {
@@ -539,8 +623,17 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
       status = LRTI_STATUS_MAX_ITER;
       break;
     }
-    last = lrti_feedback(s, 1);
-    total += s->stats.qp_iter;
+    {
+      /* Newton only with multipliers to weigh the dynamics' curvature: the first step after a
+       * cold start is Gauss-Newton. */
+      const int exact = s->opts.exact_hessian && s->have_multipliers;
+      if (exact && !lrti_exact_hessian(s)) {
+        status = LRTI_STATUS_QP_FAILED;
+        break;
+      }
+      last = lrti_feedback(s, 1, exact);
+      total += s->stats.qp_iter;
+    }
     if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {
       status = last;
       break;
