@@ -20,6 +20,7 @@ struct ValidateArgs {
   std::string airframe, json, report, generated, work_dir;
   bool keep = false;
   bool gauss_newton = false;
+  bool no_polish = false;
   bool qp_tol_absolute = validation::ValidateOptions{}.sqp_qp_tol_absolute;
   double sqp_qp_tol = validation::ValidateOptions{}.sqp_qp_tol;
   double sqp_kkt_tol = validation::ValidateOptions{}.sqp_kkt_tol;
@@ -32,6 +33,7 @@ int run_validate(const ValidateArgs& a) {
   o.work_dir = a.work_dir;
   o.keep_work_dir = a.keep || !a.work_dir.empty();
   o.sqp_exact_hessian = !a.gauss_newton;
+  o.sqp_qp_polish = !a.no_polish;
   o.sqp_qp_tol = a.sqp_qp_tol;
   o.sqp_qp_tol_absolute = a.qp_tol_absolute;
   o.sqp_kkt_tol = a.sqp_kkt_tol;
@@ -75,6 +77,8 @@ void register_validate(CLI::App& app, CommandList& commands) {
   sub->add_flag("--keep-work-dir", args->keep, "keep the temporary scratch folder");
   sub->add_flag("--gauss-newton", args->gauss_newton,
                 "run the generated SQP with its Gauss-Newton Hessian (default: exact Hessian)");
+  sub->add_flag("--no-polish", args->no_polish,
+                "do not polish the generated QP's solutions on their active set");
   sub->add_option("--sqp-qp-tol", args->sqp_qp_tol,
                   "QP tolerance of the generated SQP in the comparison with Ipopt")
       ->check(CLI::PositiveNumber);

@@ -115,6 +115,16 @@ typedef struct {
                                 ? LRTI_STAGE_HESS_WORK
                                 : LRTI_TERMINAL_HESS_WORK)];
   double hess_reg_last;  /* exact-Hessian mode: the last regularisation that worked (0: none) */
+  /* Active-set polish (opts.qp_polish): the QP as built, the IPM solution, the active set
+   * (rows: 1 active with s > 0, 2 active at s = 0) and the multiplier estimates. */
+  LQP_FN(data) polish_data;
+  LQP_FN(solution) polish_sol;
+  unsigned char pa_lbu[LRTI_N][LRTI_NU], pa_ubu[LRTI_N][LRTI_NU];
+  unsigned char pa_lbx[LRTI_N + 1][LQP_NBX_A], pa_ubx[LRTI_N + 1][LQP_NBX_A];
+  unsigned char pa_g[LRTI_NGS][LRTI_NG_A];
+  double py_lbu[LRTI_N][LRTI_NU], py_ubu[LRTI_N][LRTI_NU];
+  double py_lbx[LRTI_N + 1][LQP_NBX_A], py_ubx[LRTI_N + 1][LQP_NBX_A];
+  double py_g[LRTI_NGS][LRTI_NG_A];
   double fx[LRTI_NX];    /* F(x_k, u_k) of the last preparation (scratch) */
   double xt[LRTI_N + 1][LRTI_NX]; /* line-search trial point of solve() */
   double ut[LRTI_N][LRTI_NU];

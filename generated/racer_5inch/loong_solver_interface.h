@@ -34,6 +34,8 @@ typedef struct {
   int exact_hessian; /* solve() only: 1 = Newton SQP on the exact Hessian of the Lagrangian
                         (quadratic convergence, regularised when not convex, see sqp_rti.c),
                         0 = Gauss-Newton (default; feedback() is always Gauss-Newton) */
+  int qp_polish;     /* 1: polish every QP solution on its active set (sqp_rti.c), so that it is
+                        the QP's exact solution, not a central-path point (default 0) */
 } lrti_options;
 
 typedef struct {
@@ -53,6 +55,7 @@ typedef struct {
   double step_inf;    /* inf-norm of the last applied primal step */
   double prep_time, feedback_time; /* seconds of the last phases (needs a clock, see sqp_rti.h) */
   double hess_reg; /* exact-Hessian mode: delta of the last QP's regularisation (0: none) */
+  int qp_polished; /* 1: the last QP solution was polished on its active set (opts.qp_polish) */
 } lrti_stats;
 
 /* Zero-copy view of the QP the last preparation() built (delta form: variables are the steps

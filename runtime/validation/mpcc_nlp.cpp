@@ -132,6 +132,21 @@ reference::IpoptOptions reference_ipopt_options() {
   // then go to -1e-8, which an L1 penalty of 1e6 per row rewards with -0.01 of cost per row (a
   // 1e-6 relative cost gap on the active-corridor case). The reference solves the exact NLP.
   o.numeric_options.emplace_back("bound_relax_factor", 0.0);
+  // Ipopt scales its complementarity error by the average multiplier size, and the corridor
+  // slacks' multipliers are ~1e6 (the L1 weight): at tol 1e-12 alone it stopped with
+  // lam * t ~ 3e-9 on the last stage's weakly active thrust bound (lam ~ 2e-4), i.e. t ~ 2e-5 N
+  // and 6e-4 N/s in the last thrust rate, while the generated SQP's point has KKT residuals of
+  // 1e-15 there. An absolute complementarity target of 1e-12 (and mu allowed below it) puts
+  // that central-path offset under 1e-7 N. Where the corridor slacks' lam ~ 1e6 keep Ipopt from
+  // 1e-12 (t would need 1e-18), it may stop at the "acceptable" level, which is set almost as
+  // tight (1e-10 overall, 1e-11 complementarity: offset <= 5e-8 N) and counts as solved.
+  o.numeric_options.emplace_back("compl_inf_tol", 1e-12);
+  o.numeric_options.emplace_back("mu_min", 1e-15);
+  o.numeric_options.emplace_back("acceptable_tol", 1e-10);
+  o.numeric_options.emplace_back("acceptable_compl_inf_tol", 1e-11);
+  o.numeric_options.emplace_back("acceptable_constr_viol_tol", 1e-10);
+  o.numeric_options.emplace_back("acceptable_dual_inf_tol", 1e-8);
+  o.acceptable_is_solved = true;
   return o;
 }
 
@@ -290,7 +305,10 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
 
   const reference::IpoptResult r = reference::solveWithIpopt(nlp, options);
   MpccNlpSolution out;
-  out.ok = r.status == reference::IpoptStatus::kSolveSucceeded;
+  // "Acceptable" is solved at the tight acceptable tolerances of reference_ipopt_options().
+  out.ok = r.status == reference::IpoptStatus::kSolveSucceeded ||
+           (r.status == reference::IpoptStatus::kSolvedToAcceptableLevel &&
+            options.acceptable_is_solved);
   out.status_text = r.status_text;
   if (!r.callback_error.empty()) out.status_text += " (callback: " + r.callback_error + ")";
   out.iterations = r.iterations;

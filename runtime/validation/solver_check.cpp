@@ -58,6 +58,7 @@ SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& 
   opts.qp_warm_start = 1;
   opts.exact_hessian = o.sqp_exact_hessian ? 1 : 0;
   opts.qp_tol_absolute = o.sqp_qp_tol_absolute ? 1 : 0;
+  opts.qp_polish = o.sqp_qp_polish ? 1 : 0;
   std::vector<double> x0(c.x0.data(), c.x0.data() + c.x0.size());
   auto fail = [&](const std::string& what, solver::SolverStatus st) {
     r.failure = fmt::format("{}: {}", what, solver::to_string(st));
@@ -209,7 +210,12 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
       continue;
     }
     const double cx = (run.x - ip.x).cwiseAbs().maxCoeff();
-    const double cu = (run.u - ip.u).cwiseAbs().maxCoeff();
+    Eigen::Index ur = 0, uc = 0, xr = 0, xc = 0;
+    const double cu = (run.u - ip.u).cwiseAbs().maxCoeff(&ur, &uc);
+    (void)(run.x - ip.x).cwiseAbs().maxCoeff(&xr, &xc);
+    const auto& st = sqp.stats();
+    nlohmann::json where = {{"u_at", {ur, uc}}, {"x_at", {xr, xc}}, {"sqp_u", run.u(ur, uc)}, {"ipopt_u", ip.u(ur, uc)},
+                            {"kkt_stat", st.kkt_stat}, {"kkt_comp", st.kkt_comp}, {"kkt_eq", st.kkt_eq}};
     const double at_sqp = mpcc_objective(ref, c, run.x, run.u, run.slack);
     const double scale = std::max(1.0, std::abs(ip.cost));
     const double gap_reported = std::abs(run.reported_cost - ip.cost) / scale;
@@ -225,7 +231,8 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
                          {"rel_cost_gap_reported", gap_reported},
                          {"rel_cost_gap_reference_objective", gap_reference},
                          {"sqp_cost", run.reported_cost},
-                         {"ipopt_cost", ip.cost}};
+                         {"ipopt_cost", ip.cost},
+                         {"where", where}};
     for (std::size_t q = 0; q < run.qps.size(); ++q) {
       const QpKktCheck& qc = run.qps[q];
       const std::string label = c.name + (q == 0 ? "/first" : "/converged");

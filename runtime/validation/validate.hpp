@@ -49,6 +49,7 @@ struct ValidateOptions {
   double sqp_kkt_tol = 1e-8;
   bool sqp_exact_hessian = true;  // Newton SQP (quadratic); false: Gauss-Newton
   bool sqp_qp_tol_absolute = false;  // sqp_qp_tol absolute (lam * t in cost units)
+  bool sqp_qp_polish = true;  // polish every QP solution on its active set
   Tolerances tol;
   reference::CvodeOptions cvode = reference_cvode_options();
   reference::IpoptOptions ipopt = reference_ipopt_options();

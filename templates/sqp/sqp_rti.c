@@ -59,6 +59,7 @@ static void lrti_default_options(LRTI_FN(options) * o) {
   o->slack_tol = 1e-6;
   o->kkt_tol = 1e-9;
   o->exact_hessian = 0;
+  o->qp_polish = 0;
 }
 
 /* Fixed QP data: which bounds exist and the slack weights. */
@@ -532,6 +533,228 @@ static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterat
   return qst;
 }
 
+/* ---- active-set polish of a QP solution ----------------------------------------------------
+ * An interior-point solution sits on the central path: every inequality pair has lam * t ~ mu.
+ * A constraint with a small multiplier (e.g. a thrust bound at the last stage, lam ~ 1e-4) then
+ * stays t = mu / lam ~ 1e-5 off its bound, and along the flat thrust-rate direction (R_df =
+ * 0.01, du = df / dt) that is 1e-4..1e-3 in the inputs, however small the residuals look in cost
+ * units; mu cannot go much lower because the corridor rows' multipliers (~1e6) would need
+ * t ~ 1e-16. The polish (as in OSQP) takes the active set of the IPM solution (lam > t, the
+ * rule of the validation oracle), solves the QP with those constraints as equalities and the
+ * others dropped, and keeps that solution if it is primal and dual feasible (else the IPM's).
+ * The equality-constrained QP is solved by the same Riccati solver: active bounds and rows enter
+ * as augmented-Lagrangian terms -y c + rho/2 c^2 (y <- y - rho c after each solve; rho = 1e6,
+ * a few rounds make c ~ 1e-13), a corridor row active with a positive slack is eliminated
+ * exactly (s = D x - d). */
+#define LRTI_POLISH_RHO 1e6
+#define LRTI_POLISH_ROUNDS 4
+
+/* Adds -y c + rho/2 c^2 for c = sign * z_i - b (z_i = u_k[i] or x_k[i]) to H_ii, h_i. */
+static void lrti_polish_box(double* hii, double* hi, double sign, double b, double y) {
+  *hii += LRTI_POLISH_RHO;
+  *hi -= sign * (y + LRTI_POLISH_RHO * b);
+}
+
+static double lrti_polish_row_value(const LQP_FN(data) * d, const LQP_FN(solution) * m, int kg,
+                                    int i) {
+  double v = d->d[kg][i];
+  int j;
+  for (j = 0; j < RNGC; ++j) v -= d->D[kg][i][j] * m->x[kg + RGF][j];
+  return v; /* d - D x: the row's value at s = 0 */
+}
+
+/* Builds the equality-constrained QP for the active set s->pa_* around the saved data. */
+static void lrti_polish_build(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  const LQP_FN(data)* o = &s->polish_data;
+  int k, i, j, l;
+  memcpy(d, o, sizeof(*d));
+  memset(d->mask_lbu, 0, sizeof(d->mask_lbu));
+  memset(d->mask_ubu, 0, sizeof(d->mask_ubu));
+  memset(d->mask_lbx, 0, sizeof(d->mask_lbx));
+  memset(d->mask_ubx, 0, sizeof(d->mask_ubx));
+  memset(d->mask_g, 0, sizeof(d->mask_g));
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) {
+      if (s->pa_lbu[k][j]) lrti_polish_box(&d->R[k][j][j], &d->r[k][j], 1.0, o->lbu[k][j], s->py_lbu[k][j]);
+      if (s->pa_ubu[k][j]) lrti_polish_box(&d->R[k][j][j], &d->r[k][j], -1.0, -o->ubu[k][j], s->py_ubu[k][j]);
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const int ix = lrti_idxbx[j];
+      if (s->pa_lbx[k][j]) lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], 1.0, o->lbx[k][j], s->py_lbx[k][j]);
+      if (s->pa_ubx[k][j]) lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], -1.0, -o->ubx[k][j], s->py_ubx[k][j]);
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < RNG; ++i) {
+      const int st = s->pa_g[k][i];
+      double w, lin;
+      if (st == 0) continue;
+      if (st == 1) { /* active, s = D x - d > 0: zl s + Zl/2 s^2 with s substituted */
+        w = o->Zl[k][i];
+        lin = o->zl[k][i] - o->Zl[k][i] * o->d[k][i];
+      } else { /* active at s = 0: c = d - D x, -y c + rho/2 c^2 */
+        w = LRTI_POLISH_RHO;
+        lin = s->py_g[k][i] - LRTI_POLISH_RHO * o->d[k][i];
+      }
+      for (j = 0; j < RNGC; ++j) {
+        d->q[k + RGF][j] += lin * o->D[k][i][j];
+        for (l = 0; l < RNGC; ++l) d->Q[k + RGF][j][l] += w * o->D[k][i][j] * o->D[k][i][l];
+      }
+    }
+}
+
+/* One solve of the polish QP (no inequalities: Newton steps on a linear system). */
+static int lrti_polish_solve(LRTI_FN(solver) * s) {
+  LQP_FN(solver)* qp = &s->qp;
+  const LQP_FN(options) saved = qp->opts;
+  int st;
+  qp->opts.max_iter = 6;
+  qp->opts.warm_start = 0;
+  qp->opts.tol_scaled = 0;
+  qp->opts.tol_eq = qp->opts.tol_ineq = qp->opts.tol_comp = 1e-14;
+  qp->opts.tol_stat = 1e-14 * s->stats.kkt_scale;
+  st = LQP_FN(solve)(qp);
+  qp->opts = saved;
+  return st == LQP_STATUS_SOLVED || st == LQP_STATUS_MAX_ITER;
+}
+
+/* Polishes s->qp.sol in place (see above); returns 1 if the polished solution was kept. */
+static int lrti_qp_polish(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  LQP_FN(solution)* m = &s->qp.sol;
+  const LQP_FN(data)* o = &s->polish_data;
+  double viol = 0.0, neg = 0.0, tol;
+  int k, i, j, round, ok = 1;
+  memcpy(&s->polish_data, d, sizeof(*d));
+  memcpy(&s->polish_sol, m, sizeof(*m));
+  /* Active set and first multiplier estimates from the IPM solution. */
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) {
+      s->pa_lbu[k][j] = o->mask_lbu[k][j] && m->lam_lbu[k][j] > m->u[k][j] - o->lbu[k][j];
+      s->pa_ubu[k][j] = o->mask_ubu[k][j] && m->lam_ubu[k][j] > o->ubu[k][j] - m->u[k][j];
+      s->py_lbu[k][j] = m->lam_lbu[k][j];
+      s->py_ubu[k][j] = m->lam_ubu[k][j];
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const double xv = m->x[k][lrti_idxbx[j]];
+      s->pa_lbx[k][j] = o->mask_lbx[k][j] && m->lam_lbx[k][j] > xv - o->lbx[k][j];
+      s->pa_ubx[k][j] = o->mask_ubx[k][j] && m->lam_ubx[k][j] > o->ubx[k][j] - xv;
+      s->py_lbx[k][j] = m->lam_lbx[k][j];
+      s->py_ubx[k][j] = m->lam_ubx[k][j];
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < RNG; ++i) {
+      const double row = lrti_polish_row_value(o, m, k, i) + m->s[k][i];
+      s->pa_g[k][i] = 0;
+      s->py_g[k][i] = m->lam_g[k][i];
+      if (!o->mask_g[k][i] || !(m->lam_g[k][i] > row)) continue;
+      s->pa_g[k][i] = m->s[k][i] > m->lam_s[k][i] ? 1 : 2;
+    }
+  for (round = 0; round < LRTI_POLISH_ROUNDS && ok; ++round) {
+    double cmax = 0.0;
+    lrti_polish_build(s);
+    if (!lrti_polish_solve(s)) {
+      ok = 0;
+      break;
+    }
+    /* y <- y - rho c on every active constraint with a penalty. */
+    for (k = 0; k < RN; ++k)
+      for (j = 0; j < RNU; ++j) {
+        double c;
+        if (s->pa_lbu[k][j]) {
+          c = m->u[k][j] - o->lbu[k][j];
+          s->py_lbu[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+        if (s->pa_ubu[k][j]) {
+          c = o->ubu[k][j] - m->u[k][j];
+          s->py_ubu[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+      }
+    for (k = 1; k <= RN; ++k)
+      for (j = 0; j < LRTI_NBX; ++j) {
+        const double xv = m->x[k][lrti_idxbx[j]];
+        double c;
+        if (s->pa_lbx[k][j]) {
+          c = xv - o->lbx[k][j];
+          s->py_lbx[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+        if (s->pa_ubx[k][j]) {
+          c = o->ubx[k][j] - xv;
+          s->py_ubx[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+      }
+    for (k = 0; k < LRTI_NGS; ++k)
+      for (i = 0; i < RNG; ++i)
+        if (s->pa_g[k][i] == 2) {
+          const double c = lrti_polish_row_value(o, m, k, i);
+          s->py_g[k][i] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+    if (cmax <= 1e-13) break;
+  }
+  memcpy(d, &s->polish_data, sizeof(*d)); /* the QP as it was (qp_view, the KKT measure) */
+  if (!ok || !lrti_all_finite(&m->x[0][0], (RN + 1) * RNX) ||
+      !lrti_all_finite(&m->u[0][0], RN * RNU)) {
+    memcpy(m, &s->polish_sol, sizeof(*m));
+    return 0;
+  }
+  /* Multipliers and slacks of the polished point; then check it is a KKT point of the QP:
+   * dropped constraints hold, multipliers of the kept ones are >= 0 (to the IPM's accuracy). */
+  tol = s->qp.opts.tol_ineq;
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) {
+      m->lam_lbu[k][j] = s->pa_lbu[k][j] ? s->py_lbu[k][j] : 0.0;
+      m->lam_ubu[k][j] = s->pa_ubu[k][j] ? s->py_ubu[k][j] : 0.0;
+      if (o->mask_lbu[k][j] && !s->pa_lbu[k][j]) viol = lrti_fmax(viol, o->lbu[k][j] - m->u[k][j]);
+      if (o->mask_ubu[k][j] && !s->pa_ubu[k][j]) viol = lrti_fmax(viol, m->u[k][j] - o->ubu[k][j]);
+      neg = lrti_fmax(neg, lrti_fmax(-m->lam_lbu[k][j], -m->lam_ubu[k][j]));
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const double xv = m->x[k][lrti_idxbx[j]];
+      m->lam_lbx[k][j] = s->pa_lbx[k][j] ? s->py_lbx[k][j] : 0.0;
+      m->lam_ubx[k][j] = s->pa_ubx[k][j] ? s->py_ubx[k][j] : 0.0;
+      if (o->mask_lbx[k][j] && !s->pa_lbx[k][j]) viol = lrti_fmax(viol, o->lbx[k][j] - xv);
+      if (o->mask_ubx[k][j] && !s->pa_ubx[k][j]) viol = lrti_fmax(viol, xv - o->ubx[k][j]);
+      neg = lrti_fmax(neg, lrti_fmax(-m->lam_lbx[k][j], -m->lam_ubx[k][j]));
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < RNG; ++i) {
+      const double row = lrti_polish_row_value(o, m, k, i);
+      if (!o->mask_g[k][i]) {
+        m->s[k][i] = m->lam_g[k][i] = m->lam_s[k][i] = 0.0;
+      } else if (s->pa_g[k][i] == 1) {
+        m->s[k][i] = -row;
+        m->lam_g[k][i] = o->zl[k][i] + o->Zl[k][i] * m->s[k][i];
+        m->lam_s[k][i] = 0.0;
+        viol = lrti_fmax(viol, row);
+      } else if (s->pa_g[k][i] == 2) {
+        m->s[k][i] = 0.0;
+        m->lam_g[k][i] = s->py_g[k][i];
+        m->lam_s[k][i] = o->zl[k][i] - m->lam_g[k][i];
+        neg = lrti_fmax(neg, lrti_fmax(-m->lam_g[k][i], -m->lam_s[k][i]));
+      } else {
+        m->s[k][i] = 0.0;
+        m->lam_g[k][i] = 0.0;
+        m->lam_s[k][i] = o->zl[k][i];
+        viol = lrti_fmax(viol, -row);
+      }
+    }
+  /* A multiplier below -tol_stat (cost units, like the stationarity residual it would leave)
+   * means the active set was wrong: keep the IPM's solution. */
+  if (viol > tol || neg > s->qp.opts.tol_stat) {
+    memcpy(m, &s->polish_sol, sizeof(*m));
+    return 0;
+  }
+  return 1;
+}
+
 /* feedback() with an optional line search (solve()). */
 static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact);
 
@@ -575,6 +798,7 @@ static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact) {
   if (qst == LQP_STATUS_SOLVED ||
       (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&
        qp->stats.res_ineq <= s->opts.accept_tol)) {
+    s->stats.qp_polished = s->opts.qp_polish ? lrti_qp_polish(s) : 0;
     if (!lrti_apply_step(s, line_search ? lrti_line_search(s) : 1.0, !line_search)) {
       lrti_clear_multipliers(s);
       status = LRTI_STATUS_QP_FAILED;
