@@ -576,14 +576,18 @@ static void lrti_polish_build(LRTI_FN(solver) * s) {
   memset(d->mask_g, 0, sizeof(d->mask_g));
   for (k = 0; k < RN; ++k)
     for (j = 0; j < RNU; ++j) {
-      if (s->pa_lbu[k][j]) lrti_polish_box(&d->R[k][j][j], &d->r[k][j], 1.0, o->lbu[k][j], s->py_lbu[k][j]);
-      if (s->pa_ubu[k][j]) lrti_polish_box(&d->R[k][j][j], &d->r[k][j], -1.0, -o->ubu[k][j], s->py_ubu[k][j]);
+      if (s->pa_lbu[k][j])
+        lrti_polish_box(&d->R[k][j][j], &d->r[k][j], 1.0, o->lbu[k][j], s->py_lbu[k][j]);
+      if (s->pa_ubu[k][j])
+        lrti_polish_box(&d->R[k][j][j], &d->r[k][j], -1.0, -o->ubu[k][j], s->py_ubu[k][j]);
     }
   for (k = 1; k <= RN; ++k)
     for (j = 0; j < LRTI_NBX; ++j) {
       const int ix = lrti_idxbx[j];
-      if (s->pa_lbx[k][j]) lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], 1.0, o->lbx[k][j], s->py_lbx[k][j]);
-      if (s->pa_ubx[k][j]) lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], -1.0, -o->ubx[k][j], s->py_ubx[k][j]);
+      if (s->pa_lbx[k][j])
+        lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], 1.0, o->lbx[k][j], s->py_lbx[k][j]);
+      if (s->pa_ubx[k][j])
+        lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], -1.0, -o->ubx[k][j], s->py_ubx[k][j]);
     }
   for (k = 0; k < LRTI_NGS; ++k)
     for (i = 0; i < RNG; ++i) {
@@ -711,8 +715,10 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
     for (j = 0; j < RNU; ++j) {
       m->lam_lbu[k][j] = s->pa_lbu[k][j] ? s->py_lbu[k][j] : 0.0;
       m->lam_ubu[k][j] = s->pa_ubu[k][j] ? s->py_ubu[k][j] : 0.0;
-      if (o->mask_lbu[k][j] && !s->pa_lbu[k][j]) viol = lrti_fmax(viol, o->lbu[k][j] - m->u[k][j]);
-      if (o->mask_ubu[k][j] && !s->pa_ubu[k][j]) viol = lrti_fmax(viol, m->u[k][j] - o->ubu[k][j]);
+      if (o->mask_lbu[k][j] && !s->pa_lbu[k][j])
+        viol = lrti_fmax(viol, o->lbu[k][j] - m->u[k][j]);
+      if (o->mask_ubu[k][j] && !s->pa_ubu[k][j])
+        viol = lrti_fmax(viol, m->u[k][j] - o->ubu[k][j]);
       neg = lrti_fmax(neg, lrti_fmax(-m->lam_lbu[k][j], -m->lam_ubu[k][j]));
     }
   for (k = 1; k <= RN; ++k)
@@ -746,7 +752,9 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
         viol = lrti_fmax(viol, -row);
       }
     }
-  if (viol > tol || neg > 1e-6 * s->stats.kkt_scale) {
+  /* A multiplier below -tol_stat (cost units, like the stationarity residual it would leave)
+   * means the active set was wrong: keep the IPM's solution. */
+  if (viol > tol || neg > s->qp.opts.tol_stat) {
     memcpy(m, &s->polish_sol, sizeof(*m));
     return 0;
   }

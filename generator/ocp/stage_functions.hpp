@@ -45,8 +45,8 @@ namespace loong::ocp {
 enum StageOutput { kF = 0, kA, kB, kQ, kS, kR, kQVec, kRVec, kStageCost };
 enum TerminalOutput { kTermQ = 0, kTermQVec, kTermCost };
 
-sym::Function stage_function(const OcpProblem& problem);     // named <name>_stage
-sym::Function terminal_function(const OcpProblem& problem);  // named <name>_terminal
+sym::Function stage_function(const OcpProblem& problem);             // named <name>_stage
+sym::Function terminal_function(const OcpProblem& problem);          // named <name>_terminal
 sym::Function stage_hessian_function(const OcpProblem& problem);     // <name>_stage_hess
 sym::Function terminal_hessian_function(const OcpProblem& problem);  // <name>_terminal_hess
 

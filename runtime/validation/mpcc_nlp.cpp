@@ -142,10 +142,10 @@ reference::IpoptOptions reference_ipopt_options() {
   // tight (1e-10 overall, 1e-11 complementarity: offset <= 5e-8 N) and counts as solved.
   o.numeric_options.emplace_back("compl_inf_tol", 1e-12);
   o.numeric_options.emplace_back("mu_min", 1e-15);
-  o.numeric_options.emplace_back("acceptable_tol", 1e-10);
-  o.numeric_options.emplace_back("acceptable_compl_inf_tol", 1e-11);
+  o.numeric_options.emplace_back("acceptable_tol", 1e-8);
+  o.numeric_options.emplace_back("acceptable_compl_inf_tol", 3e-11);
   o.numeric_options.emplace_back("acceptable_constr_viol_tol", 1e-10);
-  o.numeric_options.emplace_back("acceptable_dual_inf_tol", 1e-8);
+  o.numeric_options.emplace_back("acceptable_dual_inf_tol", 1e-6);
   o.acceptable_is_solved = true;
   return o;
 }

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <vector>
 
@@ -247,12 +245,6 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
       ++row;
     }
   // Active inequalities (multiplier above the constraint value) as equalities.
-  if (std::getenv("LOONG_DEBUG_QP"))
-    for_each_inequality(w, [&](Kind kind, int k, int i) {
-      const double l = multiplier(w, kind, k, i), c = constraint_value(w, kind, k, i);
-      if (l < 1e-2 && c < 1e-2)
-        std::fprintf(stderr, "weak kind %d k %d i %d lam %.3e c %.3e\n", static_cast<int>(kind), k, i, l, c);
-    });
   for_each_inequality(w, [&](Kind kind, int k, int i) {
     if (!(multiplier(w, kind, k, i) > constraint_value(w, kind, k, i))) return;
     double bi = 0.0;

@@ -214,8 +214,10 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     const double cu = (run.u - ip.u).cwiseAbs().maxCoeff(&ur, &uc);
     (void)(run.x - ip.x).cwiseAbs().maxCoeff(&xr, &xc);
     const auto& st = sqp.stats();
-    nlohmann::json where = {{"u_at", {ur, uc}}, {"x_at", {xr, xc}}, {"sqp_u", run.u(ur, uc)}, {"ipopt_u", ip.u(ur, uc)},
-                            {"kkt_stat", st.kkt_stat}, {"kkt_comp", st.kkt_comp}, {"kkt_eq", st.kkt_eq}};
+    nlohmann::json where = {{"u_at", {ur, uc}},        {"x_at", {xr, xc}},
+                            {"sqp_u", run.u(ur, uc)},  {"ipopt_u", ip.u(ur, uc)},
+                            {"kkt_stat", st.kkt_stat}, {"kkt_comp", st.kkt_comp},
+                            {"kkt_eq", st.kkt_eq}};
     const double at_sqp = mpcc_objective(ref, c, run.x, run.u, run.slack);
     const double scale = std::max(1.0, std::abs(ip.cost));
     const double gap_reported = std::abs(run.reported_cost - ip.cost) / scale;

@@ -29,7 +29,7 @@ struct Tolerances {
   double nlp_x = 1e-5, nlp_u = 1e-5;
   double nlp_rel_cost = 1e-7;
   double qp_kkt = 1e-8;
-  double qp_solution = 1e-6;  // IPM vs fixed-active-set UMFPACK solve (relative to scale)
+  double qp_solution = 1e-8;  // issue 3: generated QP vs fixed-active-set UMFPACK (relative)
 };
 
 // Adams at rtol 1e-12 / atol 1e-14: the reference must be far below the 1e-7 it judges.
@@ -45,11 +45,14 @@ struct ValidateOptions {
   int sqp_max_iter = 100;
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
+  // Absolute 1e-8 (lam * t in cost units: a bound with lam ~ 1e-4 then sits within 1e-4 of
+  // its bound before the polish); the SQP stops at scaled KKT 1e-11 (Newton: one more
+  // iteration from 1e-8).
   double sqp_qp_tol = 1e-8;
-  double sqp_kkt_tol = 1e-8;
-  bool sqp_exact_hessian = true;  // Newton SQP (quadratic); false: Gauss-Newton
-  bool sqp_qp_tol_absolute = false;  // sqp_qp_tol absolute (lam * t in cost units)
-  bool sqp_qp_polish = true;  // polish every QP solution on its active set
+  double sqp_kkt_tol = 1e-11;
+  bool sqp_exact_hessian = true;    // Newton SQP (quadratic); false: Gauss-Newton
+  bool sqp_qp_tol_absolute = true;  // sqp_qp_tol absolute (lam * t in cost units)
+  bool sqp_qp_polish = true;        // polish every QP solution on its active set
   Tolerances tol;
   reference::CvodeOptions cvode = reference_cvode_options();
   reference::IpoptOptions ipopt = reference_ipopt_options();

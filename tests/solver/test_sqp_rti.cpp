@@ -60,6 +60,45 @@ TEST(SqpRti, ConvergesToKktPointOnStraightReference) {
   EXPECT_GT(s.x(s.horizon())[s.iface().idx_theta], 0.0);
 }
 
+// Newton SQP on the exact Hessian of the Lagrangian (opts.exact_hessian) with polished QP
+// solutions reaches scaled KKT residuals of 1e-11 in a few iterations; Gauss-Newton (linear
+// convergence, slow along the flat thrust-rate direction R_df = 0.01) does not in 30.
+TEST(SqpRti, ExactHessianConvergesWhereGaussNewtonStalls) {
+  auto run = [](int exact, int iterations) {
+    MpccSolver s = MpccSolver::from_airframe(kDefault, cache());
+    std::vector<double> x0(s.x(0).begin(), s.x(0).end());
+    x0[s.iface().idx_p + 2] = 1.5;
+    EXPECT_EQ(s.reset(x0), SolverStatus::kSolved);
+    EXPECT_EQ(s.set_x0(x0), SolverStatus::kSolved);
+    set_straight(s, Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(0, 1, 0));
+    s.options().kkt_tol = 1e-11;
+    s.options().qp_tol = 1e-8;
+    s.options().qp_tol_absolute = 1;
+    s.options().qp_polish = 1;
+    s.options().qp_max_iter = 200;
+    s.options().exact_hessian = exact;
+    const SolverStatus st = s.solve(iterations);
+    const auto& stats = s.stats();
+    std::printf("%s: %s after %d SQP iterations, KKT %.1e %.1e %.1e %.1e, polished %d\n",
+                exact ? "exact Hessian" : "Gauss-Newton", loong::solver::to_string(st),
+                stats.sqp_iter, stats.kkt_stat, stats.kkt_eq, stats.kkt_ineq, stats.kkt_comp,
+                stats.qp_polished);
+    return std::make_tuple(st, stats.sqp_iter,
+                           std::max({stats.kkt_stat, stats.kkt_eq, stats.kkt_ineq, stats.kkt_comp}),
+                           stats.qp_polished);
+  };
+  const auto [st, iters, kkt, polished] = run(1, 30);
+  EXPECT_EQ(st, SolverStatus::kSolved);
+  EXPECT_LE(iters, 10);
+  EXPECT_LE(kkt, 1e-11);
+  EXPECT_EQ(polished, 1);
+  const auto [gn_st, gn_iters, gn_kkt, gn_polished] = run(0, 30);
+  EXPECT_EQ(gn_st, SolverStatus::kMaxIter);
+  EXPECT_GT(gn_kkt, 1e-11);
+  (void)gn_iters;
+  (void)gn_polished;
+}
+
 double mean_tail(const std::vector<double>& v, int n) {
   double sum = 0.0;
   for (int i = static_cast<int>(v.size()) - n; i < static_cast<int>(v.size()); ++i) sum += v[i];
