@@ -54,8 +54,6 @@ struct IpoptOptions {
   std::vector<std::pair<std::string, std::string>> string_options;
   std::vector<std::pair<std::string, double>> numeric_options;
   std::vector<std::pair<std::string, int>> integer_options;
-  // Callers that set tight acceptable_* options may count Solved_To_Acceptable_Level as solved.
-  bool acceptable_is_solved = false;
 };
 
 // Mirrors Ipopt's ApplicationReturnStatus, plus the failures this wrapper detects itself.

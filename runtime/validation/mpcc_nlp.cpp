@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 namespace loong::validation {
@@ -132,21 +133,6 @@ reference::IpoptOptions reference_ipopt_options() {
   // then go to -1e-8, which an L1 penalty of 1e6 per row rewards with -0.01 of cost per row (a
   // 1e-6 relative cost gap on the active-corridor case). The reference solves the exact NLP.
   o.numeric_options.emplace_back("bound_relax_factor", 0.0);
-  // Ipopt scales its complementarity error by the average multiplier size, and the corridor
-  // slacks' multipliers are ~1e6 (the L1 weight): at tol 1e-12 alone it stopped with
-  // lam * t ~ 3e-9 on the last stage's weakly active thrust bound (lam ~ 2e-4), i.e. t ~ 2e-5 N
-  // and 6e-4 N/s in the last thrust rate, while the generated SQP's point has KKT residuals of
-  // 1e-15 there. An absolute complementarity target of 1e-12 (and mu allowed below it) puts
-  // that central-path offset under 1e-7 N. Where the corridor slacks' lam ~ 1e6 keep Ipopt from
-  // 1e-12 (t would need 1e-18), it may stop at the "acceptable" level, which is set almost as
-  // tight (1e-10 overall, 1e-11 complementarity: offset <= 5e-8 N) and counts as solved.
-  o.numeric_options.emplace_back("compl_inf_tol", 1e-12);
-  o.numeric_options.emplace_back("mu_min", 1e-15);
-  o.numeric_options.emplace_back("acceptable_tol", 1e-8);
-  o.numeric_options.emplace_back("acceptable_compl_inf_tol", 3e-11);
-  o.numeric_options.emplace_back("acceptable_constr_viol_tol", 1e-10);
-  o.numeric_options.emplace_back("acceptable_dual_inf_tol", 1e-6);
-  o.acceptable_is_solved = true;
   return o;
 }
 
@@ -155,6 +141,61 @@ double mpcc_objective(const ReferenceCode& ref, const MpccCase& c, const Eigen::
   const Layout L(ref.mpcc.problem, c);
   return objective(ref, L, c, pack(L, x, u, slack));
 }
+
+namespace {
+
+// Ipopt's answer is a point of its central path: every bound pair has z * t ~ mu. A bound with a
+// small multiplier (the last stage's thrust bound, z ~ 2e-4) then stays t = mu / z ~ 1e-5 N off
+// it, 6e-4 N/s in the last thrust rate -- while the multipliers of the corridor slacks (~1e6,
+// the L1 weight) keep Ipopt from driving mu much lower. The refinement takes Ipopt's active set
+// (multiplier above the distance to the bound), makes those bounds and rows equalities, drops
+// the others and solves again from Ipopt's point: an equality-constrained NLP, Newton's method
+// without a barrier, converges to the exact KKT point of that active set. It is kept only if
+// it solved, holds every dropped bound and row, and its objective is not above Ipopt's (a wrong
+// active set could only raise it).
+reference::IpoptResult refine_on_active_set(const reference::NlpProblem& nlp,
+                                            const reference::IpoptResult& first,
+                                            const reference::IpoptOptions& options) {
+  const double inf = reference::kNlpInfinity;
+  reference::NlpProblem eq = nlp;
+  eq.x0 = first.x;
+  for (int i = 0; i < nlp.n; ++i) {
+    const double lo = nlp.x_lower[i], hi = nlp.x_upper[i], v = first.x[i];
+    if (lo == hi) continue;  // x_0
+    const bool at_lo = lo > -inf && first.lower_bound_multipliers[i] > v - lo;
+    const bool at_hi = hi < inf && first.upper_bound_multipliers[i] > hi - v;
+    eq.x_lower[i] = at_lo ? lo : (at_hi ? hi : -inf);
+    eq.x_upper[i] = at_hi ? hi : (at_lo ? lo : inf);
+  }
+  for (int j = 0; j < nlp.m; ++j) {
+    const double lo = nlp.g_lower[j], hi = nlp.g_upper[j], v = first.constraint_values[j];
+    if (lo == hi) continue;  // dynamics
+    const double lam = std::abs(first.constraint_multipliers[j]);
+    const bool at_lo = lo > -inf && lam > v - lo;
+    const bool at_hi = hi < inf && lam > hi - v;
+    eq.g_lower[j] = at_lo ? lo : (at_hi ? hi : -inf);
+    eq.g_upper[j] = at_hi ? hi : (at_lo ? lo : inf);
+  }
+  const reference::IpoptResult r = reference::solveWithIpopt(eq, options);
+  if (r.status != reference::IpoptStatus::kSolveSucceeded) return first;
+  const double tol = 1e-9;
+  for (int i = 0; i < nlp.n; ++i) {
+    if (r.x[i] < nlp.x_lower[i] - tol || r.x[i] > nlp.x_upper[i] + tol) return first;
+  }
+  VectorXd g(nlp.m);
+  nlp.constraints(r.x, g);
+  for (int j = 0; j < nlp.m; ++j) {
+    if (g[j] < nlp.g_lower[j] - tol || g[j] > nlp.g_upper[j] + tol) return first;
+  }
+  if (r.objective > first.objective + 1e-12 * std::max(1.0, std::abs(first.objective))) {
+    return first;
+  }
+  reference::IpoptResult out = r;
+  out.status_text = first.status_text;
+  return out;
+}
+
+}  // namespace
 
 MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
                                const reference::IpoptOptions& options) {
@@ -303,15 +344,14 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
     for (int i = 0; i < L.n_slack; ++i) values[at++] = sigma * sr.l2_weight;
   };
 
-  const reference::IpoptResult r = reference::solveWithIpopt(nlp, options);
+  const reference::IpoptResult first = reference::solveWithIpopt(nlp, options);
   MpccNlpSolution out;
-  // "Acceptable" is solved at the tight acceptable tolerances of reference_ipopt_options().
-  out.ok = r.status == reference::IpoptStatus::kSolveSucceeded ||
-           (r.status == reference::IpoptStatus::kSolvedToAcceptableLevel &&
-            options.acceptable_is_solved);
+  out.ok = first.status == reference::IpoptStatus::kSolveSucceeded;
+  const reference::IpoptResult r = out.ok ? refine_on_active_set(nlp, first, options) : first;
+  out.refined = r.iterations != first.iterations || r.x != first.x;
   out.status_text = r.status_text;
   if (!r.callback_error.empty()) out.status_text += " (callback: " + r.callback_error + ")";
-  out.iterations = r.iterations;
+  out.iterations = first.iterations;
   out.x.resize(L.nx, L.n + 1);
   out.u.resize(L.nu, L.n);
   for (int k = 0; k <= L.n; ++k) out.x.col(k) = r.x.segment(L.var_x(k), L.nx);

@@ -27,12 +27,14 @@ struct MpccNlpSolution {
   std::vector<Eigen::VectorXd> slack;  // per corridor stage (its enabled rows)
   double cost = 0.0;                   // objective incl. slack penalties
   double max_slack = 0.0;
+  bool refined = false;  // the active-set refinement (mpcc_nlp.cpp) was kept
 };
 
 // Validation defaults: tol 1e-12, exact Hessian, MUMPS.
 reference::IpoptOptions reference_ipopt_options();
 
-// Starts from the rollout of u = 0 (thrusts held) from x0. Throws std::invalid_argument on an
+// Starts from the rollout of u = 0 (thrusts held) from x0; Ipopt's solution is then refined on
+// its active set (equality-constrained solve, see mpcc_nlp.cpp). Throws std::invalid_argument on an
 // inconsistent case (sizes, too many corridor rows); Ipopt outcomes are in the result.
 MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
                                const reference::IpoptOptions& options);

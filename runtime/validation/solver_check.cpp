@@ -148,7 +148,8 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     per_case[c.name] = {{"status", ip.status_text},
                         {"iterations", ip.iterations},
                         {"cost", ip.cost},
-                        {"max_slack", ip.max_slack}};
+                        {"max_slack", ip.max_slack},
+                        {"refined_on_active_set", ip.refined}};
     res.notes.push_back(
         fmt::format("Ipopt on `{}` ({}): {} in {} iterations, cost {:.10g}, max "
                     "slack {:.3g}",
