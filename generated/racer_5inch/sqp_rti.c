@@ -800,6 +800,16 @@ static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact) {
   qp->opts.warm_start = s->opts.qp_warm_start && s->have_multipliers;
   qp->opts.tol_scaled = 0; /* scaled here, with the gradient scale of the whole problem */
   qst = lrti_qp_solve_regularised(s, exact, &s->stats.qp_iter);
+  if (s->opts.qp_tol_absolute && qst != LQP_STATUS_SOLVED) {
+    /* An absolute lam * t target can be out of reach of round-off when some multipliers are
+     * large (corridor slacks, ~1e6): solve again, cold, at the tolerances relative to the
+     * gradient scale (the polish then restores the accuracy on the active set). */
+    int more = 0;
+    qp->opts.tol_stat = qp->opts.tol_comp = s->opts.qp_tol * s->stats.kkt_scale;
+    qp->opts.warm_start = 0;
+    qst = lrti_qp_solve_regularised(s, exact, &more);
+    s->stats.qp_iter += more;
+  }
   s->stats.qp_status = qst;
   if (qst == LQP_STATUS_SOLVED ||
       (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&

@@ -45,11 +45,12 @@ struct ValidateOptions {
   int sqp_max_iter = 100;
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
-  // Absolute 1e-8 (lam * t in cost units: a bound with lam ~ 1e-4 then sits within 1e-4 of
-  // its bound before the polish); the SQP stops at scaled KKT 1e-11 (Newton: one more
-  // iteration from 1e-8).
+  // QP: absolute 1e-8 (lam * t in cost units), so that the IPM's active set is clear-cut for
+  // the polish. SQP: scaled KKT 1e-10 (Newton: the iterate that meets it is usually far below;
+  // lower is not reachable on every case: a bound violated by 3e-13 under a corridor-slack
+  // multiplier of 1e6 is 1e-11 of complementarity relative to the gradient scale 3e4).
   double sqp_qp_tol = 1e-8;
-  double sqp_kkt_tol = 1e-11;
+  double sqp_kkt_tol = 1e-10;
   bool sqp_exact_hessian = true;    // Newton SQP (quadratic); false: Gauss-Newton
   bool sqp_qp_tol_absolute = true;  // sqp_qp_tol absolute (lam * t in cost units)
   bool sqp_qp_polish = true;        // polish every QP solution on its active set
