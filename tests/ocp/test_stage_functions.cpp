@@ -190,6 +190,52 @@ TEST_P(StageFunctions, MatchInterpreterFiniteDifferencesAndCostOracle) {
   expect_matrix_near(Eigen::Map<Eigen::VectorXd>(tout[kTermQVec].data(), nx), tgrad, 1e-6, "q_N");
 }
 
+// The exact-Hessian SQP's blocks: <name>_stage_hess(x, u, p, lambda) is the Hessian of
+// l + lambda'F, i.e. the finite-difference Jacobian of the stage function's gradient
+// [q + A'lambda; r + B'lambda]; it differs from Gauss-Newton by the dynamics' curvature.
+TEST_P(StageFunctions, ExactHessianIsTheJacobianOfTheLagrangianGradient) {
+  airframe::Airframe af = airframe::Airframe::paper_default();
+  af.mpcc.integrator = GetParam();
+  QuadrotorMpcc mpcc = build_quadrotor_mpcc(af);
+  const OcpProblem& pb = mpcc.problem;
+  const int nx = pb.nx(), nu = pb.nu();
+  Eigen::VectorXd x = test::flying_state(af.params), u = test::some_input(af.params);
+  Eigen::VectorXd p(QuadrotorMpcc::kNumParams);
+  const Eigen::Vector3d tangent = Eigen::Vector3d(0.6, 0.7, -0.2).normalized();
+  p << 1.5, 0.1, -1.0, 2.3, tangent;
+  Eigen::VectorXd lambda(nx);
+  for (int i = 0; i < nx; ++i) lambda[i] = 30.0 * std::sin(1.0 + 0.7 * i);
+
+  sym::Interpreter stage(stage_function(pb));
+  auto lagrangian_gradient = [&](const Eigen::VectorXd& z) {
+    const auto o = stage({to_std(z.head(nx)), to_std(z.tail(nu)), to_std(p)});
+    const Eigen::MatrixXd a = row_major(o[kA], nx, nx), b = row_major(o[kB], nx, nu);
+    Eigen::VectorXd g(nx + nu);
+    g.head(nx) = Eigen::Map<const Eigen::VectorXd>(o[kQVec].data(), nx) + a.transpose() * lambda;
+    g.tail(nu) = Eigen::Map<const Eigen::VectorXd>(o[kRVec].data(), nu) + b.transpose() * lambda;
+    return g;
+  };
+  Eigen::VectorXd z(nx + nu);
+  z << x, u;
+  const Eigen::MatrixXd h = fd_jacobian(lagrangian_gradient, z);
+  const auto exact = sym::Interpreter(stage_hessian_function(pb))(
+      {to_std(x), to_std(u), to_std(p), to_std(lambda)});
+  expect_matrix_near(row_major(exact[0], nx, nx), h.topLeftCorner(nx, nx), 1e-5, "Q exact");
+  expect_matrix_near(row_major(exact[1], nu, nx), h.bottomLeftCorner(nu, nx), 1e-5, "S exact");
+  expect_matrix_near(row_major(exact[2], nu, nu), h.bottomRightCorner(nu, nu), 1e-5, "R exact");
+  const auto gn = stage({to_std(x), to_std(u), to_std(p)});
+  EXPECT_GT((row_major(exact[0], nx, nx) - row_major(gn[kQ], nx, nx)).cwiseAbs().maxCoeff(), 1e-2)
+      << "the dynamics' curvature is missing";
+  // Terminal: the cost's own Hessian.
+  sym::Interpreter terminal(terminal_function(pb));
+  auto terminal_gradient = [&](const Eigen::VectorXd& xv) {
+    const auto o = terminal({to_std(xv), to_std(p)});
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(o[kTermQVec].data(), nx));
+  };
+  const auto qn = sym::Interpreter(terminal_hessian_function(pb))({to_std(x), to_std(p)});
+  expect_matrix_near(row_major(qn[0], nx, nx), fd_jacobian(terminal_gradient, x), 1e-5, "Q_N");
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, StageFunctions,
                          ::testing::Values(airframe::Integrator::Euler, airframe::Integrator::RK4));
 

@@ -42,16 +42,18 @@ void PrintTo(const AirframeCase& c, std::ostream* os) {
 
 class ValidateAirframe : public ::testing::TestWithParam<AirframeCase> {};
 
-// The code-correctness gates hold on every shipped airframe. The SQP-vs-Ipopt comparison is run
-// and reported (nlp.*, qp.*) but not asserted here: see runtime/validation/README.md for the
-// measured gaps of the current generated solver.
+// Every gate holds on every shipped airframe: the code-correctness checks, the generated SQP
+// (exact Hessian, polished QPs) against Ipopt at 1e-5 / 1e-5 / 1e-7, the QP's KKT residuals at
+// 1e-8 and its solution against the UMFPACK KKT solve at 1e-8 (runtime/validation/README.md).
 TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
   ValidateOptions o;
   o.airframe = airframe_file(GetParam().stem);
   const ValidationResult r = validate(o);
   print(r);
-  for (const char* key : {"integrator.rk4_horizon_max_err", "integrator.generated_scheme_max_err",
-                          "model.f_max_err", "nlp.ipopt_failures"}) {
+  for (const char* key :
+       {"integrator.rk4_horizon_max_err", "integrator.generated_scheme_max_err", "model.f_max_err",
+        "nlp.ipopt_failures", "nlp.max_abs_diff_x", "nlp.max_abs_diff_u", "nlp.rel_cost_gap",
+        "qp.max_kkt_residual", "qp.max_solution_diff"}) {
     const Check* c = r.report.find(key);
     ASSERT_NE(c, nullptr) << key;
     EXPECT_TRUE(c->pass) << key << " = " << c->value << ": " << c->detail;
@@ -68,9 +70,11 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
   const Check* kkt = r.report.find("qp.max_kkt_residual");
   ASSERT_NE(kkt, nullptr);
   EXPECT_LE(kkt->value, 1e-8) << kkt->detail;
-  for (const char* key : {"nlp.max_abs_diff_x", "nlp.max_abs_diff_u", "nlp.rel_cost_gap"}) {
-    ASSERT_NE(r.report.find(key), nullptr) << key;
-  }
+  // The tolerances are the issue's, not looser.
+  EXPECT_LE(r.report.find("nlp.max_abs_diff_x")->tolerance, 1e-5);
+  EXPECT_LE(r.report.find("nlp.max_abs_diff_u")->tolerance, 1e-5);
+  EXPECT_LE(r.report.find("nlp.rel_cost_gap")->tolerance, 1e-7);
+  EXPECT_LE(r.report.find("qp.max_solution_diff")->tolerance, 1e-8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
