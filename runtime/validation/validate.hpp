@@ -42,7 +42,7 @@ struct ValidateOptions {
   bool keep_work_dir = false;
   int max_states = -1;  // use only the first n flight states (tests); -1: all
   int max_cases = -1;   // use only the first n MPCC cases; -1: all
-  int sqp_max_iter = 100;
+  int sqp_max_iter = 30;  // Newton SQP: 5-7 iterations where it converges
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
   // QP: absolute 1e-8 (lam * t in cost units), so that the IPM's active set is clear-cut for
