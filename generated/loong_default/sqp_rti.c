@@ -54,9 +54,12 @@ static void lrti_default_options(LRTI_FN(options) * o) {
   o->qp_max_iter = 50;
   o->qp_tol = LQP_RTI_TOL;
   o->qp_warm_start = 1;
+  o->qp_tol_absolute = 0;
   o->accept_tol = 1e-4;
   o->slack_tol = 1e-6;
   o->kkt_tol = 1e-9;
+  o->exact_hessian = 0;
+  o->qp_polish = 0;
 }
 
 /* Fixed QP data: which bounds exist and the slack weights. */
@@ -447,12 +450,323 @@ static double lrti_line_search(LRTI_FN(solver) * s) {
   return alpha;
 }
 
+/* Exact-Hessian mode of solve(): Q_k, S_k, R_k <- the Hessian of the Lagrangian l_k + pi_k'F_k
+ * at the linearisation point, with the dynamics multipliers pi_k of the last QP (the NLP's
+ * multiplier estimates, see the top of this file), and Q_N <- the terminal cost's Hessian.
+ * The QP's gradients stay the NLP's, so its step is the Newton step on the KKT conditions.
+ * Returns 0 if a Hessian function fails or returns a non-finite entry. */
+static int lrti_exact_hessian(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  int k;
+  for (k = 0; k < RN; ++k) {
+    const double* in[4];
+    double* out[3];
+    in[0] = s->x[k];
+    in[1] = s->u[k];
+    in[2] = s->p[k];
+    in[3] = s->qp.sol.pi[k];
+    out[0] = &d->Q[k][0][0];
+    out[1] = &d->S[k][0][0];
+    out[2] = &d->R[k][0][0];
+    if (LRTI_STAGE_HESS_EVAL(in, out, s->hess_work) != 0) return 0;
+  }
+  {
+    const double* in[2];
+    double* out[1];
+    in[0] = s->x[RN];
+    in[1] = s->p[RN];
+    out[0] = &d->Q[RN][0][0];
+    if (LRTI_TERMINAL_HESS_EVAL(in, out, s->hess_work) != 0) return 0;
+  }
+  return lrti_all_finite(&d->Q[0][0][0], (RN + 1) * RNX * RNX) &&
+         lrti_all_finite(&d->S[0][0][0], RN * RNU * RNX) &&
+         lrti_all_finite(&d->R[0][0][0], RN * RNU * RNU);
+}
+
+/* Adds delta to the diagonal of every Q_k (k = 1..N) and R_k: the Hessian H + delta I. */
+static void lrti_add_diagonal(LRTI_FN(solver) * s, double delta) {
+  LQP_FN(data)* d = &s->qp.data;
+  int k, i;
+  for (k = 0; k <= RN; ++k) {
+    if (k > 0)
+      for (i = 0; i < RNX; ++i) d->Q[k][i][i] += delta;
+    if (k < RN)
+      for (i = 0; i < RNU; ++i) d->R[k][i][i] += delta;
+  }
+}
+
+/* The QP solve; with an exact Hessian, inertia correction. The Riccati recursion factorises
+ * R_k + B_k'P_{k+1}B_k (+ barrier terms) by Cholesky, and every pivot is positive exactly when
+ * the QP's Hessian is positive definite on the null space of the dynamics (the state
+ * elimination): a failed factorisation is the sign of a non-convex QP, whose "solution" would be
+ * a saddle point. Then the QP is solved again with H + delta I (warm start untouched: on
+ * FACTORIZATION_FAILED the QP solver leaves its solution as it was). The rule (Ipopt's,
+ * Waechter & Biegler 2006, Alg. IC): the first delta is 1e-4 (cost units; the smallest weight
+ * of the default airframe is 1e-2) or, if an earlier QP needed one, a third of the last delta
+ * that worked (at least 1e-20); each further failure multiplies delta by 8 (by 100 after a
+ * first trial from 1e-4); above 1e10 the QP fails. Near a strict local minimum of the NLP the
+ * Hessian is positive definite on the null space, delta = 0 works and the convergence is
+ * quadratic. */
+static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterations) {
+  LQP_FN(solver)* qp = &s->qp;
+  double delta = 0.0;
+  int qst = LQP_FN(solve)(qp), tries = 0;
+  *iterations = qp->stats.iter;
+  while (exact && qst == LQP_STATUS_FACTORIZATION_FAILED) {
+    double next;
+    if (delta == 0.0) {
+      next = s->hess_reg_last > 0.0 ? lrti_fmax(1e-20, s->hess_reg_last / 3.0) : 1e-4;
+    } else {
+      next = (tries == 1 && s->hess_reg_last == 0.0) ? 100.0 * delta : 8.0 * delta;
+    }
+    if (next > 1e10) break;
+    lrti_add_diagonal(s, next - delta);
+    delta = next;
+    ++tries;
+    qst = LQP_FN(solve)(qp);
+    *iterations += qp->stats.iter;
+  }
+  if (exact) {
+    s->stats.hess_reg = delta;
+    if (qst != LQP_STATUS_FACTORIZATION_FAILED) s->hess_reg_last = delta;
+  }
+  return qst;
+}
+
+/* ---- active-set polish of a QP solution ----------------------------------------------------
+ * An interior-point solution sits on the central path: every inequality pair has lam * t ~ mu.
+ * A constraint with a small multiplier (e.g. a thrust bound at the last stage, lam ~ 1e-4) then
+ * stays t = mu / lam ~ 1e-5 off its bound, and along the flat thrust-rate direction (R_df =
+ * 0.01, du = df / dt) that is 1e-4..1e-3 in the inputs, however small the residuals look in cost
+ * units; mu cannot go much lower because the corridor rows' multipliers (~1e6) would need
+ * t ~ 1e-16. The polish (as in OSQP) takes the active set of the IPM solution (lam > t, the
+ * rule of the validation oracle), solves the QP with those constraints as equalities and the
+ * others dropped, and keeps that solution if it is primal and dual feasible (else the IPM's).
+ * The equality-constrained QP is solved by the same Riccati solver: active bounds and rows enter
+ * as augmented-Lagrangian terms -y c + rho/2 c^2 (y <- y - rho c after each solve; rho = 1e6,
+ * a few rounds make c ~ 1e-13), a corridor row active with a positive slack is eliminated
+ * exactly (s = D x - d). */
+#define LRTI_POLISH_RHO 1e6
+#define LRTI_POLISH_ROUNDS 4
+
+/* Adds -y c + rho/2 c^2 for c = sign * z_i - b (z_i = u_k[i] or x_k[i]) to H_ii, h_i. */
+static void lrti_polish_box(double* hii, double* hi, double sign, double b, double y) {
+  *hii += LRTI_POLISH_RHO;
+  *hi -= sign * (y + LRTI_POLISH_RHO * b);
+}
+
+static double lrti_polish_row_value(const LQP_FN(data) * d, const LQP_FN(solution) * m, int kg,
+                                    int i) {
+  double v = d->d[kg][i];
+  int j;
+  for (j = 0; j < RNGC; ++j) v -= d->D[kg][i][j] * m->x[kg + RGF][j];
+  return v; /* d - D x: the row's value at s = 0 */
+}
+
+/* Builds the equality-constrained QP for the active set s->pa_* around the saved data. */
+static void lrti_polish_build(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  const LQP_FN(data)* o = &s->polish_data;
+  int k, i, j, l;
+  memcpy(d, o, sizeof(*d));
+  memset(d->mask_lbu, 0, sizeof(d->mask_lbu));
+  memset(d->mask_ubu, 0, sizeof(d->mask_ubu));
+  memset(d->mask_lbx, 0, sizeof(d->mask_lbx));
+  memset(d->mask_ubx, 0, sizeof(d->mask_ubx));
+  memset(d->mask_g, 0, sizeof(d->mask_g));
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) {
+      if (s->pa_lbu[k][j])
+        lrti_polish_box(&d->R[k][j][j], &d->r[k][j], 1.0, o->lbu[k][j], s->py_lbu[k][j]);
+      if (s->pa_ubu[k][j])
+        lrti_polish_box(&d->R[k][j][j], &d->r[k][j], -1.0, -o->ubu[k][j], s->py_ubu[k][j]);
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const int ix = lrti_idxbx[j];
+      if (s->pa_lbx[k][j])
+        lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], 1.0, o->lbx[k][j], s->py_lbx[k][j]);
+      if (s->pa_ubx[k][j])
+        lrti_polish_box(&d->Q[k][ix][ix], &d->q[k][ix], -1.0, -o->ubx[k][j], s->py_ubx[k][j]);
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < RNG; ++i) {
+      const int st = s->pa_g[k][i];
+      double w, lin;
+      if (st == 0) continue;
+      if (st == 1) { /* active, s = D x - d > 0: zl s + Zl/2 s^2 with s substituted */
+        w = o->Zl[k][i];
+        lin = o->zl[k][i] - o->Zl[k][i] * o->d[k][i];
+      } else { /* active at s = 0: c = d - D x, -y c + rho/2 c^2 */
+        w = LRTI_POLISH_RHO;
+        lin = s->py_g[k][i] - LRTI_POLISH_RHO * o->d[k][i];
+      }
+      for (j = 0; j < RNGC; ++j) {
+        d->q[k + RGF][j] += lin * o->D[k][i][j];
+        for (l = 0; l < RNGC; ++l) d->Q[k + RGF][j][l] += w * o->D[k][i][j] * o->D[k][i][l];
+      }
+    }
+}
+
+/* One solve of the polish QP (no inequalities: Newton steps on a linear system). */
+static int lrti_polish_solve(LRTI_FN(solver) * s) {
+  LQP_FN(solver)* qp = &s->qp;
+  const LQP_FN(options) saved = qp->opts;
+  int st;
+  qp->opts.max_iter = 6;
+  qp->opts.warm_start = 0;
+  qp->opts.tol_scaled = 0;
+  qp->opts.tol_eq = qp->opts.tol_ineq = qp->opts.tol_comp = 1e-14;
+  qp->opts.tol_stat = 1e-14 * s->stats.kkt_scale;
+  st = LQP_FN(solve)(qp);
+  qp->opts = saved;
+  return st == LQP_STATUS_SOLVED || st == LQP_STATUS_MAX_ITER;
+}
+
+/* Polishes s->qp.sol in place (see above); returns 1 if the polished solution was kept. */
+static int lrti_qp_polish(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  LQP_FN(solution)* m = &s->qp.sol;
+  const LQP_FN(data)* o = &s->polish_data;
+  double viol = 0.0, neg = 0.0, tol;
+  int k, i, j, round, ok = 1;
+  memcpy(&s->polish_data, d, sizeof(*d));
+  memcpy(&s->polish_sol, m, sizeof(*m));
+  /* Active set and first multiplier estimates from the IPM solution. */
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) {
+      s->pa_lbu[k][j] = o->mask_lbu[k][j] && m->lam_lbu[k][j] > m->u[k][j] - o->lbu[k][j];
+      s->pa_ubu[k][j] = o->mask_ubu[k][j] && m->lam_ubu[k][j] > o->ubu[k][j] - m->u[k][j];
+      s->py_lbu[k][j] = m->lam_lbu[k][j];
+      s->py_ubu[k][j] = m->lam_ubu[k][j];
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const double xv = m->x[k][lrti_idxbx[j]];
+      s->pa_lbx[k][j] = o->mask_lbx[k][j] && m->lam_lbx[k][j] > xv - o->lbx[k][j];
+      s->pa_ubx[k][j] = o->mask_ubx[k][j] && m->lam_ubx[k][j] > o->ubx[k][j] - xv;
+      s->py_lbx[k][j] = m->lam_lbx[k][j];
+      s->py_ubx[k][j] = m->lam_ubx[k][j];
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < RNG; ++i) {
+      const double row = lrti_polish_row_value(o, m, k, i) + m->s[k][i];
+      s->pa_g[k][i] = 0;
+      s->py_g[k][i] = m->lam_g[k][i];
+      if (!o->mask_g[k][i] || !(m->lam_g[k][i] > row)) continue;
+      s->pa_g[k][i] = m->s[k][i] > m->lam_s[k][i] ? 1 : 2;
+    }
+  for (round = 0; round < LRTI_POLISH_ROUNDS && ok; ++round) {
+    double cmax = 0.0;
+    lrti_polish_build(s);
+    if (!lrti_polish_solve(s)) {
+      ok = 0;
+      break;
+    }
+    /* y <- y - rho c on every active constraint with a penalty. */
+    for (k = 0; k < RN; ++k)
+      for (j = 0; j < RNU; ++j) {
+        double c;
+        if (s->pa_lbu[k][j]) {
+          c = m->u[k][j] - o->lbu[k][j];
+          s->py_lbu[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+        if (s->pa_ubu[k][j]) {
+          c = o->ubu[k][j] - m->u[k][j];
+          s->py_ubu[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+      }
+    for (k = 1; k <= RN; ++k)
+      for (j = 0; j < LRTI_NBX; ++j) {
+        const double xv = m->x[k][lrti_idxbx[j]];
+        double c;
+        if (s->pa_lbx[k][j]) {
+          c = xv - o->lbx[k][j];
+          s->py_lbx[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+        if (s->pa_ubx[k][j]) {
+          c = o->ubx[k][j] - xv;
+          s->py_ubx[k][j] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+      }
+    for (k = 0; k < LRTI_NGS; ++k)
+      for (i = 0; i < RNG; ++i)
+        if (s->pa_g[k][i] == 2) {
+          const double c = lrti_polish_row_value(o, m, k, i);
+          s->py_g[k][i] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+    if (cmax <= 1e-13) break;
+  }
+  memcpy(d, &s->polish_data, sizeof(*d)); /* the QP as it was (qp_view, the KKT measure) */
+  if (!ok || !lrti_all_finite(&m->x[0][0], (RN + 1) * RNX) ||
+      !lrti_all_finite(&m->u[0][0], RN * RNU)) {
+    memcpy(m, &s->polish_sol, sizeof(*m));
+    return 0;
+  }
+  /* Multipliers and slacks of the polished point; then check it is a KKT point of the QP:
+   * dropped constraints hold, multipliers of the kept ones are >= 0 (to the IPM's accuracy). */
+  tol = s->qp.opts.tol_ineq;
+  for (k = 0; k < RN; ++k)
+    for (j = 0; j < RNU; ++j) {
+      m->lam_lbu[k][j] = s->pa_lbu[k][j] ? s->py_lbu[k][j] : 0.0;
+      m->lam_ubu[k][j] = s->pa_ubu[k][j] ? s->py_ubu[k][j] : 0.0;
+      if (o->mask_lbu[k][j] && !s->pa_lbu[k][j])
+        viol = lrti_fmax(viol, o->lbu[k][j] - m->u[k][j]);
+      if (o->mask_ubu[k][j] && !s->pa_ubu[k][j])
+        viol = lrti_fmax(viol, m->u[k][j] - o->ubu[k][j]);
+      neg = lrti_fmax(neg, lrti_fmax(-m->lam_lbu[k][j], -m->lam_ubu[k][j]));
+    }
+  for (k = 1; k <= RN; ++k)
+    for (j = 0; j < LRTI_NBX; ++j) {
+      const double xv = m->x[k][lrti_idxbx[j]];
+      m->lam_lbx[k][j] = s->pa_lbx[k][j] ? s->py_lbx[k][j] : 0.0;
+      m->lam_ubx[k][j] = s->pa_ubx[k][j] ? s->py_ubx[k][j] : 0.0;
+      if (o->mask_lbx[k][j] && !s->pa_lbx[k][j]) viol = lrti_fmax(viol, o->lbx[k][j] - xv);
+      if (o->mask_ubx[k][j] && !s->pa_ubx[k][j]) viol = lrti_fmax(viol, xv - o->ubx[k][j]);
+      neg = lrti_fmax(neg, lrti_fmax(-m->lam_lbx[k][j], -m->lam_ubx[k][j]));
+    }
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < RNG; ++i) {
+      const double row = lrti_polish_row_value(o, m, k, i);
+      if (!o->mask_g[k][i]) {
+        m->s[k][i] = m->lam_g[k][i] = m->lam_s[k][i] = 0.0;
+      } else if (s->pa_g[k][i] == 1) {
+        m->s[k][i] = -row;
+        m->lam_g[k][i] = o->zl[k][i] + o->Zl[k][i] * m->s[k][i];
+        m->lam_s[k][i] = 0.0;
+        viol = lrti_fmax(viol, row);
+      } else if (s->pa_g[k][i] == 2) {
+        m->s[k][i] = 0.0;
+        m->lam_g[k][i] = s->py_g[k][i];
+        m->lam_s[k][i] = o->zl[k][i] - m->lam_g[k][i];
+        neg = lrti_fmax(neg, lrti_fmax(-m->lam_g[k][i], -m->lam_s[k][i]));
+      } else {
+        m->s[k][i] = 0.0;
+        m->lam_g[k][i] = 0.0;
+        m->lam_s[k][i] = o->zl[k][i];
+        viol = lrti_fmax(viol, -row);
+      }
+    }
+  /* A multiplier below -tol_stat (cost units, like the stationarity residual it would leave)
+   * means the active set was wrong: keep the IPM's solution. */
+  if (viol > tol || neg > s->qp.opts.tol_stat) {
+    memcpy(m, &s->polish_sol, sizeof(*m));
+    return 0;
+  }
+  return 1;
+}
+
 /* feedback() with an optional line search (solve()). */
-static int lrti_feedback(LRTI_FN(solver) * s, int line_search);
+static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact);
 
-int LRTI_FN(feedback)(LRTI_FN(solver) * s) { return lrti_feedback(s, 0); }
+int LRTI_FN(feedback)(LRTI_FN(solver) * s) { return lrti_feedback(s, 0, 0); }
 
-static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
+static int lrti_feedback(LRTI_FN(solver) * s, int line_search, int exact) {
   LQP_FN(solver)* qp = &s->qp;
   const double t0 = lrti_now(s);
   int i, qst, status;
@@ -478,19 +792,29 @@ static int lrti_feedback(LRTI_FN(solver) * s, int line_search) {
      * relative accuracy: with multipliers ~1e4, lam * t <= 1e-10 needs slacks t ~ 1e-14 that
      * round-off in t = c(z) cannot represent, and the IPM breaks down. Feasibility is in SI
      * units and stays absolute. */
-    const double scale = s->stats.kkt_scale;
+    const double scale = s->opts.qp_tol_absolute ? 1.0 : s->stats.kkt_scale;
     qp->opts.tol_eq = qp->opts.tol_ineq = s->opts.qp_tol;
     qp->opts.tol_stat = qp->opts.tol_comp = s->opts.qp_tol * scale;
   }
   /* Zero multipliers are no warm start: the first QP after init/reset/failure starts cold. */
   qp->opts.warm_start = s->opts.qp_warm_start && s->have_multipliers;
   qp->opts.tol_scaled = 0; /* scaled here, with the gradient scale of the whole problem */
-  qst = LQP_FN(solve)(qp);
+  qst = lrti_qp_solve_regularised(s, exact, &s->stats.qp_iter);
+  if (s->opts.qp_tol_absolute && qst != LQP_STATUS_SOLVED) {
+    /* An absolute lam * t target can be out of reach of round-off when some multipliers are
+     * large (corridor slacks, ~1e6): solve again, cold, at the tolerances relative to the
+     * gradient scale (the polish then restores the accuracy on the active set). */
+    int more = 0;
+    qp->opts.tol_stat = qp->opts.tol_comp = s->opts.qp_tol * s->stats.kkt_scale;
+    qp->opts.warm_start = 0;
+    qst = lrti_qp_solve_regularised(s, exact, &more);
+    s->stats.qp_iter += more;
+  }
   s->stats.qp_status = qst;
-  s->stats.qp_iter = qp->stats.iter;
   if (qst == LQP_STATUS_SOLVED ||
       (qst == LQP_STATUS_MAX_ITER && qp->stats.res_eq <= s->opts.accept_tol &&
        qp->stats.res_ineq <= s->opts.accept_tol)) {
+    s->stats.qp_polished = s->opts.qp_polish ? lrti_qp_polish(s) : 0;
     if (!lrti_apply_step(s, line_search ? lrti_line_search(s) : 1.0, !line_search)) {
       lrti_clear_multipliers(s);
       status = LRTI_STATUS_QP_FAILED;
@@ -539,8 +863,17 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
       status = LRTI_STATUS_MAX_ITER;
       break;
     }
-    last = lrti_feedback(s, 1);
-    total += s->stats.qp_iter;
+    {
+      /* Newton only with multipliers to weigh the dynamics' curvature: the first step after a
+       * cold start is Gauss-Newton. */
+      const int exact = s->opts.exact_hessian && s->have_multipliers;
+      if (exact && !lrti_exact_hessian(s)) {
+        status = LRTI_STATUS_QP_FAILED;
+        break;
+      }
+      last = lrti_feedback(s, 1, exact);
+      total += s->stats.qp_iter;
+    }
     if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {
       status = last;
       break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 namespace loong::validation {
@@ -128,6 +129,10 @@ reference::IpoptOptions reference_ipopt_options() {
   o.max_iterations = 500;
   o.string_options.emplace_back("hessian_approximation", "exact");
   o.string_options.emplace_back("mu_strategy", "adaptive");
+  // Ipopt relaxes every bound by default by 1e-8 max(1, |bound|): the corridor slacks could
+  // then go to -1e-8, which an L1 penalty of 1e6 per row rewards with -0.01 of cost per row (a
+  // 1e-6 relative cost gap on the active-corridor case). The reference solves the exact NLP.
+  o.numeric_options.emplace_back("bound_relax_factor", 0.0);
   return o;
 }
 
@@ -136,6 +141,61 @@ double mpcc_objective(const ReferenceCode& ref, const MpccCase& c, const Eigen::
   const Layout L(ref.mpcc.problem, c);
   return objective(ref, L, c, pack(L, x, u, slack));
 }
+
+namespace {
+
+// Ipopt's answer is a point of its central path: every bound pair has z * t ~ mu. A bound with a
+// small multiplier (the last stage's thrust bound, z ~ 2e-4) then stays t = mu / z ~ 1e-5 N off
+// it, 6e-4 N/s in the last thrust rate -- while the multipliers of the corridor slacks (~1e6,
+// the L1 weight) keep Ipopt from driving mu much lower. The refinement takes Ipopt's active set
+// (multiplier above the distance to the bound), makes those bounds and rows equalities, drops
+// the others and solves again from Ipopt's point: an equality-constrained NLP, Newton's method
+// without a barrier, converges to the exact KKT point of that active set. It is kept only if
+// it solved, holds every dropped bound and row, and its objective is not above Ipopt's (a wrong
+// active set could only raise it).
+reference::IpoptResult refine_on_active_set(const reference::NlpProblem& nlp,
+                                            const reference::IpoptResult& first,
+                                            const reference::IpoptOptions& options) {
+  const double inf = reference::kNlpInfinity;
+  reference::NlpProblem eq = nlp;
+  eq.x0 = first.x;
+  for (int i = 0; i < nlp.n; ++i) {
+    const double lo = nlp.x_lower[i], hi = nlp.x_upper[i], v = first.x[i];
+    if (lo == hi) continue;  // x_0
+    const bool at_lo = lo > -inf && first.lower_bound_multipliers[i] > v - lo;
+    const bool at_hi = hi < inf && first.upper_bound_multipliers[i] > hi - v;
+    eq.x_lower[i] = at_lo ? lo : (at_hi ? hi : -inf);
+    eq.x_upper[i] = at_hi ? hi : (at_lo ? lo : inf);
+  }
+  for (int j = 0; j < nlp.m; ++j) {
+    const double lo = nlp.g_lower[j], hi = nlp.g_upper[j], v = first.constraint_values[j];
+    if (lo == hi) continue;  // dynamics
+    const double lam = std::abs(first.constraint_multipliers[j]);
+    const bool at_lo = lo > -inf && lam > v - lo;
+    const bool at_hi = hi < inf && lam > hi - v;
+    eq.g_lower[j] = at_lo ? lo : (at_hi ? hi : -inf);
+    eq.g_upper[j] = at_hi ? hi : (at_lo ? lo : inf);
+  }
+  const reference::IpoptResult r = reference::solveWithIpopt(eq, options);
+  if (r.status != reference::IpoptStatus::kSolveSucceeded) return first;
+  const double tol = 1e-9;
+  for (int i = 0; i < nlp.n; ++i) {
+    if (r.x[i] < nlp.x_lower[i] - tol || r.x[i] > nlp.x_upper[i] + tol) return first;
+  }
+  VectorXd g(nlp.m);
+  nlp.constraints(r.x, g);
+  for (int j = 0; j < nlp.m; ++j) {
+    if (g[j] < nlp.g_lower[j] - tol || g[j] > nlp.g_upper[j] + tol) return first;
+  }
+  if (r.objective > first.objective + 1e-12 * std::max(1.0, std::abs(first.objective))) {
+    return first;
+  }
+  reference::IpoptResult out = r;
+  out.status_text = first.status_text;
+  return out;
+}
+
+}  // namespace
 
 MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
                                const reference::IpoptOptions& options) {
@@ -284,12 +344,14 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
     for (int i = 0; i < L.n_slack; ++i) values[at++] = sigma * sr.l2_weight;
   };
 
-  const reference::IpoptResult r = reference::solveWithIpopt(nlp, options);
+  const reference::IpoptResult first = reference::solveWithIpopt(nlp, options);
   MpccNlpSolution out;
-  out.ok = r.status == reference::IpoptStatus::kSolveSucceeded;
+  out.ok = first.status == reference::IpoptStatus::kSolveSucceeded;
+  const reference::IpoptResult r = out.ok ? refine_on_active_set(nlp, first, options) : first;
+  out.refined = r.iterations != first.iterations || r.x != first.x;
   out.status_text = r.status_text;
   if (!r.callback_error.empty()) out.status_text += " (callback: " + r.callback_error + ")";
-  out.iterations = r.iterations;
+  out.iterations = first.iterations;
   out.x.resize(L.nx, L.n + 1);
   out.u.resize(L.nu, L.n);
   for (int k = 0; k <= L.n; ++k) out.x.col(k) = r.x.segment(L.var_x(k), L.nx);

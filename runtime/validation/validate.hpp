@@ -29,7 +29,7 @@ struct Tolerances {
   double nlp_x = 1e-5, nlp_u = 1e-5;
   double nlp_rel_cost = 1e-7;
   double qp_kkt = 1e-8;
-  double qp_solution = 1e-6;  // IPM vs fixed-active-set UMFPACK solve (relative to scale)
+  double qp_solution = 1e-8;  // issue 3: generated QP vs fixed-active-set UMFPACK (relative)
 };
 
 // Adams at rtol 1e-12 / atol 1e-14: the reference must be far below the 1e-7 it judges.
@@ -42,11 +42,18 @@ struct ValidateOptions {
   bool keep_work_dir = false;
   int max_states = -1;  // use only the first n flight states (tests); -1: all
   int max_cases = -1;   // use only the first n MPCC cases; -1: all
-  int sqp_max_iter = 100;
+  int sqp_max_iter = 30;  // Newton SQP: 5-7 iterations where it converges
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
+  // QP: absolute 1e-8 (lam * t in cost units), so that the IPM's active set is clear-cut for
+  // the polish. SQP: scaled KKT 1e-10 (Newton: the iterate that meets it is usually far below;
+  // lower is not reachable on every case: a bound violated by 3e-13 under a corridor-slack
+  // multiplier of 1e6 is 1e-11 of complementarity relative to the gradient scale 3e4).
   double sqp_qp_tol = 1e-8;
-  double sqp_kkt_tol = 1e-8;
+  double sqp_kkt_tol = 1e-10;
+  bool sqp_exact_hessian = true;    // Newton SQP (quadratic); false: Gauss-Newton
+  bool sqp_qp_tol_absolute = true;  // sqp_qp_tol absolute (lam * t in cost units)
+  bool sqp_qp_polish = true;        // polish every QP solution on its active set
   Tolerances tol;
   reference::CvodeOptions cvode = reference_cvode_options();
   reference::IpoptOptions ipopt = reference_ipopt_options();
