@@ -9,6 +9,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "airframe/airframe.hpp"
@@ -34,6 +36,7 @@ struct SimArgs {
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "mid360";
+  std::string flight_band = "0.5,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
   std::uint64_t seed = 1;
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
@@ -71,6 +74,26 @@ std::vector<Eigen::Vector3d> parse_waypoints(const std::string& text) {
   return out;
 }
 
+// "ZMIN,ZMAX" -> (z_min, z_max), z_min < z_max.
+std::pair<double, double> parse_band(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  double lo = 0.0, hi = 0.0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    std::size_t used = 0;
+    lo = std::stod(text.substr(0, comma), &used);
+    if (used != comma) throw std::invalid_argument("trailing text");
+    const std::string rest = text.substr(comma + 1);
+    hi = std::stod(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw std::runtime_error("--flight-band must be ZMIN,ZMAX (metres), got '" + text + "'");
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+    throw std::runtime_error("--flight-band: need finite ZMIN < ZMAX, got '" + text + "'");
+  return {lo, hi};
+}
+
 ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af,
                                 const std::string& airframe_path) {
   ControllerSetup c;
@@ -101,6 +124,14 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     fc.front_end.corridor.max_faces = c.solver->iface().ng;
     fc.front_end.corridor.robot_radius = args.robot_radius;
     fc.map.inflation_radius = args.robot_radius + fc.map.resolution * std::sqrt(3.0);
+    std::tie(fc.z_min, fc.z_max) = parse_band(args.flight_band);
+    // Reference durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are
+    // far slower than the vehicle flies (20-30 m/s), and MINCO from its current velocity through
+    // them overshot and looped back (the MPCC's contour reference went below the ground and
+    // behind the vehicle, SUPER map). The shipped MLP gave even longer durations on these
+    // inputs (2.4 s for a 1.8 m segment at 4.4 m/s), so the heuristic is used.
+    fc.front_end.allocation.max_speed = 20.0;
+    fc.front_end.allocation.max_acceleration = 15.0;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
     c.reference =
@@ -139,6 +170,13 @@ int run_sim(const SimArgs& args) {
   nominal.yaw = scenario::heading_to_goal(start, goal);
   // Before the (possibly slow) solver build: a bad start fails at once.
   scenario::validate_mission(nominal, *world, args.robot_radius);
+  if (args.reference == "frontend") {
+    const auto [z_min, z_max] = parse_band(args.flight_band);
+    for (const auto& [what, p] : {std::pair{"--start", start}, std::pair{"--goal", goal}})
+      if (p.z() < z_min || p.z() > z_max)
+        throw std::runtime_error(
+            fmt::format("{}: z = {} is outside --flight-band [{}, {}]", what, p.z(), z_min, z_max));
+  }
   const std::string airframe_path =
       args.airframe.empty() ? std::string(LOONG_DEFAULT_AIRFRAME) : args.airframe;
   const airframe::Airframe af = airframe::load_airframe(airframe_path);
@@ -231,6 +269,10 @@ void register_sim(CLI::App& app, CommandList& commands) {
                   "front end on the sensed map)")
       ->capture_default_str();
   sub->add_option("--waypoints", args->waypoints, "reference waypoints X,Y,Z;X,Y,Z;... (mpcc)");
+  sub->add_option("--flight-band", args->flight_band,
+                  "ZMIN,ZMAX: height band of the robot centre for --reference frontend (virtual "
+                  "ground and ceiling; the LiDAR barely sees the ground under the vehicle)")
+      ->capture_default_str();
   sub->add_option("--lidar", args->lidar, "mid360 | uniform | off")->capture_default_str();
   sub->add_option("--time-limit", args->time_limit, "s per trial")->capture_default_str();
   sub->add_option("--goal-radius", args->goal_radius, "m")->capture_default_str();

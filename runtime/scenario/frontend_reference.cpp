@@ -1,17 +1,35 @@
 #include "scenario/frontend_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace loong::scenario {
 
 FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(std::move(config)) {
   frontend::validate(config_.front_end);
+  const double res = config_.map.resolution;
+  if (!(config_.band_margin >= 0.0) || !std::isfinite(config_.band_margin))
+    throw std::invalid_argument("frontend reference: band_margin must be finite and >= 0");
+  if (!std::isfinite(config_.z_min) || !std::isfinite(config_.z_max) ||
+      !(config_.z_max - config_.z_min >= 4.0 * res))
+    throw std::invalid_argument(
+        "frontend reference: flight band z_min " + std::to_string(config_.z_min) + ", z_max " +
+        std::to_string(config_.z_max) + " must be finite with z_max - z_min >= 4 map voxels");
+  // The window spans the band vertically (recentred at the band's middle height).
+  config_.map.window_size.z() = config_.z_max - config_.z_min;
+  corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
+}
+
+Eigen::Vector3d FrontEndReference::window_centre(const Eigen::Vector3d& p) const {
+  return {p.x(), p.y(), 0.5 * (config_.z_min + config_.z_max)};
 }
 
 void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0) {
   goal_ = mission.goal;
-  map_ = std::make_unique<mapping::SlidingVoxelMap>(config_.map, x0.segment<3>(0));
+  map_ = std::make_unique<mapping::SlidingVoxelMap>(config_.map, window_centre(x0.segment<3>(0)));
   front_end_ = std::make_unique<frontend::FrontEnd>(*map_, config_.front_end);
   plan_ = nullptr;
   offset_ = 0.0;
@@ -22,20 +40,51 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
                                const Eigen::Vector3d& p_G) {
   const Eigen::VectorXd& x = *in.state;
   if (in.frame) {
-    map_->recenter(x.segment<3>(0));
+    map_->recenter(window_centre(x.segment<3>(0)));
     map_->insert(in.frame->points);
   }
   frontend::FrontEndInput fi;
   fi.position = x.segment<3>(0);
   fi.velocity = x.segment<3>(7);
   fi.goal = goal_;
-  if (have_p_G_) fi.previous_p_G = p_G;
+  // p_G (A* start, local corridor seed end) may lie a little outside the band, where the map
+  // window ends: A* would fail with "start outside window" every cycle. Its height is clamped
+  // into the band (one voxel inside).
+  const double res = config_.map.resolution;
+  if (have_p_G_)
+    fi.previous_p_G = Eigen::Vector3d(
+        p_G.x(), p_G.y(), std::clamp(p_G.z(), config_.z_min + res, config_.z_max - res));
   const frontend::FrontEndResult r = front_end_->cycle(fi);
   status_ = r.status;
   plan_ = r.plan;
   offset_ = theta_0;
   have_p_G_ = true;
+  if (plan_ != nullptr) limit_to_band(fi.position);
   return plan_ != nullptr;
+}
+
+void FrontEndReference::limit_to_band(const Eigen::Vector3d& p_c) {
+  corridor_.faces = plan_->local_corridor.mpcc.faces;  // capacity reserved: no allocation
+  // Never cut off the current position: its stage is not constrained, the next ones must be
+  // reachable from it.
+  const double lo = std::min(config_.z_min - config_.band_margin, p_c.z());
+  const double hi = std::max(config_.z_max + config_.band_margin, p_c.z());
+  constexpr double kAxis = 1.0 - 1e-9;  // box faces are exactly axis-aligned
+  bool floor = false, ceiling = false;
+  for (corridor::Halfspace& h : corridor_.faces) {
+    if (h.a.z() <= -kAxis) {
+      h.b = std::min(h.b, -lo);  // -z <= b
+      floor = true;
+    } else if (h.a.z() >= kAxis) {
+      h.b = std::min(h.b, hi);
+      ceiling = true;
+    }
+  }
+  // Tightening keeps the corridor's certificate (it only shrinks); missing rows are added while
+  // the solver's row budget allows (the face selection keeps the seed's nearest faces first).
+  const int budget = config_.front_end.corridor.max_faces;
+  if (!floor && corridor_.size() < budget) corridor_.add({Eigen::Vector3d(0, 0, -1), -lo});
+  if (!ceiling && corridor_.size() < budget) corridor_.add({Eigen::Vector3d(0, 0, 1), hi});
 }
 
 void FrontEndReference::sample(double theta, Eigen::Vector3d& point,
@@ -55,7 +104,7 @@ void FrontEndReference::sample(double theta, Eigen::Vector3d& point,
 }
 
 const corridor::Polytope& FrontEndReference::corridor() const {
-  return plan_ ? plan_->local_corridor.mpcc : empty_;
+  return plan_ ? corridor_ : empty_;
 }
 
 double FrontEndReference::project(const Eigen::Vector3d& p) const {

@@ -6,6 +6,14 @@
 // progress states never jump. The goal is "reached by the path" when the plan ends within
 // `goal_tolerance` of it; only then does the controller's terminal braking see a finite
 // remaining distance.
+//
+// Flight band [z_min, z_max] of the robot centre (a virtual ground and ceiling, as planners on
+// the SUPER benchmark use): the Mid-360 looks down only 7 degrees, so it sees the ground 12 m and
+// more away, sparsely, and the ground under the vehicle is mostly unsensed free space. Without
+// the band, A* paths dipped to 0.4 m, the corridor box (seed +- 1 m vertically) reached below
+// the ground and the MPCC flew into it (SUPER map, collision at 8.41 s). The map window spans the
+// band vertically (A* and line of sight stay inside the window), and the corridor handed to the
+// MPCC gets floor and ceiling rows (never cutting off the current position).
 #pragma once
 
 #include <memory>
@@ -21,10 +29,16 @@ struct FrontEndReferenceConfig {
   frontend::FrontEndConfig front_end;
   mapping::LocalMapConfig map;  // window, resolution, inflation (>= robot radius + voxel)
   double goal_tolerance = 0.5;  // m
+  // Flight band of the robot centre for A* (the map window) [m]. The corridor rows allow
+  // band_margin more on either side: room for the MPCC to track a path that runs along the band
+  // edge (the default 0.3 m floor = a ground voxel's top at 0.1 m + the 0.2 m robot radius).
+  double z_min = 0.5, z_max = 3.5;
+  double band_margin = 0.2;
 };
 
 class FrontEndReference final : public ReferenceSource {
  public:
+  // Throws std::invalid_argument naming a bad field (front-end config, flight band).
   explicit FrontEndReference(FrontEndReferenceConfig config);
 
   std::string name() const override { return "frontend"; }
@@ -46,6 +60,11 @@ class FrontEndReference final : public ReferenceSource {
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   double offset_ = 0.0;
   bool have_p_G_ = false;
+  // The plan's local MPCC corridor with the band's floor and ceiling rows.
+  void limit_to_band(const Eigen::Vector3d& p_c);
+  // Window centre for a vehicle at p: its x, y and the band's middle height.
+  Eigen::Vector3d window_centre(const Eigen::Vector3d& p) const;
+  corridor::Polytope corridor_;
   corridor::Polytope empty_;
 };
 
