@@ -36,7 +36,7 @@ struct SimArgs {
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "mid360";
-  std::string flight_band = "0.5,3.5";  // frontend reference: z_min,z_max of the robot centre
+  std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
   std::uint64_t seed = 1;
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
@@ -130,6 +130,14 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // them overshot and looped back (the MPCC's contour reference went below the ground and
     // behind the vehicle, SUPER map). The shipped MLP gave even longer durations on these
     // inputs (2.4 s for a 1.8 m segment at 4.4 m/s), so the heuristic is used.
+    // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
+    // the frames' ray pattern comes from the same LiDAR model as the runner's.
+    fc.limit_to_observed = args.lidar != "off";
+    if (fc.limit_to_observed) {
+      sim::LidarConfig lc;
+      if (args.lidar == "uniform") lc.pattern = sim::LidarPattern::uniform360;
+      fc.lidar = lc;
+    }
     fc.front_end.allocation.max_speed = 20.0;
     fc.front_end.allocation.max_acceleration = 15.0;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
@@ -148,6 +156,13 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     mc.braking.accel_max =
         scenario::level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
   mc.braking.drag = af.params.drag.x();
+  if (args.reference == "frontend") {
+    // The front end's path ends where the observed space ends, so this braking happens mid-flight,
+    // often low over the ground: at 0.8 / 0.9 of the level-flight deceleration the vehicle lost
+    // altitude while turning its thrust and hit the ground (SUPER map). Gentler, and earlier.
+    mc.braking.eta = 0.5;
+    mc.braking.cap = 0.6;
+  }
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
 }

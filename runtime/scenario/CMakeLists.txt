@@ -14,6 +14,7 @@ add_library(loong_scenario
   mpcc_controller.cpp
   terminal_braking.cpp
   frontend_reference.cpp
+  observed_space.cpp
 )
 target_include_directories(loong_scenario PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_scenario

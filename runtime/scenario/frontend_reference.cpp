@@ -1,5 +1,6 @@
 #include "scenario/frontend_reference.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +14,13 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   const double res = config_.map.resolution;
   if (!(config_.band_margin >= 0.0) || !std::isfinite(config_.band_margin))
     throw std::invalid_argument("frontend reference: band_margin must be finite and >= 0");
+  if (config_.limit_to_observed &&
+      (!(config_.observed_cell > 0.0) || config_.observed_stride < 1 ||
+       config_.no_return_stride < 1 || !(config_.observed_margin >= 0.0) ||
+       !(config_.observed_extent >= 0.0)))
+    throw std::invalid_argument(
+        "frontend reference: observed_cell > 0, observed_stride >= 1, observed_margin >= 0 and "
+        "observed_extent >= 0 required");
   if (!std::isfinite(config_.z_min) || !std::isfinite(config_.z_max) ||
       !(config_.z_max - config_.z_min >= 4.0 * res))
     throw std::invalid_argument(
@@ -20,6 +28,7 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
         std::to_string(config_.z_max) + " must be finite with z_max - z_min >= 4 map voxels");
   // The window spans the band vertically (recentred at the band's middle height).
   config_.map.window_size.z() = config_.z_max - config_.z_min;
+  if (config_.lidar) lidar_.emplace(*config_.lidar);  // throws naming a bad LiDAR field
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
 }
 
@@ -34,14 +43,48 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
   plan_ = nullptr;
   offset_ = 0.0;
   have_p_G_ = false;
+  have_frame_ = false;
+  frames_ = 0;
+  observed_length_ = std::numeric_limits<double>::infinity();
+  if (config_.limit_to_observed) {
+    const Eigen::Vector3d e(config_.observed_extent, config_.observed_extent, 0.0);
+    const Eigen::Vector3d lo =
+        mission.start.cwiseMin(mission.goal) - e +
+        Eigen::Vector3d(
+            0, 0, config_.z_min - config_.band_margin - mission.start.cwiseMin(mission.goal).z());
+    const Eigen::Vector3d hi =
+        mission.start.cwiseMax(mission.goal) + e +
+        Eigen::Vector3d(
+            0, 0, config_.z_max + config_.band_margin - mission.start.cwiseMax(mission.goal).z());
+    observed_.reset(lo, hi, config_.observed_cell);
+  }
 }
 
 bool FrontEndReference::update(const ControllerInput& in, double theta_0,
                                const Eigen::Vector3d& p_G) {
   const Eigen::VectorXd& x = *in.state;
+  if (in.frame) ++frames_;
   if (in.frame) {
     map_->recenter(window_centre(x.segment<3>(0)));
     map_->insert(in.frame->points);
+    if (config_.limit_to_observed) {
+      // The LiDAR sits at the body origin; a return's own cell is surface, not free space.
+      const Eigen::Vector3d origin = x.segment<3>(0);
+      observed_.add_rays(origin, in.frame->points, config_.observed_stride, config_.observed_cell);
+      if (lidar_) {
+        // Rays without a return: nothing within the range, free up to no_return_range.
+        const std::vector<Eigen::Vector3d> dirs = lidar_->pattern(frames_ - 1);
+        ray_hit_.assign(dirs.size(), 0);
+        for (const std::uint32_t r : in.frame->ray)
+          if (r < ray_hit_.size()) ray_hit_[r] = 1;
+        const Eigen::Quaterniond q(x[3], x[4], x[5], x[6]);
+        const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+        const double range = std::min(config_.no_return_range, lidar_->config().max_range);
+        for (std::size_t r = 0; r < dirs.size(); r += config_.no_return_stride)
+          if (!ray_hit_[r]) observed_.add_segment(origin, origin + range * (R * dirs[r]));
+      }
+      have_frame_ = true;
+    }
   }
   frontend::FrontEndInput fi;
   fi.position = x.segment<3>(0);
@@ -59,8 +102,27 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   plan_ = r.plan;
   offset_ = theta_0;
   have_p_G_ = true;
-  if (plan_ != nullptr) limit_to_band(fi.position);
+  if (plan_ != nullptr) {
+    limit_to_band(fi.position);
+    measure_observed_length();
+  }
   return plan_ != nullptr;
+}
+
+void FrontEndReference::measure_observed_length() {
+  observed_length_ = std::numeric_limits<double>::infinity();
+  // Before the first frame nothing is known either way: the first cycle has a frame.
+  if (!config_.limit_to_observed || !have_frame_ || plan_->braking) return;
+  const double len = plan_->arc_length.total_length();
+  const double step = 0.5 * config_.observed_cell;
+  trajectory::PathSample s;
+  for (double a = 0.0; a <= len; a += step) {
+    if (plan_->arc_length.sample(a, &s) != trajectory::Status::kOk) return;
+    if (!observed_.observed(s.position)) {
+      observed_length_ = std::max(0.0, a - config_.observed_margin);
+      return;
+    }
+  }
 }
 
 void FrontEndReference::limit_to_band(const Eigen::Vector3d& p_c) {
@@ -125,10 +187,12 @@ double FrontEndReference::project(const Eigen::Vector3d& p) const {
 }
 
 double FrontEndReference::remaining(double theta) const {
-  if (!plan_ || plan_->braking || plan_->path.empty() ||
-      (plan_->path.back() - goal_).norm() > config_.goal_tolerance)
-    return std::numeric_limits<double>::infinity();
-  return std::max(0.0, plan_->arc_length.total_length() - (theta - offset_));
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!plan_ || plan_->braking || plan_->path.empty()) return inf;
+  const double local = theta - offset_;
+  const double to_observed_end = std::max(0.0, observed_length_ - local);  // inf when unlimited
+  if ((plan_->path.back() - goal_).norm() > config_.goal_tolerance) return to_observed_end;
+  return std::min(to_observed_end, std::max(0.0, plan_->arc_length.total_length() - local));
 }
 
 }  // namespace loong::scenario

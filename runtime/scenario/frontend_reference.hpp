@@ -16,12 +16,17 @@
 // MPCC gets floor and ceiling rows (never cutting off the current position).
 #pragma once
 
+#include <limits>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "frontend/front_end.hpp"
 #include "loong/mapping/local_map_config.hpp"
 #include "loong/mapping/sliding_voxel_map.hpp"
+#include "scenario/observed_space.hpp"
 #include "scenario/reference_source.hpp"
+#include "sim/lidar.hpp"
 
 namespace loong::scenario {
 
@@ -32,8 +37,22 @@ struct FrontEndReferenceConfig {
   // Flight band of the robot centre for A* (the map window) [m]. The corridor rows allow
   // band_margin more on either side: room for the MPCC to track a path that runs along the band
   // edge (the default 0.3 m floor = a ground voxel's top at 0.1 m + the 0.2 m robot radius).
-  double z_min = 0.5, z_max = 3.5;
+  double z_min = 1.0, z_max = 3.5;
   double band_margin = 0.2;
+  // Observed-space limit (observed_space.hpp): the path the MPCC may use ends observed_margin
+  // before its first point in a cell no ray has crossed; remaining() reports that end, so the
+  // controller's terminal braking stops short of unseen space. The grid covers the start-goal
+  // box grown by observed_extent horizontally and the band (+ margin) vertically.
+  bool limit_to_observed = true;
+  double observed_cell = 0.4;     // m
+  int observed_stride = 4;        // every stride-th return of a frame is traced
+  double observed_margin = 1.0;   // m
+  double observed_extent = 40.0;  // m
+  // The LiDAR model the frames come from: its ray pattern gives the rays without a return, free
+  // up to no_return_range. Without it only returns are traced (open sky/horizon stays unseen).
+  std::optional<sim::LidarConfig> lidar;
+  double no_return_range = 25.0;  // m
+  int no_return_stride = 8;       // every stride-th ray without a return is traced
 };
 
 class FrontEndReference final : public ReferenceSource {
@@ -64,6 +83,15 @@ class FrontEndReference final : public ReferenceSource {
   void limit_to_band(const Eigen::Vector3d& p_c);
   // Window centre for a vehicle at p: its x, y and the band's middle height.
   Eigen::Vector3d window_centre(const Eigen::Vector3d& p) const;
+  // Arc length of the plan from its start to observed_margin before its first unobserved point
+  // (+inf when all of it is observed or the limit is off).
+  void measure_observed_length();
+  ObservedSpace observed_;
+  std::optional<sim::Lidar> lidar_;
+  std::uint64_t frames_ = 0;   // frame number = the runner's (both count from reset)
+  std::vector<char> ray_hit_;  // per pattern ray: has a return in this frame
+  bool have_frame_ = false;
+  double observed_length_ = std::numeric_limits<double>::infinity();
   corridor::Polytope corridor_;
   corridor::Polytope empty_;
 };

@@ -8,6 +8,10 @@ namespace loong::scenario {
 
 namespace {
 
+// Braking is released when the distance left exceeds factor * trigger + distance.
+constexpr double kReleaseFactor = 1.5;
+constexpr double kReleaseDistance = 2.0;  // m
+
 bool usable(solver::SolverStatus s) {
   return s == solver::SolverStatus::kSolved || s == solver::SolverStatus::kMaxIter ||
          s == solver::SolverStatus::kSoftened;
@@ -42,10 +46,15 @@ void MpccController::set_stage_data(const Eigen::VectorXd& est, double time) {
     const double left = reference_.remaining(theta_p);
     reference_.sample(theta_p, p, t);
     v0 = std::max(0.0, t.squaredNorm() > 0.0 ? est.segment<3>(7).dot(t) : est.segment<3>(7).norm());
-    if (!braking_ && std::isfinite(left) &&
-        left <= v0 * bm.turn_time + stopping_distance(v0, bm.eta * bm.accel_max, bm.drag)) {
+    const double trigger =
+        v0 * bm.turn_time + stopping_distance(v0, bm.eta * bm.accel_max, bm.drag);
+    if (!braking_ && std::isfinite(left) && left <= trigger) {
       braking_ = true;
       brake_start_ = time;
+    } else if (braking_ && !(left <= kReleaseFactor * trigger + kReleaseDistance)) {
+      // The path end moved away (a re-plan, or the observed space grew): fly on. Near the goal
+      // the braking profile keeps left ~ trigger, far below the release threshold.
+      braking_ = false;
     }
     if (braking_) {
       hold = std::max(0.0, bm.turn_time - (time - brake_start_));

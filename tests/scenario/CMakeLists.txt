@@ -6,6 +6,9 @@ loong_add_test(scenario_metrics_test SOURCES flight_metrics_test.cpp LIBS loong_
   LABELS scenario)
 loong_add_test(scenario_runner_test SOURCES scenario_runner_test.cpp sensed_cloud_test.cpp
   LIBS loong_scenario LABELS scenario)
+# Front-end reference glue: flight band rows, observed-space limit.
+loong_add_test(scenario_frontend_reference_test SOURCES frontend_reference_test.cpp
+  LIBS loong_scenario LABELS scenario)
 # Closed loop with the generated MPCC (compiled at run time from the default airframe).
 loong_add_test(scenario_mpcc_test SOURCES mpcc_mission_test.cpp LIBS loong_scenario
   LABELS "scenario;long")

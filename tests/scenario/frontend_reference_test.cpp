@@ -1,0 +1,114 @@
+// The front-end reference glue of the MPCC: the flight band (virtual ground and ceiling) on the
+// corridor handed to the solver, and the observed-space limit of the usable path. Both were
+// collision causes on the SUPER map: the Mid-360 barely sees the ground under the vehicle, so
+// the corridor box reached below the ground; and the front end treats unsensed space as free,
+// so the vehicle flew at 31 m/s into a pillar no ray had seen.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "scenario/frontend_reference.hpp"
+#include "scenario/observed_space.hpp"
+#include "sim/lidar.hpp"
+#include "sim/world.hpp"
+
+namespace loong::scenario {
+namespace {
+
+TEST(ObservedSpace, MarksCellsAlongRaysUpToTheKeepOut) {
+  ObservedSpace o;
+  o.reset(Eigen::Vector3d(-5, -5, 0), Eigen::Vector3d(15, 5, 4), 0.4);
+  const std::vector<Eigen::Vector3d> hit{Eigen::Vector3d(10.0, 0.1, 1.1)};
+  o.add_rays(Eigen::Vector3d(0.1, 0.1, 1.1), hit, 1, 0.8);
+  EXPECT_TRUE(o.observed(Eigen::Vector3d(0.1, 0.1, 1.1)));
+  EXPECT_TRUE(o.observed(Eigen::Vector3d(5.0, 0.1, 1.1)));
+  EXPECT_TRUE(o.observed(Eigen::Vector3d(8.9, 0.1, 1.1)));
+  EXPECT_FALSE(o.observed(Eigen::Vector3d(9.9, 0.1, 1.1)));   // within the keep-out of the return
+  EXPECT_FALSE(o.observed(Eigen::Vector3d(11.0, 0.1, 1.1)));  // behind the return
+  EXPECT_FALSE(o.observed(Eigen::Vector3d(5.0, 1.5, 1.1)));   // beside the ray
+  o.add_segment(Eigen::Vector3d(0.1, 0.1, 1.1), Eigen::Vector3d(0.1, 4.0, 1.1));
+  EXPECT_TRUE(o.observed(Eigen::Vector3d(0.1, 3.9, 1.1)));
+  EXPECT_FALSE(o.observed(Eigen::Vector3d(0.1, 0.1, 20.0)));  // outside the grid
+  EXPECT_THROW(o.reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0),
+               std::invalid_argument);
+}
+
+FrontEndReferenceConfig config(bool observed) {
+  FrontEndReferenceConfig c;
+  c.front_end.horizon_N = 20;
+  c.front_end.stage_dt = 0.03;
+  c.front_end.corridor_G = 10;
+  c.front_end.corridor.max_faces = 16;
+  c.front_end.corridor.robot_radius = 0.2;
+  c.front_end.allocation.max_speed = 20.0;
+  c.front_end.allocation.max_acceleration = 15.0;
+  c.map.inflation_radius = 0.2 + c.map.resolution * std::sqrt(3.0);
+  c.limit_to_observed = observed;
+  if (observed) c.lidar = sim::LidarConfig{};
+  return c;
+}
+
+Eigen::VectorXd hover_at(const Eigen::Vector3d& p) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(19);
+  x.segment<3>(0) = p;
+  x[3] = 1.0;
+  return x;
+}
+
+// One cycle of the reference at p with the LiDAR frame an empty world gives there (no returns).
+void one_cycle(FrontEndReference& ref, const Eigen::Vector3d& p, const Eigen::Vector3d& goal) {
+  Mission m;
+  m.start = p;
+  m.goal = goal;
+  const Eigen::VectorXd x = hover_at(p);
+  ref.reset(m, x);
+  const sim::EmptyWorld world;
+  const sim::Lidar lidar{sim::LidarConfig{}};
+  const sim::LidarFrame frame = lidar.scan(world, p, Eigen::Quaterniond::Identity(), 0);
+  const SensedCloud sensed;
+  ControllerInput in;
+  in.state = &x;
+  in.sensed = &sensed;
+  in.frame = &frame;
+  ASSERT_TRUE(ref.update(in, 0.0, p));
+  ASSERT_GT(ref.corridor().size(), 0);
+}
+
+TEST(FrontEndReference, CorridorRowsKeepTheRobotInsideTheFlightBand) {
+  FrontEndReferenceConfig c = config(false);
+  FrontEndReference ref(c);
+  const double floor = c.z_min - c.band_margin, ceiling = c.z_max + c.band_margin;
+  // Seed at 1.5 m: the front end's own box reaches 1 m down (0.5 m), below the band's floor.
+  one_cycle(ref, Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(0, 15, 1.5));
+  EXPECT_LE(ref.corridor().max_excess(Eigen::Vector3d(0, 0, 1.5)), 0.0);
+  EXPECT_NEAR(ref.corridor().max_excess(Eigen::Vector3d(0, 0.5, floor - 0.05)), 0.05, 1e-9);
+  EXPECT_LE(ref.corridor().max_excess(Eigen::Vector3d(0, 0.5, floor + 0.05)), 0.0);
+  // Seed near the ceiling: the box reaches 1 m up, above the band.
+  one_cycle(ref, Eigen::Vector3d(0, 0, 3.2), Eigen::Vector3d(0, 15, 3.2));
+  EXPECT_NEAR(ref.corridor().max_excess(Eigen::Vector3d(0, 0.5, ceiling + 0.05)), 0.05, 1e-9);
+  EXPECT_LE(ref.corridor().max_excess(Eigen::Vector3d(0, 0.5, ceiling - 0.05)), 0.0);
+  FrontEndReferenceConfig bad = c;
+  bad.z_max = bad.z_min;
+  EXPECT_THROW(FrontEndReference{bad}, std::invalid_argument);
+}
+
+TEST(FrontEndReference, PathEndsBeforeUnobservedSpace) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 60, 1.5);
+  // Without the limit the path (to the window edge, not the goal) has no end for the braking.
+  FrontEndReference open(config(false));
+  one_cycle(open, p, goal);
+  EXPECT_TRUE(std::isinf(open.remaining(open.project(p))));
+  // With it: rays without a return are free for no_return_range (25 m), so the usable path ends
+  // one margin before the first unobserved cell, short of the 20 m window edge or at it.
+  FrontEndReferenceConfig c = config(true);
+  FrontEndReference seen(c);
+  one_cycle(seen, p, goal);
+  const double left = seen.remaining(seen.project(p));
+  ASSERT_TRUE(std::isfinite(left));
+  EXPECT_GT(left, 5.0);
+  EXPECT_LT(left, c.no_return_range);
+}
+
+}  // namespace
+}  // namespace loong::scenario
