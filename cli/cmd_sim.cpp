@@ -42,6 +42,7 @@ struct SimArgs {
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
   double cruise_speed = 5.0;  // tracking controller only
   bool quiet = false;
+  bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
 };
 
 // An output path whose folder does not exist is an error before the (possibly long) run, not
@@ -132,7 +133,7 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // inputs (2.4 s for a 1.8 m segment at 4.4 m/s), so the heuristic is used.
     // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
     // the frames' ray pattern comes from the same LiDAR model as the runner's.
-    fc.limit_to_observed = args.lidar != "off";
+    fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
     if (fc.limit_to_observed) {
       sim::LidarConfig lc;
       if (args.lidar == "uniform") lc.pattern = sim::LidarPattern::uniform360;
@@ -300,6 +301,8 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--json", args->json, "write metrics and per-trial records as JSON");
   sub->add_option("--report", args->report, "folder for SVG pictures and a Markdown summary");
   sub->add_flag("--quiet", args->quiet, "no summary, no progress");
+  sub->add_flag("--no-observed-limit", args->no_observed_limit,
+                "frontend reference: let the path run into space no LiDAR ray has crossed");
   commands.emplace_back(sub, [args] { return run_sim(*args); });
 }
 
