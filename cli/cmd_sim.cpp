@@ -9,6 +9,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "airframe/airframe.hpp"
@@ -36,11 +38,13 @@ struct SimArgs {
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "mid360";
+  std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
   std::uint64_t seed = 1;
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
   double cruise_speed = 5.0;  // tracking controller only
   bool quiet = false;
+  bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
 };
 
 // An output path whose folder does not exist is an error before the (possibly long) run, not
@@ -73,6 +77,26 @@ std::vector<Eigen::Vector3d> parse_waypoints(const std::string& text) {
   return out;
 }
 
+// "ZMIN,ZMAX" -> (z_min, z_max), z_min < z_max.
+std::pair<double, double> parse_band(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  double lo = 0.0, hi = 0.0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    std::size_t used = 0;
+    lo = std::stod(text.substr(0, comma), &used);
+    if (used != comma) throw std::invalid_argument("trailing text");
+    const std::string rest = text.substr(comma + 1);
+    hi = std::stod(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw std::runtime_error("--flight-band must be ZMIN,ZMAX (metres), got '" + text + "'");
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+    throw std::runtime_error("--flight-band: need finite ZMIN < ZMAX, got '" + text + "'");
+  return {lo, hi};
+}
+
 ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af,
                                 const std::string& airframe_path) {
   ControllerSetup c;
@@ -103,6 +127,22 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     fc.front_end.corridor.max_faces = c.solver->iface().ng;
     fc.front_end.corridor.robot_radius = args.robot_radius;
     fc.map.inflation_radius = args.robot_radius + fc.map.resolution * std::sqrt(3.0);
+    std::tie(fc.z_min, fc.z_max) = parse_band(args.flight_band);
+    // Reference durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are
+    // far slower than the vehicle flies (20-30 m/s), and MINCO from its current velocity through
+    // them overshot and looped back (the MPCC's contour reference went below the ground and
+    // behind the vehicle, SUPER map). The shipped MLP gave even longer durations on these
+    // inputs (2.4 s for a 1.8 m segment at 4.4 m/s), so the heuristic is used.
+    // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
+    // the frames' ray pattern comes from the same LiDAR model as the runner's.
+    fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
+    if (fc.limit_to_observed) {
+      sim::LidarConfig lc;
+      if (args.lidar == "uniform") lc.pattern = sim::LidarPattern::uniform360;
+      fc.lidar = lc;
+    }
+    fc.front_end.allocation.max_speed = 20.0;
+    fc.front_end.allocation.max_acceleration = 15.0;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
     c.reference =
@@ -124,6 +164,12 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   if (mc.braking.enabled())
     mc.braking.turn_time = scenario::braking_turn_time(
         mc.braking.body, mc.braking.speed_max, af.limits.body_rate_max.head<2>().minCoeff());
+  if (args.reference == "frontend") {
+    // The front end's path ends where the observed space ends, so this braking happens mid-flight,
+    // often low over the ground: at 0.8 / 0.9 of the level-flight deceleration the vehicle lost
+    // altitude while turning its thrust and hit the ground (SUPER map). Gentler, and earlier.
+    mc.braking.eta = 0.5;
+  }
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
 }
@@ -146,6 +192,13 @@ int run_sim(const SimArgs& args) {
   nominal.yaw = scenario::heading_to_goal(start, goal);
   // Before the (possibly slow) solver build: a bad start fails at once.
   scenario::validate_mission(nominal, *world, args.robot_radius);
+  if (args.reference == "frontend") {
+    const auto [z_min, z_max] = parse_band(args.flight_band);
+    for (const auto& [what, p] : {std::pair{"--start", start}, std::pair{"--goal", goal}})
+      if (p.z() < z_min || p.z() > z_max)
+        throw std::runtime_error(
+            fmt::format("{}: z = {} is outside --flight-band [{}, {}]", what, p.z(), z_min, z_max));
+  }
   const std::string airframe_path = args.airframe.empty() ? default_airframe_path() : args.airframe;
   const airframe::Airframe af = airframe::load_airframe(airframe_path);
   ControllerSetup setup = make_controller(args, af, airframe_path);
@@ -248,6 +301,10 @@ void register_sim(CLI::App& app, CommandList& commands) {
                   "front end on the sensed map)")
       ->capture_default_str();
   sub->add_option("--waypoints", args->waypoints, "reference waypoints X,Y,Z;X,Y,Z;... (mpcc)");
+  sub->add_option("--flight-band", args->flight_band,
+                  "ZMIN,ZMAX: height band of the robot centre for --reference frontend (virtual "
+                  "ground and ceiling; the LiDAR barely sees the ground under the vehicle)")
+      ->capture_default_str();
   sub->add_option("--lidar", args->lidar, "mid360 | uniform | off")->capture_default_str();
   sub->add_option("--time-limit", args->time_limit, "s per trial")->capture_default_str();
   sub->add_option("--goal-radius", args->goal_radius, "m")->capture_default_str();
@@ -260,6 +317,8 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--json", args->json, "write metrics and per-trial records as JSON");
   sub->add_option("--report", args->report, "folder for SVG pictures and a Markdown summary");
   sub->add_flag("--quiet", args->quiet, "no summary, no progress");
+  sub->add_flag("--no-observed-limit", args->no_observed_limit,
+                "frontend reference: let the path run into space no LiDAR ray has crossed");
   commands.emplace_back(sub, [args] { return run_sim(*args); });
 }
 

@@ -8,6 +8,10 @@ namespace loong::scenario {
 
 namespace {
 
+// Braking is released when the distance left exceeds factor * (stopping distance) + distance.
+constexpr double kReleaseFactor = 1.5;
+constexpr double kReleaseDistance = 2.0;  // m
+
 bool usable(solver::SolverStatus s) {
   return s == solver::SolverStatus::kSolved || s == solver::SolverStatus::kMaxIter ||
          s == solver::SolverStatus::kSoftened;
@@ -49,9 +53,17 @@ void MpccController::set_stage_data(const Eigen::VectorXd& est) {
                           ? path_acceleration(config_.braking.body, est.segment<4>(I_.idx_q), v,
                                               est.segment(I_.idx_f, I_.n_rotors).sum() / mass_, t)
                           : 0.0;
-    if (std::isfinite(left) &&
-        braking_profile_.plan(theta_p, v0, a0, theta_p + left, I_.dt, I_.n, brake_s_))
+    const bool binds = std::isfinite(left) && braking_profile_.plan(theta_p, v0, a0, theta_p + left,
+                                                                    I_.dt, I_.n, brake_s_);
+    const double stop = std::max(0.0, v0) * config_.braking.turn_time +
+                        braking_profile_.stopping_distance(std::max(0.0, v0));
+    if (binds) {
       braking_ = true;
+    } else if (braking_ && !(left <= kReleaseFactor * stop + kReleaseDistance)) {
+      // The path end moved away (a re-plan, or the observed space grew): fly on. Near the goal
+      // the braking profile keeps left ~ stop, far below the release threshold.
+      braking_ = false;
+    }
   }
   for (int k = 0; k <= I_.n; ++k) {
     double th = solver_.x(k)[I_.idx_theta];

@@ -65,6 +65,11 @@ double BrakingProfile::envelope(double D) const {
   return v_top_ * (i - 1 + w) / kPoints;
 }
 
+double BrakingProfile::stopping_distance(double v) const {
+  if (d_env_.empty()) return 0.0;
+  return lookup(d_env_, v_top_, std::max(0.0, v));
+}
+
 bool BrakingProfile::plan(double s0, double v0, double a0, double length, double dt, int n,
                           std::vector<double>& s) const {
   s.assign(static_cast<std::size_t>(n) + 1, s0);

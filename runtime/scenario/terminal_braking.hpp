@@ -60,6 +60,8 @@ class BrakingProfile {
 
   // Speed from which a stop within distance D is still possible (0 for D <= 0).
   double envelope(double D) const;
+  // Distance the envelope needs to stop from speed v (the inverse of envelope(); 0 when disabled).
+  double stopping_distance(double v) const;
 
   // Reference arc length s[k] at k dt (k = 0..n) from arc length s0, speed v0 and acceleration
   // a0 along a path of `length`, s[0] = s0, never past `length`. The acceleration ramps (see
