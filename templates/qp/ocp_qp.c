@@ -226,10 +226,7 @@ static void lqp_build_ba_columns(LQP_FN(workspace) * w) {
   for (c = 0; c < NZ; ++c) {
     w->ba_ptr[c] = n;
     for (i = 0; i < NX; ++i)
-      if (on[i][c]) {
-        w->ba_row[n] = i;
-        w->ba_col[n++] = c;
-      }
+      if (on[i][c]) w->ba_row[n++] = i;
   }
   w->ba_ptr[NZ] = n;
 }
@@ -309,6 +306,23 @@ static int lqp_check_data(const LQP_FN(data) * d) {
   return LQP_STATUS_SOLVED;
 }
 
+/* Row lists of the stored entries of [B A] (the column lists above, or every entry), in
+ * column order within a row. Built once per solve. */
+static void lqp_build_ba_rows(LQP_FN(workspace) * w) {
+  int cnt[LQP_NX], c, i, n;
+  for (i = 0; i < NX; ++i) cnt[i] = 0;
+  for (c = 0; c < NZ; ++c)
+    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n) ++cnt[LQP_COL_ROW(w, n, c)];
+  w->ba_rptr[0] = 0;
+  for (i = 0; i < NX; ++i) {
+    w->ba_rptr[i + 1] = w->ba_rptr[i] + cnt[i];
+    cnt[i] = w->ba_rptr[i];
+  }
+  for (c = 0; c < NZ; ++c)
+    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n)
+      w->ba_rcol[cnt[LQP_COL_ROW(w, n, c)]++] = c;
+}
+
 /* ---------------------------------------------------------------------------------------------
  * Pack the data into the stage layout z = [u; x]: symmetric R, S, Q blocks from lower
  * triangles (x rows padded with zeros), [B A] by columns, the masks as 0.0/1.0 and the
@@ -327,6 +341,7 @@ static void lqp_setup(LQP_FN(solver) * qp) {
 #ifdef LQP_SPARSE_BA
   lqp_build_ba_columns(w);
 #endif
+  lqp_build_ba_rows(w);
   for (k = 0; k <= NN; ++k) {
     if (k < NN) {
       for (i = 0; i < NU; ++i) {
@@ -340,6 +355,13 @@ static void lqp_setup(LQP_FN(solver) * qp) {
         for (n = LQP_COL_BEGIN(w, j); n < LQP_COL_END(w, j); ++n) {
           const int r = LQP_COL_ROW(w, n, j);
           w->ba_val[k][n] = j < NU ? d->B[k][r][j] : d->A[k][r][j - NU];
+        }
+      }
+      for (i = 0; i < NX; ++i) {
+        int n;
+        for (n = w->ba_rptr[i]; n < w->ba_rptr[i + 1]; ++n) {
+          const int c = w->ba_rcol[n];
+          w->ba_rval[k][n] = c < NU ? d->B[k][i][c] : d->A[k][i][c - NU];
         }
       }
       for (i = 0; i < NU; ++i) {
@@ -544,22 +566,17 @@ static inline void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP], const dou
   lqp_combine_rows(y, y, &P[0][0], x, NX, NXP);
 }
 
-/* y[0..NX) += [B A]_k z over the stored entries (one scatter per entry). */
+/* y[0..NX) += [B A]_k z: one dot product per row over its stored entries. */
 static inline void lqp_ba_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
                                  double* LQP_RESTRICT y) {
-  const double* LQP_RESTRICT v = w->ba_val[k];
-#ifdef LQP_SPARSE_BA
-  /* One flat loop over the entries: consecutive entries of a column hit different rows. */
-  const int n_end = w->ba_ptr[NZ];
-  int n;
-  for (n = 0; n < n_end; ++n) y[w->ba_row[n]] += v[n] * z[w->ba_col[n]];
-#else
-  int c, n;
-  for (c = 0; c < NZ; ++c) {
-    const double zc = z[c];
-    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n) y[LQP_COL_ROW(w, n, c)] += v[n] * zc;
+  const double* LQP_RESTRICT v = w->ba_rval[k];
+  const int* LQP_RESTRICT col = w->ba_rcol;
+  int i, n;
+  for (i = 0; i < NX; ++i) {
+    double s = y[i];
+    for (n = w->ba_rptr[i]; n < w->ba_rptr[i + 1]; ++n) s += v[n] * z[col[n]];
+    y[i] = s;
   }
-#endif
 }
 
 /* y[0..nc) += ([B A]_k' x)[0..nc) (one gather per entry). */
@@ -1099,6 +1116,39 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
 static double lqp_max_step(const LQP_FN(workspace) * w) {
   double alpha = 1.0;
   int k, i;
+#if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
+  /* SSE2 (NI is even): the compare masks of the hit test are OR-ed as bit patterns, and the
+   * ratio pass divides only where the step is negative (elsewhere by -1, masked out), so
+   * that no lane divides by zero. */
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), minus_one = _mm_set1_pd(-1.0);
+  for (k = 0; k <= NN; ++k) {
+    const double *t = w->t[k], *dt = w->dt[k], *l = w->lam[k], *dl = w->dlam[k];
+    const __m128d av = _mm_set1_pd(alpha);
+    __m128d hit = zero, amin;
+    for (i = 0; i < NI; i += 2) {
+      const __m128d nt = _mm_add_pd(_mm_loadu_pd(t + i), _mm_mul_pd(av, _mm_loadu_pd(dt + i)));
+      const __m128d nl = _mm_add_pd(_mm_loadu_pd(l + i), _mm_mul_pd(av, _mm_loadu_pd(dl + i)));
+      hit = _mm_or_pd(hit, _mm_or_pd(_mm_cmplt_pd(nt, zero), _mm_cmplt_pd(nl, zero)));
+    }
+    if (_mm_movemask_pd(hit) == 0) continue;
+    amin = _mm_set1_pd(alpha);
+    for (i = 0; i < NI; i += 2) {
+      const __m128d vdt = _mm_loadu_pd(dt + i), vdl = _mm_loadu_pd(dl + i);
+      const __m128d nt = _mm_cmplt_pd(vdt, zero), nl = _mm_cmplt_pd(vdl, zero);
+      const __m128d qt = _mm_div_pd(_mm_loadu_pd(t + i),
+                                    _mm_or_pd(_mm_and_pd(nt, vdt), _mm_andnot_pd(nt, minus_one)));
+      const __m128d ql = _mm_div_pd(_mm_loadu_pd(l + i),
+                                    _mm_or_pd(_mm_and_pd(nl, vdl), _mm_andnot_pd(nl, minus_one)));
+      /* -t/dt where dt < 0, else 1 (likewise for lam). */
+      const __m128d at = _mm_or_pd(_mm_and_pd(nt, _mm_sub_pd(zero, qt)), _mm_andnot_pd(nt, one));
+      const __m128d al = _mm_or_pd(_mm_and_pd(nl, _mm_sub_pd(zero, ql)), _mm_andnot_pd(nl, one));
+      amin = _mm_min_pd(at, amin);
+      amin = _mm_min_pd(al, amin);
+    }
+    amin = _mm_min_pd(_mm_unpackhi_pd(amin, amin), amin);
+    alpha = _mm_cvtsd_f64(amin);
+  }
+#else
   for (k = 0; k <= NN; ++k) {
     const double *t = w->t[k], *dt = w->dt[k], *l = w->lam[k], *dl = w->dlam[k];
     int hit = 0;
@@ -1111,6 +1161,7 @@ static double lqp_max_step(const LQP_FN(workspace) * w) {
       alpha = a < alpha ? a : alpha;
     }
   }
+#endif
   return alpha;
 }
 

@@ -75,7 +75,6 @@
 #ifndef LQP_OCP_QP_H_INCLUDED
 #define LQP_OCP_QP_H_INCLUDED
 
-
 #if !defined(LQP_NX) || !defined(LQP_NU) || !defined(LQP_N) || !defined(LQP_NBX) ||              \
     !defined(LQP_IDXBX) || !defined(LQP_NG) || !defined(LQP_NG_COLS) || !defined(LQP_G_FIRST) || \
     !defined(LQP_G_LAST) || !defined(LQP_FN)
@@ -186,12 +185,17 @@ typedef struct {
   double Hux[LQP_N][LQP_NU][LQP_NXP];     /* S_k (stage 0 too: S_0 x_0 enters the gradient) */
   double Hxx[LQP_N + 1][LQP_NX][LQP_NXP]; /* Q_k, full symmetric (Q_0 unused, zero) */
   /* [B A] stored by columns of z = [u; x]: the entries of column c are ba_ptr[c] ..
-   * ba_ptr[c + 1] - 1 with rows ba_row[] (and ba_col[] = c); values per stage in ba_val (dense: all
+   * ba_ptr[c + 1] - 1 with rows ba_row[]; values per stage in ba_val (dense: all
    * entries). */
   int ba_ptr[LQP_NZ + 1];
   int ba_row[LQP_NX * LQP_NZ];
-  int ba_col[LQP_NX * LQP_NZ];
   double ba_val[LQP_N][LQP_NX * LQP_NZ];
+  /* The same entries by rows (row i: ba_rptr[i] .. ba_rptr[i + 1] - 1, columns ba_rcol[]) for
+   * [B A] z: a dot product per row accumulates in a register, where a scatter by columns would
+   * chain every entry through a load and a store of its output row. */
+  int ba_rptr[LQP_NX + 1];
+  int ba_rcol[LQP_NX * LQP_NZ];
+  double ba_rval[LQP_N][LQP_NX * LQP_NZ];
   /* Riccati factors of stage k: L11 (lower) and 1/diag, L21' by rows, P_k full symmetric. */
   double Luu[LQP_N][LQP_NU][LQP_NU];
   double Ldinv[LQP_N][LQP_NU];
