@@ -37,6 +37,16 @@
 #define LQP_SIMD_SSE2 1
 #include <emmintrin.h>
 #endif
+/* A baseline (SSE2) build of the generated C still runs the row-combination kernel with AVX2 +
+ * FMA when the CPU it runs on has them: GCC and Clang compile a second copy for that target
+ * (function attribute, no -march needed) and the kernel picks one by the CPU feature bits the
+ * compiler runtime reads at program start (__builtin_cpu_supports: two loads, no state of
+ * ours). The kernel is about a third of an interior-point iteration; the FMA copy takes one
+ * instruction per multiply-add on 4 lanes instead of two on 2. LQP_NO_DISPATCH keeps SSE2. */
+#if defined(LQP_SIMD_SSE2) && !defined(LQP_NO_DISPATCH) && defined(__GNUC__) && defined(__x86_64__)
+#define LQP_DISPATCH_AVX2 1
+#include <immintrin.h>
+#endif
 
 #define NX LQP_NX
 #define NU LQP_NU
@@ -306,23 +316,6 @@ static int lqp_check_data(const LQP_FN(data) * d) {
   return LQP_STATUS_SOLVED;
 }
 
-/* Row lists of the stored entries of [B A] (the column lists above, or every entry), in
- * column order within a row. Built once per solve. */
-static void lqp_build_ba_rows(LQP_FN(workspace) * w) {
-  int cnt[LQP_NX], c, i, n;
-  for (i = 0; i < NX; ++i) cnt[i] = 0;
-  for (c = 0; c < NZ; ++c)
-    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n) ++cnt[LQP_COL_ROW(w, n, c)];
-  w->ba_rptr[0] = 0;
-  for (i = 0; i < NX; ++i) {
-    w->ba_rptr[i + 1] = w->ba_rptr[i] + cnt[i];
-    cnt[i] = w->ba_rptr[i];
-  }
-  for (c = 0; c < NZ; ++c)
-    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n)
-      w->ba_rcol[cnt[LQP_COL_ROW(w, n, c)]++] = c;
-}
-
 /* ---------------------------------------------------------------------------------------------
  * Pack the data into the stage layout z = [u; x]: symmetric R, S, Q blocks from lower
  * triangles (x rows padded with zeros), [B A] by columns, the masks as 0.0/1.0 and the
@@ -341,7 +334,8 @@ static void lqp_setup(LQP_FN(solver) * qp) {
 #ifdef LQP_SPARSE_BA
   lqp_build_ba_columns(w);
 #endif
-  lqp_build_ba_rows(w);
+  memset(w->bat, 0, sizeof(w->bat));
+  memset(w->bar, 0, sizeof(w->bar));
   for (k = 0; k <= NN; ++k) {
     if (k < NN) {
       for (i = 0; i < NU; ++i) {
@@ -357,11 +351,11 @@ static void lqp_setup(LQP_FN(solver) * qp) {
           w->ba_val[k][n] = j < NU ? d->B[k][r][j] : d->A[k][r][j - NU];
         }
       }
-      for (i = 0; i < NX; ++i) {
+      for (j = 0; j < NZ; ++j) { /* the stored entries (with a pattern, the rest is zero) */
         int n;
-        for (n = w->ba_rptr[i]; n < w->ba_rptr[i + 1]; ++n) {
-          const int c = w->ba_rcol[n];
-          w->ba_rval[k][n] = c < NU ? d->B[k][i][c] : d->A[k][i][c - NU];
+        for (n = LQP_COL_BEGIN(w, j); n < LQP_COL_END(w, j); ++n) {
+          const int r = LQP_COL_ROW(w, n, j);
+          w->bat[k][j][r] = w->bar[k][r][j] = w->ba_val[k][n];
         }
       }
       for (i = 0; i < NU; ++i) {
@@ -398,20 +392,101 @@ static void lqp_setup(LQP_FN(solver) * qp) {
     for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
 }
 
-/* out[0..len) = init[0..len) + sum_{j < cnt} coef[j] * row_j[0..len), row_j = base + NXP * (idx ?
- * idx[j] : j); len is a multiple of 4, at most NXP (NXP: whole padded rows). The accumulators stay
+/* out[0..len) = init[0..len) + sum_{j < cnt} coef[j] * row_j[0..len), row_j = base + NXP * idx[j]
+ * (row list) or base + stride * j (consecutive rows; stride NXP for lqp_combine_rows); len is a
+ * multiple of 4, at most the row length (NXP: whole padded rows). The accumulators stay
  * in registers over all rows; out may equal init. The body is instantiated twice (row list /
  * consecutive rows) so that the inner loop has no test. */
-#define LQP_ROW_OF(j) idx[j]
+#ifdef LQP_DISPATCH_AVX2
+/* The AVX2 + FMA body of both kernels below. One pass over up to 20 columns (5 registers of 4)
+ * per row, and two sets of accumulators (even and odd rows, added at the end): the rows are
+ * few (1..7 for a column of [B A], NU for the Schur complement), so a single chain of
+ * multiply-adds per register would wait one FMA latency per row; this way two rows are in
+ * flight. NB (the number of registers) is a constant in every expansion, so the loops over b
+ * unroll and the accumulators stay in registers. */
+#define LQP_AVX2_PASS(NB)                                                           \
+  do {                                                                              \
+    __m256d a_[NB], e_[NB];                                                         \
+    int b_;                                                                         \
+    for (b_ = 0; b_ < (NB); ++b_) {                                                 \
+      a_[b_] = _mm256_loadu_pd(init + i0 + 4 * b_);                                 \
+      e_[b_] = _mm256_setzero_pd();                                                 \
+    }                                                                               \
+    for (j = 0; j + 2 <= cnt; j += 2) {                                             \
+      const double* p_ = base + LQP_ROW_OFFSET(j) + i0;                             \
+      const double* q_ = base + LQP_ROW_OFFSET(j + 1) + i0;                         \
+      const __m256d c_ = _mm256_set1_pd(coef[j]), d_ = _mm256_set1_pd(coef[j + 1]); \
+      for (b_ = 0; b_ < (NB); ++b_) {                                               \
+        a_[b_] = _mm256_fmadd_pd(c_, _mm256_loadu_pd(p_ + 4 * b_), a_[b_]);         \
+        e_[b_] = _mm256_fmadd_pd(d_, _mm256_loadu_pd(q_ + 4 * b_), e_[b_]);         \
+      }                                                                             \
+    }                                                                               \
+    if (j < cnt) {                                                                  \
+      const double* p_ = base + LQP_ROW_OFFSET(j) + i0;                             \
+      const __m256d c_ = _mm256_set1_pd(coef[j]);                                   \
+      for (b_ = 0; b_ < (NB); ++b_)                                                 \
+        a_[b_] = _mm256_fmadd_pd(c_, _mm256_loadu_pd(p_ + 4 * b_), a_[b_]);         \
+    }                                                                               \
+    for (b_ = 0; b_ < (NB); ++b_)                                                   \
+      _mm256_storeu_pd(out + i0 + 4 * b_, _mm256_add_pd(a_[b_], e_[b_]));           \
+  } while (0)
+#define LQP_COMBINE_AVX2_BODY                            \
+  int i0 = 0, j;                                         \
+  for (; i0 + 20 <= len; i0 += 20) LQP_AVX2_PASS(5);     \
+  switch ((len - i0) / 4) { /* len is a multiple of 4 */ \
+    case 4:                                              \
+      LQP_AVX2_PASS(4);                                  \
+      break;                                             \
+    case 3:                                              \
+      LQP_AVX2_PASS(3);                                  \
+      break;                                             \
+    case 2:                                              \
+      LQP_AVX2_PASS(2);                                  \
+      break;                                             \
+    case 1:                                              \
+      LQP_AVX2_PASS(1);                                  \
+      break;                                             \
+    default:                                             \
+      break;                                             \
+  }
+
+#define LQP_ROW_OFFSET(j) (NXP * idx[j])
+__attribute__((target("avx2,fma"))) static void lqp_combine_idx_avx2(
+    double* out, const double* init, const double* LQP_RESTRICT base, const int* LQP_RESTRICT idx,
+    const double* LQP_RESTRICT coef, int cnt, int len) {
+  LQP_COMBINE_AVX2_BODY
+}
+#undef LQP_ROW_OFFSET
+#define LQP_ROW_OFFSET(j) (stride * (j))
+__attribute__((target("avx2,fma"))) static void lqp_combine_strided_avx2(
+    double* out, const double* init, const double* LQP_RESTRICT base, int stride,
+    const double* LQP_RESTRICT coef, int cnt, int len) {
+  LQP_COMBINE_AVX2_BODY
+}
+#undef LQP_ROW_OFFSET
+#undef LQP_COMBINE_AVX2_BODY
+#undef LQP_AVX2_PASS
+static int lqp_cpu_has_avx2_fma(void) {
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#endif
+
+#define LQP_ROW_OFFSET(j) (NXP * idx[j])
 static void lqp_combine_idx(double* out, const double* init, const double* LQP_RESTRICT base,
                             const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt,
                             int len) {
   int i0 = 0, j;
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_combine_idx_avx2(out, init, base, idx, coef, cnt, len);
+    return;
+  }
+#endif
 #if defined(LQP_SIMD_AVX)
   for (; i0 + 8 <= len; i0 += 8) {
     __m256d a0 = _mm256_loadu_pd(init + i0), a1 = _mm256_loadu_pd(init + i0 + 4);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m256d c = _mm256_set1_pd(coef[j]);
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(c, _mm256_loadu_pd(p)));
       a1 = _mm256_add_pd(a1, _mm256_mul_pd(c, _mm256_loadu_pd(p + 4)));
@@ -422,7 +497,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
   for (; i0 < len; i0 += 4) {
     __m256d a0 = _mm256_loadu_pd(init + i0);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(_mm256_set1_pd(coef[j]), _mm256_loadu_pd(p)));
     }
     _mm256_storeu_pd(out + i0, a0);
@@ -432,7 +507,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     __m128d a2 = _mm_loadu_pd(init + i0 + 4), a3 = _mm_loadu_pd(init + i0 + 6);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -447,7 +522,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
   for (; i0 < len; i0 += 4) { /* NXP is a multiple of 4 */
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -459,7 +534,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
   for (; i0 < len; i0 += 4) {
     double a0 = init[i0], a1 = init[i0 + 1], a2 = init[i0 + 2], a3 = init[i0 + 3];
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const double c = coef[j];
       a0 += c * p[0];
       a1 += c * p[1];
@@ -474,16 +549,23 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
 #endif
 }
 
-#undef LQP_ROW_OF
-#define LQP_ROW_OF(j) (j)
-static void lqp_combine_rows(double* out, const double* init, const double* LQP_RESTRICT base,
-                             const double* LQP_RESTRICT coef, int cnt, int len) {
+#undef LQP_ROW_OFFSET
+#define LQP_ROW_OFFSET(j) (stride * (j))
+/* Rows stride apart (not only NXP): row j = base + stride * j. */
+static void lqp_combine_strided(double* out, const double* init, const double* LQP_RESTRICT base,
+                                int stride, const double* LQP_RESTRICT coef, int cnt, int len) {
   int i0 = 0, j;
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_combine_strided_avx2(out, init, base, stride, coef, cnt, len);
+    return;
+  }
+#endif
 #if defined(LQP_SIMD_AVX)
   for (; i0 + 8 <= len; i0 += 8) {
     __m256d a0 = _mm256_loadu_pd(init + i0), a1 = _mm256_loadu_pd(init + i0 + 4);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m256d c = _mm256_set1_pd(coef[j]);
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(c, _mm256_loadu_pd(p)));
       a1 = _mm256_add_pd(a1, _mm256_mul_pd(c, _mm256_loadu_pd(p + 4)));
@@ -494,7 +576,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
   for (; i0 < len; i0 += 4) {
     __m256d a0 = _mm256_loadu_pd(init + i0);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(_mm256_set1_pd(coef[j]), _mm256_loadu_pd(p)));
     }
     _mm256_storeu_pd(out + i0, a0);
@@ -504,7 +586,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     __m128d a2 = _mm_loadu_pd(init + i0 + 4), a3 = _mm_loadu_pd(init + i0 + 6);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -519,7 +601,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
   for (; i0 < len; i0 += 4) { /* NXP is a multiple of 4 */
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -531,7 +613,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
   for (; i0 < len; i0 += 4) {
     double a0 = init[i0], a1 = init[i0 + 1], a2 = init[i0 + 2], a3 = init[i0 + 3];
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const double c = coef[j];
       a0 += c * p[0];
       a1 += c * p[1];
@@ -546,7 +628,13 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
 #endif
 }
 
-#undef LQP_ROW_OF
+#undef LQP_ROW_OFFSET
+static inline void lqp_combine_rows(double* out, const double* init,
+                                    const double* LQP_RESTRICT base,
+                                    const double* LQP_RESTRICT coef, int cnt, int len) {
+  lqp_combine_strided(out, init, base, NXP, coef, cnt, len);
+}
+
 static void lqp_combine(double* out, const double* init, const double* LQP_RESTRICT base,
                         const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt,
                         int len) {
@@ -566,29 +654,26 @@ static inline void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP], const dou
   lqp_combine_rows(y, y, &P[0][0], x, NX, NXP);
 }
 
-/* y[0..NX) += [B A]_k z: one dot product per row over its stored entries. */
+/* y[0..NX) += [B A]_k z, a combination of the columns of [B A]. */
 static inline void lqp_ba_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
                                  double* LQP_RESTRICT y) {
-  const double* LQP_RESTRICT v = w->ba_rval[k];
-  const int* LQP_RESTRICT col = w->ba_rcol;
-  int i, n;
-  for (i = 0; i < NX; ++i) {
-    double s = y[i];
-    for (n = w->ba_rptr[i]; n < w->ba_rptr[i + 1]; ++n) s += v[n] * z[col[n]];
-    y[i] = s;
-  }
+  double acc[NXP];
+  int i;
+  for (i = 0; i < NX; ++i) acc[i] = y[i];
+  for (i = NX; i < NXP; ++i) acc[i] = 0.0;
+  lqp_combine_rows(acc, acc, &w->bat[k][0][0], z, NZ, NXP);
+  for (i = 0; i < NX; ++i) y[i] = acc[i];
 }
 
-/* y[0..nc) += ([B A]_k' x)[0..nc) (one gather per entry). */
+/* y[0..nc) += ([B A]_k' x)[0..nc), a combination of the rows of [B A]. */
 static inline void lqp_bat_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
                                   double* LQP_RESTRICT y, int nc) {
-  const double* LQP_RESTRICT v = w->ba_val[k];
-  int c, n;
-  for (c = 0; c < nc; ++c) {
-    double s = 0.0;
-    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n) s += v[n] * x[LQP_COL_ROW(w, n, c)];
-    y[c] += s;
-  }
+  double acc[LQP_NZP];
+  int i;
+  for (i = 0; i < nc; ++i) acc[i] = y[i];
+  for (i = nc; i < LQP_NZP; ++i) acc[i] = 0.0;
+  lqp_combine_strided(acc, acc, &w->bar[k][0][0], LQP_NZP, x, NX, (nc + 3) / 4 * 4);
+  for (i = 0; i < nc; ++i) y[i] = acc[i];
 }
 
 /* y += H_k z, H_k = [R S; S' Q] (stage N: Q only; stage 0: Q_0 does not exist). */
@@ -888,7 +973,7 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
     for (c = 0; c < NU; ++c) {
       double coef[NU];
       for (j = 0; j < c; ++j) coef[j] = -L[c][j];
-      lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c, NXP);
+      if (c > 0) lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c, NXP);
       for (i = 0; i < NXP; ++i) Lx[c][i] *= dinv[c];
     }
     /* P_k = M_xx - L21 L21' on the lower triangle, then mirrored to full rows (the next stage
@@ -1411,6 +1496,7 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
 #undef LQP_EXP_LSB
 #undef LQP_SIMD_AVX
 #undef LQP_SIMD_SSE2
+#undef LQP_DISPATCH_AVX2
 #undef LQP_SPARSE_BA
 #undef LQP_A_NNZ
 #undef LQP_B_NNZ

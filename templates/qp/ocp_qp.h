@@ -180,6 +180,7 @@ typedef struct {
  * (NX rounded up to a multiple of 4) with zero padding, so every row loop has a fixed length
  * without remainder and vectorises. */
 #define LQP_NXP (((LQP_NX) + 3) / 4 * 4)
+#define LQP_NZP (((LQP_NZ) + 3) / 4 * 4)
 typedef struct {
   double Huu[LQP_N][LQP_NU][LQP_NU];      /* R_k, full symmetric */
   double Hux[LQP_N][LQP_NU][LQP_NXP];     /* S_k (stage 0 too: S_0 x_0 enters the gradient) */
@@ -190,12 +191,11 @@ typedef struct {
   int ba_ptr[LQP_NZ + 1];
   int ba_row[LQP_NX * LQP_NZ];
   double ba_val[LQP_N][LQP_NX * LQP_NZ];
-  /* The same entries by rows (row i: ba_rptr[i] .. ba_rptr[i + 1] - 1, columns ba_rcol[]) for
-   * [B A] z: a dot product per row accumulates in a register, where a scatter by columns would
-   * chain every entry through a load and a store of its output row. */
-  int ba_rptr[LQP_NX + 1];
-  int ba_rcol[LQP_NX * LQP_NZ];
-  double ba_rval[LQP_N][LQP_NX * LQP_NZ];
+  /* [B A] dense for the matrix-vector products (SIMD over padded rows beats a loop of index
+   * gathers over the sparse entries): bat[k][c] = column c of [B A] (a row of NXP), bar[k][i] =
+   * row i (of LQP_NZP = NZ rounded up to 4), zero padding. */
+  double bat[LQP_N][LQP_NZ][LQP_NXP];
+  double bar[LQP_N][LQP_NX][LQP_NZP];
   /* Riccati factors of stage k: L11 (lower) and 1/diag, L21' by rows, P_k full symmetric. */
   double Luu[LQP_N][LQP_NU][LQP_NU];
   double Ldinv[LQP_N][LQP_NU];
