@@ -331,11 +331,17 @@ static void lqp_setup(LQP_FN(solver) * qp) {
   memset(w->h, 0, sizeof(w->h));
   memset(w->m, 0, sizeof(w->m));
   memset(w->cst, 0, sizeof(w->cst));
+  if (!w->ba_ready) {
+    /* The structure of [B A] is a compile-time constant: the column lists and the zeros of the
+     * dense copies are set up once (init zeroes ba_ready); each solve writes the stored entries
+     * only. */
 #ifdef LQP_SPARSE_BA
-  lqp_build_ba_columns(w);
+    lqp_build_ba_columns(w);
 #endif
-  memset(w->bat, 0, sizeof(w->bat));
-  memset(w->bar, 0, sizeof(w->bar));
+    memset(w->bat, 0, sizeof(w->bat));
+    memset(w->bar, 0, sizeof(w->bar));
+    w->ba_ready = 1;
+  }
   for (k = 0; k <= NN; ++k) {
     if (k < NN) {
       for (i = 0; i < NU; ++i) {
@@ -897,6 +903,50 @@ static void lqp_add_state_barrier(LQP_FN(solver) * qp, int k, double (*LQP_RESTR
   }
 }
 
+/* dst[dr..dr+1][dc..dc+1] = transpose of src[sr..sr+1][sc..sc+1] (padded rows). Strided scalar
+ * copies cost about five instructions each; the SSE2 2x2 block takes six for four. */
+static inline void lqp_transpose_2x2(double (*dst)[NXP], int dr, int dc, const double (*src)[NXP],
+                                     int sr, int sc) {
+#if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
+  const __m128d a = _mm_loadu_pd(&src[sr][sc]), b = _mm_loadu_pd(&src[sr + 1][sc]);
+  _mm_storeu_pd(&dst[dr][dc], _mm_unpacklo_pd(a, b));
+  _mm_storeu_pd(&dst[dr + 1][dc], _mm_unpackhi_pd(a, b));
+#else
+  dst[dr][dc] = src[sr][sc];
+  dst[dr][dc + 1] = src[sr + 1][sc];
+  dst[dr + 1][dc] = src[sr][sc + 1];
+  dst[dr + 1][dc + 1] = src[sr + 1][sc + 1];
+#endif
+}
+
+/* dst[i][j] = src[j][i] for i, j < NX (src and dst distinct). */
+static void lqp_transpose_x(double (*LQP_RESTRICT dst)[NXP],
+                            const double (*LQP_RESTRICT src)[NXP]) {
+  int i, j;
+  for (i = 0; i + 1 < NX; i += 2) {
+    for (j = 0; j + 1 < NX; j += 2) lqp_transpose_2x2(dst, i, j, src, j, i);
+    if (NX % 2) { /* last column */
+      dst[i][NX - 1] = src[NX - 1][i];
+      dst[i + 1][NX - 1] = src[NX - 1][i + 1];
+    }
+  }
+  if (NX % 2) /* last row */
+    for (j = 0; j < NX; ++j) dst[NX - 1][j] = src[j][NX - 1];
+}
+
+/* P[i][j] = P[j][i] for j > i: the strict upper triangle from the lower one. */
+static void lqp_mirror_lower(double (*P)[NXP]) {
+  int i, j;
+  for (i = 0; i + 1 < NX; i += 2) {
+    P[i][i + 1] = P[i + 1][i];
+    for (j = i + 2; j + 1 < NX; j += 2) lqp_transpose_2x2(P, i, j, (const double(*)[NXP])P, j, i);
+    if (NX % 2 && i + 2 < NX) { /* last column (row NX - 1 is all lower triangle) */
+      P[i][NX - 1] = P[NX - 1][i];
+      P[i + 1][NX - 1] = P[NX - 1][i + 1];
+    }
+  }
+}
+
 /* Cholesky of the NU x NU block in Luu (lower, full rows on entry). Returns 0 on success. */
 static int lqp_input_cholesky(double (*LQP_RESTRICT L)[NU], double* LQP_RESTRICT dinv) {
   int c, i, j;
@@ -956,8 +1006,7 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
     double(*LQP_RESTRICT Fx)[NXP] = w->Fx;
     double(*LQP_RESTRICT Lx)[NXP] = w->Lxu[k];
     double(*LQP_RESTRICT Pk)[NXP] = w->P[k];
-    for (i = 0; i < NX; ++i)
-      for (j = 0; j < NX; ++j) Fx[i][j] = Ft[NU + j][i];
+    lqp_transpose_x(Fx, (const double(*)[NXP])Ft[NU]);
     /* M_ux = S + B' (P A) and M_xx = Q + A' (P A), row by row over the columns of [B A]. M_xx
      * and P_k are symmetric: their rows are formed only up to the diagonal (in blocks of 4) and
      * mirrored once at the end, which saves about a quarter of the stage's flops. */
@@ -983,10 +1032,9 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
       for (c = 0; c < NU; ++c) coef[c] = -Lx[c][i];
       lqp_combine_rows(Pk[i], Pk[i], &Lx[0][0], coef, NU, LQP_TRI_LEN(i));
     }
-    for (i = 0; i < NX; ++i) {
-      for (j = i + 1; j < NX; ++j) Pk[i][j] = Pk[j][i];
+    lqp_mirror_lower(Pk);
+    for (i = 0; i < NX; ++i)
       for (j = NX; j < NXP; ++j) Pk[i][j] = 0.0;
-    }
   }
   return 0;
 }

@@ -234,6 +234,7 @@ typedef struct {
   double dpi[LQP_N][LQP_NX];
   double n_active;   /* number of enabled complementarity pairs */
   double grad_scale; /* max(1, |H z + h|_inf): scale of the Newton right-hand sides */
+  int ba_ready;      /* 1 once the [B A] structure (lists, zero padding) is set up */
 } LQP_FN(workspace);
 
 typedef struct {
