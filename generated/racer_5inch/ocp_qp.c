@@ -37,6 +37,16 @@
 #define LQP_SIMD_SSE2 1
 #include <emmintrin.h>
 #endif
+/* A baseline (SSE2) build of the generated C still runs the row-combination kernel with AVX2 +
+ * FMA when the CPU it runs on has them: GCC and Clang compile a second copy for that target
+ * (function attribute, no -march needed) and the kernel picks one by the CPU feature bits the
+ * compiler runtime reads at program start (__builtin_cpu_supports: two loads, no state of
+ * ours). The kernel is about a third of an interior-point iteration; the FMA copy takes one
+ * instruction per multiply-add on 4 lanes instead of two on 2. LQP_NO_DISPATCH keeps SSE2. */
+#if defined(LQP_SIMD_SSE2) && !defined(LQP_NO_DISPATCH) && defined(__GNUC__) && defined(__x86_64__)
+#define LQP_DISPATCH_AVX2 1
+#include <immintrin.h>
+#endif
 
 #define NX LQP_NX
 #define NU LQP_NU
@@ -226,10 +236,7 @@ static void lqp_build_ba_columns(LQP_FN(workspace) * w) {
   for (c = 0; c < NZ; ++c) {
     w->ba_ptr[c] = n;
     for (i = 0; i < NX; ++i)
-      if (on[i][c]) {
-        w->ba_row[n] = i;
-        w->ba_col[n++] = c;
-      }
+      if (on[i][c]) w->ba_row[n++] = i;
   }
   w->ba_ptr[NZ] = n;
 }
@@ -324,9 +331,17 @@ static void lqp_setup(LQP_FN(solver) * qp) {
   memset(w->h, 0, sizeof(w->h));
   memset(w->m, 0, sizeof(w->m));
   memset(w->cst, 0, sizeof(w->cst));
+  if (!w->ba_ready) {
+    /* The structure of [B A] is a compile-time constant: the column lists and the zeros of the
+     * dense copies are set up once (init zeroes ba_ready); each solve writes the stored entries
+     * only. */
 #ifdef LQP_SPARSE_BA
-  lqp_build_ba_columns(w);
+    lqp_build_ba_columns(w);
 #endif
+    memset(w->bat, 0, sizeof(w->bat));
+    memset(w->bar, 0, sizeof(w->bar));
+    w->ba_ready = 1;
+  }
   for (k = 0; k <= NN; ++k) {
     if (k < NN) {
       for (i = 0; i < NU; ++i) {
@@ -340,6 +355,13 @@ static void lqp_setup(LQP_FN(solver) * qp) {
         for (n = LQP_COL_BEGIN(w, j); n < LQP_COL_END(w, j); ++n) {
           const int r = LQP_COL_ROW(w, n, j);
           w->ba_val[k][n] = j < NU ? d->B[k][r][j] : d->A[k][r][j - NU];
+        }
+      }
+      for (j = 0; j < NZ; ++j) { /* the stored entries (with a pattern, the rest is zero) */
+        int n;
+        for (n = LQP_COL_BEGIN(w, j); n < LQP_COL_END(w, j); ++n) {
+          const int r = LQP_COL_ROW(w, n, j);
+          w->bat[k][j][r] = w->bar[k][r][j] = w->ba_val[k][n];
         }
       }
       for (i = 0; i < NU; ++i) {
@@ -376,20 +398,101 @@ static void lqp_setup(LQP_FN(solver) * qp) {
     for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
 }
 
-/* out[0..len) = init[0..len) + sum_{j < cnt} coef[j] * row_j[0..len), row_j = base + NXP * (idx ?
- * idx[j] : j); len is a multiple of 4, at most NXP (NXP: whole padded rows). The accumulators stay
+/* out[0..len) = init[0..len) + sum_{j < cnt} coef[j] * row_j[0..len), row_j = base + NXP * idx[j]
+ * (row list) or base + stride * j (consecutive rows; stride NXP for lqp_combine_rows); len is a
+ * multiple of 4, at most the row length (NXP: whole padded rows). The accumulators stay
  * in registers over all rows; out may equal init. The body is instantiated twice (row list /
  * consecutive rows) so that the inner loop has no test. */
-#define LQP_ROW_OF(j) idx[j]
+#ifdef LQP_DISPATCH_AVX2
+/* The AVX2 + FMA body of both kernels below. One pass over up to 20 columns (5 registers of 4)
+ * per row, and two sets of accumulators (even and odd rows, added at the end): the rows are
+ * few (1..7 for a column of [B A], NU for the Schur complement), so a single chain of
+ * multiply-adds per register would wait one FMA latency per row; this way two rows are in
+ * flight. NB (the number of registers) is a constant in every expansion, so the loops over b
+ * unroll and the accumulators stay in registers. */
+#define LQP_AVX2_PASS(NB)                                                           \
+  do {                                                                              \
+    __m256d a_[NB], e_[NB];                                                         \
+    int b_;                                                                         \
+    for (b_ = 0; b_ < (NB); ++b_) {                                                 \
+      a_[b_] = _mm256_loadu_pd(init + i0 + 4 * b_);                                 \
+      e_[b_] = _mm256_setzero_pd();                                                 \
+    }                                                                               \
+    for (j = 0; j + 2 <= cnt; j += 2) {                                             \
+      const double* p_ = base + LQP_ROW_OFFSET(j) + i0;                             \
+      const double* q_ = base + LQP_ROW_OFFSET(j + 1) + i0;                         \
+      const __m256d c_ = _mm256_set1_pd(coef[j]), d_ = _mm256_set1_pd(coef[j + 1]); \
+      for (b_ = 0; b_ < (NB); ++b_) {                                               \
+        a_[b_] = _mm256_fmadd_pd(c_, _mm256_loadu_pd(p_ + 4 * b_), a_[b_]);         \
+        e_[b_] = _mm256_fmadd_pd(d_, _mm256_loadu_pd(q_ + 4 * b_), e_[b_]);         \
+      }                                                                             \
+    }                                                                               \
+    if (j < cnt) {                                                                  \
+      const double* p_ = base + LQP_ROW_OFFSET(j) + i0;                             \
+      const __m256d c_ = _mm256_set1_pd(coef[j]);                                   \
+      for (b_ = 0; b_ < (NB); ++b_)                                                 \
+        a_[b_] = _mm256_fmadd_pd(c_, _mm256_loadu_pd(p_ + 4 * b_), a_[b_]);         \
+    }                                                                               \
+    for (b_ = 0; b_ < (NB); ++b_)                                                   \
+      _mm256_storeu_pd(out + i0 + 4 * b_, _mm256_add_pd(a_[b_], e_[b_]));           \
+  } while (0)
+#define LQP_COMBINE_AVX2_BODY                            \
+  int i0 = 0, j;                                         \
+  for (; i0 + 20 <= len; i0 += 20) LQP_AVX2_PASS(5);     \
+  switch ((len - i0) / 4) { /* len is a multiple of 4 */ \
+    case 4:                                              \
+      LQP_AVX2_PASS(4);                                  \
+      break;                                             \
+    case 3:                                              \
+      LQP_AVX2_PASS(3);                                  \
+      break;                                             \
+    case 2:                                              \
+      LQP_AVX2_PASS(2);                                  \
+      break;                                             \
+    case 1:                                              \
+      LQP_AVX2_PASS(1);                                  \
+      break;                                             \
+    default:                                             \
+      break;                                             \
+  }
+
+#define LQP_ROW_OFFSET(j) (NXP * idx[j])
+__attribute__((target("avx2,fma"))) static void lqp_combine_idx_avx2(
+    double* out, const double* init, const double* LQP_RESTRICT base, const int* LQP_RESTRICT idx,
+    const double* LQP_RESTRICT coef, int cnt, int len) {
+  LQP_COMBINE_AVX2_BODY
+}
+#undef LQP_ROW_OFFSET
+#define LQP_ROW_OFFSET(j) (stride * (j))
+__attribute__((target("avx2,fma"))) static void lqp_combine_strided_avx2(
+    double* out, const double* init, const double* LQP_RESTRICT base, int stride,
+    const double* LQP_RESTRICT coef, int cnt, int len) {
+  LQP_COMBINE_AVX2_BODY
+}
+#undef LQP_ROW_OFFSET
+#undef LQP_COMBINE_AVX2_BODY
+#undef LQP_AVX2_PASS
+static int lqp_cpu_has_avx2_fma(void) {
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#endif
+
+#define LQP_ROW_OFFSET(j) (NXP * idx[j])
 static void lqp_combine_idx(double* out, const double* init, const double* LQP_RESTRICT base,
                             const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt,
                             int len) {
   int i0 = 0, j;
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_combine_idx_avx2(out, init, base, idx, coef, cnt, len);
+    return;
+  }
+#endif
 #if defined(LQP_SIMD_AVX)
   for (; i0 + 8 <= len; i0 += 8) {
     __m256d a0 = _mm256_loadu_pd(init + i0), a1 = _mm256_loadu_pd(init + i0 + 4);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m256d c = _mm256_set1_pd(coef[j]);
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(c, _mm256_loadu_pd(p)));
       a1 = _mm256_add_pd(a1, _mm256_mul_pd(c, _mm256_loadu_pd(p + 4)));
@@ -400,7 +503,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
   for (; i0 < len; i0 += 4) {
     __m256d a0 = _mm256_loadu_pd(init + i0);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(_mm256_set1_pd(coef[j]), _mm256_loadu_pd(p)));
     }
     _mm256_storeu_pd(out + i0, a0);
@@ -410,7 +513,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     __m128d a2 = _mm_loadu_pd(init + i0 + 4), a3 = _mm_loadu_pd(init + i0 + 6);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -425,7 +528,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
   for (; i0 < len; i0 += 4) { /* NXP is a multiple of 4 */
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -437,7 +540,7 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
   for (; i0 < len; i0 += 4) {
     double a0 = init[i0], a1 = init[i0 + 1], a2 = init[i0 + 2], a3 = init[i0 + 3];
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const double c = coef[j];
       a0 += c * p[0];
       a1 += c * p[1];
@@ -452,16 +555,23 @@ static void lqp_combine_idx(double* out, const double* init, const double* LQP_R
 #endif
 }
 
-#undef LQP_ROW_OF
-#define LQP_ROW_OF(j) (j)
-static void lqp_combine_rows(double* out, const double* init, const double* LQP_RESTRICT base,
-                             const double* LQP_RESTRICT coef, int cnt, int len) {
+#undef LQP_ROW_OFFSET
+#define LQP_ROW_OFFSET(j) (stride * (j))
+/* Rows stride apart (not only NXP): row j = base + stride * j. */
+static void lqp_combine_strided(double* out, const double* init, const double* LQP_RESTRICT base,
+                                int stride, const double* LQP_RESTRICT coef, int cnt, int len) {
   int i0 = 0, j;
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_combine_strided_avx2(out, init, base, stride, coef, cnt, len);
+    return;
+  }
+#endif
 #if defined(LQP_SIMD_AVX)
   for (; i0 + 8 <= len; i0 += 8) {
     __m256d a0 = _mm256_loadu_pd(init + i0), a1 = _mm256_loadu_pd(init + i0 + 4);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m256d c = _mm256_set1_pd(coef[j]);
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(c, _mm256_loadu_pd(p)));
       a1 = _mm256_add_pd(a1, _mm256_mul_pd(c, _mm256_loadu_pd(p + 4)));
@@ -472,7 +582,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
   for (; i0 < len; i0 += 4) {
     __m256d a0 = _mm256_loadu_pd(init + i0);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       a0 = _mm256_add_pd(a0, _mm256_mul_pd(_mm256_set1_pd(coef[j]), _mm256_loadu_pd(p)));
     }
     _mm256_storeu_pd(out + i0, a0);
@@ -482,7 +592,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     __m128d a2 = _mm_loadu_pd(init + i0 + 4), a3 = _mm_loadu_pd(init + i0 + 6);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -497,7 +607,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
   for (; i0 < len; i0 += 4) { /* NXP is a multiple of 4 */
     __m128d a0 = _mm_loadu_pd(init + i0), a1 = _mm_loadu_pd(init + i0 + 2);
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const __m128d c = _mm_set1_pd(coef[j]);
       a0 = _mm_add_pd(a0, _mm_mul_pd(c, _mm_loadu_pd(p)));
       a1 = _mm_add_pd(a1, _mm_mul_pd(c, _mm_loadu_pd(p + 2)));
@@ -509,7 +619,7 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
   for (; i0 < len; i0 += 4) {
     double a0 = init[i0], a1 = init[i0 + 1], a2 = init[i0 + 2], a3 = init[i0 + 3];
     for (j = 0; j < cnt; ++j) {
-      const double* p = base + NXP * LQP_ROW_OF(j) + i0;
+      const double* p = base + LQP_ROW_OFFSET(j) + i0;
       const double c = coef[j];
       a0 += c * p[0];
       a1 += c * p[1];
@@ -524,7 +634,13 @@ static void lqp_combine_rows(double* out, const double* init, const double* LQP_
 #endif
 }
 
-#undef LQP_ROW_OF
+#undef LQP_ROW_OFFSET
+static inline void lqp_combine_rows(double* out, const double* init,
+                                    const double* LQP_RESTRICT base,
+                                    const double* LQP_RESTRICT coef, int cnt, int len) {
+  lqp_combine_strided(out, init, base, NXP, coef, cnt, len);
+}
+
 static void lqp_combine(double* out, const double* init, const double* LQP_RESTRICT base,
                         const int* LQP_RESTRICT idx, const double* LQP_RESTRICT coef, int cnt,
                         int len) {
@@ -544,34 +660,26 @@ static inline void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP], const dou
   lqp_combine_rows(y, y, &P[0][0], x, NX, NXP);
 }
 
-/* y[0..NX) += [B A]_k z over the stored entries (one scatter per entry). */
+/* y[0..NX) += [B A]_k z, a combination of the columns of [B A]. */
 static inline void lqp_ba_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
                                  double* LQP_RESTRICT y) {
-  const double* LQP_RESTRICT v = w->ba_val[k];
-#ifdef LQP_SPARSE_BA
-  /* One flat loop over the entries: consecutive entries of a column hit different rows. */
-  const int n_end = w->ba_ptr[NZ];
-  int n;
-  for (n = 0; n < n_end; ++n) y[w->ba_row[n]] += v[n] * z[w->ba_col[n]];
-#else
-  int c, n;
-  for (c = 0; c < NZ; ++c) {
-    const double zc = z[c];
-    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n) y[LQP_COL_ROW(w, n, c)] += v[n] * zc;
-  }
-#endif
+  double acc[NXP];
+  int i;
+  for (i = 0; i < NX; ++i) acc[i] = y[i];
+  for (i = NX; i < NXP; ++i) acc[i] = 0.0;
+  lqp_combine_rows(acc, acc, &w->bat[k][0][0], z, NZ, NXP);
+  for (i = 0; i < NX; ++i) y[i] = acc[i];
 }
 
-/* y[0..nc) += ([B A]_k' x)[0..nc) (one gather per entry). */
+/* y[0..nc) += ([B A]_k' x)[0..nc), a combination of the rows of [B A]. */
 static inline void lqp_bat_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
                                   double* LQP_RESTRICT y, int nc) {
-  const double* LQP_RESTRICT v = w->ba_val[k];
-  int c, n;
-  for (c = 0; c < nc; ++c) {
-    double s = 0.0;
-    for (n = LQP_COL_BEGIN(w, c); n < LQP_COL_END(w, c); ++n) s += v[n] * x[LQP_COL_ROW(w, n, c)];
-    y[c] += s;
-  }
+  double acc[LQP_NZP];
+  int i;
+  for (i = 0; i < nc; ++i) acc[i] = y[i];
+  for (i = nc; i < LQP_NZP; ++i) acc[i] = 0.0;
+  lqp_combine_strided(acc, acc, &w->bar[k][0][0], LQP_NZP, x, NX, (nc + 3) / 4 * 4);
+  for (i = 0; i < nc; ++i) y[i] = acc[i];
 }
 
 /* y += H_k z, H_k = [R S; S' Q] (stage N: Q only; stage 0: Q_0 does not exist). */
@@ -795,6 +903,50 @@ static void lqp_add_state_barrier(LQP_FN(solver) * qp, int k, double (*LQP_RESTR
   }
 }
 
+/* dst[dr..dr+1][dc..dc+1] = transpose of src[sr..sr+1][sc..sc+1] (padded rows). Strided scalar
+ * copies cost about five instructions each; the SSE2 2x2 block takes six for four. */
+static inline void lqp_transpose_2x2(double (*dst)[NXP], int dr, int dc, const double (*src)[NXP],
+                                     int sr, int sc) {
+#if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
+  const __m128d a = _mm_loadu_pd(&src[sr][sc]), b = _mm_loadu_pd(&src[sr + 1][sc]);
+  _mm_storeu_pd(&dst[dr][dc], _mm_unpacklo_pd(a, b));
+  _mm_storeu_pd(&dst[dr + 1][dc], _mm_unpackhi_pd(a, b));
+#else
+  dst[dr][dc] = src[sr][sc];
+  dst[dr][dc + 1] = src[sr + 1][sc];
+  dst[dr + 1][dc] = src[sr][sc + 1];
+  dst[dr + 1][dc + 1] = src[sr + 1][sc + 1];
+#endif
+}
+
+/* dst[i][j] = src[j][i] for i, j < NX (src and dst distinct). */
+static void lqp_transpose_x(double (*LQP_RESTRICT dst)[NXP],
+                            const double (*LQP_RESTRICT src)[NXP]) {
+  int i, j;
+  for (i = 0; i + 1 < NX; i += 2) {
+    for (j = 0; j + 1 < NX; j += 2) lqp_transpose_2x2(dst, i, j, src, j, i);
+    if (NX % 2) { /* last column */
+      dst[i][NX - 1] = src[NX - 1][i];
+      dst[i + 1][NX - 1] = src[NX - 1][i + 1];
+    }
+  }
+  if (NX % 2) /* last row */
+    for (j = 0; j < NX; ++j) dst[NX - 1][j] = src[j][NX - 1];
+}
+
+/* P[i][j] = P[j][i] for j > i: the strict upper triangle from the lower one. */
+static void lqp_mirror_lower(double (*P)[NXP]) {
+  int i, j;
+  for (i = 0; i + 1 < NX; i += 2) {
+    P[i][i + 1] = P[i + 1][i];
+    for (j = i + 2; j + 1 < NX; j += 2) lqp_transpose_2x2(P, i, j, (const double(*)[NXP])P, j, i);
+    if (NX % 2 && i + 2 < NX) { /* last column (row NX - 1 is all lower triangle) */
+      P[i][NX - 1] = P[NX - 1][i];
+      P[i + 1][NX - 1] = P[NX - 1][i + 1];
+    }
+  }
+}
+
 /* Cholesky of the NU x NU block in Luu (lower, full rows on entry). Returns 0 on success. */
 static int lqp_input_cholesky(double (*LQP_RESTRICT L)[NU], double* LQP_RESTRICT dinv) {
   int c, i, j;
@@ -854,8 +1006,7 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
     double(*LQP_RESTRICT Fx)[NXP] = w->Fx;
     double(*LQP_RESTRICT Lx)[NXP] = w->Lxu[k];
     double(*LQP_RESTRICT Pk)[NXP] = w->P[k];
-    for (i = 0; i < NX; ++i)
-      for (j = 0; j < NX; ++j) Fx[i][j] = Ft[NU + j][i];
+    lqp_transpose_x(Fx, (const double(*)[NXP])Ft[NU]);
     /* M_ux = S + B' (P A) and M_xx = Q + A' (P A), row by row over the columns of [B A]. M_xx
      * and P_k are symmetric: their rows are formed only up to the diagonal (in blocks of 4) and
      * mirrored once at the end, which saves about a quarter of the stage's flops. */
@@ -871,7 +1022,7 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
     for (c = 0; c < NU; ++c) {
       double coef[NU];
       for (j = 0; j < c; ++j) coef[j] = -L[c][j];
-      lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c, NXP);
+      if (c > 0) lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c, NXP);
       for (i = 0; i < NXP; ++i) Lx[c][i] *= dinv[c];
     }
     /* P_k = M_xx - L21 L21' on the lower triangle, then mirrored to full rows (the next stage
@@ -881,10 +1032,9 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
       for (c = 0; c < NU; ++c) coef[c] = -Lx[c][i];
       lqp_combine_rows(Pk[i], Pk[i], &Lx[0][0], coef, NU, LQP_TRI_LEN(i));
     }
-    for (i = 0; i < NX; ++i) {
-      for (j = i + 1; j < NX; ++j) Pk[i][j] = Pk[j][i];
+    lqp_mirror_lower(Pk);
+    for (i = 0; i < NX; ++i)
       for (j = NX; j < NXP; ++j) Pk[i][j] = 0.0;
-    }
   }
   return 0;
 }
@@ -1099,6 +1249,39 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
 static double lqp_max_step(const LQP_FN(workspace) * w) {
   double alpha = 1.0;
   int k, i;
+#if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
+  /* SSE2 (NI is even): the compare masks of the hit test are OR-ed as bit patterns, and the
+   * ratio pass divides only where the step is negative (elsewhere by -1, masked out), so
+   * that no lane divides by zero. */
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), minus_one = _mm_set1_pd(-1.0);
+  for (k = 0; k <= NN; ++k) {
+    const double *t = w->t[k], *dt = w->dt[k], *l = w->lam[k], *dl = w->dlam[k];
+    const __m128d av = _mm_set1_pd(alpha);
+    __m128d hit = zero, amin;
+    for (i = 0; i < NI; i += 2) {
+      const __m128d nt = _mm_add_pd(_mm_loadu_pd(t + i), _mm_mul_pd(av, _mm_loadu_pd(dt + i)));
+      const __m128d nl = _mm_add_pd(_mm_loadu_pd(l + i), _mm_mul_pd(av, _mm_loadu_pd(dl + i)));
+      hit = _mm_or_pd(hit, _mm_or_pd(_mm_cmplt_pd(nt, zero), _mm_cmplt_pd(nl, zero)));
+    }
+    if (_mm_movemask_pd(hit) == 0) continue;
+    amin = _mm_set1_pd(alpha);
+    for (i = 0; i < NI; i += 2) {
+      const __m128d vdt = _mm_loadu_pd(dt + i), vdl = _mm_loadu_pd(dl + i);
+      const __m128d nt = _mm_cmplt_pd(vdt, zero), nl = _mm_cmplt_pd(vdl, zero);
+      const __m128d qt = _mm_div_pd(_mm_loadu_pd(t + i),
+                                    _mm_or_pd(_mm_and_pd(nt, vdt), _mm_andnot_pd(nt, minus_one)));
+      const __m128d ql = _mm_div_pd(_mm_loadu_pd(l + i),
+                                    _mm_or_pd(_mm_and_pd(nl, vdl), _mm_andnot_pd(nl, minus_one)));
+      /* -t/dt where dt < 0, else 1 (likewise for lam). */
+      const __m128d at = _mm_or_pd(_mm_and_pd(nt, _mm_sub_pd(zero, qt)), _mm_andnot_pd(nt, one));
+      const __m128d al = _mm_or_pd(_mm_and_pd(nl, _mm_sub_pd(zero, ql)), _mm_andnot_pd(nl, one));
+      amin = _mm_min_pd(at, amin);
+      amin = _mm_min_pd(al, amin);
+    }
+    amin = _mm_min_pd(_mm_unpackhi_pd(amin, amin), amin);
+    alpha = _mm_cvtsd_f64(amin);
+  }
+#else
   for (k = 0; k <= NN; ++k) {
     const double *t = w->t[k], *dt = w->dt[k], *l = w->lam[k], *dl = w->dlam[k];
     int hit = 0;
@@ -1111,6 +1294,7 @@ static double lqp_max_step(const LQP_FN(workspace) * w) {
       alpha = a < alpha ? a : alpha;
     }
   }
+#endif
   return alpha;
 }
 
@@ -1360,6 +1544,7 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
 #undef LQP_EXP_LSB
 #undef LQP_SIMD_AVX
 #undef LQP_SIMD_SSE2
+#undef LQP_DISPATCH_AVX2
 #undef LQP_SPARSE_BA
 #undef LQP_A_NNZ
 #undef LQP_B_NNZ

@@ -75,7 +75,6 @@
 #ifndef LQP_OCP_QP_H_INCLUDED
 #define LQP_OCP_QP_H_INCLUDED
 
-
 #if !defined(LQP_NX) || !defined(LQP_NU) || !defined(LQP_N) || !defined(LQP_NBX) ||              \
     !defined(LQP_IDXBX) || !defined(LQP_NG) || !defined(LQP_NG_COLS) || !defined(LQP_G_FIRST) || \
     !defined(LQP_G_LAST) || !defined(LQP_FN)
@@ -181,17 +180,22 @@ typedef struct {
  * (NX rounded up to a multiple of 4) with zero padding, so every row loop has a fixed length
  * without remainder and vectorises. */
 #define LQP_NXP (((LQP_NX) + 3) / 4 * 4)
+#define LQP_NZP (((LQP_NZ) + 3) / 4 * 4)
 typedef struct {
   double Huu[LQP_N][LQP_NU][LQP_NU];      /* R_k, full symmetric */
   double Hux[LQP_N][LQP_NU][LQP_NXP];     /* S_k (stage 0 too: S_0 x_0 enters the gradient) */
   double Hxx[LQP_N + 1][LQP_NX][LQP_NXP]; /* Q_k, full symmetric (Q_0 unused, zero) */
   /* [B A] stored by columns of z = [u; x]: the entries of column c are ba_ptr[c] ..
-   * ba_ptr[c + 1] - 1 with rows ba_row[] (and ba_col[] = c); values per stage in ba_val (dense: all
+   * ba_ptr[c + 1] - 1 with rows ba_row[]; values per stage in ba_val (dense: all
    * entries). */
   int ba_ptr[LQP_NZ + 1];
   int ba_row[LQP_NX * LQP_NZ];
-  int ba_col[LQP_NX * LQP_NZ];
   double ba_val[LQP_N][LQP_NX * LQP_NZ];
+  /* [B A] dense for the matrix-vector products (SIMD over padded rows beats a loop of index
+   * gathers over the sparse entries): bat[k][c] = column c of [B A] (a row of NXP), bar[k][i] =
+   * row i (of LQP_NZP = NZ rounded up to 4), zero padding. */
+  double bat[LQP_N][LQP_NZ][LQP_NXP];
+  double bar[LQP_N][LQP_NX][LQP_NZP];
   /* Riccati factors of stage k: L11 (lower) and 1/diag, L21' by rows, P_k full symmetric. */
   double Luu[LQP_N][LQP_NU][LQP_NU];
   double Ldinv[LQP_N][LQP_NU];
@@ -230,6 +234,7 @@ typedef struct {
   double dpi[LQP_N][LQP_NX];
   double n_active;   /* number of enabled complementarity pairs */
   double grad_scale; /* max(1, |H z + h|_inf): scale of the Newton right-hand sides */
+  int ba_ready;      /* 1 once the [B A] structure (lists, zero padding) is set up */
 } LQP_FN(workspace);
 
 typedef struct {
