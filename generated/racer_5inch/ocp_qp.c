@@ -654,6 +654,31 @@ static void lqp_combine(double* out, const double* init, const double* LQP_RESTR
  * padded rows: with strict IEEE semantics (no reassociation) the compiler vectorises these,
  * not dot-product loops. */
 
+/* a[0..NX) . b[0..NX). Under strict IEEE semantics the compiler keeps a dot product scalar (one
+ * dependent add per entry); two SSE2 lanes halve the chain. */
+static inline double lqp_dot_nx(const double* LQP_RESTRICT a, const double* LQP_RESTRICT b) {
+#if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
+  __m128d acc0 = _mm_setzero_pd(), acc1 = _mm_setzero_pd();
+  double r;
+  int j = 0;
+  for (; j + 4 <= NX; j += 4) {
+    acc0 = _mm_add_pd(acc0, _mm_mul_pd(_mm_loadu_pd(a + j), _mm_loadu_pd(b + j)));
+    acc1 = _mm_add_pd(acc1, _mm_mul_pd(_mm_loadu_pd(a + j + 2), _mm_loadu_pd(b + j + 2)));
+  }
+  for (; j + 2 <= NX; j += 2)
+    acc0 = _mm_add_pd(acc0, _mm_mul_pd(_mm_loadu_pd(a + j), _mm_loadu_pd(b + j)));
+  acc0 = _mm_add_pd(acc0, acc1);
+  r = _mm_cvtsd_f64(_mm_add_sd(acc0, _mm_unpackhi_pd(acc0, acc0)));
+  for (; j < NX; ++j) r += a[j] * b[j];
+  return r;
+#else
+  double r = 0.0;
+  int j;
+  for (j = 0; j < NX; ++j) r += a[j] * b[j];
+  return r;
+#endif
+}
+
 /* y[0..NXP) += P x for a full symmetric padded P (row j of P = column j). */
 static inline void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP], const double* LQP_RESTRICT x,
                                   double* y) {
@@ -694,7 +719,7 @@ static void lqp_hess_mv_add(const LQP_FN(workspace) * w, int k, const double* LQ
       const double* LQP_RESTRICT hu = w->Hux[k][i];
       double s = 0.0;
       for (j = 0; j < NU; ++j) s += w->Huu[k][i][j] * z[j];
-      for (j = 0; j < NX; ++j) s += hu[j] * zx[j];
+      s += lqp_dot_nx(hu, zx);
       y[i] += s;
     }
     lqp_combine_rows(yx, yx, &w->Hux[k][0][0], z, NU, NXP);
@@ -1105,7 +1130,7 @@ static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e
       double s = w->lt[k][i];
       if (k > 0) {
         const double* lx = w->Lxu[k][i];
-        for (j = 0; j < NX; ++j) s += lx[j] * z[NU + j];
+        s += lqp_dot_nx(lx, z + NU);
       }
       tu[i] = s;
     }
