@@ -32,6 +32,7 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   occupied_.assign(cells, 0);
   occupied_bits_.assign((cells + 63) / 64, 0);
   inflation_.assign(cells, 0);
+  inflated_bits_.assign((cells + 63) / 64, 0);
   point_offset_.assign(cells, {0, 0, 0});
 
   // Sphere of voxel offsets whose centres are within the inflation radius. The relative
@@ -41,9 +42,14 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   const double r2 = rv * rv * (1.0 + 1e-9) + 1e-12;
   for (int dz = -r; dz <= r; ++dz) {
     for (int dy = -r; dy <= r; ++dy) {
+      int half_width = -1;  // a ball's row is the contiguous run |dx| <= half_width
       for (int dx = -r; dx <= r; ++dx) {
-        if (dx * dx + dy * dy + dz * dz <= r2) inflation_offsets_.emplace_back(dx, dy, dz);
+        if (dx * dx + dy * dy + dz * dz <= r2) {
+          inflation_offsets_.emplace_back(dx, dy, dz);
+          half_width = std::max(half_width, std::abs(dx));
+        }
       }
+      if (half_width >= 0) inflation_rows_.push_back({dy, dz, half_width});
     }
   }
   setOrigin(originFor(centre));
@@ -80,17 +86,83 @@ void SlidingVoxelMap::recenter(const Eigen::Vector3d& centre) {
   }
 }
 
-template <class F>
-void SlidingVoxelMap::forEachInSlab(int axis, int lo, int hi, F&& f) const {
-  Voxel begin = origin_;
-  Voxel end = origin_ + dims_;
-  begin[axis] = std::max(lo, origin_[axis]);
-  end[axis] = std::min(hi, origin_[axis] + dims_[axis]);
-  Voxel v;
-  for (v.z() = begin.z(); v.z() < end.z(); ++v.z()) {
-    for (v.y() = begin.y(); v.y() < end.y(); ++v.y()) {
-      for (v.x() = begin.x(); v.x() < end.x(); ++v.x()) f(v);
+namespace {
+
+// Calls f(first storage index, length, global x of the first voxel, y, z) for every x-row of the
+// global voxel box [lo, hi] (inclusive, already clipped to the window). A row is contiguous in
+// storage except for one wrap of the ring buffer, so it comes as at most two ranges.
+template <class ResidueFn, class F>
+void forEachRowRange(const Voxel& lo, const Voxel& hi, const Eigen::Vector3i& dims, std::size_t sx,
+                     std::size_t sy, ResidueFn&& residue, F&& f) {
+  const int nx = hi.x() - lo.x() + 1;
+  const int mx0 = residue(0, lo.x());
+  const int first = std::min(nx, dims.x() - mx0);
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    const std::size_t sz = static_cast<std::size_t>(residue(2, z));
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const std::size_t row = sx * (static_cast<std::size_t>(residue(1, y)) + sy * sz);
+      f(row + static_cast<std::size_t>(mx0), first, lo.x(), y, z);
+      if (first < nx) f(row, nx - first, lo.x() + first, y, z);
     }
+  }
+}
+
+// Clips the inclusive voxel box [lo, hi] to the window [origin, origin + dims); false if empty.
+bool clipToWindow(Voxel& lo, Voxel& hi, const Voxel& origin, const Eigen::Vector3i& dims) {
+  lo = lo.cwiseMax(origin);
+  hi = hi.cwiseMin(origin + dims - Voxel::Ones());
+  return (lo.array() <= hi.array()).all();
+}
+
+}  // namespace
+
+template <class F>
+void SlidingVoxelMap::forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const {
+  if (!clipToWindow(lo, hi, origin_, dims_)) return;
+  const auto residue_of = [this](int axis, int g) { return residue(axis, g); };
+  forEachRowRange(
+      lo, hi, dims_, sx_, sy_, residue_of, [&](std::size_t base, int len, int x0, int y, int z) {
+        const std::size_t end = base + static_cast<std::size_t>(len);
+        for (std::size_t pos = base; pos < end;) {
+          const unsigned off = static_cast<unsigned>(pos & 63);
+          const std::size_t avail = std::min<std::size_t>(64 - off, end - pos);
+          // A copy of the word: f may clear bits of voxels already visited.
+          std::uint64_t bits = occupied_bits_[pos >> 6] >> off;
+          if (avail < 64) bits &= (std::uint64_t{1} << avail) - 1;
+          while (bits != 0) {
+            const std::size_t s = pos + static_cast<std::size_t>(std::countr_zero(bits));
+            bits &= bits - 1;
+            f(Voxel(x0 + static_cast<int>(s - base), y, z), s);
+          }
+          pos += avail;
+        }
+      });
+}
+
+template <int Delta>
+void SlidingVoxelMap::spreadInflation(const Voxel& v, const Voxel& lo, const Voxel& hi) {
+  const auto bump = [this](std::size_t begin, int len) {
+    for (std::size_t s = begin, end = begin + static_cast<std::size_t>(len); s < end; ++s) {
+      if constexpr (Delta > 0) {
+        if (inflation_[s]++ == 0) inflated_bits_[s >> 6] |= std::uint64_t{1} << (s & 63);
+      } else {
+        if (--inflation_[s] == 0) inflated_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63));
+      }
+    }
+  };
+  for (const InflationRow& r : inflation_rows_) {
+    const int y = v.y() + r.dy, z = v.z() + r.dz;
+    if (y < lo.y() || y >= hi.y() || z < lo.z() || z >= hi.z()) continue;
+    const int x0 = std::max(v.x() - r.half_width, lo.x());
+    const int x1 = std::min(v.x() + r.half_width + 1, hi.x());
+    if (x0 >= x1) continue;
+    const std::size_t row = sx_ * (static_cast<std::size_t>(residue(1, y)) +
+                                   sy_ * static_cast<std::size_t>(residue(2, z)));
+    const int m0 = residue(0, x0);
+    const int len = x1 - x0;
+    const int first = std::min(len, dims_.x() - m0);
+    bump(row + static_cast<std::size_t>(m0), first);
+    if (first < len) bump(row, len - first);
   }
 }
 
@@ -110,19 +182,25 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
   const int enter_hi = shift > 0 ? o + n + shift : o;
 
   // 1. Forget the occupied voxels that leave, undoing their inflation inside the old window.
-  forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) {
-    const std::size_t s = storageIndex(v);
-    if (occupied_[s] == 0) return;
+  Voxel slab_lo = origin_, slab_hi = origin_ + dims_ - Voxel::Ones();
+  slab_lo[axis] = leave_lo;
+  slab_hi[axis] = leave_hi - 1;
+  const Voxel old_lo = origin_, old_hi = origin_ + dims_;
+  forEachOccupiedInBox(slab_lo, slab_hi, [&](const Voxel& v, std::size_t s) {
     occupied_[s] = 0;
     clearBit(s);
     --occupied_count_;
-    for (const Voxel& d : inflation_offsets_) {
-      const Voxel u = v + d;
-      if (inWindow(u)) --inflation_[storageIndex(u)];
-    }
+    spreadInflation<-1>(v, old_lo, old_hi);
   });
   // 2. The leaving storage is reused for the entering voxels: start them empty.
-  forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) { inflation_[storageIndex(v)] = 0; });
+  const auto residue_of = [this](int a, int g) { return residue(a, g); };
+  forEachRowRange(
+      slab_lo, slab_hi, dims_, sx_, sy_, residue_of, [&](std::size_t base, int len, int, int, int) {
+        for (std::size_t s = base, end = base + static_cast<std::size_t>(len); s < end; ++s) {
+          inflation_[s] = 0;
+          inflated_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63));
+        }
+      });
   Voxel moved = origin_;
   moved[axis] += shift;
   setOrigin(moved);
@@ -133,12 +211,14 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
   for (const Voxel& d : inflation_offsets_) reach = std::max(reach, std::abs(d[axis]));
   const int band_lo = shift > 0 ? enter_lo - reach : enter_hi;
   const int band_hi = shift > 0 ? enter_lo : enter_hi + reach;
-  forEachInSlab(axis, band_lo, band_hi, [&](const Voxel& v) {
-    if (occupied_[storageIndex(v)] == 0) return;
-    for (const Voxel& d : inflation_offsets_) {
-      const Voxel u = v + d;
-      if (u[axis] >= enter_lo && u[axis] < enter_hi && inWindow(u)) ++inflation_[storageIndex(u)];
-    }
+  Voxel band_min = origin_, band_max = origin_ + dims_ - Voxel::Ones();
+  band_min[axis] = band_lo;
+  band_max[axis] = band_hi - 1;
+  Voxel enter_min = origin_, enter_end = origin_ + dims_;
+  enter_min[axis] = enter_lo;
+  enter_end[axis] = enter_hi;
+  forEachOccupiedInBox(band_min, band_max, [&](const Voxel& v, std::size_t) {
+    spreadInflation<+1>(v, enter_min, enter_end);
   });
 }
 
@@ -146,6 +226,7 @@ void SlidingVoxelMap::clear() {
   std::fill(occupied_.begin(), occupied_.end(), 0);
   std::fill(occupied_bits_.begin(), occupied_bits_.end(), 0);
   std::fill(inflation_.begin(), inflation_.end(), 0);
+  std::fill(inflated_bits_.begin(), inflated_bits_.end(), 0);
   occupied_count_ = 0;
 }
 
@@ -165,10 +246,7 @@ void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::V
     occupied_[s] = 1;
     setBit(s);
     ++occupied_count_;
-    for (const Voxel& d : inflation_offsets_) {
-      const Voxel u = v + d;
-      if (inWindow(u)) ++inflation_[storageIndex(u)];
-    }
+    spreadInflation<+1>(v, origin_, origin_ + dims_);
   }
   for (int a = 0; a < 3; ++a) {
     // 256 bins per voxel edge, reconstructed at the bin centre: error <= res/512 per axis and
@@ -209,7 +287,7 @@ bool SlidingVoxelMap::occupiedAt(const Eigen::Vector3d& p) const {
 
 bool SlidingVoxelMap::inflatedAt(const Eigen::Vector3d& p) const {
   Voxel v;
-  return voxelOf(p, v) && inflation_[storageIndex(v)] != 0;
+  return voxelOf(p, v) && inflatedBit(storageIndex(v));
 }
 
 Eigen::Vector3d SlidingVoxelMap::storedPoint(const Voxel& v) const {
@@ -235,46 +313,16 @@ std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Ve
     b[a] = static_cast<int>(l);
     e[a] = static_cast<int>(h);
   }
-  // Rows along x are contiguous in storage except for one wrap of the ring buffer: scan each
-  // row as at most two bit ranges of the occupancy bitset, 64 voxels per word (the map is mostly
-  // free space; this is the corridor crop of every front-end cycle).
-  const auto residue = [&](int axis, int voxel) {
-    int m = voxel - origin_[axis] + origin_mod_[axis];
-    return m >= dims_[axis] ? m - dims_[axis] : m;
-  };
-  const int nx = e.x() - b.x() + 1;
-  const int mx0 = residue(0, b.x());
-  const int first = std::min(nx, dims_.x() - mx0);
-  Voxel v;
-  const auto scan = [&](std::size_t base, int len, int x0) {
-    const std::size_t end = base + static_cast<std::size_t>(len);
-    for (std::size_t pos = base; pos < end;) {
-      const unsigned off = static_cast<unsigned>(pos & 63);
-      const std::size_t avail = std::min<std::size_t>(64 - off, end - pos);
-      std::uint64_t bits = occupied_bits_[pos >> 6] >> off;
-      if (avail < 64) bits &= (std::uint64_t{1} << avail) - 1;
-      while (bits != 0) {
-        const std::size_t s = pos + static_cast<std::size_t>(std::countr_zero(bits));
-        bits &= bits - 1;
-        const auto& q = point_offset_[s];
-        const double x = x0 + static_cast<double>(s - base);
-        const Eigen::Vector3d p((x + (q[0] + 0.5) / 256.0) * resolution_,
-                                (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
-                                (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
-        // Border voxels may hold points just outside the box: return only points inside it.
-        if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
-      }
-      pos += avail;
-    }
-  };
-  for (v.z() = b.z(); v.z() <= e.z(); ++v.z()) {
-    const std::size_t sz = static_cast<std::size_t>(residue(2, v.z()));
-    for (v.y() = b.y(); v.y() <= e.y(); ++v.y()) {
-      const std::size_t row = sx_ * (static_cast<std::size_t>(residue(1, v.y())) + sy_ * sz);
-      scan(row + static_cast<std::size_t>(mx0), first, b.x());
-      if (first < nx) scan(row, nx - first, b.x() + first);
-    }
-  }
+  // Scans the occupancy bitset row by row, 64 voxels per word (the map is mostly free space;
+  // this is the corridor crop of every front-end cycle).
+  forEachOccupiedInBox(b, e, [&](const Voxel& v, std::size_t s) {
+    const auto& q = point_offset_[s];
+    const Eigen::Vector3d p((v.x() + (q[0] + 0.5) / 256.0) * resolution_,
+                            (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
+                            (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
+    // Border voxels may hold points just outside the box: return only points inside it.
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
+  });
   return out.size();
 }
 

@@ -75,7 +75,9 @@ class SlidingVoxelMap {
 
   // --- queries (voxels outside the window are free / not occupied) -----------------------------
   bool occupied(const Voxel& v) const { return inWindow(v) && occupied_[storageIndex(v)] != 0; }
-  bool inflated(const Voxel& v) const { return inWindow(v) && inflation_[storageIndex(v)] != 0; }
+  // Reads the inflated bitset (1.2 MB for the default window instead of 19 MB of counters): A*
+  // and line of sight probe it for every voxel they touch.
+  bool inflated(const Voxel& v) const { return inWindow(v) && inflatedBit(storageIndex(v)); }
   bool occupiedAt(const Eigen::Vector3d& p) const;
   bool inflatedAt(const Eigen::Vector3d& p) const;
   // Inflation counter of an in-window voxel (0 outside); exposed for tests and diagnostics.
@@ -114,11 +116,24 @@ class SlidingVoxelMap {
   void markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p);
   void setBit(std::size_t s) { occupied_bits_[s >> 6] |= std::uint64_t{1} << (s & 63); }
   void clearBit(std::size_t s) { occupied_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63)); }
+  bool inflatedBit(std::size_t s) const { return (inflated_bits_[s >> 6] >> (s & 63)) & 1; }
+  // Ring-buffer residue of global voxel coordinate g on `axis` (g inside the window).
+  int residue(int axis, int g) const {
+    const int m = g - origin_[axis] + origin_mod_[axis];
+    return m >= dims_[axis] ? m - dims_[axis] : m;
+  }
+  // Adds Delta (+1 / -1) to the inflation counter of every voxel of v's inflation sphere that
+  // lies in the global voxel box [lo, hi) (inside the window), keeping inflated_bits_ in step.
+  // Works on x-runs of the sphere: one ring-buffer row lookup per run instead of per voxel.
+  template <int Delta>
+  void spreadInflation(const Voxel& v, const Voxel& lo, const Voxel& hi);
+  // Calls f(voxel, storage index) for every occupied voxel in the global box [lo, hi] (inclusive,
+  // clipped to the window), scanning the occupancy bitset 64 voxels per word.
+  template <class F>
+  void forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const;
   // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
   void shiftAxis(int axis, int shift);
   // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
-  template <class F>
-  void forEachInSlab(int axis, int lo, int hi, F&& f) const;
 
   double resolution_;
   Eigen::Vector3i dims_;
@@ -129,8 +144,13 @@ class SlidingVoxelMap {
   // The same occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
   std::vector<std::uint64_t> occupied_bits_;
   std::vector<std::uint16_t> inflation_;
+  std::vector<std::uint64_t> inflated_bits_;  // inflation_ != 0, as a bitset in storage order
   std::vector<std::array<std::uint8_t, 3>> point_offset_;
   std::vector<Voxel> inflation_offsets_;
+  struct InflationRow {
+    int dy, dz, half_width;  // the sphere's voxels (dx, dy, dz) with |dx| <= half_width
+  };
+  std::vector<InflationRow> inflation_rows_;
   std::size_t occupied_count_ = 0;
   InsertStats totals_;
 };
