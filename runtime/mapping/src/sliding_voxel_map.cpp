@@ -29,9 +29,7 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   sx_ = static_cast<std::size_t>(dims_.x());
   sy_ = static_cast<std::size_t>(dims_.y());
   const std::size_t cells = sx_ * sy_ * static_cast<std::size_t>(dims_.z());
-  occupied_.assign(cells, 0);
   occupied_bits_.assign((cells + 63) / 64, 0);
-  inflation_.assign(cells, 0);
   inflated_bits_.assign((cells + 63) / 64, 0);
   point_offset_.assign(cells, {0, 0, 0});
 
@@ -52,6 +50,8 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
       if (half_width >= 0) inflation_rows_.push_back({dy, dz, half_width});
     }
   }
+  for (const Voxel& d : inflation_offsets_)
+    for (int a = 0; a < 3; ++a) reach_[a] = std::max(reach_[a], std::abs(d[a]));
   setOrigin(originFor(centre));
 }
 
@@ -107,6 +107,37 @@ void forEachRowRange(const Voxel& lo, const Voxel& hi, const Eigen::Vector3i& di
   }
 }
 
+// Sets / clears bits [begin, begin + len) of a bitset.
+void setBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+  for (std::size_t pos = begin, end = begin + len; pos < end;) {
+    const unsigned off = static_cast<unsigned>(pos & 63);
+    const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
+    const std::uint64_t mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << off;
+    bits[pos >> 6] |= mask;
+    pos += n;
+  }
+}
+std::size_t countBits(const std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+  std::size_t count = 0;
+  for (std::size_t pos = begin, end = begin + len; pos < end;) {
+    const unsigned off = static_cast<unsigned>(pos & 63);
+    const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
+    const std::uint64_t mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << off;
+    count += static_cast<std::size_t>(std::popcount(bits[pos >> 6] & mask));
+    pos += n;
+  }
+  return count;
+}
+void clearBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+  for (std::size_t pos = begin, end = begin + len; pos < end;) {
+    const unsigned off = static_cast<unsigned>(pos & 63);
+    const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
+    const std::uint64_t mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << off;
+    bits[pos >> 6] &= ~mask;
+    pos += n;
+  }
+}
+
 // Clips the inclusive voxel box [lo, hi] to the window [origin, origin + dims); false if empty.
 bool clipToWindow(Voxel& lo, Voxel& hi, const Voxel& origin, const Eigen::Vector3i& dims) {
   lo = lo.cwiseMax(origin);
@@ -139,17 +170,7 @@ void SlidingVoxelMap::forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const {
       });
 }
 
-template <int Delta>
-void SlidingVoxelMap::spreadInflation(const Voxel& v, const Voxel& lo, const Voxel& hi) {
-  const auto bump = [this](std::size_t begin, int len) {
-    for (std::size_t s = begin, end = begin + static_cast<std::size_t>(len); s < end; ++s) {
-      if constexpr (Delta > 0) {
-        if (inflation_[s]++ == 0) inflated_bits_[s >> 6] |= std::uint64_t{1} << (s & 63);
-      } else {
-        if (--inflation_[s] == 0) inflated_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63));
-      }
-    }
-  };
+void SlidingVoxelMap::dilate(const Voxel& v, const Voxel& lo, const Voxel& hi) {
   for (const InflationRow& r : inflation_rows_) {
     const int y = v.y() + r.dy, z = v.z() + r.dz;
     if (y < lo.y() || y >= hi.y() || z < lo.z() || z >= hi.z()) continue;
@@ -161,9 +182,26 @@ void SlidingVoxelMap::spreadInflation(const Voxel& v, const Voxel& lo, const Vox
     const int m0 = residue(0, x0);
     const int len = x1 - x0;
     const int first = std::min(len, dims_.x() - m0);
-    bump(row + static_cast<std::size_t>(m0), first);
-    if (first < len) bump(row, len - first);
+    setBits(inflated_bits_, row + static_cast<std::size_t>(m0), static_cast<std::size_t>(first));
+    if (first < len) setBits(inflated_bits_, row, static_cast<std::size_t>(len - first));
   }
+}
+
+void SlidingVoxelMap::recomputeInflation(int axis, int lo, int hi) {
+  Voxel box_lo = origin_, box_end = origin_ + dims_;
+  box_lo[axis] = std::max(lo, origin_[axis]);
+  box_end[axis] = std::min(hi, origin_[axis] + dims_[axis]);
+  if (box_lo[axis] >= box_end[axis]) return;
+  const auto residue_of = [this](int a, int g) { return residue(a, g); };
+  forEachRowRange(box_lo, box_end - Voxel::Ones(), dims_, sx_, sy_, residue_of,
+                  [&](std::size_t base, int len, int, int, int) {
+                    clearBits(inflated_bits_, base, static_cast<std::size_t>(len));
+                  });
+  Voxel src_lo = box_lo, src_hi = box_end - Voxel::Ones();
+  src_lo[axis] -= reach_[axis];
+  src_hi[axis] += reach_[axis];
+  forEachOccupiedInBox(src_lo, src_hi,
+                       [&](const Voxel& v, std::size_t) { dilate(v, box_lo, box_end); });
 }
 
 void SlidingVoxelMap::shiftAxis(int axis, int shift) {
@@ -181,51 +219,35 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
   const int enter_lo = shift > 0 ? o + n : o + shift;
   const int enter_hi = shift > 0 ? o + n + shift : o;
 
-  // 1. Forget the occupied voxels that leave, undoing their inflation inside the old window.
+  // 1. Forget the voxels that leave; their storage is reused for the entering ones, which start
+  //    empty.
   Voxel slab_lo = origin_, slab_hi = origin_ + dims_ - Voxel::Ones();
   slab_lo[axis] = leave_lo;
   slab_hi[axis] = leave_hi - 1;
-  const Voxel old_lo = origin_, old_hi = origin_ + dims_;
-  forEachOccupiedInBox(slab_lo, slab_hi, [&](const Voxel& v, std::size_t s) {
-    occupied_[s] = 0;
-    clearBit(s);
-    --occupied_count_;
-    spreadInflation<-1>(v, old_lo, old_hi);
-  });
-  // 2. The leaving storage is reused for the entering voxels: start them empty.
   const auto residue_of = [this](int a, int g) { return residue(a, g); };
   forEachRowRange(
       slab_lo, slab_hi, dims_, sx_, sy_, residue_of, [&](std::size_t base, int len, int, int, int) {
-        for (std::size_t s = base, end = base + static_cast<std::size_t>(len); s < end; ++s) {
-          inflation_[s] = 0;
-          inflated_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63));
-        }
+        occupied_count_ -= countBits(occupied_bits_, base, static_cast<std::size_t>(len));
+        clearBits(occupied_bits_, base, static_cast<std::size_t>(len));
+        clearBits(inflated_bits_, base, static_cast<std::size_t>(len));
       });
   Voxel moved = origin_;
   moved[axis] += shift;
   setOrigin(moved);
 
-  // 3. Entering voxels get inflation only from surviving occupied voxels within reach, which lie
-  //    in a band of `reach` voxels next to the entering slab.
-  int reach = 0;
-  for (const Voxel& d : inflation_offsets_) reach = std::max(reach, std::abs(d[axis]));
-  const int band_lo = shift > 0 ? enter_lo - reach : enter_hi;
-  const int band_hi = shift > 0 ? enter_lo : enter_hi + reach;
-  Voxel band_min = origin_, band_max = origin_ + dims_ - Voxel::Ones();
-  band_min[axis] = band_lo;
-  band_max[axis] = band_hi - 1;
-  Voxel enter_min = origin_, enter_end = origin_ + dims_;
-  enter_min[axis] = enter_lo;
-  enter_end[axis] = enter_hi;
-  forEachOccupiedInBox(band_min, band_max, [&](const Voxel& v, std::size_t) {
-    spreadInflation<+1>(v, enter_min, enter_end);
-  });
+  // 2. Only voxels within reach of the side that left can have lost inflation, and the entering
+  //    slab only gets it from survivors within reach: recompute both bands.
+  const int r = reach_[axis];
+  if (shift > 0) {
+    recomputeInflation(axis, leave_hi, leave_hi + r);
+  } else {
+    recomputeInflation(axis, leave_lo - r, leave_lo);
+  }
+  recomputeInflation(axis, enter_lo, enter_hi);
 }
 
 void SlidingVoxelMap::clear() {
-  std::fill(occupied_.begin(), occupied_.end(), 0);
   std::fill(occupied_bits_.begin(), occupied_bits_.end(), 0);
-  std::fill(inflation_.begin(), inflation_.end(), 0);
   std::fill(inflated_bits_.begin(), inflated_bits_.end(), 0);
   occupied_count_ = 0;
 }
@@ -242,11 +264,10 @@ bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
 }
 
 void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p) {
-  if (occupied_[s] == 0) {
-    occupied_[s] = 1;
+  if (!occupiedBit(s)) {
     setBit(s);
     ++occupied_count_;
-    spreadInflation<+1>(v, origin_, origin_ + dims_);
+    dilate(v, origin_, origin_ + dims_);
   }
   for (int a = 0; a < 3; ++a) {
     // 256 bins per voxel edge, reconstructed at the bin centre: error <= res/512 per axis and
@@ -258,20 +279,37 @@ void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::V
 
 InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   InsertStats st;
-  Voxel v;
-  for (const Eigen::Vector3d& p : points) {
-    if (!allFinite(p)) {
-      ++st.non_finite;
-      continue;
+  // Each point touches two random cache lines of a tens-of-MB window (occupancy word, stored
+  // point). Locate a batch first and prefetch its lines, then update in input order (so the
+  // latest point of a voxel still wins): the memory latencies overlap instead of adding up.
+  constexpr std::size_t kBatch = 32;
+  Voxel voxels[kBatch];
+  std::size_t slots[kBatch];
+  const Eigen::Vector3d* batch_points[kBatch];
+  for (std::size_t begin = 0; begin < points.size(); begin += kBatch) {
+    const std::size_t end = std::min(points.size(), begin + kBatch);
+    std::size_t n = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3d& p = points[i];
+      if (!allFinite(p)) {
+        ++st.non_finite;
+        continue;
+      }
+      if (!voxelOf(p, voxels[n])) {
+        ++st.outside_window;
+        continue;
+      }
+      slots[n] = storageIndex(voxels[n]);
+      __builtin_prefetch(&occupied_bits_[slots[n] >> 6], 1);
+      __builtin_prefetch(&point_offset_[slots[n]], 1);
+      batch_points[n] = &p;
+      ++n;
     }
-    if (!voxelOf(p, v)) {
-      ++st.outside_window;
-      continue;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!occupiedBit(slots[k])) ++st.new_voxels;
+      markOccupied(voxels[k], slots[k], *batch_points[k]);
+      ++st.inserted;
     }
-    const std::size_t s = storageIndex(v);
-    if (occupied_[s] == 0) ++st.new_voxels;
-    markOccupied(v, s, p);
-    ++st.inserted;
   }
   totals_.inserted += st.inserted;
   totals_.new_voxels += st.new_voxels;
@@ -280,9 +318,16 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   return st;
 }
 
+std::uint16_t SlidingVoxelMap::inflationCount(const Voxel& v) const {
+  if (!inWindow(v)) return 0;
+  std::uint16_t count = 0;
+  for (const Voxel& d : inflation_offsets_) count += occupied(v - d) ? 1 : 0;  // symmetric ball
+  return count;
+}
+
 bool SlidingVoxelMap::occupiedAt(const Eigen::Vector3d& p) const {
   Voxel v;
-  return voxelOf(p, v) && occupied_[storageIndex(v)] != 0;
+  return voxelOf(p, v) && occupiedBit(storageIndex(v));
 }
 
 bool SlidingVoxelMap::inflatedAt(const Eigen::Vector3d& p) const {

@@ -27,12 +27,14 @@ struct InsertStats {
 // Storage is a 3-D ring buffer: global voxel g lives at (g mod n) on each axis, so moving the
 // window never copies cells; only the slabs that leave the window are cleared. Each voxel keeps
 // - occupied flag,
-// - an inflation counter = number of occupied voxels of the window whose centre lies within
-//   inflation_radius of this voxel's centre (counter > 0 means blocked for search). A counter,
-//   not a flag, so that forgetting an occupied voxel can undo exactly its contribution;
+// - an inflated bit = some occupied voxel of the window has its centre within inflation_radius
+//   of this voxel's centre (blocked for search). A bitset (1.2 MB for the default window, not 19
+//   MB of per-voxel counters) keeps the dilation of a new voxel to ~50 word ORs and the A* /
+//   line-of-sight probes in cache; when voxels leave the window, the bits within reach of them
+//   are recomputed from the occupancy instead of being counted down;
 // - one raw point (the latest one that fell into the voxel), quantised to 1/256 of the voxel
 //   edge (error <= resolution/512 per axis, always inside its voxel), for the corridor
-//   generator: 3 bytes instead of 12 keeps a 9.6M-voxel window at ~58 MB.
+//   generator: 3 bytes instead of 12 keeps a 9.6M-voxel window at ~31 MB (with both bitsets).
 // All memory is allocated in the constructor; insert/recenter/queries never allocate.
 class SlidingVoxelMap {
  public:
@@ -74,16 +76,13 @@ class SlidingVoxelMap {
   }
 
   // --- queries (voxels outside the window are free / not occupied) -----------------------------
-  bool occupied(const Voxel& v) const { return inWindow(v) && occupied_[storageIndex(v)] != 0; }
-  // Reads the inflated bitset (1.2 MB for the default window instead of 19 MB of counters): A*
-  // and line of sight probe it for every voxel they touch.
+  bool occupied(const Voxel& v) const { return inWindow(v) && occupiedBit(storageIndex(v)); }
   bool inflated(const Voxel& v) const { return inWindow(v) && inflatedBit(storageIndex(v)); }
   bool occupiedAt(const Eigen::Vector3d& p) const;
   bool inflatedAt(const Eigen::Vector3d& p) const;
-  // Inflation counter of an in-window voxel (0 outside); exposed for tests and diagnostics.
-  std::uint16_t inflationCount(const Voxel& v) const {
-    return inWindow(v) ? inflation_[storageIndex(v)] : 0;
-  }
+  // Number of occupied window voxels whose inflation sphere covers v (0 outside the window);
+  // counted on demand from the occupancy, for tests and diagnostics (inflated(v) == count > 0).
+  std::uint16_t inflationCount(const Voxel& v) const;
   // The raw point kept for an occupied voxel (voxel centre if not occupied).
   Eigen::Vector3d storedPoint(const Voxel& v) const;
 
@@ -116,17 +115,19 @@ class SlidingVoxelMap {
   void markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p);
   void setBit(std::size_t s) { occupied_bits_[s >> 6] |= std::uint64_t{1} << (s & 63); }
   void clearBit(std::size_t s) { occupied_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63)); }
+  bool occupiedBit(std::size_t s) const { return (occupied_bits_[s >> 6] >> (s & 63)) & 1; }
   bool inflatedBit(std::size_t s) const { return (inflated_bits_[s >> 6] >> (s & 63)) & 1; }
   // Ring-buffer residue of global voxel coordinate g on `axis` (g inside the window).
   int residue(int axis, int g) const {
     const int m = g - origin_[axis] + origin_mod_[axis];
     return m >= dims_[axis] ? m - dims_[axis] : m;
   }
-  // Adds Delta (+1 / -1) to the inflation counter of every voxel of v's inflation sphere that
-  // lies in the global voxel box [lo, hi) (inside the window), keeping inflated_bits_ in step.
-  // Works on x-runs of the sphere: one ring-buffer row lookup per run instead of per voxel.
-  template <int Delta>
-  void spreadInflation(const Voxel& v, const Voxel& lo, const Voxel& hi);
+  // Sets the inflated bit of every voxel of v's inflation sphere that lies in the global voxel
+  // box [lo, hi) (inside the window), one x-run of the sphere at a time.
+  void dilate(const Voxel& v, const Voxel& lo, const Voxel& hi);
+  // Recomputes the inflated bits of the window voxels whose coordinate on `axis` is in [lo, hi)
+  // from the occupied voxels within reach.
+  void recomputeInflation(int axis, int lo, int hi);
   // Calls f(voxel, storage index) for every occupied voxel in the global box [lo, hi] (inclusive,
   // clipped to the window), scanning the occupancy bitset 64 voxels per word.
   template <class F>
@@ -140,17 +141,16 @@ class SlidingVoxelMap {
   std::size_t sx_, sy_;
   Voxel origin_;
   Voxel origin_mod_;  // origin_ mod dims_, in [0, dims_)
-  std::vector<std::uint8_t> occupied_;
-  // The same occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
+  // Occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
   std::vector<std::uint64_t> occupied_bits_;
-  std::vector<std::uint16_t> inflation_;
-  std::vector<std::uint64_t> inflated_bits_;  // inflation_ != 0, as a bitset in storage order
+  std::vector<std::uint64_t> inflated_bits_;  // storage order, like occupied_bits_
   std::vector<std::array<std::uint8_t, 3>> point_offset_;
   std::vector<Voxel> inflation_offsets_;
   struct InflationRow {
     int dy, dz, half_width;  // the sphere's voxels (dx, dy, dz) with |dx| <= half_width
   };
   std::vector<InflationRow> inflation_rows_;
+  int reach_[3] = {0, 0, 0};  // largest |offset| of the sphere per axis
   std::size_t occupied_count_ = 0;
   InsertStats totals_;
 };
