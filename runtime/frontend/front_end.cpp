@@ -163,7 +163,7 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   for (int i = 0; i < segments; ++i) {
     const corridor::CorridorStatus st =
         build_corridor(plan.path[i], plan.path[i + 1], plan.corridors[i], plan.corridor_boxes[i],
-                       &plan.reused_corridors);
+                       plan.corridor_stamps[i], &plan.reused_corridors);
     if (!corridor::usable(st)) {
       if (i == 0) {
         t.corridors_ms = thread_cpu_ms() - t0;
@@ -223,18 +223,22 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   const Eigen::Vector3d p_G_new = plan.stages[config_.corridor_G].position;
   std::fill(reuse_taken_.begin(), reuse_taken_.end(), 0);  // the local one may be any
   plan.p_G = reuse ? *in.previous_p_G : p_G_new;
-  plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor,
-                                              plan.local_corridor_box, &plan.reused_corridors);
+  plan.local_corridor_status =
+      build_corridor(pc, plan.p_G, plan.local_corridor, plan.local_corridor_box,
+                     plan.local_corridor_stamp, &plan.reused_corridors);
   if (!corridor::usable(plan.local_corridor_status) && reuse) {
     plan.p_G = p_G_new;  // the old p_G is no longer reachable in a straight line: use the new one
-    plan.local_corridor_status = build_corridor(pc, plan.p_G, plan.local_corridor,
-                                                plan.local_corridor_box, &plan.reused_corridors);
+    plan.local_corridor_status =
+        build_corridor(pc, plan.p_G, plan.local_corridor, plan.local_corridor_box,
+                       plan.local_corridor_stamp, &plan.reused_corridors);
   }
   if (!corridor::usable(plan.local_corridor_status)) {
     // The first path corridor contains p_c: the safe fallback for the first G stages.
     plan.p_G = plan.path[1];
     plan.local_corridor.full.faces = plan.corridors[0].full.faces;
     plan.local_corridor.mpcc.faces = plan.corridors[0].mpcc.faces;
+    plan.local_corridor_box = plan.corridor_boxes[0];  // where those faces are certified
+    plan.local_corridor_stamp = plan.corridor_stamps[0];
   }
   t.corridors_ms += thread_cpu_ms() - t0;
   return FrontEndStatus::kOk;
@@ -291,8 +295,9 @@ bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEn
 
 corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
                                                   const Eigen::Vector3d& b, corridor::Corridor& out,
-                                                  Eigen::AlignedBox3d& box, int* reused) {
-  if (reuse_corridor(a, b, out, box)) {
+                                                  Eigen::AlignedBox3d& box, std::uint32_t& stamp,
+                                                  int* reused) {
+  if (reuse_corridor(a, b, out, box, stamp)) {
     if (reused != nullptr) ++*reused;
     return out.status;
   }
@@ -305,6 +310,7 @@ corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
   // certificate covers every map point, not only those inside the box.
   const double r = config_.corridor.robot_radius;
   map_.queryBox(lo.array() - r, hi.array() + r, crop_);  // finite: checked by cycle()
+  stamp = map_.changeStamp();
   return corridor_builder_.build(a, b, crop_, lo, hi, config_.corridor, out);
 }
 
@@ -346,7 +352,8 @@ void copy_corridor(const corridor::Corridor& from, corridor::Corridor& to) {
 }  // namespace
 
 bool FrontEnd::reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                              corridor::Corridor& out, Eigen::AlignedBox3d& box) {
+                              corridor::Corridor& out, Eigen::AlignedBox3d& box,
+                              std::uint32_t& stamp) {
   if (!config_.corridor_reuse || !have_plan_) return false;
   const FrontEndPlan& prev = plans_[current_];
   if (prev.braking) return false;
@@ -356,27 +363,36 @@ bool FrontEnd::reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   };
   const corridor::Corridor* pick = nullptr;
   const Eigen::AlignedBox3d* pick_box = nullptr;
+  std::uint32_t pick_stamp = 0;
   int pick_index = -1;
   for (int i = 0; i < prev.num_segments && pick == nullptr; ++i) {
     if (candidate(prev.corridors[i], i)) {
       pick = &prev.corridors[i];
       pick_box = &prev.corridor_boxes[i];
+      pick_stamp = prev.corridor_stamps[i];
       pick_index = i;
     }
   }
   if (pick == nullptr && candidate(prev.local_corridor, config_.max_segments)) {
     pick = &prev.local_corridor;
     pick_box = &prev.local_corridor_box;
+    pick_stamp = prev.local_corridor_stamp;
     pick_index = config_.max_segments;
   }
   if (pick == nullptr) return false;
   // Re-certify on the current map: exactly the points a fresh build of the old seed would get
   // (its crop box + r), so new obstacles since the last cycle are seen.
+  // Skipped when no point of that box appeared or moved since it was last certified.
   const double r = config_.corridor.robot_radius;
-  map_.queryBox(pick_box->min().array() - r, pick_box->max().array() + r, crop_);
-  if (!certifies(pick->mpcc, crop_, r) || !certifies(pick->full, crop_, r)) return false;
+  const Eigen::Vector3d lo = pick_box->min().array() - r, hi = pick_box->max().array() + r;
+  if (map_.changedSince(lo, hi, pick_stamp)) {
+    map_.queryBox(lo, hi, crop_);
+    if (!certifies(pick->mpcc, crop_, r) || !certifies(pick->full, crop_, r)) return false;
+    pick_stamp = map_.changeStamp();
+  }
   copy_corridor(*pick, out);
   box = *pick_box;
+  stamp = pick_stamp;
   reuse_taken_[static_cast<std::size_t>(pick_index)] = 1;
   return true;
 }
@@ -414,7 +430,7 @@ void FrontEnd::build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vect
   plan.reused_corridors = 0;
   plan.local_corridor_status =
       build_corridor(hold, hold + config_.braking_box_half_width * 0.5 * tangent,
-                     plan.local_corridor, plan.local_corridor_box);
+                     plan.local_corridor, plan.local_corridor_box, plan.local_corridor_stamp);
   if (!corridor::usable(plan.local_corridor_status)) {
     // No certified corridor around the hold point: a small box (the MPCC rows stay finite).
     plan.local_corridor.full.clear();

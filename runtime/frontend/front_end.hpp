@@ -96,12 +96,13 @@ class FrontEnd {
   FrontEndStatus plan_into(const FrontEndInput& in, FrontEndPlan& plan, FrontEndTimings& t,
                            FrontEndResult& result);
   // Corridor of seed a -> b on the map points cropped to the seed box +- margin (box: the crop
-  // box used), or a re-certified corridor of the previous plan that contains the seed.
+  // box used; stamp: the map stamp it is certified at), or a corridor of the previous plan that
+  // contains the seed, re-certified on the current map unless the map did not change in its box.
   corridor::CorridorStatus build_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           corridor::Corridor& out, Eigen::AlignedBox3d& box,
-                                          int* reused = nullptr);
+                                          std::uint32_t& stamp, int* reused = nullptr);
   bool reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b, corridor::Corridor& out,
-                      Eigen::AlignedBox3d& box);
+                      Eigen::AlignedBox3d& box, std::uint32_t& stamp);
   // Durations and MINCO through the plan's waypoints: MLP first (when loaded), heuristic else.
   bool allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
                           FrontEndTimings& t, FrontEndResult& result);

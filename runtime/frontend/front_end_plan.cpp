@@ -14,6 +14,7 @@ void reserve_faces(corridor::Corridor& c) {
 FrontEndPlan::FrontEndPlan(int max_segments, int horizon_N, std::size_t path_capacity)
     : corridors(static_cast<std::size_t>(max_segments)),
       corridor_boxes(static_cast<std::size_t>(max_segments)),
+      corridor_stamps(static_cast<std::size_t>(max_segments), 0),
       waypoints(3, max_segments + 1),
       durations(max_segments),
       trajectory(max_segments),

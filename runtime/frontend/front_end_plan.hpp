@@ -29,6 +29,9 @@ struct FrontEndPlan {
   // Bounding box of the points each corridor is certified against (its crop box), so a later
   // cycle can re-certify it on the current map and reuse it.
   std::vector<Eigen::AlignedBox3d> corridor_boxes;
+  // Map change stamp (SlidingVoxelMap::changeStamp) at which each corridor was last certified
+  // on the points of its box: while the map reports no change in the box, it needs no re-check.
+  std::vector<std::uint32_t> corridor_stamps;
   int reused_corridors = 0;    // path + local corridors taken over from the previous plan
   Eigen::Matrix3Xd waypoints;  // columns 0..num_segments: p_c, overlap waypoints, path end
   Eigen::VectorXd durations;   // entries 0..num_segments-1
@@ -38,6 +41,7 @@ struct FrontEndPlan {
   std::vector<trajectory::PathSample> stages;  // N+1 samples (p_d, unit tangent) per stage
   corridor::Corridor local_corridor;           // stages 1..G, seed p_c -> p_G
   Eigen::AlignedBox3d local_corridor_box;
+  std::uint32_t local_corridor_stamp = 0;
   corridor::CorridorStatus local_corridor_status = corridor::CorridorStatus::kInvalidInput;
 };
 

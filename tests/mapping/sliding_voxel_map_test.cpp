@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -231,6 +234,58 @@ TEST(SlidingVoxelMap, BoxQueryReturnsExactlyThePointsInTheBox) {
   }
   EXPECT_THROW(map.queryBox(Eigen::Vector3d::Constant(std::nan("")), Eigen::Vector3d::Ones(), out),
                std::invalid_argument);
+}
+
+// changedSince is what lets the front end skip re-certifying a corridor: whenever it says "no
+// change" for a box, the box query must return exactly what it returned at the stamp. Also: the
+// same points inserted again change nothing, and new points do get reported.
+TEST(SlidingVoxelMap, ChangedSinceIsFalseOnlyWhenTheBoxQueryIsUnchanged) {
+  std::mt19937 rng(11);
+  SlidingVoxelMap map(smallConfig(0.2));
+  std::uniform_real_distribution<double> u(-1.6, 1.6), shift(-0.35, 0.35), size(0.05, 0.8);
+  const auto sorted_query = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(5000);
+    map.queryBox(lo, hi, out);
+    std::sort(out.begin(), out.end(), [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+      return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
+    });
+    return out;
+  };
+  int reported = 0, unchanged = 0, changed = 0;
+  for (int round = 0; round < 60; ++round) {
+    if (round % 5 == 4) map.recenter(Eigen::Vector3d(shift(rng), shift(rng), 0.2 * shift(rng)));
+    const auto pts = testing::randomPointsInWindow(map, 40, rng);
+    map.insert(pts);
+    const std::uint32_t stamp = map.changeStamp();
+    std::vector<Eigen::AlignedBox3d> boxes;
+    std::vector<std::vector<Eigen::Vector3d>> before;
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector3d c(u(rng), u(rng), 0.25 * u(rng));
+      const Eigen::Vector3d h(size(rng), size(rng), 0.5 * size(rng));
+      boxes.emplace_back(c - h, c + h);
+      before.push_back(sorted_query(c - h, c + h));
+    }
+    map.insert(pts);  // the same points again: nothing moves
+    EXPECT_FALSE(map.changedSince(map.windowMinCorner(), map.windowMaxCorner(), stamp));
+    map.insert(testing::randomPointsInWindow(map, 2, rng));
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      const bool differs = sorted_query(boxes[k].min(), boxes[k].max()) != before[k];
+      const bool says = map.changedSince(boxes[k].min(), boxes[k].max(), stamp);
+      if (!says) {
+        EXPECT_FALSE(differs) << "round " << round << " box " << k;
+      }
+      reported += says ? 1 : 0;
+      unchanged += says ? 0 : 1;
+      changed += differs ? 1 : 0;
+    }
+  }
+  EXPECT_GT(changed, 10);     // the check above was exercised
+  EXPECT_GT(unchanged, 100);  // and the answer is not simply "always changed"
+  EXPECT_GE(reported, changed);
+  EXPECT_THROW(
+      map.changedSince(Eigen::Vector3d::Constant(std::nan("")), Eigen::Vector3d::Ones(), 0),
+      std::invalid_argument);
 }
 
 TEST(SlidingVoxelMap, BadConfigAndCentreThrowWithMessage) {

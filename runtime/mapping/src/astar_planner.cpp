@@ -262,18 +262,10 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
   heap_.clear();
   const double res = map_.resolution();
   const double h_scale = res * config_.heuristic_weight;
-  // Octile distance in 3-D: the exact 26-connected path length in free space (|d| sorted
-  // a >= b >= c: c diagonal-of-cube steps, b - c face-diagonal steps, a - b straight steps). As
-  // tight as an admissible, consistent heuristic can be on this grid; the Euclidean distance
-  // under-estimates it by up to ~13 % and leaves many equal-f voxels to expand.
-  constexpr double kS3 = 1.7320508075688772, kS2 = 1.4142135623730951;
-  auto heuristic = [&](const Voxel& v) {
-    int a = std::abs(v.x() - g.x()), b = std::abs(v.y() - g.y()), c = std::abs(v.z() - g.z());
-    if (a < b) std::swap(a, b);
-    if (b < c) std::swap(b, c);
-    if (a < b) std::swap(a, b);
-    return (kS3 * c + kS2 * (b - c) + (a - b)) * h_scale;
-  };
+  // Euclidean, not the (tighter) octile distance: with heuristic_weight > 1 the octile term
+  // drives the search diagonal-first, and the staircase grid paths it returns shorten to ~60 %
+  // more segments on the SUPER map (more corridors per cycle) than the Euclidean ones.
+  auto heuristic = [&](const Voxel& v) { return (v - g).cast<double>().norm() * h_scale; };
 
   std::int32_t used = 0;
   Slot* start_slot = findSlot(s);

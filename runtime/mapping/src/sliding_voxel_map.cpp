@@ -31,6 +31,10 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   const std::size_t cells = sx_ * sy_ * static_cast<std::size_t>(dims_.z());
   occupied_bits_.assign((cells + 63) / 64, 0);
   inflated_bits_.assign((cells + 63) / 64, 0);
+  for (int a = 0; a < 3; ++a) block_dims_[a] = (dims_[a] + (1 << kBlockShift) - 1) >> kBlockShift;
+  block_stamp_.assign(static_cast<std::size_t>(block_dims_.prod()), 0);
+  overwritten_bits_.assign((cells + 63) / 64, 0);
+  overwritten_.reserve(std::min<std::size_t>(cells, std::size_t{1} << 18));
   point_offset_.assign(cells, {0, 0, 0});
 
   // Sphere of voxel offsets whose centres are within the inflation radius. The relative
@@ -264,21 +268,32 @@ bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
 }
 
 void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p) {
-  if (!occupiedBit(s)) {
-    setBit(s);
-    ++occupied_count_;
-    dilate(v, origin_, origin_ + dims_);
-  }
+  std::array<std::uint8_t, 3> q;
   for (int a = 0; a < 3; ++a) {
     // 256 bins per voxel edge, reconstructed at the bin centre: error <= res/512 per axis and
     // the reconstructed point always lies strictly inside its voxel.
     const double f = std::floor((p[a] / resolution_ - v[a]) * 256.0);
-    point_offset_[s][a] = static_cast<std::uint8_t>(std::clamp(f, 0.0, 255.0));
+    q[a] = static_cast<std::uint8_t>(std::clamp(f, 0.0, 255.0));
   }
+  if (!occupiedBit(s)) {
+    setBit(s);
+    ++occupied_count_;
+    dilate(v, origin_, origin_ + dims_);
+    stampBlockOfSlot(s);
+  } else if (point_offset_[s] != q && ((overwritten_bits_[s >> 6] >> (s & 63)) & 1) == 0) {
+    if (overwritten_.size() < overwritten_.capacity()) {
+      overwritten_bits_[s >> 6] |= std::uint64_t{1} << (s & 63);
+      overwritten_.push_back({s, point_offset_[s]});
+    } else {
+      stampBlockOfSlot(s);
+    }
+  }
+  point_offset_[s] = q;
 }
 
 InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   InsertStats st;
+  ++change_stamp_;  // compared by difference: wraps harmlessly for stamps < 2^31 calls apart
   // Each point touches two random cache lines of a tens-of-MB window (occupancy word, stored
   // point). Locate a batch first and prefetch its lines, then update in input order (so the
   // latest point of a voxel still wins): the memory latencies overlap instead of adding up.
@@ -311,6 +326,12 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
       ++st.inserted;
     }
   }
+  // Net moves of stored points (see overwritten_).
+  for (const Overwritten& o : overwritten_) {
+    overwritten_bits_[o.slot >> 6] &= ~(std::uint64_t{1} << (o.slot & 63));
+    if (point_offset_[o.slot] != o.before) stampBlockOfSlot(o.slot);
+  }
+  overwritten_.clear();
   totals_.inserted += st.inserted;
   totals_.new_voxels += st.new_voxels;
   totals_.outside_window += st.outside_window;
@@ -341,6 +362,55 @@ Eigen::Vector3d SlidingVoxelMap::storedPoint(const Voxel& v) const {
   Eigen::Vector3d p;
   for (int a = 0; a < 3; ++a) p[a] = (v[a] + (q[a] + 0.5) / 256.0) * resolution_;
   return p;
+}
+
+void SlidingVoxelMap::stampBlockOfSlot(std::size_t s) {
+  const std::size_t rx = s % sx_, ry = (s / sx_) % sy_, rz = s / (sx_ * sy_);
+  const std::size_t bx = rx >> kBlockShift, by = ry >> kBlockShift, bz = rz >> kBlockShift;
+  block_stamp_[bx + static_cast<std::size_t>(block_dims_.x()) *
+                        (by + static_cast<std::size_t>(block_dims_.y()) * bz)] = change_stamp_;
+}
+
+bool SlidingVoxelMap::changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                   std::uint32_t stamp) const {
+  if (!allFinite(lo) || !allFinite(hi)) {
+    throw std::invalid_argument("SlidingVoxelMap::changedSince: box corners must be finite");
+  }
+  // Per axis, the box's voxels map to one or two residue intervals (ring wrap), hence to one or
+  // two block intervals.
+  int ranges[3][2][2];
+  int count[3];
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::max(std::floor(lo[a] / resolution_), static_cast<double>(origin_[a]));
+    const double h =
+        std::min(std::floor(hi[a] / resolution_), static_cast<double>(origin_[a]) + dims_[a] - 1.0);
+    if (l > h) return false;
+    const int r0 = residue(a, static_cast<int>(l));
+    const int r1 = residue(a, static_cast<int>(h));
+    if (r0 <= r1) {
+      count[a] = 1;
+      ranges[a][0][0] = r0 >> kBlockShift;
+      ranges[a][0][1] = r1 >> kBlockShift;
+    } else {
+      count[a] = 2;
+      ranges[a][0][0] = r0 >> kBlockShift;
+      ranges[a][0][1] = (dims_[a] - 1) >> kBlockShift;
+      ranges[a][1][0] = 0;
+      ranges[a][1][1] = r1 >> kBlockShift;
+    }
+  }
+  for (int iz = 0; iz < count[2]; ++iz)
+    for (int bz = ranges[2][iz][0]; bz <= ranges[2][iz][1]; ++bz)
+      for (int iy = 0; iy < count[1]; ++iy)
+        for (int by = ranges[1][iy][0]; by <= ranges[1][iy][1]; ++by)
+          for (int ix = 0; ix < count[0]; ++ix)
+            for (int bx = ranges[0][ix][0]; bx <= ranges[0][ix][1]; ++bx) {
+              const std::size_t b =
+                  static_cast<std::size_t>(bx + block_dims_.x() * (by + block_dims_.y() * bz));
+              // Stamps are compared as differences so that a wrap of the counter is harmless.
+              if (static_cast<std::int32_t>(block_stamp_[b] - stamp) > 0) return true;
+            }
+  return false;
 }
 
 std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,

@@ -92,6 +92,18 @@ class SlidingVoxelMap {
   std::size_t queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                        std::vector<Eigen::Vector3d>& out) const;
 
+  // --- change tracking ------------------------------------------------------------------------
+  // Every insert() call advances the stamp; blocks of 8^3 voxels remember the stamp of the last
+  // call that made one of their voxels occupied or moved its stored point. A result computed
+  // from the points of a box at stamp S (e.g. a corridor certificate) still holds while
+  // changedSince(box, S) is false: forgetting voxels only removes points.
+  std::uint32_t changeStamp() const { return change_stamp_; }
+  // True when some voxel in the box [lo, hi] (clipped to the window) may have gained or moved a
+  // point after `stamp` (conservative: whole blocks). Throws std::invalid_argument on a
+  // non-finite box.
+  bool changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                    std::uint32_t stamp) const;
+
   std::size_t occupiedCount() const { return occupied_count_; }
   // Cumulative counters since construction (sum of all InsertStats).
   const InsertStats& totals() const { return totals_; }
@@ -152,6 +164,21 @@ class SlidingVoxelMap {
   std::vector<InflationRow> inflation_rows_;
   int reach_[3] = {0, 0, 0};  // largest |offset| of the sphere per axis
   std::size_t occupied_count_ = 0;
+  static constexpr int kBlockShift = 3;  // change-tracking blocks of 8 voxels per axis
+  Eigen::Vector3i block_dims_;           // blocks per axis, over storage residues
+  std::vector<std::uint32_t> block_stamp_;
+  std::uint32_t change_stamp_ = 0;
+  // Stored points overwritten during the current insert() call, with their value before it: a
+  // voxel hit by several points of one call (typical for a map cloud) ends where it started
+  // when the same cloud is inserted again, and only a net move counts as a change. Bounded;
+  // beyond the capacity a move is counted at once (conservative).
+  struct Overwritten {
+    std::size_t slot;
+    std::array<std::uint8_t, 3> before;
+  };
+  std::vector<Overwritten> overwritten_;
+  std::vector<std::uint64_t> overwritten_bits_;  // slots already in overwritten_
+  void stampBlockOfSlot(std::size_t s);
   InsertStats totals_;
 };
 
