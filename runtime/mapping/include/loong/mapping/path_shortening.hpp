@@ -9,9 +9,10 @@
 
 namespace loong::mapping {
 
-// Furthest-visible-point shortening of a grid path: from the current vertex, walk forward along
-// the path while the straight segment to the next vertex is in line of sight (exact voxel
-// traversal in the inflated map); keep the last visible vertex and continue from it.
+// Furthest-visible-point shortening of a grid path: from the current vertex, find a vertex
+// further along the path that is in line of sight (exact voxel traversal in the inflated map)
+// while the one after it is not (exponential probing, then bisection); keep it and continue
+// from it.
 // The result is a subsequence of the input with the same endpoints, so by the triangle
 // inequality it is never longer; every new segment has been checked free. An input step that
 // itself fails the (conservative) line-of-sight test, e.g. an A* diagonal squeezing past a
