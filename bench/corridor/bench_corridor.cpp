@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "corridor/ciri.hpp"
-#include "sim/pcd.hpp"
 #include "corridor/mission_seeds.hpp"
 #include "corridor/point_crop.hpp"
+#include "sim/pcd.hpp"
 
 using namespace loong::corridor;
 
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   Corridor c;
   std::vector<Eigen::Vector3d> local;
   std::vector<double> times_us, cpu_us, crop_us;
-  double faces = 0, mpcc_faces = 0, rounds = 0, newton = 0, points = 0;
+  double faces = 0, mpcc_faces = 0, rounds = 0, newton = 0, points = 0, volume = 0;
   int failures = 0;
   for (const Seed& s : seeds) {
     const Eigen::Vector3d lo = s.a.cwiseMin(s.b).array() - margin;
@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
         mpcc_faces += c.mpcc.size();
         rounds += c.rounds;
         newton += c.mvie_newton_steps;
+        volume += c.ellipsoid.volume();
         points += static_cast<double>(local.size());
       }
     }
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
   std::printf("(crop of the full map, not counted: median %.1f us)\n", percentile(crop_us, 0.5));
   std::printf(
       "per corridor: %.0f points in crop, %.1f faces (%.1f for MPCC), %.2f rounds, "
-      "%.1f MVIE Newton steps; failures %d\n",
-      points / n, faces / n, mpcc_faces / n, rounds / n, newton / n, failures);
+      "%.1f MVIE Newton steps, inscribed ellipsoid %.2f m^3; failures %d\n",
+      points / n, faces / n, mpcc_faces / n, rounds / n, newton / n, volume / n, failures);
   return failures == 0 ? 0 : 2;
 }

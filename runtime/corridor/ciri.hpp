@@ -48,8 +48,10 @@ struct CorridorOptions {
   double seed_radius = 0.05;      // cross-section semi-axis of the round-0 ellipsoid (m)
   int max_faces = 32;             // face budget of the MPCC corridor rows
   // The inscribed ellipsoid only steers the next round's planes: a loose solve is enough
-  // (measured on the SUPER map: 1e-3 gap loses < 0.1 % volume against 1e-8).
-  MvieOptions mvie{.gap_tolerance = 1e-3,
+  // (measured on the SUPER map: 1e-3 gap loses < 0.1 % volume against 1e-8; 1e-2 another 0.1 %
+  // of the final ellipsoid, `bench_corridor "" 2.5 10`: 62.75 vs 62.80 m^3, with 68 instead of 87
+  // Newton steps per corridor).
+  MvieOptions mvie{.gap_tolerance = 1e-2,
                    .centering_tolerance = 1e-4,
                    .max_newton_steps = 100,
                    .t_growth = 100.0};
