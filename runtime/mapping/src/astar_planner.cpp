@@ -262,6 +262,9 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
   heap_.clear();
   const double res = map_.resolution();
   const double h_scale = res * config_.heuristic_weight;
+  // Euclidean, not the (tighter) octile distance: with heuristic_weight > 1 the octile term
+  // drives the search diagonal-first, and the staircase grid paths it returns shorten to ~60 %
+  // more segments on the SUPER map (more corridors per cycle) than the Euclidean ones.
   auto heuristic = [&](const Voxel& v) { return (v - g).cast<double>().norm() * h_scale; };
 
   std::int32_t used = 0;

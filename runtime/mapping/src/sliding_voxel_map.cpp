@@ -29,9 +29,12 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   sx_ = static_cast<std::size_t>(dims_.x());
   sy_ = static_cast<std::size_t>(dims_.y());
   const std::size_t cells = sx_ * sy_ * static_cast<std::size_t>(dims_.z());
-  occupied_.assign(cells, 0);
   occupied_bits_.assign((cells + 63) / 64, 0);
-  inflation_.assign(cells, 0);
+  inflated_bits_.assign((cells + 63) / 64, 0);
+  for (int a = 0; a < 3; ++a) block_dims_[a] = (dims_[a] + (1 << kBlockShift) - 1) >> kBlockShift;
+  block_stamp_.assign(static_cast<std::size_t>(block_dims_.prod()), 0);
+  overwritten_bits_.assign((cells + 63) / 64, 0);
+  overwritten_.reserve(std::min<std::size_t>(cells, std::size_t{1} << 18));
   point_offset_.assign(cells, {0, 0, 0});
 
   // Sphere of voxel offsets whose centres are within the inflation radius. The relative
@@ -41,11 +44,18 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   const double r2 = rv * rv * (1.0 + 1e-9) + 1e-12;
   for (int dz = -r; dz <= r; ++dz) {
     for (int dy = -r; dy <= r; ++dy) {
+      int half_width = -1;  // a ball's row is the contiguous run |dx| <= half_width
       for (int dx = -r; dx <= r; ++dx) {
-        if (dx * dx + dy * dy + dz * dz <= r2) inflation_offsets_.emplace_back(dx, dy, dz);
+        if (dx * dx + dy * dy + dz * dz <= r2) {
+          inflation_offsets_.emplace_back(dx, dy, dz);
+          half_width = std::max(half_width, std::abs(dx));
+        }
       }
+      if (half_width >= 0) inflation_rows_.push_back({dy, dz, half_width});
     }
   }
+  for (const Voxel& d : inflation_offsets_)
+    for (int a = 0; a < 3; ++a) reach_[a] = std::max(reach_[a], std::abs(d[a]));
   setOrigin(originFor(centre));
 }
 
@@ -80,18 +90,122 @@ void SlidingVoxelMap::recenter(const Eigen::Vector3d& centre) {
   }
 }
 
-template <class F>
-void SlidingVoxelMap::forEachInSlab(int axis, int lo, int hi, F&& f) const {
-  Voxel begin = origin_;
-  Voxel end = origin_ + dims_;
-  begin[axis] = std::max(lo, origin_[axis]);
-  end[axis] = std::min(hi, origin_[axis] + dims_[axis]);
-  Voxel v;
-  for (v.z() = begin.z(); v.z() < end.z(); ++v.z()) {
-    for (v.y() = begin.y(); v.y() < end.y(); ++v.y()) {
-      for (v.x() = begin.x(); v.x() < end.x(); ++v.x()) f(v);
+namespace {
+
+// Calls f(first storage index, length, global x of the first voxel, y, z) for every x-row of the
+// global voxel box [lo, hi] (inclusive, already clipped to the window). A row is contiguous in
+// storage except for one wrap of the ring buffer, so it comes as at most two ranges.
+template <class ResidueFn, class F>
+void forEachRowRange(const Voxel& lo, const Voxel& hi, const Eigen::Vector3i& dims, std::size_t sx,
+                     std::size_t sy, ResidueFn&& residue, F&& f) {
+  const int nx = hi.x() - lo.x() + 1;
+  const int mx0 = residue(0, lo.x());
+  const int first = std::min(nx, dims.x() - mx0);
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    const std::size_t sz = static_cast<std::size_t>(residue(2, z));
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const std::size_t row = sx * (static_cast<std::size_t>(residue(1, y)) + sy * sz);
+      f(row + static_cast<std::size_t>(mx0), first, lo.x(), y, z);
+      if (first < nx) f(row, nx - first, lo.x() + first, y, z);
     }
   }
+}
+
+// Sets / clears bits [begin, begin + len) of a bitset.
+void setBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+  for (std::size_t pos = begin, end = begin + len; pos < end;) {
+    const unsigned off = static_cast<unsigned>(pos & 63);
+    const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
+    const std::uint64_t mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << off;
+    bits[pos >> 6] |= mask;
+    pos += n;
+  }
+}
+std::size_t countBits(const std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+  std::size_t count = 0;
+  for (std::size_t pos = begin, end = begin + len; pos < end;) {
+    const unsigned off = static_cast<unsigned>(pos & 63);
+    const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
+    const std::uint64_t mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << off;
+    count += static_cast<std::size_t>(std::popcount(bits[pos >> 6] & mask));
+    pos += n;
+  }
+  return count;
+}
+void clearBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+  for (std::size_t pos = begin, end = begin + len; pos < end;) {
+    const unsigned off = static_cast<unsigned>(pos & 63);
+    const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
+    const std::uint64_t mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << off;
+    bits[pos >> 6] &= ~mask;
+    pos += n;
+  }
+}
+
+// Clips the inclusive voxel box [lo, hi] to the window [origin, origin + dims); false if empty.
+bool clipToWindow(Voxel& lo, Voxel& hi, const Voxel& origin, const Eigen::Vector3i& dims) {
+  lo = lo.cwiseMax(origin);
+  hi = hi.cwiseMin(origin + dims - Voxel::Ones());
+  return (lo.array() <= hi.array()).all();
+}
+
+}  // namespace
+
+template <class F>
+void SlidingVoxelMap::forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const {
+  if (!clipToWindow(lo, hi, origin_, dims_)) return;
+  const auto residue_of = [this](int axis, int g) { return residue(axis, g); };
+  forEachRowRange(
+      lo, hi, dims_, sx_, sy_, residue_of, [&](std::size_t base, int len, int x0, int y, int z) {
+        const std::size_t end = base + static_cast<std::size_t>(len);
+        for (std::size_t pos = base; pos < end;) {
+          const unsigned off = static_cast<unsigned>(pos & 63);
+          const std::size_t avail = std::min<std::size_t>(64 - off, end - pos);
+          // A copy of the word: f may clear bits of voxels already visited.
+          std::uint64_t bits = occupied_bits_[pos >> 6] >> off;
+          if (avail < 64) bits &= (std::uint64_t{1} << avail) - 1;
+          while (bits != 0) {
+            const std::size_t s = pos + static_cast<std::size_t>(std::countr_zero(bits));
+            bits &= bits - 1;
+            f(Voxel(x0 + static_cast<int>(s - base), y, z), s);
+          }
+          pos += avail;
+        }
+      });
+}
+
+void SlidingVoxelMap::dilate(const Voxel& v, const Voxel& lo, const Voxel& hi) {
+  for (const InflationRow& r : inflation_rows_) {
+    const int y = v.y() + r.dy, z = v.z() + r.dz;
+    if (y < lo.y() || y >= hi.y() || z < lo.z() || z >= hi.z()) continue;
+    const int x0 = std::max(v.x() - r.half_width, lo.x());
+    const int x1 = std::min(v.x() + r.half_width + 1, hi.x());
+    if (x0 >= x1) continue;
+    const std::size_t row = sx_ * (static_cast<std::size_t>(residue(1, y)) +
+                                   sy_ * static_cast<std::size_t>(residue(2, z)));
+    const int m0 = residue(0, x0);
+    const int len = x1 - x0;
+    const int first = std::min(len, dims_.x() - m0);
+    setBits(inflated_bits_, row + static_cast<std::size_t>(m0), static_cast<std::size_t>(first));
+    if (first < len) setBits(inflated_bits_, row, static_cast<std::size_t>(len - first));
+  }
+}
+
+void SlidingVoxelMap::recomputeInflation(int axis, int lo, int hi) {
+  Voxel box_lo = origin_, box_end = origin_ + dims_;
+  box_lo[axis] = std::max(lo, origin_[axis]);
+  box_end[axis] = std::min(hi, origin_[axis] + dims_[axis]);
+  if (box_lo[axis] >= box_end[axis]) return;
+  const auto residue_of = [this](int a, int g) { return residue(a, g); };
+  forEachRowRange(box_lo, box_end - Voxel::Ones(), dims_, sx_, sy_, residue_of,
+                  [&](std::size_t base, int len, int, int, int) {
+                    clearBits(inflated_bits_, base, static_cast<std::size_t>(len));
+                  });
+  Voxel src_lo = box_lo, src_hi = box_end - Voxel::Ones();
+  src_lo[axis] -= reach_[axis];
+  src_hi[axis] += reach_[axis];
+  forEachOccupiedInBox(src_lo, src_hi,
+                       [&](const Voxel& v, std::size_t) { dilate(v, box_lo, box_end); });
 }
 
 void SlidingVoxelMap::shiftAxis(int axis, int shift) {
@@ -109,43 +223,36 @@ void SlidingVoxelMap::shiftAxis(int axis, int shift) {
   const int enter_lo = shift > 0 ? o + n : o + shift;
   const int enter_hi = shift > 0 ? o + n + shift : o;
 
-  // 1. Forget the occupied voxels that leave, undoing their inflation inside the old window.
-  forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) {
-    const std::size_t s = storageIndex(v);
-    if (occupied_[s] == 0) return;
-    occupied_[s] = 0;
-    clearBit(s);
-    --occupied_count_;
-    for (const Voxel& d : inflation_offsets_) {
-      const Voxel u = v + d;
-      if (inWindow(u)) --inflation_[storageIndex(u)];
-    }
-  });
-  // 2. The leaving storage is reused for the entering voxels: start them empty.
-  forEachInSlab(axis, leave_lo, leave_hi, [&](const Voxel& v) { inflation_[storageIndex(v)] = 0; });
+  // 1. Forget the voxels that leave; their storage is reused for the entering ones, which start
+  //    empty.
+  Voxel slab_lo = origin_, slab_hi = origin_ + dims_ - Voxel::Ones();
+  slab_lo[axis] = leave_lo;
+  slab_hi[axis] = leave_hi - 1;
+  const auto residue_of = [this](int a, int g) { return residue(a, g); };
+  forEachRowRange(
+      slab_lo, slab_hi, dims_, sx_, sy_, residue_of, [&](std::size_t base, int len, int, int, int) {
+        occupied_count_ -= countBits(occupied_bits_, base, static_cast<std::size_t>(len));
+        clearBits(occupied_bits_, base, static_cast<std::size_t>(len));
+        clearBits(inflated_bits_, base, static_cast<std::size_t>(len));
+      });
   Voxel moved = origin_;
   moved[axis] += shift;
   setOrigin(moved);
 
-  // 3. Entering voxels get inflation only from surviving occupied voxels within reach, which lie
-  //    in a band of `reach` voxels next to the entering slab.
-  int reach = 0;
-  for (const Voxel& d : inflation_offsets_) reach = std::max(reach, std::abs(d[axis]));
-  const int band_lo = shift > 0 ? enter_lo - reach : enter_hi;
-  const int band_hi = shift > 0 ? enter_lo : enter_hi + reach;
-  forEachInSlab(axis, band_lo, band_hi, [&](const Voxel& v) {
-    if (occupied_[storageIndex(v)] == 0) return;
-    for (const Voxel& d : inflation_offsets_) {
-      const Voxel u = v + d;
-      if (u[axis] >= enter_lo && u[axis] < enter_hi && inWindow(u)) ++inflation_[storageIndex(u)];
-    }
-  });
+  // 2. Only voxels within reach of the side that left can have lost inflation, and the entering
+  //    slab only gets it from survivors within reach: recompute both bands.
+  const int r = reach_[axis];
+  if (shift > 0) {
+    recomputeInflation(axis, leave_hi, leave_hi + r);
+  } else {
+    recomputeInflation(axis, leave_lo - r, leave_lo);
+  }
+  recomputeInflation(axis, enter_lo, enter_hi);
 }
 
 void SlidingVoxelMap::clear() {
-  std::fill(occupied_.begin(), occupied_.end(), 0);
   std::fill(occupied_bits_.begin(), occupied_bits_.end(), 0);
-  std::fill(inflation_.begin(), inflation_.end(), 0);
+  std::fill(inflated_bits_.begin(), inflated_bits_.end(), 0);
   occupied_count_ = 0;
 }
 
@@ -161,40 +268,70 @@ bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
 }
 
 void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p) {
-  if (occupied_[s] == 0) {
-    occupied_[s] = 1;
-    setBit(s);
-    ++occupied_count_;
-    for (const Voxel& d : inflation_offsets_) {
-      const Voxel u = v + d;
-      if (inWindow(u)) ++inflation_[storageIndex(u)];
-    }
-  }
+  std::array<std::uint8_t, 3> q;
   for (int a = 0; a < 3; ++a) {
     // 256 bins per voxel edge, reconstructed at the bin centre: error <= res/512 per axis and
     // the reconstructed point always lies strictly inside its voxel.
     const double f = std::floor((p[a] / resolution_ - v[a]) * 256.0);
-    point_offset_[s][a] = static_cast<std::uint8_t>(std::clamp(f, 0.0, 255.0));
+    q[a] = static_cast<std::uint8_t>(std::clamp(f, 0.0, 255.0));
   }
+  if (!occupiedBit(s)) {
+    setBit(s);
+    ++occupied_count_;
+    dilate(v, origin_, origin_ + dims_);
+    stampBlockOfSlot(s);
+  } else if (point_offset_[s] != q && ((overwritten_bits_[s >> 6] >> (s & 63)) & 1) == 0) {
+    if (overwritten_.size() < overwritten_.capacity()) {
+      overwritten_bits_[s >> 6] |= std::uint64_t{1} << (s & 63);
+      overwritten_.push_back({s, point_offset_[s]});
+    } else {
+      stampBlockOfSlot(s);
+    }
+  }
+  point_offset_[s] = q;
 }
 
 InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   InsertStats st;
-  Voxel v;
-  for (const Eigen::Vector3d& p : points) {
-    if (!allFinite(p)) {
-      ++st.non_finite;
-      continue;
+  ++change_stamp_;  // compared by difference: wraps harmlessly for stamps < 2^31 calls apart
+  // Each point touches two random cache lines of a tens-of-MB window (occupancy word, stored
+  // point). Locate a batch first and prefetch its lines, then update in input order (so the
+  // latest point of a voxel still wins): the memory latencies overlap instead of adding up.
+  constexpr std::size_t kBatch = 32;
+  Voxel voxels[kBatch];
+  std::size_t slots[kBatch];
+  const Eigen::Vector3d* batch_points[kBatch];
+  for (std::size_t begin = 0; begin < points.size(); begin += kBatch) {
+    const std::size_t end = std::min(points.size(), begin + kBatch);
+    std::size_t n = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3d& p = points[i];
+      if (!allFinite(p)) {
+        ++st.non_finite;
+        continue;
+      }
+      if (!voxelOf(p, voxels[n])) {
+        ++st.outside_window;
+        continue;
+      }
+      slots[n] = storageIndex(voxels[n]);
+      __builtin_prefetch(&occupied_bits_[slots[n] >> 6], 1);
+      __builtin_prefetch(&point_offset_[slots[n]], 1);
+      batch_points[n] = &p;
+      ++n;
     }
-    if (!voxelOf(p, v)) {
-      ++st.outside_window;
-      continue;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!occupiedBit(slots[k])) ++st.new_voxels;
+      markOccupied(voxels[k], slots[k], *batch_points[k]);
+      ++st.inserted;
     }
-    const std::size_t s = storageIndex(v);
-    if (occupied_[s] == 0) ++st.new_voxels;
-    markOccupied(v, s, p);
-    ++st.inserted;
   }
+  // Net moves of stored points (see overwritten_).
+  for (const Overwritten& o : overwritten_) {
+    overwritten_bits_[o.slot >> 6] &= ~(std::uint64_t{1} << (o.slot & 63));
+    if (point_offset_[o.slot] != o.before) stampBlockOfSlot(o.slot);
+  }
+  overwritten_.clear();
   totals_.inserted += st.inserted;
   totals_.new_voxels += st.new_voxels;
   totals_.outside_window += st.outside_window;
@@ -202,14 +339,21 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   return st;
 }
 
+std::uint16_t SlidingVoxelMap::inflationCount(const Voxel& v) const {
+  if (!inWindow(v)) return 0;
+  std::uint16_t count = 0;
+  for (const Voxel& d : inflation_offsets_) count += occupied(v - d) ? 1 : 0;  // symmetric ball
+  return count;
+}
+
 bool SlidingVoxelMap::occupiedAt(const Eigen::Vector3d& p) const {
   Voxel v;
-  return voxelOf(p, v) && occupied_[storageIndex(v)] != 0;
+  return voxelOf(p, v) && occupiedBit(storageIndex(v));
 }
 
 bool SlidingVoxelMap::inflatedAt(const Eigen::Vector3d& p) const {
   Voxel v;
-  return voxelOf(p, v) && inflation_[storageIndex(v)] != 0;
+  return voxelOf(p, v) && inflatedBit(storageIndex(v));
 }
 
 Eigen::Vector3d SlidingVoxelMap::storedPoint(const Voxel& v) const {
@@ -218,6 +362,55 @@ Eigen::Vector3d SlidingVoxelMap::storedPoint(const Voxel& v) const {
   Eigen::Vector3d p;
   for (int a = 0; a < 3; ++a) p[a] = (v[a] + (q[a] + 0.5) / 256.0) * resolution_;
   return p;
+}
+
+void SlidingVoxelMap::stampBlockOfSlot(std::size_t s) {
+  const std::size_t rx = s % sx_, ry = (s / sx_) % sy_, rz = s / (sx_ * sy_);
+  const std::size_t bx = rx >> kBlockShift, by = ry >> kBlockShift, bz = rz >> kBlockShift;
+  block_stamp_[bx + static_cast<std::size_t>(block_dims_.x()) *
+                        (by + static_cast<std::size_t>(block_dims_.y()) * bz)] = change_stamp_;
+}
+
+bool SlidingVoxelMap::changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                   std::uint32_t stamp) const {
+  if (!allFinite(lo) || !allFinite(hi)) {
+    throw std::invalid_argument("SlidingVoxelMap::changedSince: box corners must be finite");
+  }
+  // Per axis, the box's voxels map to one or two residue intervals (ring wrap), hence to one or
+  // two block intervals.
+  int ranges[3][2][2];
+  int count[3];
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::max(std::floor(lo[a] / resolution_), static_cast<double>(origin_[a]));
+    const double h =
+        std::min(std::floor(hi[a] / resolution_), static_cast<double>(origin_[a]) + dims_[a] - 1.0);
+    if (l > h) return false;
+    const int r0 = residue(a, static_cast<int>(l));
+    const int r1 = residue(a, static_cast<int>(h));
+    if (r0 <= r1) {
+      count[a] = 1;
+      ranges[a][0][0] = r0 >> kBlockShift;
+      ranges[a][0][1] = r1 >> kBlockShift;
+    } else {
+      count[a] = 2;
+      ranges[a][0][0] = r0 >> kBlockShift;
+      ranges[a][0][1] = (dims_[a] - 1) >> kBlockShift;
+      ranges[a][1][0] = 0;
+      ranges[a][1][1] = r1 >> kBlockShift;
+    }
+  }
+  for (int iz = 0; iz < count[2]; ++iz)
+    for (int bz = ranges[2][iz][0]; bz <= ranges[2][iz][1]; ++bz)
+      for (int iy = 0; iy < count[1]; ++iy)
+        for (int by = ranges[1][iy][0]; by <= ranges[1][iy][1]; ++by)
+          for (int ix = 0; ix < count[0]; ++ix)
+            for (int bx = ranges[0][ix][0]; bx <= ranges[0][ix][1]; ++bx) {
+              const std::size_t b =
+                  static_cast<std::size_t>(bx + block_dims_.x() * (by + block_dims_.y() * bz));
+              // Stamps are compared as differences so that a wrap of the counter is harmless.
+              if (static_cast<std::int32_t>(block_stamp_[b] - stamp) > 0) return true;
+            }
+  return false;
 }
 
 std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
@@ -235,46 +428,16 @@ std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Ve
     b[a] = static_cast<int>(l);
     e[a] = static_cast<int>(h);
   }
-  // Rows along x are contiguous in storage except for one wrap of the ring buffer: scan each
-  // row as at most two bit ranges of the occupancy bitset, 64 voxels per word (the map is mostly
-  // free space; this is the corridor crop of every front-end cycle).
-  const auto residue = [&](int axis, int voxel) {
-    int m = voxel - origin_[axis] + origin_mod_[axis];
-    return m >= dims_[axis] ? m - dims_[axis] : m;
-  };
-  const int nx = e.x() - b.x() + 1;
-  const int mx0 = residue(0, b.x());
-  const int first = std::min(nx, dims_.x() - mx0);
-  Voxel v;
-  const auto scan = [&](std::size_t base, int len, int x0) {
-    const std::size_t end = base + static_cast<std::size_t>(len);
-    for (std::size_t pos = base; pos < end;) {
-      const unsigned off = static_cast<unsigned>(pos & 63);
-      const std::size_t avail = std::min<std::size_t>(64 - off, end - pos);
-      std::uint64_t bits = occupied_bits_[pos >> 6] >> off;
-      if (avail < 64) bits &= (std::uint64_t{1} << avail) - 1;
-      while (bits != 0) {
-        const std::size_t s = pos + static_cast<std::size_t>(std::countr_zero(bits));
-        bits &= bits - 1;
-        const auto& q = point_offset_[s];
-        const double x = x0 + static_cast<double>(s - base);
-        const Eigen::Vector3d p((x + (q[0] + 0.5) / 256.0) * resolution_,
-                                (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
-                                (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
-        // Border voxels may hold points just outside the box: return only points inside it.
-        if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
-      }
-      pos += avail;
-    }
-  };
-  for (v.z() = b.z(); v.z() <= e.z(); ++v.z()) {
-    const std::size_t sz = static_cast<std::size_t>(residue(2, v.z()));
-    for (v.y() = b.y(); v.y() <= e.y(); ++v.y()) {
-      const std::size_t row = sx_ * (static_cast<std::size_t>(residue(1, v.y())) + sy_ * sz);
-      scan(row + static_cast<std::size_t>(mx0), first, b.x());
-      if (first < nx) scan(row, nx - first, b.x() + first);
-    }
-  }
+  // Scans the occupancy bitset row by row, 64 voxels per word (the map is mostly free space;
+  // this is the corridor crop of every front-end cycle).
+  forEachOccupiedInBox(b, e, [&](const Voxel& v, std::size_t s) {
+    const auto& q = point_offset_[s];
+    const Eigen::Vector3d p((v.x() + (q[0] + 0.5) / 256.0) * resolution_,
+                            (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
+                            (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
+    // Border voxels may hold points just outside the box: return only points inside it.
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
+  });
   return out.size();
 }
 

@@ -27,12 +27,14 @@ struct InsertStats {
 // Storage is a 3-D ring buffer: global voxel g lives at (g mod n) on each axis, so moving the
 // window never copies cells; only the slabs that leave the window are cleared. Each voxel keeps
 // - occupied flag,
-// - an inflation counter = number of occupied voxels of the window whose centre lies within
-//   inflation_radius of this voxel's centre (counter > 0 means blocked for search). A counter,
-//   not a flag, so that forgetting an occupied voxel can undo exactly its contribution;
+// - an inflated bit = some occupied voxel of the window has its centre within inflation_radius
+//   of this voxel's centre (blocked for search). A bitset (1.2 MB for the default window, not 19
+//   MB of per-voxel counters) keeps the dilation of a new voxel to ~50 word ORs and the A* /
+//   line-of-sight probes in cache; when voxels leave the window, the bits within reach of them
+//   are recomputed from the occupancy instead of being counted down;
 // - one raw point (the latest one that fell into the voxel), quantised to 1/256 of the voxel
 //   edge (error <= resolution/512 per axis, always inside its voxel), for the corridor
-//   generator: 3 bytes instead of 12 keeps a 9.6M-voxel window at ~58 MB.
+//   generator: 3 bytes instead of 12 keeps a 9.6M-voxel window at ~31 MB (with both bitsets).
 // All memory is allocated in the constructor; insert/recenter/queries never allocate.
 class SlidingVoxelMap {
  public:
@@ -74,14 +76,13 @@ class SlidingVoxelMap {
   }
 
   // --- queries (voxels outside the window are free / not occupied) -----------------------------
-  bool occupied(const Voxel& v) const { return inWindow(v) && occupied_[storageIndex(v)] != 0; }
-  bool inflated(const Voxel& v) const { return inWindow(v) && inflation_[storageIndex(v)] != 0; }
+  bool occupied(const Voxel& v) const { return inWindow(v) && occupiedBit(storageIndex(v)); }
+  bool inflated(const Voxel& v) const { return inWindow(v) && inflatedBit(storageIndex(v)); }
   bool occupiedAt(const Eigen::Vector3d& p) const;
   bool inflatedAt(const Eigen::Vector3d& p) const;
-  // Inflation counter of an in-window voxel (0 outside); exposed for tests and diagnostics.
-  std::uint16_t inflationCount(const Voxel& v) const {
-    return inWindow(v) ? inflation_[storageIndex(v)] : 0;
-  }
+  // Number of occupied window voxels whose inflation sphere covers v (0 outside the window);
+  // counted on demand from the occupancy, for tests and diagnostics (inflated(v) == count > 0).
+  std::uint16_t inflationCount(const Voxel& v) const;
   // The raw point kept for an occupied voxel (voxel centre if not occupied).
   Eigen::Vector3d storedPoint(const Voxel& v) const;
 
@@ -90,6 +91,18 @@ class SlidingVoxelMap {
   // allocate when out.capacity() suffices. Throws std::invalid_argument on a non-finite box.
   std::size_t queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                        std::vector<Eigen::Vector3d>& out) const;
+
+  // --- change tracking ------------------------------------------------------------------------
+  // Every insert() call advances the stamp; blocks of 8^3 voxels remember the stamp of the last
+  // call that made one of their voxels occupied or moved its stored point. A result computed
+  // from the points of a box at stamp S (e.g. a corridor certificate) still holds while
+  // changedSince(box, S) is false: forgetting voxels only removes points.
+  std::uint32_t changeStamp() const { return change_stamp_; }
+  // True when some voxel in the box [lo, hi] (clipped to the window) may have gained or moved a
+  // point after `stamp` (conservative: whole blocks). Throws std::invalid_argument on a
+  // non-finite box.
+  bool changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                    std::uint32_t stamp) const;
 
   std::size_t occupiedCount() const { return occupied_count_; }
   // Cumulative counters since construction (sum of all InsertStats).
@@ -114,24 +127,58 @@ class SlidingVoxelMap {
   void markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p);
   void setBit(std::size_t s) { occupied_bits_[s >> 6] |= std::uint64_t{1} << (s & 63); }
   void clearBit(std::size_t s) { occupied_bits_[s >> 6] &= ~(std::uint64_t{1} << (s & 63)); }
+  bool occupiedBit(std::size_t s) const { return (occupied_bits_[s >> 6] >> (s & 63)) & 1; }
+  bool inflatedBit(std::size_t s) const { return (inflated_bits_[s >> 6] >> (s & 63)) & 1; }
+  // Ring-buffer residue of global voxel coordinate g on `axis` (g inside the window).
+  int residue(int axis, int g) const {
+    const int m = g - origin_[axis] + origin_mod_[axis];
+    return m >= dims_[axis] ? m - dims_[axis] : m;
+  }
+  // Sets the inflated bit of every voxel of v's inflation sphere that lies in the global voxel
+  // box [lo, hi) (inside the window), one x-run of the sphere at a time.
+  void dilate(const Voxel& v, const Voxel& lo, const Voxel& hi);
+  // Recomputes the inflated bits of the window voxels whose coordinate on `axis` is in [lo, hi)
+  // from the occupied voxels within reach.
+  void recomputeInflation(int axis, int lo, int hi);
+  // Calls f(voxel, storage index) for every occupied voxel in the global box [lo, hi] (inclusive,
+  // clipped to the window), scanning the occupancy bitset 64 voxels per word.
+  template <class F>
+  void forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const;
   // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
   void shiftAxis(int axis, int shift);
   // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
-  template <class F>
-  void forEachInSlab(int axis, int lo, int hi, F&& f) const;
 
   double resolution_;
   Eigen::Vector3i dims_;
   std::size_t sx_, sy_;
   Voxel origin_;
   Voxel origin_mod_;  // origin_ mod dims_, in [0, dims_)
-  std::vector<std::uint8_t> occupied_;
-  // The same occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
+  // Occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
   std::vector<std::uint64_t> occupied_bits_;
-  std::vector<std::uint16_t> inflation_;
+  std::vector<std::uint64_t> inflated_bits_;  // storage order, like occupied_bits_
   std::vector<std::array<std::uint8_t, 3>> point_offset_;
   std::vector<Voxel> inflation_offsets_;
+  struct InflationRow {
+    int dy, dz, half_width;  // the sphere's voxels (dx, dy, dz) with |dx| <= half_width
+  };
+  std::vector<InflationRow> inflation_rows_;
+  int reach_[3] = {0, 0, 0};  // largest |offset| of the sphere per axis
   std::size_t occupied_count_ = 0;
+  static constexpr int kBlockShift = 3;  // change-tracking blocks of 8 voxels per axis
+  Eigen::Vector3i block_dims_;           // blocks per axis, over storage residues
+  std::vector<std::uint32_t> block_stamp_;
+  std::uint32_t change_stamp_ = 0;
+  // Stored points overwritten during the current insert() call, with their value before it: a
+  // voxel hit by several points of one call (typical for a map cloud) ends where it started
+  // when the same cloud is inserted again, and only a net move counts as a change. Bounded;
+  // beyond the capacity a move is counted at once (conservative).
+  struct Overwritten {
+    std::size_t slot;
+    std::array<std::uint8_t, 3> before;
+  };
+  std::vector<Overwritten> overwritten_;
+  std::vector<std::uint64_t> overwritten_bits_;  // slots already in overwritten_
+  void stampBlockOfSlot(std::size_t s);
   InsertStats totals_;
 };
 
