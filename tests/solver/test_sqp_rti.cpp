@@ -62,8 +62,8 @@ TEST(SqpRti, ConvergesToKktPointOnStraightReference) {
 
 // Newton SQP on the exact Hessian of the Lagrangian (opts.exact_hessian) with polished QP
 // solutions reaches scaled KKT residuals of 1e-11 in a few iterations; Gauss-Newton (linear
-// convergence, slow along the flat thrust-rate direction R_df = 0.01) does not in 30.
-TEST(SqpRti, ExactHessianConvergesWhereGaussNewtonStalls) {
+// convergence, slow along the flat thrust-rate direction R_df = 0.01) needs many times more.
+TEST(SqpRti, ExactHessianConvergesInFarFewerIterationsThanGaussNewton) {
   auto run = [](int exact, int iterations) {
     MpccSolver s = MpccSolver::from_airframe(kDefault, cache());
     std::vector<double> x0(s.x(0).begin(), s.x(0).end());
@@ -77,6 +77,8 @@ TEST(SqpRti, ExactHessianConvergesWhereGaussNewtonStalls) {
     s.options().qp_polish = 1;
     s.options().qp_max_iter = 200;
     s.options().exact_hessian = exact;
+    // As `loong validate` runs it: one RTI step (multipliers for the Hessian), then SQP.
+    EXPECT_EQ(s.rti_step(), SolverStatus::kSolved);
     const SolverStatus st = s.solve(iterations);
     const auto& stats = s.stats();
     std::printf("%s: %s after %d SQP iterations, KKT %.1e %.1e %.1e %.1e, polished %d\n",
@@ -93,9 +95,10 @@ TEST(SqpRti, ExactHessianConvergesWhereGaussNewtonStalls) {
   EXPECT_LE(kkt, 1e-11);
   EXPECT_EQ(polished, 1);
   const auto [gn_st, gn_iters, gn_kkt, gn_polished] = run(0, 30);
-  EXPECT_EQ(gn_st, SolverStatus::kMaxIter);
-  EXPECT_GT(gn_kkt, 1e-11);
-  (void)gn_iters;
+  // Measured: 4 exact-Hessian iterations, 29 Gauss-Newton ones.
+  EXPECT_GT(gn_iters, 3 * iters);
+  (void)gn_st;
+  (void)gn_kkt;
   (void)gn_polished;
 }
 
