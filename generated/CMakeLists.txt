@@ -6,6 +6,13 @@ target_include_directories(loong_default_model_c PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_compile_options(loong_default_model_c PRIVATE -Wall -Wextra -pedantic -Werror)
 target_link_libraries(loong_default_model_c PUBLIC m)
 
+# Target flags for the checked-in solvers, as an embedder compiles for its flight computer (e.g.
+# -mavx2 -mfma to benchmark for this machine's ISA). Empty: the baseline ISA, with the QP's
+# run-time AVX2 dispatch. Known defect (open): with -mavx512f at -O1 and above, bench_rti sees
+# QP failures on 183 of 300 cycles; -mavx, -mavx2, -mavx2 -mfma and -O0 -mavx512f do not.
+set(LOONG_SOLVER_ARCH_FLAGS "" CACHE STRING "extra C flags for the checked-in solvers")
+separate_arguments(_arch_flags UNIX_COMMAND "${LOONG_SOLVER_ARCH_FLAGS}")
+
 foreach(_name IN ITEMS loong_default racer_5inch)
   set(_dir ${CMAKE_CURRENT_SOURCE_DIR}/${_name})
   add_library(${_name}_solver_c STATIC ${_dir}/${_name}_model.c ${_dir}/${_name}_ocp.c
@@ -15,6 +22,6 @@ foreach(_name IN ITEMS loong_default racer_5inch)
   target_include_directories(${_name}_solver_c PUBLIC ${_dir})
   set_target_properties(${_name}_solver_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                                                      C_EXTENSIONS OFF)
-  target_compile_options(${_name}_solver_c PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_compile_options(${_name}_solver_c PRIVATE -Wall -Wextra -pedantic -Werror ${_arch_flags})
   target_link_libraries(${_name}_solver_c PUBLIC m)
 endforeach()
