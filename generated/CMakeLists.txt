@@ -7,9 +7,8 @@ target_compile_options(loong_default_model_c PRIVATE -Wall -Wextra -pedantic -We
 target_link_libraries(loong_default_model_c PUBLIC m)
 
 # Target flags for the checked-in solvers, as an embedder compiles for its flight computer (e.g.
-# -mavx2 -mfma to benchmark for this machine's ISA). Empty: the baseline ISA, with the QP's
-# run-time AVX2 dispatch. Known defect (open): with -mavx512f at -O1 and above, bench_rti sees
-# QP failures on 183 of 300 cycles; -mavx, -mavx2, -mavx2 -mfma and -O0 -mavx512f do not.
+# -march=native to benchmark for this machine's ISA). Empty: the baseline ISA, with the QP's
+# run-time AVX2 dispatch. tests/solver checks a -march=native build of the default solver.
 set(LOONG_SOLVER_ARCH_FLAGS "" CACHE STRING "extra C flags for the checked-in solvers")
 separate_arguments(_arch_flags UNIX_COMMAND "${LOONG_SOLVER_ARCH_FLAGS}")
 

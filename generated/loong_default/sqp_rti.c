@@ -84,14 +84,19 @@ static void lrti_setup_qp_masks(LRTI_FN(solver) * s) {
 }
 
 void LRTI_FN(init)(LRTI_FN(solver) * s) {
-  int k;
+  /* Read once through a volatile view: GCC 12.2 with -mavx512f (-march=native on AVX-512 CPUs)
+   * at -O1 and above folds memcpy of this constant into vector stores that broadcast one entry
+   * over its neighbours (x_init[17..18] became the hover thrust), and every RTI step after
+   * failed its QP. The volatile reads keep the 19 loads as written. */
+  const volatile double* src = lrti_x_init;
+  int k, i;
   memset(s, 0, sizeof(*s));
   lrti_default_options(&s->opts);
   LQP_FN(init)(&s->qp);
   LQP_FN(rti_options)(&s->qp.opts);
   lrti_setup_qp_masks(s);
-  for (k = 0; k <= RN; ++k) memcpy(s->x[k], lrti_x_init, sizeof(lrti_x_init));
-  memcpy(s->x0, lrti_x_init, sizeof(lrti_x_init));
+  for (i = 0; i < RNX; ++i) s->x0[i] = src[i];
+  for (k = 0; k <= RN; ++k) memcpy(s->x[k], s->x0, sizeof(s->x0));
 }
 
 static void lrti_clear_multipliers(LRTI_FN(solver) * s) {
