@@ -9,25 +9,17 @@ loong_add_test(test_solver_allocations SOURCES test_solver_allocations.cpp LIBS 
 # broadcast stores: theta and v_theta became the hover thrust; bench_rti's QPs then failed on
 # 183 of 300 cycles): the baseline build cannot see that class of defect.
 set(_native_dir ${PROJECT_BINARY_DIR}/test-scratch/solver_native)
-add_test(NAME solver_native_isa_closed_loop
-  COMMAND sh -c "mkdir -p '${_native_dir}' && \
-    cc -std=c99 -O3 -march=native -Wall -Wextra -pedantic -Werror \
-       -I'${PROJECT_SOURCE_DIR}/generated/loong_default' \
-       '${PROJECT_SOURCE_DIR}/examples/c_solver/main.c' \
-       '${PROJECT_SOURCE_DIR}/generated/loong_default/loong_default_model.c' \
-       '${PROJECT_SOURCE_DIR}/generated/loong_default/loong_default_ocp.c' \
-       '${PROJECT_SOURCE_DIR}/generated/loong_default/loong_default_solver.c' \
-       -lm -o '${_native_dir}/c_solver_native' && '${_native_dir}/c_solver_native'")
-set_tests_properties(solver_native_isa_closed_loop PROPERTIES
-  PASS_REGULAR_EXPRESSION "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")
-add_test(NAME solver_native_isa_init_state
-  COMMAND sh -c "mkdir -p '${_native_dir}' && \
-    cc -std=c99 -O3 -march=native -Wall -Wextra -pedantic -Werror \
-       -I'${PROJECT_SOURCE_DIR}/generated/loong_default' \
-       '${CMAKE_CURRENT_SOURCE_DIR}/fixtures/init_state_probe.c' \
-       '${PROJECT_SOURCE_DIR}/generated/loong_default/loong_default_model.c' \
-       '${PROJECT_SOURCE_DIR}/generated/loong_default/loong_default_ocp.c' \
-       '${PROJECT_SOURCE_DIR}/generated/loong_default/loong_default_solver.c' \
-       -lm -o '${_native_dir}/init_state_probe' && '${_native_dir}/init_state_probe'")
-set_tests_properties(solver_native_isa_init_state PROPERTIES
-  PASS_REGULAR_EXPRESSION "init mismatches: 0")
+set(_gen ${PROJECT_SOURCE_DIR}/generated/loong_default)
+# One program (main_c plus the three generated units) built with -march=native and run.
+function(loong_native_solver_test name main_c pass_regex)
+  add_test(NAME ${name}
+    COMMAND sh -c "mkdir -p '${_native_dir}' && \
+      cc -std=c99 -O3 -march=native -Wall -Wextra -pedantic -Werror -I'${_gen}' '${main_c}' \
+         '${_gen}/loong_default_model.c' '${_gen}/loong_default_ocp.c' \
+         '${_gen}/loong_default_solver.c' -lm -o '${_native_dir}/${name}' && '${_native_dir}/${name}'")
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass_regex}")
+endfunction()
+loong_native_solver_test(solver_native_isa_closed_loop ${PROJECT_SOURCE_DIR}/examples/c_solver/main.c
+                         "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")
+loong_native_solver_test(solver_native_isa_init_state
+                         ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/init_state_probe.c "init mismatches: 0")
