@@ -11,6 +11,8 @@ namespace {
 // Braking is released when the distance left exceeds factor * (stopping distance) + distance.
 constexpr double kReleaseFactor = 1.5;
 constexpr double kReleaseDistance = 2.0;  // m
+// A braking end this close to the goal is the goal (exact tracking of the stop).
+constexpr double kGoalEnd = 1.0;  // m
 
 bool usable(solver::SolverStatus s) {
   return s == solver::SolverStatus::kSolved || s == solver::SolverStatus::kMaxIter ||
@@ -40,7 +42,7 @@ MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& refe
   d_.resize(I_.ng);
 }
 
-void MpccController::set_stage_data(const Eigen::VectorXd& est) {
+void MpccController::set_stage_data(Eigen::VectorXd& est) {
   Eigen::Vector3d p, t;
   // Terminal braking: distance left from the true position's projection, speed along the path.
   if (config_.braking.enabled()) {
@@ -57,6 +59,7 @@ void MpccController::set_stage_data(const Eigen::VectorXd& est) {
                                                                     I_.dt, I_.n, brake_s_);
     const double stop = std::max(0.0, v0) * config_.braking.turn_time +
                         braking_profile_.stopping_distance(std::max(0.0, v0));
+    const bool was_braking = braking_;
     if (binds) {
       braking_ = true;
     } else if (braking_ && !(left <= kReleaseFactor * stop + kReleaseDistance)) {
@@ -64,10 +67,43 @@ void MpccController::set_stage_data(const Eigen::VectorXd& est) {
       // the braking profile keeps left ~ stop, far below the release threshold.
       braking_ = false;
     }
+    v_along_ = std::max(0.0, v0);
+    released_ = was_braking && !braking_;
+    if (braking_ && !was_braking) {
+      // Braking for an end that is not the goal (the observed-space end, mid-flight) is
+      // along-track soft (below); the stop at the goal keeps the exact tracking it was tuned with.
+      Eigen::Vector3d end, tangent;
+      reference_.sample(theta_p + left, end, tangent);
+      soft_brake_ = (end - goal_).norm() > kGoalEnd;
+    }
   }
+  const double theta_0 = est[I_.idx_theta];
+  // Along-track soft braking: the tangent is the path's horizontal direction, so the along-track
+  // error costs the lag weight and only the lateral and vertical errors the contour weight. With
+  // a zero tangent the 3-D error is isotropic: braking from ~70 deg forward tilt the plan cut the
+  // rotor thrusts to their lower bound for the whole horizon (the quickest end of the forward
+  // push, but no torque left to turn the thrust back) and fell 1.6 m in 0.6 s in its own plan
+  // (SUPER map, 1.13 s). The progress state would let the reference slide along the tangent: it
+  // is pinned at the speed cap (the progress reward keeps it on its bound), and theta_hat_k is
+  // that pinned progress, so the linearised reference is the braking point itself.
+  const bool soft = braking_ && soft_brake_;
+  if (soft) est[I_.idx_vtheta] = config_.braking.speed_max;
+  // After braking the warm start's progress ran ahead at the cap: restart it at the vehicle's
+  // speed along the path (the progress states are exact in the QP, theta_hat is only where the
+  // path is linearised).
+  if (released_) est[I_.idx_vtheta] = v_along_;
   for (int k = 0; k <= I_.n; ++k) {
     double th = solver_.x(k)[I_.idx_theta];
-    if (braking_) {
+    if (released_) th = theta_0 + v_along_ * k * I_.dt;
+    if (soft) {
+      reference_.sample(brake_s_[static_cast<std::size_t>(k)], p, t);
+      t.z() = 0.0;
+      if (t.norm() > 1e-6)
+        t.normalize();
+      else
+        t.setZero();
+      th = theta_0 + config_.braking.speed_max * k * I_.dt;
+    } else if (braking_) {
       th = brake_s_[static_cast<std::size_t>(k)];
       reference_.sample(th, p, t);
       t.setZero();  // a fixed point per stage: track the braking profile in time
@@ -139,12 +175,14 @@ void MpccController::reset(const Mission& mission, const Eigen::VectorXd& x_init
   in.sensed = &none;
   reference_.update(in, 0.0, x.segment<3>(0));
   braking_ = false;
-  set_stage_data(x);
+  released_ = soft_brake_ = false;
+  x0_ = x;
+  set_stage_data(x0_);
+  x = x0_;
   solver_.set_x0(std::span<const double>(x.data(), std::size_t(x.size())));
   solver_.solve(config_.warmup_iterations);
   cycle_ = 0;
   have_plan_ = false;
-  x0_ = x;
   store_plan(0.0);
 }
 

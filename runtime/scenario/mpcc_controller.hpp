@@ -53,7 +53,9 @@ class MpccController final : public Controller {
   int last_qp_iterations() const { return solver_.stats().qp_iter; }
 
  private:
-  void set_stage_data(const Eigen::VectorXd& estimate);
+  // Stage parameters and corridor rows from x0 (the estimate with the plan's thrusts and
+  // progress); sets x0's progress speed while soft braking and on the release of a braking.
+  void set_stage_data(Eigen::VectorXd& x0);
   void store_plan(double time);
   // The stored plan's state at time t (linear between stages, held after the horizon).
   Eigen::VectorXd plan_state(double t) const;
@@ -78,6 +80,9 @@ class MpccController final : public Controller {
   BrakingProfile braking_profile_;
   std::vector<double> brake_s_;  // reference arc length per stage while braking
   bool braking_ = false;
+  double v_along_ = 0.0;     // m/s, the vehicle's speed along the path (>= 0)
+  bool released_ = false;    // this cycle ends a braking
+  bool soft_brake_ = false;  // the braking is for an end that is not the goal (along-track soft)
 };
 
 }  // namespace loong::scenario

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace loong::scenario {
@@ -74,9 +75,10 @@ bool BrakingProfile::plan(double s0, double v0, double a0, double length, double
                           std::vector<double>& s) const {
   s.assign(static_cast<std::size_t>(n) + 1, s0);
   if (d_env_.empty()) return false;
-  bool binds = false, on_envelope = false;
+  bool binds = false, on_envelope = false, past_end = false;
   double x = std::min(s0, length), v = std::max(0.0, v0);
   double a = std::clamp(a0, -full_decel(v), accel(v));
+  double a_flown = a;  // the profile's acceleration in the last sub-step
   const double h = dt / kSubsteps;
   for (int k = 1; k <= n; ++k) {
     for (int j = 0; j < kSubsteps; ++j) {
@@ -111,8 +113,29 @@ bool BrakingProfile::plan(double s0, double v0, double a0, double length, double
         const double limit = envelope(length - (x + 0.5 * (v + v_next) * h));
         if (v_next > limit) v_next = std::max(limit, v - full_decel(v) * h);
       }
-      x = std::min(length, x + 0.5 * (v + v_next) * h);
-      v = x >= length ? 0.0 : std::max(0.0, v_next);
+      // Never brake harder than the vehicle can: the deceleration grows at most at the thrust
+      // turn's rate, up to the full level-flight deceleration. When the distance left is
+      // shorter than such a stop, the profile runs past `length` (the end of the observed space
+      // is a margin, not a wall): the MPCC tracks a stop it cannot make by trading height for
+      // deceleration (its contour error is isotropic), which flew it into the ground on the
+      // SUPER map.
+      const double jerk = model_.turn_time > 0.0 ? (accel(v) + full_decel(v)) / model_.turn_time
+                                                 : std::numeric_limits<double>::infinity();
+      const double a_floor = std::max(-full_decel(v), a_flown - jerk * h);
+      if (v_next < v + a_floor * h) {
+        v_next = v + a_floor * h;
+        past_end = true;
+      }
+      v_next = std::max(0.0, v_next);
+      a_flown = (v_next - v) / h;
+      const double x_next = x + 0.5 * (v + v_next) * h;
+      if (past_end) {
+        x = x_next;
+        v = v_next;
+      } else {
+        x = std::min(length, x_next);
+        v = x >= length ? 0.0 : v_next;
+      }
     }
     s[static_cast<std::size_t>(k)] = x;
   }
