@@ -118,7 +118,12 @@ void FrontEndReference::measure_observed_length() {
   trajectory::PathSample s;
   for (double a = 0.0; a <= len; a += step) {
     if (plan_->arc_length.sample(a, &s) != trajectory::Status::kOk) return;
-    if (!observed_.observed(s.position)) {
+    // Heights are judged inside the band: the observed grid ends at band -+ margin, and a curve
+    // that starts or dips below it (the vehicle on the corridor floor, 0.8 m) was "unobserved"
+    // there: the usable length stayed 0 and the vehicle hovered for 15 s (SUPER map).
+    Eigen::Vector3d q = s.position;
+    q.z() = std::clamp(q.z(), config_.z_min, config_.z_max);
+    if (!observed_.observed(q)) {
       observed_length_ = std::max(0.0, a - config_.observed_margin);
       return;
     }

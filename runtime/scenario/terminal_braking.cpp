@@ -14,6 +14,8 @@ namespace {
 constexpr int kPoints = 600;
 // Integration steps per stage of the reference (dt = 30 ms -> 5 ms).
 constexpr int kSubsteps = 6;
+// m/s: a profile reaching the end faster than this could not stop there (runs past it).
+constexpr double kStopSpeed = 1.0;
 
 // Linear interpolation of table f (on v_i = top i / (size - 1)) at v, clamped to the table.
 double lookup(const std::vector<double>& f, double top, double v) {
@@ -129,6 +131,8 @@ bool BrakingProfile::plan(double s0, double v0, double a0, double length, double
       v_next = std::max(0.0, v_next);
       a_flown = (v_next - v) / h;
       const double x_next = x + 0.5 * (v + v_next) * h;
+      // Reaching the end still fast (the full deceleration was not enough): run past it too.
+      if (x_next > length && v_next > kStopSpeed) past_end = true;
       if (past_end) {
         x = x_next;
         v = v_next;
