@@ -18,3 +18,6 @@ loong_add_test(scenario_sim_cli_test SOURCES sim_cli_test.cpp LIBS loong_sim
   nlohmann_json::nlohmann_json LABELS scenario)
 target_compile_definitions(scenario_sim_cli_test PRIVATE LOONG_EXE="$<TARGET_FILE:loong>")
 add_dependencies(scenario_sim_cli_test loong)
+# The SUPER-map failing state: braking from full forward tilt for an observed-space end.
+loong_add_test(scenario_mpcc_braking_test SOURCES mpcc_braking_test.cpp LIBS loong_scenario
+  LABELS scenario)
