@@ -65,6 +65,30 @@ TEST(TerminalBraking, PlanStaysOnThePathAndUnderTheEnvelope) {
   EXPECT_DOUBLE_EQ(s[20], 100.0);
 }
 
+TEST(TerminalBraking, EndTooCloseToStopAtIsPassedAtTheFeasibleDeceleration) {
+  // SUPER map, 1.13 s: 19.5 m/s, not accelerating, the observed end 3 m ahead. The stop needs
+  // the thrust turn (jerk-limited) plus ~10 m: the old profile stopped dead at the end (a
+  // reference the MPCC could only chase by trading height for deceleration).
+  const BrakingModel m = model(0.26);
+  const BrakingProfile p(m);
+  std::vector<double> s;
+  ASSERT_TRUE(p.plan(0.0, 19.5, 0.0, 3.0, 0.03, 20, s));
+  EXPECT_GT(s[20], 3.0 + 2.0);  // runs past the end
+  const double a_full = level_flight_accel(m.body, 19.5, true);
+  const double jerk = (level_flight_accel(m.body, 19.5, false) + a_full) / m.turn_time;
+  for (int k = 1; k < 20; ++k) {
+    const double v0 = (s[k] - s[k - 1]) / 0.03, v1 = (s[k + 1] - s[k]) / 0.03;
+    // Never harder than the full level-flight deceleration at the higher speed (5 % for the
+    // mid-point differences), and no faster than the jerk allows from zero acceleration.
+    EXPECT_GE((v1 - v0) / 0.03, -1.05 * level_flight_accel(m.body, v0, true)) << k;
+    EXPECT_GE((v1 - v0) / 0.03, -jerk * (k + 1) * 0.03 - 1e-6) << k;
+    EXPECT_GE(v1, 0.0);
+  }
+  // A stop that fits is unchanged: it ends exactly at the end.
+  ASSERT_TRUE(p.plan(0.0, 10.0, 0.0, 30.0, 0.03, 20, s));
+  EXPECT_LE(s[20], 30.0);
+}
+
 TEST(TerminalBraking, TurnTimeStartsBrakingEarlier) {
   // The distance from the end at 43 m/s (accelerating) where braking first binds in the horizon.
   const auto trigger = [](double turn) {
