@@ -7,7 +7,9 @@
 //      the MPCC): the previous plan evaluated one control period on;
 //   3. the reference source updates (path, corridor); stage k's parameters are the path point
 //      and unit tangent at theta_hat_k = x_k[theta] of the warm start;
-//      Near the goal the references switch to a braking profile (terminal_braking.hpp).
+//      Near the goal the references switch to a braking profile (terminal_braking.hpp): fixed
+//      points at the goal; along-track soft (horizontal path tangent, progress pinned at the
+//      cap) for an end that is not the goal, e.g. the observed-space end mid-flight.
 //   4. corridor rows on stages G_FIRST..G_LAST; preparation, set_x0, feedback;
 //   5. command: body rates and collective thrust (or the rotor thrusts) of the plan interpolated
 //      one control period ahead. A NaN-input or failed QP (or an unusable reference) gives

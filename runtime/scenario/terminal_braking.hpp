@@ -64,7 +64,8 @@ class BrakingProfile {
   double stopping_distance(double v) const;
 
   // Reference arc length s[k] at k dt (k = 0..n) from arc length s0, speed v0 and acceleration
-  // a0 along a path of `length`, s[0] = s0, never past `length`. The acceleration ramps (see
+  // a0 along a path of `length`, s[0] = s0, past `length` only when even the full
+  // deceleration (reached at the turn's jerk) cannot stop there. The acceleration ramps (see
   // turn_time): braking starts early enough that the ramp ends on the envelope. Returns whether
   // braking starts within the horizon.
   bool plan(double s0, double v0, double a0, double length, double dt, int n,
