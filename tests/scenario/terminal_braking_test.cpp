@@ -84,9 +84,10 @@ TEST(TerminalBraking, EndTooCloseToStopAtIsPassedAtTheFeasibleDeceleration) {
     EXPECT_GE((v1 - v0) / 0.03, -jerk * (k + 1) * 0.03 - 1e-6) << k;
     EXPECT_GE(v1, 0.0);
   }
-  // A stop that fits is unchanged: it ends exactly at the end.
-  ASSERT_TRUE(p.plan(0.0, 10.0, 0.0, 30.0, 0.03, 20, s));
-  EXPECT_LE(s[20], 30.0);
+  // A stop that fits is unchanged: it ends at the end, not past it.
+  ASSERT_TRUE(p.plan(0.0, 10.0, 0.0, 6.0, 0.03, 20, s));
+  EXPECT_LE(s[20], 6.0);
+  EXPECT_GT(s[20], 5.0);
 }
 
 TEST(TerminalBraking, TurnTimeStartsBrakingEarlier) {
