@@ -11,6 +11,7 @@ add_library(loong_trajectory
   sampled_limits.cpp
   feasible_time_scaling.cpp
   min_time_allocation.cpp
+  packed_dense_layer.cpp
   time_allocation_mlp.cpp
   time_allocation_weights.cpp
   time_allocation_dataset.cpp

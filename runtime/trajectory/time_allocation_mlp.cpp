@@ -53,10 +53,7 @@ TimeAllocationMlp::TimeAllocationMlp(int max_segments, int hidden, std::uint32_t
   b3_.setZero(max_segments);
   mean_.setZero(n_in);
   inv_std_.setOnes(n_in);
-  xn_.setZero(n_in);
-  h1_.setZero(hidden);
-  h2_.setZero(hidden);
-  out_.setZero(max_segments);
+  pack_inference();
   adam_m_.setZero(num_parameters());
   adam_v_.setZero(num_parameters());
 }
@@ -156,15 +153,15 @@ Status TimeAllocationMlp::predict(const Eigen::Ref<const Eigen::VectorXd>& x, in
   if (num_segments > max_segments_) return Status::kTooManySegments;
   if (durations.size() != num_segments) return Status::kOutOfRange;
   if (!x.allFinite()) return Status::kNonFiniteInput;
-  xn_ = (x - mean_).cwiseProduct(inv_std_);
-  h1_.noalias() = w1_ * xn_;
-  h1_ = (h1_ + b1_).cwiseMax(0.0);
-  h2_.noalias() = w2_ * h1_;
-  h2_ = (h2_ + b2_).cwiseMax(0.0);
-  out_.noalias() = w3_ * h2_;
-  out_ += b3_;
+  for (int i = 0; i < num_inputs(); ++i) {
+    xn_[static_cast<std::size_t>(i)] = static_cast<float>((x[i] - mean_[i]) * inv_std_[i]);
+  }
+  layer1_.apply(xn_.data(), h1_.data(), true);
+  layer2_.apply(h1_.data(), h2_.data(), true);
+  layer3_.apply(h2_.data(), out_.data(), false);
   for (int i = 0; i < num_segments; ++i) {
-    durations[i] = std::exp(std::clamp(out_[i], kMinLogDuration, kMaxLogDuration));
+    const double y = out_[static_cast<std::size_t>(i)];
+    durations[i] = std::exp(std::clamp(y, kMinLogDuration, kMaxLogDuration));
   }
   return Status::kOk;
 }
@@ -238,6 +235,17 @@ void TimeAllocationMlp::set_parameters(const Eigen::Ref<const Eigen::VectorXd>& 
   unpack(flat, &b2_, &off);
   unpack(flat, &w3_, &off);
   unpack(flat, &b3_, &off);
+  pack_inference();
+}
+
+void TimeAllocationMlp::pack_inference() {
+  layer1_.pack(w1_, b1_);
+  layer2_.pack(w2_, b2_);
+  layer3_.pack(w3_, b3_);
+  xn_.assign(static_cast<std::size_t>(num_inputs()), 0.0f);
+  h1_.assign(static_cast<std::size_t>(layer1_.padded_rows()), 0.0f);
+  h2_.assign(static_cast<std::size_t>(layer2_.padded_rows()), 0.0f);
+  out_.assign(static_cast<std::size_t>(layer3_.padded_rows()), 0.0f);
 }
 
 double TimeAllocationMlp::train_epoch(const Eigen::Ref<const Eigen::MatrixXd>& inputs,

@@ -9,13 +9,16 @@
 // The waypoint part of x holds the segment vectors q_i - q_{i-1} (q_0 = p) in that frame.
 // Inputs are standardised with per-feature mean/std fitted on the training set (stored in the
 // model). Training: mini-batch Adam on the masked mean squared error, backpropagation written
-// out with Eigen. Inference uses buffers reserved at construction (matrix-vector products with
-// noalias() do not allocate), so predict() is allocation-free and fixed-size.
+// out with Eigen, in double. Inference runs in float32 on a packed copy of the weights (made
+// whenever the parameters change; see packed_dense_layer.hpp): half the memory traffic of the
+// double matrices and AVX2/FMA where the CPU has it. Its buffers are sized at construction, so
+// predict() is allocation-free and fixed-size.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "trajectory/packed_dense_layer.hpp"
 #include "trajectory/status.hpp"
 #include "trajectory/waypoint_problem.hpp"
 
@@ -65,7 +68,8 @@ class TimeAllocationMlp {
                          const Eigen::Ref<const Eigen::VectorXd>& inv_std);
 
   // Durations for the first `num_segments` outputs (the rest are not computed into `durations`,
-  // whose size must be num_segments <= M). Allocation-free.
+  // whose size must be num_segments <= M). Allocation-free; float32 arithmetic (log-durations
+  // agree with the double forward pass of loss() to ~1e-6).
   Status predict(const Eigen::Ref<const Eigen::VectorXd>& x, int num_segments,
                  Eigen::Ref<Eigen::VectorXd> durations);
 
@@ -89,8 +93,10 @@ class TimeAllocationMlp {
   Eigen::MatrixXd w1_, w2_, w3_;
   Eigen::VectorXd b1_, b2_, b3_;
   Eigen::VectorXd mean_, inv_std_;
-  // Inference buffers.
-  Eigen::VectorXd xn_, h1_, h2_, out_;
+  // Float32 inference copy of the parameters and its buffers.
+  void pack_inference();
+  PackedDenseLayer layer1_, layer2_, layer3_;
+  AlignedFloats xn_, h1_, h2_, out_;
   // Adam state.
   Eigen::VectorXd adam_m_, adam_v_;
   long adam_step_ = 0;

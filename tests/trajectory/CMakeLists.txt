@@ -6,6 +6,7 @@ loong_add_test(trajectory_tests
     arc_length_table_test.cpp
     time_allocation_test.cpp
     time_allocation_mlp_test.cpp
+    packed_dense_layer_test.cpp
     time_allocation_weights_test.cpp
   LIBS loong_trajectory
   LABELS trajectory)
@@ -30,6 +31,7 @@ loong_add_test(trajectory_no_allocation_tests
     ${_traj_src}/flatness_map.cpp
     ${_traj_src}/arc_length_table.cpp
     ${_traj_src}/heuristic_time_allocation.cpp
+    ${_traj_src}/packed_dense_layer.cpp
     ${_traj_src}/time_allocation_mlp.cpp
   LIBS Eigen3::Eigen
   LABELS trajectory)

@@ -1,5 +1,5 @@
 // The time-allocation MLP: backpropagation against central finite differences of the loss,
-// masking of padded segments, predict() consistent with the training forward pass, Adam
+// masking of padded segments, predict() (float32) consistent with the training forward pass, Adam
 // training that learns a known allocation (the trapezoid heuristic, an analytic target) on held-out
 // data, and status codes on bad input.
 #include "trajectory/time_allocation_mlp.hpp"
@@ -57,11 +57,26 @@ TEST(TimeAllocationMlp, PredictIsTheTrainedForwardPass) {
   Eigen::VectorXd d(3);
   ASSERT_EQ(net.predict(x, 3, d), Status::kOk);
   ASSERT_TRUE((d.array() > 0.0).all());
-  // The loss of the forward pass against log(predict) is zero on the predicted outputs.
-  Eigen::MatrixXd targets = Eigen::MatrixXd::Zero(4, 1), mask = Eigen::MatrixXd::Zero(4, 1);
-  targets.topRows(3) = d.array().log().matrix();
-  mask.topRows(3).setOnes();
-  EXPECT_NEAR(net.loss(x, targets, mask), 0.0, 1e-20);
+  // predict() runs in float32: each predicted log-duration equals the double forward pass of the
+  // training loss up to float rounding (the loss with one unmasked output is its squared error).
+  const auto squared_error = [&](const Eigen::VectorXd& durations, int i) {
+    Eigen::MatrixXd targets = Eigen::MatrixXd::Zero(4, 1), mask = Eigen::MatrixXd::Zero(4, 1);
+    targets(i, 0) = std::log(durations[i]);
+    mask(i, 0) = 1.0;
+    return net.loss(x, targets, mask);
+  };
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::sqrt(squared_error(d, i)), 1e-5) << "output " << i;
+  // The float copy follows set_parameters: raising the output bias by 0.5 lengthens every
+  // duration by exp(0.5).
+  Eigen::VectorXd theta = net.parameters();
+  theta.tail(4).array() += 0.5;
+  net.set_parameters(theta);
+  Eigen::VectorXd d2(3);
+  ASSERT_EQ(net.predict(x, 3, d2), Status::kOk);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::log(d2[i]) - std::log(d[i]), 0.5, 1e-5);
+    EXPECT_LT(std::sqrt(squared_error(d2, i)), 1e-5) << "output " << i;
+  }
 }
 
 // Random problems with 1..M waypoints ahead; targets: log trapezoid durations, mask padding.
