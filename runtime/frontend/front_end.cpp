@@ -246,20 +246,20 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
 
 bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
                                   FrontEndTimings& t, FrontEndResult& result) {
+  // Three clock reads in all: one thread-CPU clock read costs ~1.3 us on this VM (measured; a
+  // system call), so the parts after the inference share one reading.
+  const double t_begin = thread_cpu_ms();
+  double t_allocated = t_begin;
   const auto wps = plan.waypoints.leftCols(segments + 1);
   auto durations = plan.durations.head(segments);
   const auto solve = [&] {
-    const double t0 = thread_cpu_ms();
-    const trajectory::Status st = minco_.solve(wps, durations, in.velocity, in.acceleration,
-                                               Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-    t.minco_ms += thread_cpu_ms() - t0;
-    return st == trajectory::Status::kOk;
+    return minco_.solve(wps, durations, in.velocity, in.acceleration, Eigen::Vector3d::Zero(),
+                        Eigen::Vector3d::Zero()) == trajectory::Status::kOk;
   };
 
   result.allocation = AllocationSource::kHeuristic;
   if (mlp_ && segments <= mlp_->max_segments()) {
     result.allocation = AllocationSource::kMlpFallback;
-    double t0 = thread_cpu_ms();
     auto rel = mlp_rel_.leftCols(segments);
     rel = wps.rightCols(segments).colwise() - wps.col(0);
     const bool predicted =
@@ -267,30 +267,26 @@ bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEn
             trajectory::Status::kOk &&
         mlp_->predict(mlp_features_, segments, durations) == trajectory::Status::kOk &&
         durations.allFinite();
-    t.allocation_ms += thread_cpu_ms() - t0;
-    if (predicted && solve()) {
-      // The network is not a certificate: check the limits it was trained for along its MINCO.
-      t0 = thread_cpu_ms();
-      const bool checked = limits_.max_violation(minco_.trajectory(), &result.mlp_violation) ==
-                           trajectory::Status::kOk;
-      t.minco_ms += thread_cpu_ms() - t0;
-      if (checked && result.mlp_violation <= config_.mlp_max_violation) {
-        result.allocation = AllocationSource::kMlp;
-      }
+    t_allocated = thread_cpu_ms();
+    // The network is not a certificate: check the limits it was trained for along its MINCO.
+    if (predicted && solve() &&
+        limits_.max_violation(minco_.trajectory(), &result.mlp_violation) ==
+            trajectory::Status::kOk &&
+        result.mlp_violation <= config_.mlp_max_violation) {
+      result.allocation = AllocationSource::kMlp;
     }
   }
+  bool ok = true;
   if (result.allocation != AllocationSource::kMlp) {
-    const double t0 = thread_cpu_ms();
-    const trajectory::Status hs =
-        trajectory::heuristic_durations(wps, config_.allocation, durations);
-    t.allocation_ms += thread_cpu_ms() - t0;
-    if (hs != trajectory::Status::kOk || !solve()) return false;
+    ok = trajectory::heuristic_durations(wps, config_.allocation, durations) ==
+             trajectory::Status::kOk &&
+         solve();
   }
-  const double t0 = thread_cpu_ms();
-  const trajectory::Status ts =
-      plan.trajectory.set(segments, plan.durations.data(), &minco_.trajectory().coefficients(0));
-  t.minco_ms += thread_cpu_ms() - t0;
-  return ts == trajectory::Status::kOk;
+  ok = ok && plan.trajectory.set(segments, plan.durations.data(),
+                                 &minco_.trajectory().coefficients(0)) == trajectory::Status::kOk;
+  t.allocation_ms += t_allocated - t_begin;
+  t.minco_ms += thread_cpu_ms() - t_allocated;
+  return ok;
 }
 
 corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
@@ -380,13 +376,14 @@ bool FrontEnd::reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b
     pick_index = config_.max_segments;
   }
   if (pick == nullptr) return false;
-  // Re-certify on the current map: exactly the points a fresh build of the old seed would get
-  // (its crop box + r), so new obstacles since the last cycle are seen.
-  // Skipped when no point of that box appeared or moved since it was last certified.
+  // Re-certify on the current map: the points a fresh build of the old seed would get (its crop
+  // box + r), so new obstacles since the last cycle are seen. Only the points of blocks changed
+  // since the last certificate need checking: the others were certified then and forgetting
+  // voxels only removes points.
   const double r = config_.corridor.robot_radius;
   const Eigen::Vector3d lo = pick_box->min().array() - r, hi = pick_box->max().array() + r;
   if (map_.changedSince(lo, hi, pick_stamp)) {
-    map_.queryBox(lo, hi, crop_);
+    map_.queryChangedSince(lo, hi, pick_stamp, crop_);
     if (!certifies(pick->mpcc, crop_, r) || !certifies(pick->full, crop_, r)) return false;
     pick_stamp = map_.changeStamp();
   }

@@ -53,9 +53,9 @@ struct FrontEndTimings {
   double shorten_ms = 0.0;
   double corridors_ms = 0.0;  // path corridors and the local corridor
   double waypoints_ms = 0.0;
-  double allocation_ms = 0.0;
-  double minco_ms = 0.0;
-  double reference_ms = 0.0;  // arc-length table and stage samples
+  double allocation_ms = 0.0;  // MLP features and inference
+  double minco_ms = 0.0;       // MINCO solves, the MLP's limit check, the heuristic allocation
+  double reference_ms = 0.0;   // arc-length table and stage samples
   double total_ms = 0.0;
 };
 

@@ -25,6 +25,8 @@ void block_portable(const float* block, int height, const int* cols, int count, 
 }
 
 #ifdef LOONG_DENSE_AVX2
+constexpr int kPrefetchAhead = 8;
+
 // NV = height / 8 accumulators stay in registers; with NV = 8 the eight independent FMA chains
 // cover the FMA latency at two FMAs per cycle.
 template <int NV>
@@ -36,6 +38,13 @@ __attribute__((target("avx2,fma"))) void block_avx2(const float* block, const in
     const int j = cols[k];
     const __m256 xj = _mm256_set1_ps(x[j]);
     const float* w = block + static_cast<std::size_t>(j) * (8 * NV);
+    // The weights are cold in cache each cycle (the map and corridors evict them), and skipped
+    // columns and 4 KiB page ends stop the hardware prefetcher: ask kPrefetchAhead columns ahead.
+    if (k + kPrefetchAhead < count) {
+      const char* ahead = reinterpret_cast<const char*>(
+          block + static_cast<std::size_t>(cols[k + kPrefetchAhead]) * (8 * NV));
+      for (int line = 0; line < NV * 32; line += 64) _mm_prefetch(ahead + line, _MM_HINT_T0);
+    }
     for (int v = 0; v < NV; ++v) s[v] = _mm256_fmadd_ps(_mm256_load_ps(w + 8 * v), xj, s[v]);
   }
   for (int v = 0; v < NV; ++v) _mm256_store_ps(acc + 8 * v, s[v]);

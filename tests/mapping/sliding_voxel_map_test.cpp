@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <random>
@@ -286,6 +287,69 @@ TEST(SlidingVoxelMap, ChangedSinceIsFalseOnlyWhenTheBoxQueryIsUnchanged) {
   EXPECT_THROW(
       map.changedSince(Eigen::Vector3d::Constant(std::nan("")), Eigen::Vector3d::Ones(), 0),
       std::invalid_argument);
+}
+
+// queryChangedSince(box, S) must return every point of the box that is new or moved since stamp
+// S (what a certificate made at S has not seen) and nothing outside the box; it is a subset of
+// queryBox and, when only a few blocks changed, a much smaller one.
+TEST(SlidingVoxelMap, QueryChangedSinceHoldsEveryNewOrMovedPointOfTheBox) {
+  std::mt19937 rng(23);
+  SlidingVoxelMap map(smallConfig(0.2));
+  std::uniform_real_distribution<double> u(-1.6, 1.6), shift(-0.35, 0.35), size(0.05, 0.8);
+  using Points = std::vector<Eigen::Vector3d>;
+  const auto less = [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
+  };
+  const auto sorted = [&](Points p) {
+    std::sort(p.begin(), p.end(), less);
+    return p;
+  };
+  Points out;
+  out.reserve(5000);
+  map.insert(testing::randomPointsInWindow(map, 200, rng));
+  map.queryBox(map.windowMinCorner(), map.windowMaxCorner(), out);
+  const Points everything = sorted(out);
+  map.queryChangedSince(map.windowMinCorner(), map.windowMaxCorner(), 0, out);
+  EXPECT_EQ(sorted(out), everything);  // from the start, every point is new
+  std::size_t total_changed = 0, total_box = 0, new_points = 0;
+  for (int round = 0; round < 60; ++round) {
+    if (round % 5 == 4) map.recenter(Eigen::Vector3d(shift(rng), shift(rng), 0.2 * shift(rng)));
+    map.insert(testing::randomPointsInWindow(map, 40, rng));
+    const std::uint32_t stamp = map.changeStamp();
+    std::vector<Eigen::AlignedBox3d> boxes;
+    std::vector<Points> before;
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector3d c(u(rng), u(rng), 0.25 * u(rng));
+      const Eigen::Vector3d h(size(rng), size(rng), 0.5 * size(rng));
+      boxes.emplace_back(c - h, c + h);
+      map.queryBox(c - h, c + h, out);
+      before.push_back(sorted(out));
+    }
+    // New points, and moved ones (a second point in an occupied voxel replaces the first).
+    if (round % 3 == 2) map.recenter(Eigen::Vector3d(shift(rng), shift(rng), 0.2 * shift(rng)));
+    map.insert(testing::randomPointsInWindow(map, 3, rng));
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      map.queryBox(boxes[k].min(), boxes[k].max(), out);
+      const Points now = sorted(out);
+      map.queryChangedSince(boxes[k].min(), boxes[k].max(), stamp, out);
+      const Points changed = sorted(out);
+      EXPECT_TRUE(std::includes(now.begin(), now.end(), changed.begin(), changed.end(), less))
+          << "round " << round << " box " << k;
+      Points fresh;
+      std::set_difference(now.begin(), now.end(), before[k].begin(), before[k].end(),
+                          std::back_inserter(fresh), less);
+      EXPECT_TRUE(std::includes(changed.begin(), changed.end(), fresh.begin(), fresh.end(), less))
+          << "round " << round << " box " << k;
+      total_changed += changed.size();
+      total_box += now.size();
+      new_points += fresh.size();
+    }
+  }
+  EXPECT_GT(new_points, 20u);               // the inclusion above was exercised
+  EXPECT_LT(2 * total_changed, total_box);  // and the query does filter
+  EXPECT_THROW(map.queryChangedSince(Eigen::Vector3d::Constant(std::nan("")),
+                                     Eigen::Vector3d::Ones(), 0, out),
+               std::invalid_argument);
 }
 
 TEST(SlidingVoxelMap, BadConfigAndCentreThrowWithMessage) {

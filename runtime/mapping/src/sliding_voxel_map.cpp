@@ -413,6 +413,97 @@ bool SlidingVoxelMap::changedSince(const Eigen::Vector3d& lo, const Eigen::Vecto
   return false;
 }
 
+bool SlidingVoxelMap::residueIntervals(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                       ResidueIntervals& out) const {
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::max(std::floor(lo[a] / resolution_), static_cast<double>(origin_[a]));
+    const double h =
+        std::min(std::floor(hi[a] / resolution_), static_cast<double>(origin_[a]) + dims_[a] - 1.0);
+    if (l > h) return false;
+    const int g0 = static_cast<int>(l);
+    const int r0 = residue(a, g0);
+    const int r1 = residue(a, static_cast<int>(h));
+    out.first[a][0] = r0;
+    out.global[a][0] = g0;
+    if (r0 <= r1) {
+      out.count[a] = 1;
+      out.last[a][0] = r1;
+    } else {  // residues r0..dims-1 hold globals g0.., then 0..r1 continue after the wrap
+      out.count[a] = 2;
+      out.last[a][0] = dims_[a] - 1;
+      out.first[a][1] = 0;
+      out.last[a][1] = r1;
+      out.global[a][1] = g0 + dims_[a] - r0;
+    }
+  }
+  return true;
+}
+
+void SlidingVoxelMap::appendPointsInBox(const Voxel& vlo, const Voxel& vhi,
+                                        const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                        std::vector<Eigen::Vector3d>& out) const {
+  forEachOccupiedInBox(vlo, vhi, [&](const Voxel& v, std::size_t s) {
+    const auto& q = point_offset_[s];
+    const Eigen::Vector3d p((v.x() + (q[0] + 0.5) / 256.0) * resolution_,
+                            (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
+                            (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
+    // Border voxels may hold points just outside the box: return only points inside it.
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
+  });
+}
+
+std::size_t SlidingVoxelMap::queryChangedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                               std::uint32_t stamp,
+                                               std::vector<Eigen::Vector3d>& out) const {
+  if (!allFinite(lo) || !allFinite(hi)) {
+    throw std::invalid_argument("SlidingVoxelMap::queryChangedSince: box corners must be finite");
+  }
+  out.clear();
+  ResidueIntervals iv;
+  if (!residueIntervals(lo, hi, iv)) return 0;
+  constexpr int kB = 1 << kBlockShift;
+  // Global voxel range of block `b` of interval `i` on `axis`, clipped to the interval.
+  const auto range = [&](int axis, int i, int b, int& g_lo, int& g_hi) {
+    const int r_lo = std::max(b * kB, iv.first[axis][i]);
+    const int r_hi = std::min(b * kB + kB - 1, iv.last[axis][i]);
+    g_lo = iv.global[axis][i] + (r_lo - iv.first[axis][i]);
+    g_hi = iv.global[axis][i] + (r_hi - iv.first[axis][i]);
+  };
+  Voxel vlo, vhi;
+  for (int iz = 0; iz < iv.count[2]; ++iz)
+    for (int bz = iv.first[2][iz] >> kBlockShift; bz <= iv.last[2][iz] >> kBlockShift; ++bz) {
+      range(2, iz, bz, vlo.z(), vhi.z());
+      for (int iy = 0; iy < iv.count[1]; ++iy)
+        for (int by = iv.first[1][iy] >> kBlockShift; by <= iv.last[1][iy] >> kBlockShift; ++by) {
+          range(1, iy, by, vlo.y(), vhi.y());
+          for (int ix = 0; ix < iv.count[0]; ++ix) {
+            const int bx_end = iv.last[0][ix] >> kBlockShift;
+            // Runs of consecutive changed blocks along x are scanned as one box: when every
+            // block changed, this walks the same rows as queryBox.
+            for (int bx = iv.first[0][ix] >> kBlockShift; bx <= bx_end;) {
+              const auto changed = [&](int x) {
+                const std::size_t b =
+                    static_cast<std::size_t>(x + block_dims_.x() * (by + block_dims_.y() * bz));
+                return static_cast<std::int32_t>(block_stamp_[b] - stamp) > 0;
+              };
+              if (!changed(bx)) {
+                ++bx;
+                continue;
+              }
+              int run_end = bx;
+              while (run_end + 1 <= bx_end && changed(run_end + 1)) ++run_end;
+              int unused = 0;
+              range(0, ix, bx, vlo.x(), unused);
+              range(0, ix, run_end, unused, vhi.x());
+              appendPointsInBox(vlo, vhi, lo, hi, out);
+              bx = run_end + 1;
+            }
+          }
+        }
+    }
+  return out.size();
+}
+
 std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                                       std::vector<Eigen::Vector3d>& out) const {
   if (!allFinite(lo) || !allFinite(hi)) {
@@ -430,14 +521,7 @@ std::size_t SlidingVoxelMap::queryBox(const Eigen::Vector3d& lo, const Eigen::Ve
   }
   // Scans the occupancy bitset row by row, 64 voxels per word (the map is mostly free space;
   // this is the corridor crop of every front-end cycle).
-  forEachOccupiedInBox(b, e, [&](const Voxel& v, std::size_t s) {
-    const auto& q = point_offset_[s];
-    const Eigen::Vector3d p((v.x() + (q[0] + 0.5) / 256.0) * resolution_,
-                            (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
-                            (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
-    // Border voxels may hold points just outside the box: return only points inside it.
-    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
-  });
+  appendPointsInBox(b, e, lo, hi, out);
   return out.size();
 }
 

@@ -103,6 +103,13 @@ class SlidingVoxelMap {
   // non-finite box.
   bool changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                     std::uint32_t stamp) const;
+  // Clears `out` and appends the stored points inside the box [lo, hi] that lie in a block
+  // changed after `stamp` (a superset of the points that appeared or moved since then); visits
+  // only those blocks, x-runs of changed blocks at a time. Re-checking a certificate computed at
+  // `stamp` against these points is the same as re-checking it against queryBox(lo, hi).
+  // Returns the number. Throws std::invalid_argument on a non-finite box.
+  std::size_t queryChangedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                std::uint32_t stamp, std::vector<Eigen::Vector3d>& out) const;
 
   std::size_t occupiedCount() const { return occupied_count_; }
   // Cumulative counters since construction (sum of all InsertStats).
@@ -144,6 +151,17 @@ class SlidingVoxelMap {
   // clipped to the window), scanning the occupancy bitset 64 voxels per word.
   template <class F>
   void forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const;
+  // Per axis, the residue intervals (one, or two across the ring wrap) of the box [lo, hi]
+  // clipped to the window, with the global coordinate of each interval's first residue.
+  struct ResidueIntervals {
+    int count[3];
+    int first[3][2], last[3][2], global[3][2];  // [axis][interval]: residues, global coordinate
+  };
+  bool residueIntervals(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                        ResidueIntervals& out) const;
+  // Appends the stored points of voxel box [vlo, vhi] that lie inside [lo, hi].
+  void appendPointsInBox(const Voxel& vlo, const Voxel& vhi, const Eigen::Vector3d& lo,
+                         const Eigen::Vector3d& hi, std::vector<Eigen::Vector3d>& out) const;
   // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
   void shiftAxis(int axis, int shift);
   // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
