@@ -352,6 +352,44 @@ TEST(SlidingVoxelMap, QueryChangedSinceHoldsEveryNewOrMovedPointOfTheBox) {
                std::invalid_argument);
 }
 
+// blockedNeighbours against inflated() / inWindow() / the box, voxel by voxel, on a map that
+// slid (ring wrap inside the neighbourhoods) and with boxes cutting through the neighbourhoods.
+TEST(SlidingVoxelMap, BlockedNeighboursMatchesTheVoxelQueries) {
+  std::mt19937 rng(31);
+  SlidingVoxelMap map(smallConfig(0.2));
+  std::uniform_real_distribution<double> shift(-0.35, 0.35);
+  int blocked_seen = 0, free_seen = 0;
+  for (int round = 0; round < 8; ++round) {
+    map.recenter(Eigen::Vector3d(shift(rng), shift(rng), 0.2 * shift(rng)));
+    map.insert(testing::randomPointsInWindow(map, 30, rng));
+    const Voxel o = map.windowOrigin(), m = map.windowMax();
+    std::uniform_int_distribution<int> ux(o.x(), m.x()), uy(o.y(), m.y()), uz(o.z(), m.z());
+    for (int k = 0; k < 300; ++k) {
+      const Voxel v(ux(rng), uy(rng), uz(rng));
+      // Boxes from the whole window (and beyond) down to ones ending right next to v.
+      Voxel lo(ux(rng), uy(rng), uz(rng)), hi(ux(rng), uy(rng), uz(rng));
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+      if (k % 3 == 0) lo = o - Voxel::Ones(), hi = m + Voxel::Ones();
+      const std::uint32_t mask = map.blockedNeighbours(v, lo, hi);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Voxel u = v + Voxel(dx, dy, dz);
+            const bool in_box = (u.array() >= lo.array()).all() && (u.array() <= hi.array()).all();
+            const bool expected = !map.inWindow(u) || !in_box || map.inflated(u);
+            const int bit = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
+            ASSERT_EQ(((mask >> bit) & 1u) != 0, expected)
+                << "round " << round << " voxel " << v.transpose() << " offset " << dx << dy << dz;
+            (expected ? blocked_seen : free_seen) += 1;
+          }
+      EXPECT_EQ(mask >> 27, 0u);
+    }
+  }
+  EXPECT_GT(blocked_seen, 1000);
+  EXPECT_GT(free_seen, 1000);
+}
+
 TEST(SlidingVoxelMap, BadConfigAndCentreThrowWithMessage) {
   LocalMapConfig cfg = smallConfig(0.2);
   cfg.resolution = 0.0;

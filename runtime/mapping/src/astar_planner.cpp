@@ -78,6 +78,7 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0 && dz == 0) continue;
         neighbour_[k] = Voxel(dx, dy, dz);
+        neighbour_bit_[k] = (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
         step_cost_[k] =
             std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz)) * map.resolution();
         ++k;
@@ -298,10 +299,11 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
                                               : SearchStatus::kFound;
       return result;
     }
+    // Inflated or outside the region, for all 26 neighbours at once.
+    const std::uint32_t blocked = map_.blockedNeighbours(node.v, region_lo, region_hi);
     for (int k = 0; k < 26; ++k) {
+      if ((blocked >> neighbour_bit_[k]) & 1u) continue;
       const Voxel u = node.v + neighbour_[k];
-      if ((u.array() < region_lo.array()).any() || (u.array() > region_hi.array()).any()) continue;
-      if (map_.inflated(u)) continue;
       const double ng = node.g + step_cost_[k];
       Slot* slot = findSlot(u);
       if (slot->node == kNone) {

@@ -413,6 +413,37 @@ bool SlidingVoxelMap::changedSince(const Eigen::Vector3d& lo, const Eigen::Vecto
   return false;
 }
 
+std::uint32_t SlidingVoxelMap::blockedNeighbours(const Voxel& v, const Voxel& box_lo,
+                                                 const Voxel& box_hi) const {
+  // Per axis and offset d = -1, 0, 1: the storage residue, or -1 outside the box/window.
+  int res[3][3];
+  for (int a = 0; a < 3; ++a) {
+    const int lo = std::max(box_lo[a], origin_[a]);
+    const int hi = std::min(box_hi[a], origin_[a] + dims_[a] - 1);
+    for (int d = 0; d < 3; ++d) {
+      const int g = v[a] + d - 1;
+      res[a][d] = g >= lo && g <= hi ? residue(a, g) : -1;
+    }
+  }
+  std::uint32_t blocked = 0;
+  for (int dz = 0; dz < 3; ++dz) {
+    for (int dy = 0; dy < 3; ++dy) {
+      const int bit = 3 * dy + 9 * dz;
+      if (res[2][dz] < 0 || res[1][dy] < 0) {
+        blocked |= 7u << bit;
+        continue;
+      }
+      const std::size_t row =
+          sx_ * (static_cast<std::size_t>(res[1][dy]) + sy_ * static_cast<std::size_t>(res[2][dz]));
+      for (int dx = 0; dx < 3; ++dx) {
+        const bool b = res[0][dx] < 0 || inflatedBit(row + static_cast<std::size_t>(res[0][dx]));
+        blocked |= static_cast<std::uint32_t>(b) << (bit + dx);
+      }
+    }
+  }
+  return blocked;
+}
+
 bool SlidingVoxelMap::residueIntervals(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                                        ResidueIntervals& out) const {
   for (int a = 0; a < 3; ++a) {

@@ -115,6 +115,7 @@ class AStarPlanner {
   std::vector<Eigen::Vector3d> path_;
   std::vector<Voxel> relocation_offsets_;  // sorted by distance
   Voxel neighbour_[26];
+  int neighbour_bit_[26];  // its bit in SlidingVoxelMap::blockedNeighbours
   double step_cost_[26];
 };
 

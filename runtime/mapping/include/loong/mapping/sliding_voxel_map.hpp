@@ -78,6 +78,10 @@ class SlidingVoxelMap {
   // --- queries (voxels outside the window are free / not occupied) -----------------------------
   bool occupied(const Voxel& v) const { return inWindow(v) && occupiedBit(storageIndex(v)); }
   bool inflated(const Voxel& v) const { return inWindow(v) && inflatedBit(storageIndex(v)); }
+  // The 3x3x3 neighbourhood of v for A*: bit (dx+1) + 3 (dy+1) + 9 (dz+1) is set when voxel
+  // v + (dx, dy, dz) is inflated or lies outside the box [box_lo, box_hi] or the window. One
+  // residue per axis and offset instead of a full index per neighbour.
+  std::uint32_t blockedNeighbours(const Voxel& v, const Voxel& box_lo, const Voxel& box_hi) const;
   bool occupiedAt(const Eigen::Vector3d& p) const;
   bool inflatedAt(const Eigen::Vector3d& p) const;
   // Number of occupied window voxels whose inflation sphere covers v (0 outside the window);
