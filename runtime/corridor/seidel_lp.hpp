@@ -15,7 +15,6 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
 namespace loong::corridor {
@@ -51,7 +50,6 @@ class SeidelLp {
   double box_;
   double tol_;
   std::uint32_t seed_;
-  std::mt19937 rng_;
   std::vector<int> perm_;
   std::vector<double> level_[kMaxDim + 1];  // level_[k]: rows of the k-dimensional sub-problem
 };
