@@ -153,48 +153,49 @@ AStarPlanner::Slot* AStarPlanner::findSlot(const Voxel& v) {
   }
 }
 
-bool AStarPlanner::heapLess(const HeapEntry& a, const HeapEntry& b) {
-  if (a.f != b.f) return a.f < b.f;
-  return a.g > b.g;  // equal f: prefer the deeper node, it is closer to the goal
+bool AStarPlanner::heapLess(std::int32_t a, std::int32_t b) const {
+  const Node& na = nodes_[a];
+  const Node& nb = nodes_[b];
+  if (na.f != nb.f) return na.f < nb.f;
+  return na.g > nb.g;  // equal f: prefer the deeper node, it is closer to the goal
 }
 
 void AStarPlanner::siftUp(std::size_t i) {
-  const HeapEntry e = heap_[i];
+  const std::int32_t n = heap_[i];
   while (i > 0) {
     const std::size_t p = (i - 1) / 2;
-    if (!heapLess(e, heap_[p])) break;
+    if (!heapLess(n, heap_[p])) break;
     heap_[i] = heap_[p];
-    nodes_[heap_[i].node].heap_index = static_cast<std::int32_t>(i);
+    nodes_[heap_[i]].heap_index = static_cast<std::int32_t>(i);
     i = p;
   }
-  heap_[i] = e;
-  nodes_[e.node].heap_index = static_cast<std::int32_t>(i);
+  heap_[i] = n;
+  nodes_[n].heap_index = static_cast<std::int32_t>(i);
 }
 
 void AStarPlanner::siftDown(std::size_t i) {
-  const HeapEntry e = heap_[i];
+  const std::int32_t n = heap_[i];
   const std::size_t size = heap_.size();
   while (true) {
     std::size_t c = 2 * i + 1;
     if (c >= size) break;
     if (c + 1 < size && heapLess(heap_[c + 1], heap_[c])) ++c;
-    if (!heapLess(heap_[c], e)) break;
+    if (!heapLess(heap_[c], n)) break;
     heap_[i] = heap_[c];
-    nodes_[heap_[i].node].heap_index = static_cast<std::int32_t>(i);
+    nodes_[heap_[i]].heap_index = static_cast<std::int32_t>(i);
     i = c;
   }
-  heap_[i] = e;
-  nodes_[e.node].heap_index = static_cast<std::int32_t>(i);
+  heap_[i] = n;
+  nodes_[n].heap_index = static_cast<std::int32_t>(i);
 }
 
 void AStarPlanner::heapPush(std::int32_t n) {
-  // capacity == node_budget >= number of nodes: never reallocates
-  heap_.push_back(HeapEntry{nodes_[n].f, nodes_[n].g, n});
+  heap_.push_back(n);  // capacity == node_budget >= number of nodes: never reallocates
   siftUp(heap_.size() - 1);
 }
 
 std::int32_t AStarPlanner::heapPop() {
-  const std::int32_t top = heap_.front().node;
+  const std::int32_t top = heap_.front();
   heap_.front() = heap_.back();
   heap_.pop_back();
   if (!heap_.empty()) siftDown(0);
@@ -323,9 +324,6 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
         other.f += ng - other.g;
         other.g = ng;
         other.parent = cur;
-        HeapEntry& entry = heap_[static_cast<std::size_t>(other.heap_index)];
-        entry.f = other.f;
-        entry.g = ng;
         siftUp(static_cast<std::size_t>(other.heap_index));
       }
     }

@@ -101,19 +101,13 @@ class AStarPlanner {
   std::int32_t heapPop();
   void siftUp(std::size_t i);
   void siftDown(std::size_t i);
-  // Open-list entries carry their keys, so that sifting compares contiguous entries instead of
-  // loading two nodes of the pool per comparison.
-  struct HeapEntry {
-    double f, g;
-    std::int32_t node;
-  };
-  static bool heapLess(const HeapEntry& a, const HeapEntry& b);
+  bool heapLess(std::int32_t a, std::int32_t b) const;
   void buildPath(std::int32_t last, AStarResult& result);
 
   const SlidingVoxelMap& map_;
   AStarConfig config_;
   std::unique_ptr<Node[]> nodes_;  // default-initialised: pages are touched only when used
-  std::vector<HeapEntry> heap_;
+  std::vector<std::int32_t> heap_;
   std::vector<Slot> table_;
   std::uint64_t table_mask_ = 0;
   int table_shift_ = 0;
