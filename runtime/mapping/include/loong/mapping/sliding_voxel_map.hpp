@@ -78,6 +78,10 @@ class SlidingVoxelMap {
   // --- queries (voxels outside the window are free / not occupied) -----------------------------
   bool occupied(const Voxel& v) const { return inWindow(v) && occupiedBit(storageIndex(v)); }
   bool inflated(const Voxel& v) const { return inWindow(v) && inflatedBit(storageIndex(v)); }
+  // The 3x3x3 neighbourhood of v for A*: bit (dx+1) + 3 (dy+1) + 9 (dz+1) is set when voxel
+  // v + (dx, dy, dz) is inflated or lies outside the box [box_lo, box_hi] or the window. One
+  // residue per axis and offset instead of a full index per neighbour.
+  std::uint32_t blockedNeighbours(const Voxel& v, const Voxel& box_lo, const Voxel& box_hi) const;
   bool occupiedAt(const Eigen::Vector3d& p) const;
   bool inflatedAt(const Eigen::Vector3d& p) const;
   // Number of occupied window voxels whose inflation sphere covers v (0 outside the window);
@@ -103,6 +107,13 @@ class SlidingVoxelMap {
   // non-finite box.
   bool changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                     std::uint32_t stamp) const;
+  // Clears `out` and appends the stored points inside the box [lo, hi] that lie in a block
+  // changed after `stamp` (a superset of the points that appeared or moved since then); visits
+  // only those blocks, x-runs of changed blocks at a time. Re-checking a certificate computed at
+  // `stamp` against these points is the same as re-checking it against queryBox(lo, hi).
+  // Returns the number. Throws std::invalid_argument on a non-finite box.
+  std::size_t queryChangedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                std::uint32_t stamp, std::vector<Eigen::Vector3d>& out) const;
 
   std::size_t occupiedCount() const { return occupied_count_; }
   // Cumulative counters since construction (sum of all InsertStats).
@@ -144,6 +155,17 @@ class SlidingVoxelMap {
   // clipped to the window), scanning the occupancy bitset 64 voxels per word.
   template <class F>
   void forEachOccupiedInBox(Voxel lo, Voxel hi, F&& f) const;
+  // Per axis, the residue intervals (one, or two across the ring wrap) of the box [lo, hi]
+  // clipped to the window, with the global coordinate of each interval's first residue.
+  struct ResidueIntervals {
+    int count[3];
+    int first[3][2], last[3][2], global[3][2];  // [axis][interval]: residues, global coordinate
+  };
+  bool residueIntervals(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                        ResidueIntervals& out) const;
+  // Appends the stored points of voxel box [vlo, vhi] that lie inside [lo, hi].
+  void appendPointsInBox(const Voxel& vlo, const Voxel& vhi, const Eigen::Vector3d& lo,
+                         const Eigen::Vector3d& hi, std::vector<Eigen::Vector3d>& out) const;
   // Moves the origin along one axis by `shift` voxels, keeping the state of surviving voxels.
   void shiftAxis(int axis, int shift);
   // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
