@@ -21,4 +21,6 @@ mpcc:
   corridor_stages: 10
   corridor_rows: 16
   integrator: rk4
+  integrator_steps: 2             # RK4 sub-steps per stage: one RK4 step of 0.03 s is 7.4e-7 off the
+                                  # exact flow for this small inertia, two are 4.8e-8 (issue 4: <= 1e-7)
   weights: {contour: 30000, lag: 1000, progress: 500, body_rate: [1, 1, 1], thrust_rate: 0.02, progress_accel: 0.01}

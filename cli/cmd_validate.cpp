@@ -38,8 +38,8 @@ int run_validate(const ValidateArgs& a) {
   o.sqp_qp_tol_absolute = a.qp_tol_absolute;
   o.sqp_kkt_tol = a.sqp_kkt_tol;
   const validation::ValidationResult r = validation::validate(o);
-  std::cout << fmt::format("loong validate: {} ({}, integrator {})\n", r.airframe_name,
-                           r.airframe_source, r.integrator);
+  std::cout << fmt::format("loong validate: {} ({}, integrator {} x{})\n", r.airframe_name,
+                           r.airframe_source, r.integrator, r.integrator_steps);
   for (const validation::Check& c : r.report.checks()) {
     const std::string value = std::isnan(c.value) ? "n/a" : fmt::format("{:.3e}", c.value);
     const std::string tol = c.gated ? fmt::format("<= {:.1e}", c.tolerance) : "(reported)";
@@ -51,6 +51,7 @@ int run_validate(const ValidateArgs& a) {
     nlohmann::json j = r.report.to_json();
     j["airframe"] = r.airframe_name;
     j["airframe_integrator"] = r.integrator;  // "integrator" is the group of checks
+    j["airframe_integrator_steps"] = r.integrator_steps;
     j["seconds"] = r.seconds;
     const std::filesystem::path parent = std::filesystem::path(a.json).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);

@@ -191,7 +191,9 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
       r.child(lim, "progress_accel_max", "limits.progress_accel_max"), "limits.progress_accel_max");
 
   YAML::Node mp = r.child(root, "mpcc", "mpcc");
-  r.only_keys(mp, {"horizon", "dt", "corridor_stages", "corridor_rows", "integrator", "weights"},
+  r.only_keys(mp,
+              {"horizon", "dt", "corridor_stages", "corridor_rows", "integrator",
+               "integrator_steps", "weights"},
               "mpcc");
   auto& M = a.mpcc;
   M.horizon = r.integer(r.child(mp, "horizon", "mpcc.horizon"), "mpcc.horizon");
@@ -216,6 +218,15 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
   } else {
     r.fail(mp["integrator"], "mpcc.integrator",
            fmt::format("expected euler or rk4, got '{}'", integ));
+  }
+  // Optional: sub-steps of the scheme per stage (an agile airframe needs them for RK4 to stay
+  // within 1e-7 of the exact flow at the MPCC's dt).
+  if (YAML::Node steps = mp["integrator_steps"]) {
+    M.integrator_steps = r.integer(steps, "mpcc.integrator_steps");
+    if (M.integrator_steps < 1 || M.integrator_steps > 16) {
+      r.fail(steps, "mpcc.integrator_steps",
+             fmt::format("must be an integer in 1..16, got {}", M.integrator_steps));
+    }
   }
   YAML::Node w = r.child(mp, "weights", "mpcc.weights");
   r.only_keys(w, {"contour", "lag", "progress", "body_rate", "thrust_rate", "progress_accel"},
@@ -284,6 +295,10 @@ void validate(const Airframe& a) {
       }
     }
     throw AirframeError("key 'rotors': the thrust/torque map has rank < 4 (not fully actuated)");
+  }
+  if (a.mpcc.integrator_steps < 1 || a.mpcc.integrator_steps > 16) {
+    throw AirframeError(fmt::format("key 'mpcc.integrator_steps': must be in 1..16, got {}",
+                                    a.mpcc.integrator_steps));
   }
   if (a.mpcc.corridor_stages > a.mpcc.horizon) {
     throw AirframeError(fmt::format("key 'mpcc.corridor_stages': G = {} > N = {}",

@@ -42,6 +42,7 @@ struct MpccSettings {
   int corridor_stages = 10;  // G
   int corridor_rows = 16;    // m_max
   Integrator integrator = Integrator::Euler;
+  int integrator_steps = 1;  // sub-steps of the scheme per stage (h = dt / steps), 1..16
   Weights weights;
 };
 

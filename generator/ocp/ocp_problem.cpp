@@ -47,7 +47,7 @@ void check_bounds(const OcpProblem& pb, const std::vector<BoxBound>& bounds, int
 }  // namespace
 
 sym::Mat OcpProblem::discrete_dynamics() const {
-  return discretise(xdot, x, u, dt, integrator);
+  return discretise(xdot, x, u, dt, integrator, integrator_steps);
 }
 
 void validate(const OcpProblem& pb) {
@@ -64,6 +64,9 @@ void validate(const OcpProblem& pb) {
   }
   check_column(pb, pb.xdot, pb.nx(), "xdot");
   if (!(std::isfinite(pb.dt) && pb.dt > 0.0)) fail(pb, fmt::format("dt = {} not > 0", pb.dt));
+  if (pb.integrator_steps < 1 || pb.integrator_steps > 16) {
+    fail(pb, fmt::format("integrator_steps = {} outside 1..16", pb.integrator_steps));
+  }
   check_column(pb, pb.stage_weight, pb.stage_residual.size(), "stage_weight");
   check_column(pb, pb.terminal_weight, pb.terminal_residual.size(), "terminal_weight");
   check_column(pb, pb.stage_linear_x, pb.nx(), "stage_linear_x");

@@ -36,6 +36,7 @@ struct OcpProblem {
   sym::Mat x, u, p;  // symbols (column vectors)
   sym::Mat xdot;     // continuous dynamics f(x, u)
   Integrator integrator = Integrator::Euler;
+  int integrator_steps = 1;  // sub-steps of the scheme per stage, 1..16
   double dt = 0.0;
 
   sym::Mat stage_residual;     // r(x, u, p)
@@ -53,7 +54,7 @@ struct OcpProblem {
   int nx() const { return x.size(); }
   int nu() const { return u.size(); }
   int np() const { return p.size(); }
-  // F(x, u) by the chosen integrator.
+  // F(x, u) by the chosen integrator and sub-steps.
   sym::Mat discrete_dynamics() const;
 };
 

@@ -20,6 +20,7 @@ QuadrotorMpcc build_quadrotor_mpcc(const airframe::Airframe& af, const CorridorS
   pb.dt = af.mpcc.dt;
   pb.integrator =
       af.mpcc.integrator == airframe::Integrator::RK4 ? Integrator::RK4 : Integrator::Euler;
+  pb.integrator_steps = af.mpcc.integrator_steps;
   models::QuadrotorModel model = models::build_quadrotor(par);
   pb.x = model.x;
   pb.u = model.u;

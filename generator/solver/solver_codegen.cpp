@@ -116,8 +116,11 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
   h +=
       fmt::format("#define LRTI_NX {}\n#define LRTI_NU {}\n#define LRTI_N {}\n#define LRTI_NP {}\n",
                   pb.nx(), pb.nu(), pb.horizon, pb.np());
-  h += fmt::format("#define LRTI_DT {} /* s, {} */\n", codegen::c_literal(pb.dt),
-                   pb.integrator == ocp::Integrator::RK4 ? "rk4" : "euler");
+  h += fmt::format("#define LRTI_DT {} /* s, {}{} */\n", codegen::c_literal(pb.dt),
+                   pb.integrator == ocp::Integrator::RK4 ? "rk4" : "euler",
+                   pb.integrator_steps > 1
+                       ? fmt::format(", {} sub-steps per stage", pb.integrator_steps)
+                       : std::string());
   h += fmt::format(
       "#define LRTI_STAGE_EVAL {0}_stage\n#define LRTI_STAGE_WORK {1}_STAGE_WORK_SIZE\n", n, N);
   h += fmt::format(

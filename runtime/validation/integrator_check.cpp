@@ -175,23 +175,26 @@ nlohmann::json DiscreteComparison::per_state(const std::vector<FlightState>& sta
 }
 
 double scheme_max_err(const CFunction& stage, int np, const ContinuousModel& ref, bool rk4,
-                      double dt, const std::vector<FlightState>& states) {
+                      double dt, int steps, const std::vector<FlightState>& states) {
   const int nx = ref.nx;
+  const double h = dt / steps;
   double m = 0.0;
   for (const FlightState& s : states) {
-    const Eigen::VectorXd& x = s.x;
     const Eigen::VectorXd& u = s.u;
-    Eigen::VectorXd want;
-    const Eigen::VectorXd k1 = eval_f(ref.f, nx, x, u);
-    if (!rk4) {
-      want = x + dt * k1;
-    } else {
-      const Eigen::VectorXd k2 = eval_f(ref.f, nx, x + 0.5 * dt * k1, u);
-      const Eigen::VectorXd k3 = eval_f(ref.f, nx, x + 0.5 * dt * k2, u);
-      const Eigen::VectorXd k4 = eval_f(ref.f, nx, x + dt * k3, u);
-      want = x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    Eigen::VectorXd want = s.x;
+    for (int i = 0; i < steps; ++i) {
+      const Eigen::VectorXd x = want;
+      const Eigen::VectorXd k1 = eval_f(ref.f, nx, x, u);
+      if (!rk4) {
+        want = x + h * k1;
+      } else {
+        const Eigen::VectorXd k2 = eval_f(ref.f, nx, x + 0.5 * h * k1, u);
+        const Eigen::VectorXd k3 = eval_f(ref.f, nx, x + 0.5 * h * k2, u);
+        const Eigen::VectorXd k4 = eval_f(ref.f, nx, x + h * k3, u);
+        want = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      }
     }
-    m = std::max(m, rel_max(eval_stage_F(stage, nx, np, x, u), want));
+    m = std::max(m, rel_max(eval_stage_F(stage, nx, np, s.x, u), want));
   }
   return m;
 }

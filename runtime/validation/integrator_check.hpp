@@ -67,10 +67,10 @@ DiscreteComparison compare_discrete(const CFunction& stage, int nx, int np,
 
 // Max relative difference |F - F_scheme| / max(1, |F_scheme|) between a generated stage
 // function and the scheme (Euler or RK4, in double precision here) applied to the reference
-// continuous model: catches a wrong model behind an Euler step, whose discretisation error would
-// otherwise hide it.
+// continuous model with the same `steps` sub-steps of dt / steps: catches a wrong model behind an
+// Euler step, whose discretisation error would otherwise hide it.
 double scheme_max_err(const CFunction& stage, int np, const ContinuousModel& reference, bool rk4,
-                      double dt, const std::vector<FlightState>& states);
+                      double dt, int steps, const std::vector<FlightState>& states);
 
 // Max relative difference between two continuous models f(x, u) at the flight states.
 double model_max_err(const CFunction& f, const ContinuousModel& reference,

@@ -102,8 +102,14 @@ void integrator_checks(const airframe::Airframe& af, const ReferenceCode& ref,
   const CFunction tested = under.function(name + "_stage");
   const CFunction& euler = own_rk4 ? ref.euler_stage : tested;
   const CFunction& rk4 = own_rk4 ? tested : ref.rk4_stage;
-  const std::string euler_src = own_rk4 ? "fresh Euler" : "generated (Euler)";
-  const std::string rk4_src = own_rk4 ? "generated (RK4)" : "fresh RK4";
+  // Both schemes use the airframe's sub-steps: the "fresh" one is the other scheme on the same
+  // stage discretisation.
+  const std::string sub =
+      pb.integrator_steps > 1 ? fmt::format(", {} sub-steps", pb.integrator_steps) : "";
+  const std::string euler_src =
+      (own_rk4 ? "fresh Euler" : "generated (Euler") + sub + (own_rk4 ? "" : ")");
+  const std::string rk4_src =
+      (own_rk4 ? "generated (RK4" : "fresh RK4") + sub + (own_rk4 ? ")" : "");
   const DiscreteComparison ce = compare_discrete(euler, pb.nx(), pb.np(), states, cvode);
   const DiscreteComparison cr = compare_discrete(rk4, pb.nx(), pb.np(), states, cvode);
   Report& r = res.report;
@@ -120,10 +126,12 @@ void integrator_checks(const airframe::Airframe& af, const ReferenceCode& ref,
   add_block_check(r, "integrator.euler_horizon_max_err", ce, states, -1, true, 0.0, false,
                   euler_src);
 
-  const double scheme = scheme_max_err(tested, pb.np(), model, own_rk4, pb.dt, states);
+  const double scheme =
+      scheme_max_err(tested, pb.np(), model, own_rk4, pb.dt, pb.integrator_steps, states);
   r.add("integrator.generated_scheme_max_err", scheme, t.scheme, true,
-        fmt::format("{}_stage F vs {} on the reference model (relative)", name,
-                    own_rk4 ? "RK4" : "Euler"));
+        fmt::format("{}_stage F vs {} ({} sub-step{}) on the reference model (relative)", name,
+                    own_rk4 ? "RK4" : "Euler", pb.integrator_steps,
+                    pb.integrator_steps > 1 ? "s" : ""));
   if (under.has(name + "_f")) {
     r.add("model.f_max_err", model_max_err(under.function(name + "_f"), model, states), t.model,
           true, fmt::format("{}_f vs the reference continuous model (relative)", name));
@@ -174,6 +182,7 @@ ValidationResult validate(const ValidateOptions& o) {
   res.airframe_name = af.params.name;
   res.airframe_source = af.source;
   res.integrator = af.mpcc.integrator == airframe::Integrator::RK4 ? "rk4" : "euler";
+  res.integrator_steps = af.mpcc.integrator_steps;
   if (!o.generated_dir.empty() && !fs::is_directory(o.generated_dir)) {
     throw std::runtime_error("--generated: folder '" + o.generated_dir.string() +
                              "' does not exist");
@@ -209,9 +218,11 @@ ValidationResult validate(const ValidateOptions& o) {
 void write_report(const ValidationResult& res, const fs::path& dir) {
   fs::create_directories(dir);
   std::string md = fmt::format("# loong validate: {}\n\n", res.airframe_name);
-  md += fmt::format("Airframe `{}` (integrator {}), {:.1f} s. Result: **{}**.\n\n",
-                    res.airframe_source, res.integrator, res.seconds,
-                    res.report.pass() ? "PASS" : "FAIL");
+  md += fmt::format(
+      "Airframe `{}` (integrator {}, {} sub-step(s) per stage), {:.1f} s. Result: "
+      "**{}**.\n\n",
+      res.airframe_source, res.integrator, res.integrator_steps, res.seconds,
+      res.report.pass() ? "PASS" : "FAIL");
   md += res.report.markdown_table();
   md += "\n";
   for (const std::string& n : res.notes) md += "- " + n + "\n";

@@ -40,8 +40,8 @@ struct ValidateOptions {
   std::filesystem::path generated_dir;  // code under test; empty: generate it fresh
   std::filesystem::path work_dir;       // scratch; empty: a fresh folder under the temp dir
   bool keep_work_dir = false;
-  int max_states = -1;  // use only the first n flight states (tests); -1: all
-  int max_cases = -1;   // use only the first n MPCC cases; -1: all
+  int max_states = -1;    // use only the first n flight states (tests); -1: all
+  int max_cases = -1;     // use only the first n MPCC cases; -1: all
   int sqp_max_iter = 30;  // Newton SQP: 5-7 iterations where it converges
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
@@ -68,6 +68,7 @@ struct PlotSeries {
 
 struct ValidationResult {
   std::string airframe_name, airframe_source, integrator;
+  int integrator_steps = 1;  // mpcc.integrator_steps
   Report report;
   std::vector<PlotSeries> plots;
   std::vector<std::string> notes;  // lines for the Markdown report
