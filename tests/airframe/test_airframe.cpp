@@ -133,6 +133,26 @@ TEST(AirframeErrors, CorridorStagesBeyondHorizon) {
                   {"'mpcc.corridor_stages'", "G = 25", "N = 20"});
 }
 
+TEST(Airframe, IntegratorStepsDefaultsToOneAndIsRead) {
+  EXPECT_EQ(load_airframe((kDir / "default.yaml").string()).mpcc.integrator_steps, 1);
+  EXPECT_EQ(load_airframe((kDir / "racer_5inch.yaml").string()).mpcc.integrator_steps, 2);
+  const Airframe a = parse_airframe(
+      default_with("integrator: euler", "integrator: euler\n  integrator_steps: 3"), "three.yaml");
+  EXPECT_EQ(a.mpcc.integrator_steps, 3);
+}
+
+TEST(AirframeErrors, IntegratorStepsMustBeAPositiveInteger) {
+  for (const char* bad : {"0", "-2", "17"}) {
+    expect_rejected(default_with("integrator: euler",
+                                 std::string("integrator: euler\n  integrator_steps: ") + bad),
+                    {"'mpcc.integrator_steps'", "1..16"});
+  }
+  expect_rejected(default_with("integrator: euler", "integrator: euler\n  integrator_steps: 2.5"),
+                  {"'mpcc.integrator_steps'", "expected an integer"});
+  expect_rejected(default_with("integrator: euler", "integrator: euler\n  integrator_steps: two"),
+                  {"'mpcc.integrator_steps'", "expected a number"});
+}
+
 TEST(AirframeErrors, UnknownKeyAndBadEnum) {
   expect_rejected(default_with("gravity: 9.81", "gravity: 9.81\nmasss: 2"),
                   {"'masss'", "unknown key"});

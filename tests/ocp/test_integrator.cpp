@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ocp_test_util.hpp"
 
 namespace loong::ocp {
@@ -58,11 +60,47 @@ TEST(Integrator, Rk4IsFourthOrderOnLinearDecay) {
   EXPECT_NEAR(sym::evaluate(step[0], {{x[0], 1.0}}), want, 1e-15);
 }
 
+TEST(Integrator, SubStepsComposeTheSchemeWithHalfTheStep) {
+  Rhs f;
+  const double dt = 0.2;
+  Eigen::VectorXd x = test::flying_state(f.model.params), u = test::some_input(f.model.params);
+  auto rk4 = [&](const Eigen::VectorXd& x0, double h) {
+    Eigen::VectorXd k1 = f(x0, u), k2 = f(x0 + 0.5 * h * k1, u), k3 = f(x0 + 0.5 * h * k2, u),
+                    k4 = f(x0 + h * k3, u);
+    return Eigen::VectorXd(x0 + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4));
+  };
+  const auto env = bind(f.model.x, x) + bind(f.model.u, u);
+  const Eigen::VectorXd two =
+      eval(discretise(f.model.xdot, f.model.x, f.model.u, dt, Integrator::RK4, 2), env);
+  expect_close(two, rk4(rk4(x, dt / 2), dt / 2), 1e-12);
+  const Eigen::VectorXd euler3 =
+      eval(discretise(f.model.xdot, f.model.x, f.model.u, dt, Integrator::Euler, 3), env);
+  Eigen::VectorXd e = x;
+  for (int i = 0; i < 3; ++i) e = e + dt / 3 * f(e, u);
+  expect_close(euler3, e, 1e-12);
+  // Not the single step: the composition is really there.
+  EXPECT_GT((two - rk4(x, dt)).norm(), 1e-9);
+}
+
+TEST(Integrator, SubStepsShrinkRk4ErrorOnLinearDecay) {
+  // x' = -x from 1 over dt = 0.5: the error of m RK4 sub-steps falls like m^-4.
+  sym::Mat x = sym::Mat::symbols("x", 1), u = sym::Mat::symbols("u", 1);
+  const double dt = 0.5, exact = std::exp(-dt);
+  const double e1 = std::abs(
+      sym::evaluate(discretise(-x, x, u, dt, Integrator::RK4, 1)[0], {{x[0], 1.0}}) - exact);
+  const double e2 = std::abs(
+      sym::evaluate(discretise(-x, x, u, dt, Integrator::RK4, 2)[0], {{x[0], 1.0}}) - exact);
+  EXPECT_GT(e1 / e2, 12.0);
+  EXPECT_LT(e1 / e2, 20.0);
+}
+
 TEST(Integrator, RejectsBadArguments) {
   sym::Mat x = sym::Mat::symbols("x", 2), u = sym::Mat::symbols("u", 1);
   EXPECT_THROW(discretise(x.segment(0, 1), x, u, 0.1, Integrator::Euler), sym::SymbolicError);
   EXPECT_THROW(discretise(x, x, u, 0.0, Integrator::RK4), sym::SymbolicError);
   EXPECT_THROW(discretise(x, x, u, std::nan(""), Integrator::RK4), sym::SymbolicError);
+  EXPECT_THROW(discretise(x, x, u, 0.1, Integrator::RK4, 0), sym::SymbolicError);
+  EXPECT_THROW(discretise(x, x, u, 0.1, Integrator::Euler, 17), sym::SymbolicError);
 }
 
 }  // namespace

@@ -29,14 +29,14 @@ void print(const ValidationResult& r) {
 
 struct AirframeCase {
   std::string stem;
-  // RK4 one-step gate on the gated flight states. The 1e-7 holds for the default and the
-  // hexarotor; the 5-inch racer's small inertia (0.0025 kg m^2) makes its body-rate dynamics fast
-  // enough that RK4's own truncation error at dt = 0.03 is ~7e-7 (its generated RK4 equals the
-  // exact RK4 map to 1e-10, see the scheme check): gated at 1e-6 here and reported.
+  // RK4 one-step gate on the gated flight states: the 1e-7 on every airframe. The 5-inch
+  // racer's small inertia (0.0025 kg m^2) makes one RK4 step of 0.03 s 7.4e-7 off the exact flow;
+  // its file asks for two sub-steps per stage (mpcc.integrator_steps: 2), 4.8e-8.
   double rk4_step_tol;
   // Open on the racer: its generated SQP does not converge on the corridor_slack case (an
-  // infeasible wall, RK4), so nlp.* / qp.* fail there; the cases it solves are still asserted to
-  // match at the gates' tolerances.
+  // infeasible wall: the Riccati factorisation of the exact-Hessian QP fails at the warm start,
+  // and its Gauss-Newton fallback converges linearly), so nlp.* / qp.* fail there; the cases it
+  // solves are still asserted to match at the gates' tolerances.
   bool all_cases_converge;
 };
 
@@ -91,8 +91,9 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
                          ::testing::Values(AirframeCase{"default", 1e-7, true},
-                                           AirframeCase{"racer_5inch", 1e-6, false},
-                                           AirframeCase{"hexa_heavy", 1e-7, true}),
+                                           AirframeCase{"racer_5inch", 1e-7, false},
+                                           AirframeCase{"hexa_heavy", 1e-7, true},
+                                           AirframeCase{"quad_plus_7inch", 1e-7, true}),
                          [](const auto& info) { return info.param.stem; });
 
 }  // namespace
