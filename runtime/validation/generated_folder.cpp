@@ -9,9 +9,10 @@ void generate_folder(const airframe::Airframe& af, const std::filesystem::path& 
 }
 
 CompiledCode compile_generated_folder(const std::filesystem::path& dir, const std::string& name,
-                                      const std::filesystem::path& build_dir) {
+                                      const std::filesystem::path& build_dir,
+                                      const std::string& optimisation) {
   return CompiledCode::compile_folder(
-      dir, build_dir, {name + "_model.c", name + "_ocp.c", name + "_solver.c"}, "-O2");
+      dir, build_dir, {name + "_model.c", name + "_ocp.c", name + "_solver.c"}, optimisation);
 }
 
 }  // namespace loong::validation

@@ -12,8 +12,9 @@ namespace loong::validation {
 void generate_folder(const airframe::Airframe& airframe, const std::filesystem::path& dir);
 
 // Compiles a generated folder's units (<name>_model.c, <name>_ocp.c, <name>_solver.c) into
-// build_dir with the strict C99 flags and loads them.
+// build_dir with the strict C99 flags at `optimisation` and loads them.
 CompiledCode compile_generated_folder(const std::filesystem::path& dir, const std::string& name,
-                                      const std::filesystem::path& build_dir);
+                                      const std::filesystem::path& build_dir,
+                                      const std::string& optimisation = "-O2");
 
 }  // namespace loong::validation

@@ -195,8 +195,8 @@ ValidationResult validate(const ValidateOptions& o) {
     tested_dir = work.path() / "generated";
     generate_folder(af, tested_dir);
   }
-  const CompiledCode under =
-      compile_generated_folder(tested_dir, af.params.name, work.path() / "under_test");
+  const CompiledCode under = compile_generated_folder(
+      tested_dir, af.params.name, work.path() / "under_test", o.under_test_optimisation);
   res.notes.push_back(fmt::format("code under test: `{}`{}", tested_dir.string(),
                                   o.generated_dir.empty() ? " (generated fresh)" : ""));
   res.notes.push_back(

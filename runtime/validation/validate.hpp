@@ -42,7 +42,11 @@ struct ValidateOptions {
   bool keep_work_dir = false;
   int max_states = -1;    // use only the first n flight states (tests); -1: all
   int max_cases = -1;     // use only the first n MPCC cases; -1: all
-  int sqp_max_iter = 30;  // Newton SQP: 5-7 iterations where it converges
+  int sqp_max_iter = 30;  // Newton SQP: 5-10 iterations where it converges
+  // -O level of the code under test. -O2 as an embedder builds it; tests use -O1: the racer's
+  // 1.6 MB of RK4 x2 stage functions take ~280 s of CPU at -O2, ~55 s at -O1 (strict C99, no
+  // fast-math: the same IEEE results).
+  std::string under_test_optimisation = "-O2";
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
   // QP: absolute 1e-8 (lam * t in cost units), so that the IPM's active set is clear-cut for

@@ -327,9 +327,16 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
   }
   s->stats.cost = cost;
   lrti_kkt(s);
-  /* The new QP's steps are expected near zero; its multipliers near the last ones. */
+  /* The new QP's steps are expected near zero; its multipliers near the last ones. Its slacks
+   * (absolute, not steps) start at the iterate's: after a line-search step alpha < 1 in solve()
+   * the last QP's slacks are a full step ahead of the plan, the corridor rows' values at the warm
+   * point are then clamped to ~0, and their barrier terms lam / t ~ 1e6 / 1e-8 swamp the inputs'
+   * curvature (R ~ 1e-2): the Riccati factorisation failed at the first IPM iteration on every
+   * SQP iteration of racer_5inch's corridor_slack case. */
   memset(sol->x, 0, sizeof(sol->x));
   memset(sol->u, 0, sizeof(sol->u));
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < LRTI_NG_A; ++i) sol->s[k][i] = s->slack[k][i];
   s->prepared = 1;
   s->stats.prep_time = lrti_now(s) - t0;
   return LRTI_STATUS_SOLVED;
@@ -895,6 +902,7 @@ int LRTI_FN(rti_step)(LRTI_FN(solver) * s) {
 }
 
 int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
+  const int cold = !s->have_multipliers;
   int it, status = LRTI_STATUS_MAX_ITER, total = 0, last = LRTI_STATUS_SOLVED;
   for (it = 0;; ++it) {
     const int st = LRTI_FN(preparation)(s);
@@ -919,7 +927,13 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
         status = LRTI_STATUS_QP_FAILED;
         break;
       }
-      last = lrti_feedback(s, 1, exact);
+      /* From a cold start (init/reset: every stage at one state, no multipliers) the first
+       * step is taken in full, as an RTI step: the merit line search cut it to alpha = 1/64
+       * on racer_5inch's hover case (rho from the first QP's multipliers, ~1e5, times the
+       * dynamics residual the full step leaves) and 30 such steps did not reach the optimum;
+       * with the full first step a cold solve() converges in 9-11 iterations on racer_5inch's
+       * feasible validation cases, to the point reached after an external rti_step(). */
+      last = lrti_feedback(s, it > 0 || !cold, exact);
       total += s->stats.qp_iter;
     }
     if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {

@@ -52,6 +52,7 @@ class ValidateAirframe : public ::testing::TestWithParam<AirframeCase> {};
 TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
   ValidateOptions o;
   o.airframe = airframe_file(GetParam().stem);
+  o.under_test_optimisation = "-O1";  // compile time (the racer's RK4 x2); same IEEE results
   const ValidationResult r = validate(o);
   print(r);
   for (const char* key : {"integrator.rk4_horizon_max_err", "integrator.generated_scheme_max_err",
