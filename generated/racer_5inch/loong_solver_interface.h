@@ -54,7 +54,8 @@ typedef struct {
   int n_slack_active; /* corridor rows with slack > slack_tol */
   double step_inf;    /* inf-norm of the last applied primal step */
   double prep_time, feedback_time; /* seconds of the last phases (needs a clock, see sqp_rti.h) */
-  double hess_reg; /* exact-Hessian mode: delta of the last QP's regularisation (0: none) */
+  double hess_reg; /* exact-Hessian mode: delta of the last QP's regularisation (0: none; -1 - delta:
+                      not convex, the step fell back to the Gauss-Newton Hessian + delta I) */
   int qp_polished; /* 1: the last QP solution was polished on its active set (opts.qp_polish) */
 } lrti_stats;
 

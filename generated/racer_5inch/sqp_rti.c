@@ -231,11 +231,14 @@ static void lrti_kkt(LRTI_FN(solver) * s) {
       for (i = 0; i < RNG; ++i) {
         if (!d->mask_g[kg][i]) continue;
         for (j = 0; j < RNGC; ++j) g[j] += d->D[kg][i][j] * m->lam_g[kg][i];
-        st = lrti_fmax(st, fabs(d->zl[kg][i] + d->Zl[kg][i] * m->s[kg][i] - m->lam_g[kg][i] -
+        /* The iterate's slack, not the last QP's: after a line-search step alpha < 1 they
+         * differ, and the QP's would report the row as violated by (1 - alpha) of the step. */
+        const double sl = s->slack[kg][i];
+        st = lrti_fmax(st, fabs(d->zl[kg][i] + d->Zl[kg][i] * sl - m->lam_g[kg][i] -
                                 m->lam_s[kg][i]));
-        in = lrti_fmax(in, lrti_fmax(-m->s[kg][i] - d->d[kg][i], -m->s[kg][i]));
-        cp = lrti_fmax(cp, fabs(m->lam_g[kg][i] * (d->d[kg][i] + m->s[kg][i])));
-        cp = lrti_fmax(cp, fabs(m->lam_s[kg][i] * m->s[kg][i]));
+        in = lrti_fmax(in, lrti_fmax(-sl - d->d[kg][i], -sl));
+        cp = lrti_fmax(cp, fabs(m->lam_g[kg][i] * (d->d[kg][i] + sl)));
+        cp = lrti_fmax(cp, fabs(m->lam_s[kg][i] * sl));
       }
     }
     for (i = 0; i < RNX; ++i) st = lrti_fmax(st, fabs(g[i]));
@@ -324,9 +327,16 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
   }
   s->stats.cost = cost;
   lrti_kkt(s);
-  /* The new QP's steps are expected near zero; its multipliers near the last ones. */
+  /* The new QP's steps are expected near zero; its multipliers near the last ones. Its slacks
+   * (absolute, not steps) start at the iterate's: after a line-search step alpha < 1 in solve()
+   * the last QP's slacks are a full step ahead of the plan, the corridor rows' values at the warm
+   * point are then clamped to ~0, and their barrier terms lam / t ~ 1e6 / 1e-8 swamp the inputs'
+   * curvature (R ~ 1e-2): the Riccati factorisation failed at the first IPM iteration on every
+   * SQP iteration of racer_5inch's corridor_slack case. */
   memset(sol->x, 0, sizeof(sol->x));
   memset(sol->u, 0, sizeof(sol->u));
+  for (k = 0; k < LRTI_NGS; ++k)
+    for (i = 0; i < LRTI_NG_A; ++i) sol->s[k][i] = s->slack[k][i];
   s->prepared = 1;
   s->stats.prep_time = lrti_now(s) - t0;
   return LRTI_STATUS_SOLVED;
@@ -488,6 +498,33 @@ static int lrti_exact_hessian(LRTI_FN(solver) * s) {
          lrti_all_finite(&d->R[0][0][0], RN * RNU * RNU);
 }
 
+/* Q_k, S_k, R_k (and Q_N) <- the Gauss-Newton Hessian at the linearisation point again (the
+ * stage functions' own outputs, as preparation() wrote them). Returns 0 if one fails. */
+static int lrti_gauss_newton_hessian(LRTI_FN(solver) * s) {
+  LQP_FN(data)* d = &s->qp.data;
+  int k;
+  for (k = 0; k < RN; ++k) {
+    const double* in[3];
+    double* out[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    in[0] = s->x[k];
+    in[1] = s->u[k];
+    in[2] = s->p[k];
+    out[3] = &d->Q[k][0][0];
+    out[4] = &d->S[k][0][0];
+    out[5] = &d->R[k][0][0];
+    if (LRTI_STAGE_EVAL(in, out, s->stage_work) != 0) return 0;
+  }
+  {
+    const double* in[2];
+    double* out[3] = {0, 0, 0};
+    in[0] = s->x[RN];
+    in[1] = s->p[RN];
+    out[0] = &d->Q[RN][0][0];
+    if (LRTI_TERMINAL_EVAL(in, out, s->terminal_work) != 0) return 0;
+  }
+  return 1;
+}
+
 /* Adds delta to the diagonal of every Q_k (k = 1..N) and R_k: the Hessian H + delta I. */
 static void lrti_add_diagonal(LRTI_FN(solver) * s, double delta) {
   LQP_FN(data)* d = &s->qp.data;
@@ -504,19 +541,32 @@ static void lrti_add_diagonal(LRTI_FN(solver) * s, double delta) {
  * R_k + B_k'P_{k+1}B_k (+ barrier terms) by Cholesky, and every pivot is positive exactly when
  * the QP's Hessian is positive definite on the null space of the dynamics (the state
  * elimination): a failed factorisation is the sign of a non-convex QP, whose "solution" would be
- * a saddle point. Then the QP is solved again with H + delta I (warm start untouched: on
- * FACTORIZATION_FAILED the QP solver leaves its solution as it was). The rule (Ipopt's,
+ * a saddle point. Then the QP is solved again on the Gauss-Newton Hessian (see below why not
+ * H + delta I first; warm start untouched: on FACTORIZATION_FAILED the QP solver leaves its
+ * solution as it was), and only if that fails too, with H_GN + delta I. The delta rule (Ipopt's,
  * Waechter & Biegler 2006, Alg. IC): the first delta is 1e-4 (cost units; the smallest weight
  * of the default airframe is 1e-2) or, if an earlier QP needed one, a third of the last delta
  * that worked (at least 1e-20); each further failure multiplies delta by 8 (by 100 after a
  * first trial from 1e-4); above 1e10 the QP fails. Near a strict local minimum of the NLP the
- * Hessian is positive definite on the null space, delta = 0 works and the convergence is
- * quadratic. */
+ * Hessian is positive definite on the null space, the exact QP factorises and the convergence
+ * is quadratic. stats.hess_reg: delta, or -1 - delta when the step fell back to Gauss-Newton. */
 static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterations) {
   LQP_FN(solver)* qp = &s->qp;
   double delta = 0.0;
-  int qst = LQP_FN(solve)(qp), tries = 0;
+  int qst = LQP_FN(solve)(qp), tries = 0, fallback = 0;
   *iterations = qp->stats.iter;
+  if (exact && qst == LQP_STATUS_FACTORIZATION_FAILED) {
+    /* Not convex here: take this step on the Gauss-Newton Hessian (convex, R > 0) instead of
+     * H + delta I. Measured on racer_5inch: delta ~1..70 in cost units against R_df = 0.04
+     * damped the thrust-rate steps 25..1000-fold, alpha fell to 1/16 and the SQP crawled (25..30+
+     * iterations, 'straight' not converged in 30); with this fallback the Gauss-Newton steps
+     * carry the iterate to where the exact Hessian is convex, then Newton finishes in 2-3
+     * (8..10 iterations on the four cases without an infeasible corridor). */
+    if (!lrti_gauss_newton_hessian(s)) return LQP_STATUS_FACTORIZATION_FAILED;
+    qst = LQP_FN(solve)(qp);
+    *iterations += qp->stats.iter;
+    fallback = 1;
+  }
   while (exact && qst == LQP_STATUS_FACTORIZATION_FAILED) {
     double next;
     if (delta == 0.0) {
@@ -532,7 +582,7 @@ static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterat
     *iterations += qp->stats.iter;
   }
   if (exact) {
-    s->stats.hess_reg = delta;
+    s->stats.hess_reg = fallback ? -1.0 - delta : delta;
     if (qst != LQP_STATUS_FACTORIZATION_FAILED) s->hess_reg_last = delta;
   }
   return qst;
@@ -852,6 +902,7 @@ int LRTI_FN(rti_step)(LRTI_FN(solver) * s) {
 }
 
 int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
+  const int cold = !s->have_multipliers;
   int it, status = LRTI_STATUS_MAX_ITER, total = 0, last = LRTI_STATUS_SOLVED;
   for (it = 0;; ++it) {
     const int st = LRTI_FN(preparation)(s);
@@ -876,7 +927,13 @@ int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter) {
         status = LRTI_STATUS_QP_FAILED;
         break;
       }
-      last = lrti_feedback(s, 1, exact);
+      /* From a cold start (init/reset: every stage at one state, no multipliers) the first
+       * step is taken in full, as an RTI step: the merit line search cut it to alpha = 1/64
+       * on racer_5inch's hover case (rho from the first QP's multipliers, ~1e5, times the
+       * dynamics residual the full step leaves) and 30 such steps did not reach the optimum;
+       * with the full first step a cold solve() converges in 9-11 iterations on racer_5inch's
+       * feasible validation cases, to the point reached after an external rti_step(). */
+      last = lrti_feedback(s, it > 0 || !cold, exact);
       total += s->stats.qp_iter;
     }
     if (last == LRTI_STATUS_QP_FAILED || last == LRTI_STATUS_NAN_INPUT) {
