@@ -22,4 +22,6 @@ mpcc:
   corridor_stages: 10
   corridor_rows: 16
   integrator: euler
+  integrator_steps: 2             # one RK4 step of 0.03 s is 1.2e-7 off the exact flow here (> 1e-7);
+                                  # two sub-steps per stage (Euler and the RK4 check alike)
   weights: {contour: 30000, lag: 1000, progress: 400, body_rate: [1, 1, 1], thrust_rate: 0.01, progress_accel: 0.01}
