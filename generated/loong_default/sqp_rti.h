@@ -151,12 +151,13 @@ int LRTI_FN(rti_step)(LRTI_FN(solver) * s);
 /* Full SQP: up to max_iter preparation/feedback pairs, stopping at the KKT tolerance (the
  * final preparation measures it). Unlike feedback(), each step is globalised by a backtracking
  * line search on the exact L1 merit function cost + rho * |dynamics residual|_1 (rho above the
- * largest multiplier), so a start far from the optimum does not diverge.
+ * largest multiplier), so a start far from the optimum does not diverge; after a cold start
+ * (init/reset, no multipliers) the first step is taken in full, as an RTI step.
  * With opts.exact_hessian the QP's Q, S, R are the exact Hessian of the Lagrangian at the
  * iterate (multipliers of the previous QP; the first iteration after a cold start stays
  * Gauss-Newton), so the iteration is Newton's method on the KKT conditions and converges
- * quadratically near the solution; a Hessian that is not positive definite on the QP's null
- * space is regularised (see lrti_qp_solve_regularised in sqp_rti.c).
+ * quadratically near the solution; where that Hessian is not positive definite on the QP's
+ * null space the step falls back to Gauss-Newton (see lrti_qp_solve_regularised in sqp_rti.c).
  * Returns SOLVED, SOFTENED or MAX_ITER (or a failure status). */
 int LRTI_FN(solve)(LRTI_FN(solver) * s, int max_iter);
 /* Plan one stage ahead: x_k <- x_{k+1}, u_k <- u_{k+1}, last input repeated, last state
