@@ -40,9 +40,13 @@ struct ValidateOptions {
   std::filesystem::path generated_dir;  // code under test; empty: generate it fresh
   std::filesystem::path work_dir;       // scratch; empty: a fresh folder under the temp dir
   bool keep_work_dir = false;
-  int max_states = -1;  // use only the first n flight states (tests); -1: all
-  int max_cases = -1;   // use only the first n MPCC cases; -1: all
-  int sqp_max_iter = 30;  // Newton SQP: 5-7 iterations where it converges
+  int max_states = -1;    // use only the first n flight states (tests); -1: all
+  int max_cases = -1;     // use only the first n MPCC cases; -1: all
+  int sqp_max_iter = 30;  // Newton SQP: 5-10 iterations where it converges
+  // -O level of the code under test. -O2 as an embedder builds it; tests use -O1: the racer's
+  // 1.6 MB of RK4 x2 stage functions take ~280 s of CPU at -O2, ~55 s at -O1 (strict C99, no
+  // fast-math: the same IEEE results).
+  std::string under_test_optimisation = "-O2";
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
   // QP: absolute 1e-8 (lam * t in cost units), so that the IPM's active set is clear-cut for
@@ -68,6 +72,7 @@ struct PlotSeries {
 
 struct ValidationResult {
   std::string airframe_name, airframe_source, integrator;
+  int integrator_steps = 1;  // mpcc.integrator_steps
   Report report;
   std::vector<PlotSeries> plots;
   std::vector<std::string> notes;  // lines for the Markdown report
