@@ -17,10 +17,10 @@
 extern "C" {
 #endif
 
-/* racer_5inch_stage: 3 inputs, 9 outputs; 23382 operations (1060801086528 without sharing). */
+/* racer_5inch_stage: 3 inputs, 9 outputs; 8817 operations (41572294 without sharing). */
 #define RACER_5INCH_STAGE_N_IN 3
 #define RACER_5INCH_STAGE_N_OUT 9
-#define RACER_5INCH_STAGE_WORK_SIZE 1321
+#define RACER_5INCH_STAGE_WORK_SIZE 819
 #define RACER_5INCH_STAGE_IN0_SIZE 19 /* x */
 #define RACER_5INCH_STAGE_IN1_SIZE 5 /* u */
 #define RACER_5INCH_STAGE_IN2_SIZE 7 /* p */
@@ -50,10 +50,10 @@ int racer_5inch_terminal(const double* const* LOONG_RESTRICT in, double* const* 
 /* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
 const int* racer_5inch_terminal_sparsity_out(int k);
 
-/* racer_5inch_stage_hess: 4 inputs, 3 outputs; 64955 operations (2.1112630368614863e+18 without sharing). */
+/* racer_5inch_stage_hess: 4 inputs, 3 outputs; 21842 operations (116043345059 without sharing). */
 #define RACER_5INCH_STAGE_HESS_N_IN 4
 #define RACER_5INCH_STAGE_HESS_N_OUT 3
-#define RACER_5INCH_STAGE_HESS_WORK_SIZE 2991
+#define RACER_5INCH_STAGE_HESS_WORK_SIZE 1203
 #define RACER_5INCH_STAGE_HESS_IN0_SIZE 19 /* x */
 #define RACER_5INCH_STAGE_HESS_IN1_SIZE 5 /* u */
 #define RACER_5INCH_STAGE_HESS_IN2_SIZE 7 /* p */
