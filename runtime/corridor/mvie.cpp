@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -27,6 +28,36 @@ Eigen::Matrix3d unpack_L(const Eigen::Matrix<double, 9, 1>& z) {
 // a_row.
 constexpr int kRow[6] = {0, 1, 1, 2, 2, 2};
 constexpr int kCol[6] = {0, 0, 1, 0, 1, 2};
+
+// Solves H x = -g by a Cholesky factor of the lower triangle of H, built in a copy so the caller
+// can fall back to LDLT on the original. Fixed 9 x 9 loops unroll; Eigen's LLT goes through its
+// dynamic-block kernel here. False when H is not numerically positive definite.
+bool cholesky_solve(Eigen::Matrix<double, 9, 9> H, const Eigen::Matrix<double, 9, 1>& g,
+                    Eigen::Matrix<double, 9, 1>& x) {
+  for (int c = 0; c < 9; ++c) {
+    double diag = H(c, c);
+    for (int k = 0; k < c; ++k) diag -= H(c, k) * H(c, k);
+    if (!(diag > 0.0)) return false;
+    const double l = std::sqrt(diag);
+    H(c, c) = l;
+    for (int r = c + 1; r < 9; ++r) {
+      double v = H(r, c);
+      for (int k = 0; k < c; ++k) v -= H(r, k) * H(c, k);
+      H(r, c) = v / l;
+    }
+  }
+  for (int r = 0; r < 9; ++r) {  // L y = -g
+    double v = -g(r);
+    for (int k = 0; k < r; ++k) v -= H(r, k) * x(k);
+    x(r) = v / H(r, r);
+  }
+  for (int r = 8; r >= 0; --r) {  // L^T x = y
+    double v = x(r);
+    for (int k = r + 1; k < 9; ++k) v -= H(k, r) * x(k);
+    x(r) = v / H(r, r);
+  }
+  return true;
+}
 }  // namespace
 
 double Ellipsoid::volume() const {
@@ -74,35 +105,70 @@ double MvieSolver::barrier(const Vec9& z, double t) const {
   return phi - std::log(product);
 }
 
-MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options) {
+bool MvieSolver::warm_start_point(const Polytope& p, const Ellipsoid& e, Vec9& z) const {
+  if (!e.L.allFinite() || !e.d.allFinite() || !(e.L(0, 0) > 0.0) || !(e.L(1, 1) > 0.0) ||
+      !(e.L(2, 2) > 0.0))
+    return false;
+  // Largest scale s <= 1 of L keeping (s L, d) inside every face: s_i = (b_i - a_i^T d) / |L^T
+  // a_i|.
+  double scale = 1.0;
+  for (const Halfspace& h : p.faces) {
+    const double margin = h.b - h.a.dot(e.d);
+    if (!(margin > 0.0)) return false;  // centre not strictly inside: no warm start
+    scale = std::min(scale, margin / (e.L.transpose() * h.a).norm());
+  }
+  // Back off from the binding faces (a start on the boundary has an infinite barrier); a start
+  // squeezed far below the old ellipsoid is no better than the Chebyshev ball.
+  scale *= 0.9;
+  if (!(scale > 1e-3)) return false;
+  z.head<3>().setZero();
+  z(3) = scale * e.L(0, 0);
+  z(4) = scale * e.L(1, 0);
+  z(5) = scale * e.L(1, 1);
+  z(6) = scale * e.L(2, 0);
+  z(7) = scale * e.L(2, 1);
+  z(8) = scale * e.L(2, 2);
+  return true;
+}
+
+MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options,
+                             const Ellipsoid* warm_start) {
   MvieResult out;
   if (p.size() == 0 || !(options.gap_tolerance > 0.0) || !(options.t_growth > 1.0)) return out;
   for (const Halfspace& h : p.faces)
     if (!h.a.allFinite() || !std::isfinite(h.b) || !(h.a.norm() > 0.0)) return out;
 
-  const ChebyshevBall ball = cheb_.center(p);
-  if (ball.status == ChebyshevStatus::kUnbounded) {
-    out.status = MvieStatus::kUnbounded;
-    return out;
-  }
-  if (ball.status != ChebyshevStatus::kOk) {
-    out.status = ball.status == ChebyshevStatus::kEmpty ? MvieStatus::kNoInterior
-                                                        : MvieStatus::kInvalidInput;
-    return out;
+  // Start point: the warm-start ellipsoid shrunk until strictly feasible, else the Chebyshev ball
+  // at half radius (one LP). The iterate works relative to the start centre with unit normals:
+  // well scaled whatever the frame.
+  Eigen::Vector3d origin;
+  Vec9 z = Vec9::Zero();
+  if (!(warm_start != nullptr && warm_start_point(p, *warm_start, z))) {
+    const ChebyshevBall ball = cheb_.center(p);
+    if (ball.status == ChebyshevStatus::kUnbounded) {
+      out.status = MvieStatus::kUnbounded;
+      return out;
+    }
+    if (ball.status != ChebyshevStatus::kOk) {
+      out.status = ball.status == ChebyshevStatus::kEmpty ? MvieStatus::kNoInterior
+                                                          : MvieStatus::kInvalidInput;
+      return out;
+    }
+    z = Vec9::Zero();
+    for (int j : kDiag) z(j) = 0.5 * ball.radius;
+    origin = ball.center;
+  } else {
+    origin = warm_start->d;
   }
 
-  // Work relative to the Chebyshev centre with unit normals: well scaled whatever the frame.
   a_.clear();
   b_.clear();
   for (const Halfspace& h : p.faces) {
     const double n = h.a.norm();
     a_.push_back(h.a / n);
-    b_.push_back((h.b - h.a.dot(ball.center)) / n);
+    b_.push_back((h.b - h.a.dot(origin)) / n);
   }
   const double m = static_cast<double>(a_.size());
-
-  Vec9 z = Vec9::Zero();
-  for (int j : kDiag) z(j) = 0.5 * ball.radius;
 
   double t = 1.0;
   int steps = 0;
@@ -131,7 +197,8 @@ MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options) {
         const Eigen::Matrix3d P =
             (Eigen::Matrix3d::Identity() - u * u.transpose() / (un * un)) * (inv_s / un);
         g += gi * inv_s;
-        // -log s contributes grad grad^T / s^2 + hess / s; LDLT reads the lower triangle only.
+        // -log s contributes grad grad^T / s^2 + hess / s; LLT and LDLT read the lower triangle
+        // only.
         const Vec9 gs = gi * inv_s;
         for (int c = 0; c < 9; ++c)
           for (int r = c; r < 9; ++r) H(r, c) += gs(r) * gs(c);
@@ -139,7 +206,10 @@ MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options) {
           for (int qr = qc; qr < 6; ++qr)
             H(3 + qr, 3 + qc) += a(kRow[qr]) * a(kRow[qc]) * P(kCol[qr], kCol[qc]);
       }
-      const Vec9 dz = H.ldlt().solve(-g);
+      // H is positive definite on the domain (strictly convex barrier of a bounded polytope):
+      // Cholesky, with the pivoting LDLT only as a fallback when rounding breaks it.
+      Vec9 dz;
+      if (!cholesky_solve(H, g, dz)) dz = H.ldlt().solve(-g);
       const double decrement2 = -g.dot(dz);
       ++steps;
       if (!dz.allFinite()) break;
@@ -166,7 +236,7 @@ MvieResult MvieSolver::solve(const Polytope& p, const MvieOptions& options) {
   }
 
   out.ellipsoid.L = unpack_L(z);
-  out.ellipsoid.d = z.head<3>() + ball.center;
+  out.ellipsoid.d = z.head<3>() + origin;
   out.newton_steps = steps;
   out.status = converged ? MvieStatus::kOk : MvieStatus::kMaxIterations;
   return out;

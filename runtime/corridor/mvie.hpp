@@ -6,7 +6,9 @@
 // Solved by a barrier method: Newton's method with backtracking on
 //   phi_t = -t sum_j log L_jj - sum_i log(b_i - a_i^T d - |L^T a_i|)
 // for increasing t, until the duality-gap bound m/t is below the requested tolerance.
-// Started at the Chebyshev ball (half radius), which is strictly feasible.
+// Started at the Chebyshev ball (half radius), which is strictly feasible, or at a warm-start
+// ellipsoid (e.g. the previous CIRI round's) shrunk to 0.9 of the largest scale that fits; that
+// skips the Chebyshev LP, and so its boundedness check: a warm start needs a bounded polytope.
 #include <Eigen/Core>
 
 #include <vector>
@@ -50,12 +52,17 @@ struct MvieResult {
 
 class MvieSolver {
  public:
-  MvieResult solve(const Polytope& p, const MvieOptions& options = {});
+  // warm_start: optional start ellipsoid; ignored (Chebyshev start) when its centre is not
+  // strictly inside p. p must be bounded when it is used (CIRI polytopes include the box faces).
+  MvieResult solve(const Polytope& p, const MvieOptions& options = {},
+                   const Ellipsoid* warm_start = nullptr);
 
  private:
   using Vec9 = Eigen::Matrix<double, 9, 1>;
   // phi_t at z, or +inf outside the domain.
   double barrier(const Vec9& z, double t) const;
+  // z (relative to e.d) of e scaled to fit strictly inside p; false when it cannot be used.
+  bool warm_start_point(const Polytope& p, const Ellipsoid& e, Vec9& z) const;
 
   ChebyshevSolver cheb_;
   std::vector<Eigen::Vector3d> a_;  // normals
