@@ -205,9 +205,13 @@ CorridorStatus CorridorBuilder::build(const Eigen::Vector3d& seed_a, const Eigen
   double best_volume = 0.0;
   for (int round = 0; round < options.max_rounds; ++round) {
     separate_points(points, L, d);
-    // From round 1 on the previous round's ellipsoid is a near-optimal start (its polytope differs
-    // in the planes of a few points), and it saves the Chebyshev LP.
-    const MvieResult e = mvie_.solve(poly_, options.mvie, round > 0 ? &out.ellipsoid : nullptr);
+    // The ellipsoid the planes were built around starts the MVIE (shrunk to fit): from round 1 on
+    // it is the previous optimum, whose polytope differs in the planes of a few points; in round 0
+    // the thin seed ellipsoid. Either saves the Chebyshev LP.
+    Ellipsoid start;
+    start.L = L;
+    start.d = d;
+    const MvieResult e = mvie_.solve(poly_, options.mvie, &start);
     out.mvie_newton_steps += e.newton_steps;
     const bool have_ellipsoid =
         e.status == MvieStatus::kOk || e.status == MvieStatus::kMaxIterations;

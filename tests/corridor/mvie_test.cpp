@@ -4,6 +4,7 @@
 // {M y / sqrt(3) + t} (MVIE commutes with affine maps).
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -74,6 +75,37 @@ TEST(Mvie, AffineImagesOfRegularTetrahedron) {
     }
     const Eigen::Matrix3d Q = M * M.transpose() / 3.0;
     expect_shape(s.solve(p), Q, t, 1e-6 * (1.0 + Q.norm()));
+  }
+}
+
+TEST(Mvie, WarmStartsReachTheClosedFormAnswer) {
+  // The start only changes the path, not the optimum: a warm start that fits, one sticking out
+  // (shrunk to fit), a thin needle (CIRI's seed), and one centred outside (ignored, Chebyshev
+  // start) all give the rotated box's analytic MVIE. The gap tolerance of the default options
+  // bounds the error as in RotatedBoxes.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(0.2, 3.0);
+  MvieSolver s;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Eigen::Vector3d half(U(rng), U(rng), U(rng));
+    const Eigen::Vector3d c(U(rng), -U(rng), 5.0 * U(rng));
+    const Polytope p = rotated_box(R, c, half);
+    const Eigen::Matrix3d Q = R * half.cwiseAbs2().asDiagonal() * R.transpose();
+    const double hmin = half.minCoeff();
+    Ellipsoid inside, sticking_out, needle, outside;
+    inside.L = 0.3 * hmin * Eigen::Matrix3d::Identity();
+    inside.d = c + R * (0.4 * half.cwiseProduct(Eigen::Vector3d(0.5, -0.5, 0.2)));
+    sticking_out.L = 10.0 * half.maxCoeff() * Eigen::Matrix3d::Identity();
+    sticking_out.L(2, 0) = 3.0;
+    sticking_out.d = c;
+    needle.L = Eigen::Vector3d(half(0), 1e-3, 1e-3).asDiagonal();
+    needle.L = (R * needle.L * needle.L.transpose() * R.transpose()).llt().matrixL();
+    needle.d = c;
+    outside.L = inside.L;
+    outside.d = c + R * (2.0 * half);
+    for (const Ellipsoid* e : {&inside, &sticking_out, &needle, &outside})
+      expect_shape(s.solve(p, {}, e), Q, c, 1e-6);
   }
 }
 
