@@ -153,6 +153,11 @@ AStarPlanner::Slot* AStarPlanner::findSlot(const Voxel& v) {
   }
 }
 
+// A 4-ary heap: an expansion pushes or decreases up to 26 neighbours but pops once, so the
+// sift-up (log4 instead of log2 levels) dominates; the wider sift-down of the single pop costs
+// less than it saves (measured with callgrind on the front-end bench).
+constexpr std::size_t kHeapArity = 4;
+
 bool AStarPlanner::heapLess(std::int32_t a, std::int32_t b) const {
   const Node& na = nodes_[a];
   const Node& nb = nodes_[b];
@@ -163,7 +168,7 @@ bool AStarPlanner::heapLess(std::int32_t a, std::int32_t b) const {
 void AStarPlanner::siftUp(std::size_t i) {
   const std::int32_t n = heap_[i];
   while (i > 0) {
-    const std::size_t p = (i - 1) / 2;
+    const std::size_t p = (i - 1) / kHeapArity;
     if (!heapLess(n, heap_[p])) break;
     heap_[i] = heap_[p];
     nodes_[heap_[i]].heap_index = static_cast<std::int32_t>(i);
@@ -177,9 +182,12 @@ void AStarPlanner::siftDown(std::size_t i) {
   const std::int32_t n = heap_[i];
   const std::size_t size = heap_.size();
   while (true) {
-    std::size_t c = 2 * i + 1;
-    if (c >= size) break;
-    if (c + 1 < size && heapLess(heap_[c + 1], heap_[c])) ++c;
+    const std::size_t first = kHeapArity * i + 1;
+    if (first >= size) break;
+    const std::size_t last = std::min(first + kHeapArity, size);
+    std::size_t c = first;
+    for (std::size_t k = first + 1; k < last; ++k)
+      if (heapLess(heap_[k], heap_[c])) c = k;
     if (!heapLess(heap_[c], n)) break;
     heap_[i] = heap_[c];
     nodes_[heap_[i]].heap_index = static_cast<std::int32_t>(i);
