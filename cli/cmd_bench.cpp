@@ -32,6 +32,7 @@ struct BenchArgs {
   std::string map, json;
   std::string weights = timealloc_weights_path();  // the shipped MLP
   bool heuristic = false;
+  bool native = false;  // --airframe: compile the solver for this machine's ISA
 };
 
 int run_frontend_bench(const BenchArgs& a) {
@@ -74,13 +75,18 @@ int run_frontend_bench(const BenchArgs& a) {
 // closed-loop circle with the corridor active (runtime/solver/rti_benchmark.hpp).
 int run_solver_bench(const BenchArgs& a) {
   const airframe::Airframe af = airframe::load_airframe(a.airframe);
-  solver::MpccSolver s = solver::MpccSolver::from_airframe(a.airframe);
+  // Baseline ISA by default (what an embedder's generic x86-64 build runs; the QP still picks
+  // its AVX2+FMA kernel at run time); --native: -march=native, like a solver built on and for
+  // this machine (the HPIPM reference numbers are such a build).
+  const std::string arch = a.native ? "-march=native" : "";
+  solver::MpccSolver s = solver::MpccSolver::from_airframe(a.airframe, {}, arch);
   const solver::MpccBoxes box = solver::mpcc_boxes(af);
   const solver::CircleScenario scenario;
   const solver::RtiBenchmark b =
       solver::benchmark_rti(s, scenario, a.repeats, box.x_lo, box.x_hi, box.u_lo, box.u_hi);
   nlohmann::json j = b.to_json();
   j["airframe"] = af.params.name;
+  j["solver_isa"] = a.native ? "native (-march=native)" : "baseline";
   j["nx"] = s.nx();
   j["nu"] = s.nu();
   j["horizon"] = s.horizon();
@@ -89,10 +95,12 @@ int run_solver_bench(const BenchArgs& a) {
   j["workload"] = fmt::format("closed-loop circle r = {} m, {} cycles x {} runs, tube {} m",
                               scenario.radius, scenario.steps, a.repeats, scenario.tube_half_width);
   std::cout << fmt::format(
-      "{}: RTI step median {:.3f} ms, p99 {:.3f} ms (preparation {:.3f} ms, feedback {:.3f} ms); "
+      "{} ({} ISA): RTI step median {:.3f} ms, p99 {:.3f} ms (preparation {:.3f} ms, feedback "
+      "{:.3f} ms); "
       "QP iterations median {:.0f} (p99 {:.0f}), {:.1f} us per QP iteration; {} failures\n",
-      af.params.name, b.rti_median_ms, b.rti_p99_ms, b.prep_median_ms, b.feedback_median_ms,
-      b.qp_iterations_median, b.qp_iterations_p99, 1e3 * b.qp_ms_per_iteration, b.failures);
+      af.params.name, a.native ? "native" : "baseline", b.rti_median_ms, b.rti_p99_ms,
+      b.prep_median_ms, b.feedback_median_ms, b.qp_iterations_median, b.qp_iterations_p99,
+      1e3 * b.qp_ms_per_iteration, b.failures);
   if (!a.json.empty()) {
     std::ofstream out(a.json);
     if (!out) throw std::runtime_error("cannot write '" + a.json + "'");
@@ -117,6 +125,8 @@ void register_bench(CLI::App& app, CommandList& commands) {
                   "generated SQP-RTI solver of this airframe: one RTI step on a closed loop");
   sub->add_option("--repeats", a->repeats, "closed-loop runs for --airframe")
       ->capture_default_str();
+  sub->add_flag("--native", a->native,
+                "--airframe: compile the solver with -march=native (this machine's ISA)");
   sub->add_option("--map", a->map, "point-cloud map (PCD) for --frontend");
   sub->add_option("--json", a->json, "write the medians / p99 as JSON");
   sub->add_option("--weights", a->weights, "time-allocation MLP weights")->capture_default_str();

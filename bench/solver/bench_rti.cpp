@@ -1,5 +1,6 @@
 // Median / p99 of one RTI step (preparation + feedback) of the checked-in default solver on the
-// closed-loop circle with the corridor active on 10 stages x 16 rows. Thread CPU time.
+// closed-loop circle with the corridor active on 10 stages x 16 rows. Thread CPU time. The
+// solver's target ISA (LOONG_BENCH_SOLVER_ISA) is set by bench/solver/CMakeLists.txt.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,7 +27,9 @@ int main(int argc, char** argv) {
   loong::solver::CircleScenario scenario;  // 8 m circle, 0.6 m tube: rows active in the turns
   const auto b = loong::solver::benchmark_rti(solver, scenario, repeats, box.x_lo, box.x_hi,
                                               box.u_lo, box.u_hi);
-  std::printf("%s\n", b.to_json().dump(2).c_str());
-  if (json != nullptr) std::ofstream(json) << b.to_json().dump(2) << "\n";
+  nlohmann::json j = b.to_json();
+  j["solver_isa"] = LOONG_BENCH_SOLVER_ISA;
+  std::printf("%s\n", j.dump(2).c_str());
+  if (json != nullptr) std::ofstream(json) << j.dump(2) << "\n";
   return b.failures == 0 ? 0 : 1;
 }

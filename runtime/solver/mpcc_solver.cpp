@@ -50,15 +50,25 @@ std::filesystem::path default_cache_root() {
 // the object is built under a unique name and renamed, so concurrent processes do not clash.
 std::filesystem::path build_shared_object(const std::filesystem::path& dir, const std::string& name,
                                           const std::vector<std::string>& units,
-                                          const std::filesystem::path& build_dir) {
+                                          const std::filesystem::path& build_dir,
+                                          const std::string& arch_flags) {
   std::filesystem::create_directories(build_dir);
-  const auto so = build_dir / (name + "_solver.so");
+  // A build for other target flags must not reuse (or replace) the baseline object.
+  std::string tag;
+  if (!arch_flags.empty()) {
+    std::ostringstream hex;
+    hex << "_" << std::hex << std::hash<std::string>{}(arch_flags);
+    tag = hex.str();
+  }
+  const auto so = build_dir / (name + "_solver" + tag + ".so");
   if (std::filesystem::exists(so)) return so;
   std::vector<std::filesystem::path> sources;
   for (const auto& u : units) sources.push_back(dir / u);
-  const auto tmp = build_dir / (name + "_solver.so." + std::to_string(getpid()) + ".tmp");
+  const auto tmp =
+      build_dir / (name + "_solver" + tag + ".so." + std::to_string(getpid()) + ".tmp");
   jit::CompileOptions opts;
   opts.optimisation = "-O3";
+  opts.extra_flags = arch_flags;
   opts.include_dirs.push_back(dir);
   jit::compile_shared_object(sources, tmp, opts);
   std::filesystem::rename(tmp, so);
@@ -91,14 +101,16 @@ MpccSolver::MpccSolver(MpccSolver&&) noexcept = default;
 MpccSolver& MpccSolver::operator=(MpccSolver&&) noexcept = default;
 
 MpccSolver MpccSolver::from_generated_dir(const std::filesystem::path& dir, const std::string& name,
-                                          const std::filesystem::path& build_dir) {
+                                          const std::filesystem::path& build_dir,
+                                          const std::string& arch_flags) {
   const std::vector<std::string> units{name + "_model.c", name + "_ocp.c", name + "_solver.c"};
   for (const auto& u : units) {
     if (!std::filesystem::exists(dir / u)) {
       throw std::runtime_error("generated solver folder " + dir.string() + " has no " + u);
     }
   }
-  const auto so = build_shared_object(dir, name, units, build_dir.empty() ? dir : build_dir);
+  const auto so =
+      build_shared_object(dir, name, units, build_dir.empty() ? dir : build_dir, arch_flags);
   auto lib = std::make_shared<jit::SharedLibrary>(so);
   using InterfaceFn = const loong_solver_interface*();
   const loong_solver_interface* iface = lib->function<InterfaceFn>(name + "_interface")();
@@ -106,7 +118,8 @@ MpccSolver MpccSolver::from_generated_dir(const std::filesystem::path& dir, cons
 }
 
 MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
-                                     const std::filesystem::path& work_dir) {
+                                     const std::filesystem::path& work_dir,
+                                     const std::string& arch_flags) {
   const airframe::Airframe af = airframe::load_airframe(airframe_yaml.string());
   const SolverCodegenResult code = generate_solver_code(af);
   // Key the folder by the generated text: a changed airframe or generator gets a fresh build.
@@ -116,7 +129,7 @@ MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
   key << code.name << '-' << std::hex << h;
   const auto dir = (work_dir.empty() ? default_cache_root() : work_dir) / key.str();
   if (!std::filesystem::exists(dir / (code.name + "_solver.so"))) code.write(dir);
-  return from_generated_dir(dir, code.name);
+  return from_generated_dir(dir, code.name, {}, arch_flags);
 }
 
 void MpccSolver::init() {

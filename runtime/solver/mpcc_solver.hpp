@@ -36,11 +36,15 @@ class MpccSolver {
   // Generates the solver of `airframe_yaml` into `work_dir` (default: a cache folder under the
   // system temp directory keyed by the file's content), compiles it with the strict C flags and
   // loads it. Throws std::runtime_error (airframe error, compiler output) on failure.
+  // arch_flags: extra target flags for the C compiler (e.g. "-march=native" to benchmark for
+  // this machine's ISA); empty is the baseline ISA. Each flag set gets its own shared object.
   static MpccSolver from_airframe(const std::filesystem::path& airframe_yaml,
-                                  const std::filesystem::path& work_dir = {});
+                                  const std::filesystem::path& work_dir = {},
+                                  const std::string& arch_flags = {});
   // Loads an already generated solver folder (<dir>/<name>_solver.c etc.), compiling it first.
   static MpccSolver from_generated_dir(const std::filesystem::path& dir, const std::string& name,
-                                       const std::filesystem::path& build_dir = {});
+                                       const std::filesystem::path& build_dir = {},
+                                       const std::string& arch_flags = {});
   ~MpccSolver();
   MpccSolver(MpccSolver&&) noexcept;
   MpccSolver& operator=(MpccSolver&&) noexcept;

@@ -23,6 +23,8 @@ nlohmann::json RtiBenchmark::to_json() const {
           {"feedback_median_ms", feedback_median_ms},
           {"qp_iterations_median", qp_iterations_median},
           {"qp_iterations_p99", qp_iterations_p99},
+          {"qp_iterations_mean", qp_iterations_mean},
+          {"prep_share", prep_share},
           {"qp_ms_per_iteration", qp_ms_per_iteration},
           {"failures", failures},
           {"clock", "thread CPU time"}};
@@ -54,6 +56,11 @@ RtiBenchmark benchmark_rti(MpccSolver& solver, const CircleScenario& scenario, i
   b.qp_iterations_median = quantile(iters, 0.5);
   b.qp_iterations_p99 = quantile(iters, 0.99);
   b.qp_ms_per_iteration = quantile(per_iter, 0.5);
+  double sum = 0.0;
+  for (const double n : iters) sum += n;
+  b.qp_iterations_mean = iters.empty() ? 0.0 : sum / static_cast<double>(iters.size());
+  const double step = b.prep_median_ms + b.feedback_median_ms;
+  b.prep_share = step > 0.0 ? b.prep_median_ms / step : 0.0;
   return b;
 }
 

@@ -14,6 +14,8 @@ struct RtiBenchmark {
   double rti_median_ms = 0.0, rti_p99_ms = 0.0, rti_max_ms = 0.0;
   double prep_median_ms = 0.0, feedback_median_ms = 0.0;
   double qp_iterations_median = 0.0, qp_iterations_p99 = 0.0;
+  double qp_iterations_mean = 0.0;  // finer than the median for comparing QP variants
+  double prep_share = 0.0;  // preparation (linearisation) / (preparation + feedback), medians
   double qp_ms_per_iteration = 0.0;  // median of feedback time / QP iterations
   int failures = 0;
   nlohmann::json to_json() const;
