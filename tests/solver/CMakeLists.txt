@@ -1,6 +1,8 @@
 # The generated SQP-RTI solver, loaded through runtime/solver (generated + compiled at test time
 # from the airframe files, so every shipped airframe is exercised).
 loong_add_test(test_sqp_rti SOURCES test_sqp_rti.cpp LIBS loong_solver loong_airframe)
+loong_add_test(test_mpcc_solver_arch SOURCES test_mpcc_solver_arch.cpp
+               LIBS loong_solver loong_default_solver_c)
 loong_add_test(test_solver_allocations SOURCES test_solver_allocations.cpp LIBS loong_jit)
 
 # The checked-in default solver compiled for this machine's own ISA (-march=native: AVX-512 where
