@@ -121,13 +121,22 @@ sym::Function terminal_function(const OcpProblem& pb) {
   return fn;
 }
 
-void emit_ocp_stage_functions(const OcpProblem& pb, codegen::CModule& module) {
+namespace {
+codegen::CFunctionOptions large_function_options() {
   codegen::CFunctionOptions options;
   options.work_array = true;  // RK4 Jacobians have thousands of temporaries: keep them off stack
-  module.add(stage_function(pb), options);
-  module.add(terminal_function(pb), options);
-  module.add(stage_hessian_function(pb), options);
-  module.add(terminal_hessian_function(pb), options);
+  return options;
+}
+}  // namespace
+
+void emit_ocp_stage_functions(const OcpProblem& pb, codegen::CModule& module) {
+  module.add(stage_function(pb), large_function_options());
+  module.add(terminal_function(pb), large_function_options());
+}
+
+void emit_ocp_hessian_functions(const OcpProblem& pb, codegen::CModule& module) {
+  module.add(stage_hessian_function(pb), large_function_options());
+  module.add(terminal_hessian_function(pb), large_function_options());
 }
 
 }  // namespace loong::ocp

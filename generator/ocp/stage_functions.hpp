@@ -50,7 +50,10 @@ sym::Function terminal_function(const OcpProblem& problem);          // named <n
 sym::Function stage_hessian_function(const OcpProblem& problem);     // <name>_stage_hess
 sym::Function terminal_hessian_function(const OcpProblem& problem);  // <name>_terminal_hess
 
-// Validates the problem, then adds the four functions to `module` (work arrays for large ones).
+// Validate the problem, then add to `module` (work arrays for large ones) the stage and terminal
+// functions (every solver), or the two exact-Hessian functions (the solver's exact-Hessian SQP;
+// the validation's reference stages do not need them).
 void emit_ocp_stage_functions(const OcpProblem& problem, codegen::CModule& module);
+void emit_ocp_hessian_functions(const OcpProblem& problem, codegen::CModule& module);
 
 }  // namespace loong::ocp

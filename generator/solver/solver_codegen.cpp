@@ -222,6 +222,7 @@ SolverCodegenResult generate_solver_code(const airframe::Airframe& af) {
   const std::string& n = mpcc.problem.name;
   SolverCodegenResult r{n, generate_model_code(af.params), codegen::CModule(n + "_ocp"), {}, 0.0};
   ocp::emit_ocp_stage_functions(mpcc.problem, r.ocp);
+  ocp::emit_ocp_hessian_functions(mpcc.problem, r.ocp);
   r.files.emplace_back(n + "_config.h", config_header(af, mpcc));
   r.files.emplace_back(n + "_solver.h", solver_header(n));
   r.files.emplace_back(n + "_solver.c", solver_source(n));

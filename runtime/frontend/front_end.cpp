@@ -382,11 +382,9 @@ bool FrontEnd::reuse_corridor(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   // voxels only removes points.
   const double r = config_.corridor.robot_radius;
   const Eigen::Vector3d lo = pick_box->min().array() - r, hi = pick_box->max().array() + r;
-  if (map_.changedSince(lo, hi, pick_stamp)) {
-    map_.queryChangedSince(lo, hi, pick_stamp, crop_);
-    if (!certifies(pick->mpcc, crop_, r) || !certifies(pick->full, crop_, r)) return false;
-    pick_stamp = map_.changeStamp();
-  }
+  map_.queryChangedSince(lo, hi, pick_stamp, crop_);  // one walk of the box's block stamps
+  if (!certifies(pick->mpcc, crop_, r) || !certifies(pick->full, crop_, r)) return false;
+  pick_stamp = map_.changeStamp();
   copy_corridor(*pick, out);
   box = *pick_box;
   stamp = pick_stamp;

@@ -46,26 +46,31 @@ std::filesystem::path default_cache_root() {
   return std::filesystem::temp_directory_path() / "loong-solvers";
 }
 
-// Compiles the folder's compile units into <build_dir>/<name>.so unless it is there already;
-// the object is built under a unique name and renamed, so concurrent processes do not clash.
-std::filesystem::path build_shared_object(const std::filesystem::path& dir, const std::string& name,
-                                          const std::vector<std::string>& units,
-                                          const std::filesystem::path& build_dir,
-                                          const std::string& arch_flags) {
-  std::filesystem::create_directories(build_dir);
-  // A build for other target flags must not reuse (or replace) the baseline object.
+// <build_dir>/<name>_solver[_<hash of the flags>].so: a build for other target flags must not
+// reuse (or replace) the baseline object.
+std::filesystem::path shared_object_path(const std::filesystem::path& build_dir,
+                                         const std::string& name, const std::string& arch_flags) {
   std::string tag;
   if (!arch_flags.empty()) {
     std::ostringstream hex;
     hex << "_" << std::hex << std::hash<std::string>{}(arch_flags);
     tag = hex.str();
   }
-  const auto so = build_dir / (name + "_solver" + tag + ".so");
+  return build_dir / (name + "_solver" + tag + ".so");
+}
+
+// Compiles the folder's compile units into shared_object_path() unless it is there already;
+// the object is built under a unique name and renamed, so concurrent processes do not clash.
+std::filesystem::path build_shared_object(const std::filesystem::path& dir, const std::string& name,
+                                          const std::vector<std::string>& units,
+                                          const std::filesystem::path& build_dir,
+                                          const std::string& arch_flags) {
+  std::filesystem::create_directories(build_dir);
+  const auto so = shared_object_path(build_dir, name, arch_flags);
   if (std::filesystem::exists(so)) return so;
   std::vector<std::filesystem::path> sources;
   for (const auto& u : units) sources.push_back(dir / u);
-  const auto tmp =
-      build_dir / (name + "_solver" + tag + ".so." + std::to_string(getpid()) + ".tmp");
+  const auto tmp = so.string() + "." + std::to_string(getpid()) + ".tmp";
   jit::CompileOptions opts;
   opts.optimisation = "-O3";
   opts.extra_flags = arch_flags;
@@ -128,7 +133,8 @@ MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
   std::ostringstream key;
   key << code.name << '-' << std::hex << h;
   const auto dir = (work_dir.empty() ? default_cache_root() : work_dir) / key.str();
-  if (!std::filesystem::exists(dir / (code.name + "_solver.so"))) code.write(dir);
+  // Written once per folder: the object for these flags exists only after its sources did.
+  if (!std::filesystem::exists(shared_object_path(dir, code.name, arch_flags))) code.write(dir);
   return from_generated_dir(dir, code.name, {}, arch_flags);
 }
 

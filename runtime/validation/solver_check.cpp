@@ -210,10 +210,9 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
       nlp_failures += c.name + ": Ipopt " + ip.status_text + "; ";
       continue;
     }
-    const double cx = (run.x - ip.x).cwiseAbs().maxCoeff();
     Eigen::Index ur = 0, uc = 0, xr = 0, xc = 0;
+    const double cx = (run.x - ip.x).cwiseAbs().maxCoeff(&xr, &xc);
     const double cu = (run.u - ip.u).cwiseAbs().maxCoeff(&ur, &uc);
-    (void)(run.x - ip.x).cwiseAbs().maxCoeff(&xr, &xc);
     const auto& st = sqp.stats();
     nlohmann::json where = {{"u_at", {ur, uc}},        {"x_at", {xr, xc}},
                             {"sqp_u", run.u(ur, uc)},  {"ipopt_u", ip.u(ur, uc)},

@@ -371,45 +371,27 @@ void SlidingVoxelMap::stampBlockOfSlot(std::size_t s) {
                         (by + static_cast<std::size_t>(block_dims_.y()) * bz)] = change_stamp_;
 }
 
+bool SlidingVoxelMap::blockChangedSince(int bx, int by, int bz, std::uint32_t stamp) const {
+  const std::size_t b =
+      static_cast<std::size_t>(bx + block_dims_.x() * (by + block_dims_.y() * bz));
+  // Stamps are compared as differences so that a wrap of the counter is harmless.
+  return static_cast<std::int32_t>(block_stamp_[b] - stamp) > 0;
+}
+
 bool SlidingVoxelMap::changedSince(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                                    std::uint32_t stamp) const {
   if (!allFinite(lo) || !allFinite(hi)) {
     throw std::invalid_argument("SlidingVoxelMap::changedSince: box corners must be finite");
   }
-  // Per axis, the box's voxels map to one or two residue intervals (ring wrap), hence to one or
-  // two block intervals.
-  int ranges[3][2][2];
-  int count[3];
-  for (int a = 0; a < 3; ++a) {
-    const double l = std::max(std::floor(lo[a] / resolution_), static_cast<double>(origin_[a]));
-    const double h =
-        std::min(std::floor(hi[a] / resolution_), static_cast<double>(origin_[a]) + dims_[a] - 1.0);
-    if (l > h) return false;
-    const int r0 = residue(a, static_cast<int>(l));
-    const int r1 = residue(a, static_cast<int>(h));
-    if (r0 <= r1) {
-      count[a] = 1;
-      ranges[a][0][0] = r0 >> kBlockShift;
-      ranges[a][0][1] = r1 >> kBlockShift;
-    } else {
-      count[a] = 2;
-      ranges[a][0][0] = r0 >> kBlockShift;
-      ranges[a][0][1] = (dims_[a] - 1) >> kBlockShift;
-      ranges[a][1][0] = 0;
-      ranges[a][1][1] = r1 >> kBlockShift;
-    }
-  }
-  for (int iz = 0; iz < count[2]; ++iz)
-    for (int bz = ranges[2][iz][0]; bz <= ranges[2][iz][1]; ++bz)
-      for (int iy = 0; iy < count[1]; ++iy)
-        for (int by = ranges[1][iy][0]; by <= ranges[1][iy][1]; ++by)
-          for (int ix = 0; ix < count[0]; ++ix)
-            for (int bx = ranges[0][ix][0]; bx <= ranges[0][ix][1]; ++bx) {
-              const std::size_t b =
-                  static_cast<std::size_t>(bx + block_dims_.x() * (by + block_dims_.y() * bz));
-              // Stamps are compared as differences so that a wrap of the counter is harmless.
-              if (static_cast<std::int32_t>(block_stamp_[b] - stamp) > 0) return true;
-            }
+  ResidueIntervals iv;
+  if (!residueIntervals(lo, hi, iv)) return false;
+  for (int iz = 0; iz < iv.count[2]; ++iz)
+    for (int bz = iv.first[2][iz] >> kBlockShift; bz <= iv.last[2][iz] >> kBlockShift; ++bz)
+      for (int iy = 0; iy < iv.count[1]; ++iy)
+        for (int by = iv.first[1][iy] >> kBlockShift; by <= iv.last[1][iy] >> kBlockShift; ++by)
+          for (int ix = 0; ix < iv.count[0]; ++ix)
+            for (int bx = iv.first[0][ix] >> kBlockShift; bx <= iv.last[0][ix] >> kBlockShift; ++bx)
+              if (blockChangedSince(bx, by, bz, stamp)) return true;
   return false;
 }
 
@@ -512,11 +494,7 @@ std::size_t SlidingVoxelMap::queryChangedSince(const Eigen::Vector3d& lo, const 
             // Runs of consecutive changed blocks along x are scanned as one box: when every
             // block changed, this walks the same rows as queryBox.
             for (int bx = iv.first[0][ix] >> kBlockShift; bx <= bx_end;) {
-              const auto changed = [&](int x) {
-                const std::size_t b =
-                    static_cast<std::size_t>(x + block_dims_.x() * (by + block_dims_.y() * bz));
-                return static_cast<std::int32_t>(block_stamp_[b] - stamp) > 0;
-              };
+              const auto changed = [&](int x) { return blockChangedSince(x, by, bz, stamp); };
               if (!changed(bx)) {
                 ++bx;
                 continue;

@@ -163,6 +163,8 @@ class SlidingVoxelMap {
   };
   bool residueIntervals(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                         ResidueIntervals& out) const;
+  // True if block (bx, by, bz) (block coordinates of the storage) changed after `stamp`.
+  bool blockChangedSince(int bx, int by, int bz, std::uint32_t stamp) const;
   // Appends the stored points of voxel box [vlo, vhi] that lie inside [lo, hi].
   void appendPointsInBox(const Voxel& vlo, const Voxel& vhi, const Eigen::Vector3d& lo,
                          const Eigen::Vector3d& hi, std::vector<Eigen::Vector3d>& out) const;
