@@ -44,7 +44,6 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
   offset_ = 0.0;
   have_p_G_ = false;
   have_frame_ = false;
-  frames_ = 0;
   observed_length_ = std::numeric_limits<double>::infinity();
   if (config_.limit_to_observed) {
     const Eigen::Vector3d e(config_.observed_extent, config_.observed_extent, 0.0);
@@ -63,25 +62,28 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
 bool FrontEndReference::update(const ControllerInput& in, double theta_0,
                                const Eigen::Vector3d& p_G) {
   const Eigen::VectorXd& x = *in.state;
-  if (in.frame) ++frames_;
   if (in.frame) {
     map_->recenter(window_centre(x.segment<3>(0)));
     map_->insert(in.frame->points);
     if (config_.limit_to_observed) {
-      // The LiDAR sits at the body origin; a return's own cell is surface, not free space.
-      const Eigen::Vector3d origin = x.segment<3>(0);
-      observed_.add_rays(origin, in.frame->points, config_.observed_stride, config_.observed_cell);
+      // Rays are traced from where the frame was taken (the LiDAR at the body origin then); a
+      // return's own cell is surface, not free space.
+      const sim::LidarFrame& f = *in.frame;
+      observed_.add_rays(f.origin, f.points, config_.observed_stride, config_.observed_cell);
       if (lidar_) {
-        // Rays without a return: nothing within the range, free up to no_return_range.
-        const std::vector<Eigen::Vector3d> dirs = lidar_->pattern(frames_ - 1);
-        ray_hit_.assign(dirs.size(), 0);
-        for (const std::uint32_t r : in.frame->ray)
-          if (r < ray_hit_.size()) ray_hit_[r] = 1;
-        const Eigen::Quaterniond q(x[3], x[4], x[5], x[6]);
-        const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+        // Rays without a return: nothing within the range, free up to no_return_range. A ray
+        // stopped in the blind zone is not one of them: a surface closer than min_range hides
+        // everything behind it (tracing it to 25 m marked the space behind a wall as seen).
+        const std::vector<Eigen::Vector3d> dirs = lidar_->pattern(f.frame);
+        ray_stopped_.assign(dirs.size(), 0);
+        for (const std::uint32_t r : f.ray)
+          if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
+        for (const std::uint32_t r : f.blind_ray)
+          if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
+        const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
         const double range = std::min(config_.no_return_range, lidar_->config().max_range);
         for (std::size_t r = 0; r < dirs.size(); r += config_.no_return_stride)
-          if (!ray_hit_[r]) observed_.add_segment(origin, origin + range * (R * dirs[r]));
+          if (!ray_stopped_[r]) observed_.add_segment(f.origin, f.origin + range * (R * dirs[r]));
       }
       have_frame_ = true;
     }

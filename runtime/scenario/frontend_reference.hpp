@@ -69,6 +69,8 @@ class FrontEndReference final : public ReferenceSource {
   double remaining(double theta) const override;
 
   frontend::FrontEndStatus last_status() const { return status_; }
+  // Cells some ray of the frames so far has crossed (empty grid when limit_to_observed is off).
+  const ObservedSpace& observed_space() const { return observed_; }
 
  private:
   FrontEndReferenceConfig config_;
@@ -88,8 +90,7 @@ class FrontEndReference final : public ReferenceSource {
   void measure_observed_length();
   ObservedSpace observed_;
   std::optional<sim::Lidar> lidar_;
-  std::uint64_t frames_ = 0;   // frame number = the runner's (both count from reset)
-  std::vector<char> ray_hit_;  // per pattern ray: has a return in this frame
+  std::vector<char> ray_stopped_;  // per pattern ray: a return or a blind-zone stop this frame
   bool have_frame_ = false;
   double observed_length_ = std::numeric_limits<double>::infinity();
   corridor::Polytope corridor_;

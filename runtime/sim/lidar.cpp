@@ -93,6 +93,9 @@ LidarFrame Lidar::scan(const World& world, const Eigen::Vector3d& position,
   const std::vector<Eigen::Vector3d> dirs = pattern(frame);
   LidarFrame out;
   out.rays = dirs.size();
+  out.frame = frame;
+  out.origin = position;
+  out.orientation = orientation;
   out.points.reserve(dirs.size());
   out.ray.reserve(dirs.size());
   for (std::size_t k = 0; k < dirs.size(); ++k) {
@@ -101,7 +104,7 @@ LidarFrame Lidar::scan(const World& world, const Eigen::Vector3d& position,
     const auto t = world.raycast(position, d, config_.max_range);
     if (!t) continue;
     if (*t < config_.min_range) {
-      ++out.blind;
+      out.blind_ray.push_back(static_cast<std::uint32_t>(k));
       continue;
     }
     out.points.push_back(position + *t * d);

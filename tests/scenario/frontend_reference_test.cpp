@@ -10,6 +10,7 @@
 
 #include "scenario/frontend_reference.hpp"
 #include "scenario/observed_space.hpp"
+#include "sim/cylinder_world.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world.hpp"
 
@@ -56,14 +57,15 @@ Eigen::VectorXd hover_at(const Eigen::Vector3d& p) {
   return x;
 }
 
-// One cycle of the reference at p with the LiDAR frame an empty world gives there (no returns).
-void one_cycle(FrontEndReference& ref, const Eigen::Vector3d& p, const Eigen::Vector3d& goal) {
+// One cycle of the reference at p with the LiDAR frame `world` gives there (the empty world: no
+// returns at all).
+void one_cycle(FrontEndReference& ref, const Eigen::Vector3d& p, const Eigen::Vector3d& goal,
+               const sim::World& world = sim::EmptyWorld()) {
   Mission m;
   m.start = p;
   m.goal = goal;
   const Eigen::VectorXd x = hover_at(p);
   ref.reset(m, x);
-  const sim::EmptyWorld world;
   const sim::Lidar lidar{sim::LidarConfig{}};
   const sim::LidarFrame frame = lidar.scan(world, p, Eigen::Quaterniond::Identity(), 0);
   const SensedCloud sensed;
@@ -108,6 +110,31 @@ TEST(FrontEndReference, PathEndsBeforeUnobservedSpace) {
   ASSERT_TRUE(std::isfinite(left));
   EXPECT_GT(left, 5.0);
   EXPECT_LT(left, c.no_return_range);
+}
+
+// Observed cells at the centres of the 0.4 m cells of the box [lo, hi].
+int observed_cells(const ObservedSpace& o, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  int n = 0;
+  for (double x = lo.x(); x <= hi.x(); x += o.cell())
+    for (double y = lo.y(); y <= hi.y(); y += o.cell())
+      for (double z = lo.z(); z <= hi.z(); z += o.cell()) n += o.observed({x, y, z}) ? 1 : 0;
+  return n;
+}
+
+TEST(FrontEndReference, BlindZoneRaysDoNotSeeBehindTheSurfaceThatStoppedThem) {
+  // A 1 m trunk whose surface is 0.05 m from the sensor: the rays towards it stop inside the
+  // 0.1 m blind zone and return nothing. They are not rays without a return (free to 25 m): the
+  // space behind the trunk is unseen. Before the frame said which rays were blind, they were
+  // traced to 25 m and marked the whole shadow as observed.
+  const Eigen::Vector3d p(0, 0, 1.5);
+  const sim::CylinderWorld trunk({sim::Cylinder{{1.05, 0}, 1.0, 0, 6}}, false, "trunk");
+  FrontEndReference ref(config(true));
+  one_cycle(ref, p, Eigen::Vector3d(0, 15, 1.5), trunk);
+  const ObservedSpace& o = ref.observed_space();
+  const int shadow = observed_cells(o, {2.6, -0.6, 1.4}, {15, 0.6, 3.0});
+  const int open_side = observed_cells(o, {-15, -0.6, 1.4}, {-2.6, 0.6, 3.0});
+  EXPECT_EQ(shadow, 0) << "cells behind the trunk marked as seen";
+  EXPECT_GT(open_side, 20) << "the free side must be seen (the check above is not vacuous)";
 }
 
 }  // namespace

@@ -34,6 +34,9 @@ void check_frame_against_brute_force(const Lidar& lidar, const CylinderWorld& w,
   const LidarFrame f = lidar.scan(w, pos, q, frame);
   const auto dirs = lidar.pattern(frame);
   ASSERT_EQ(f.rays, dirs.size());
+  EXPECT_EQ(f.frame, frame);
+  EXPECT_EQ((f.origin - pos).norm(), 0.0);
+  EXPECT_EQ(f.orientation.coeffs(), q.coeffs());
   ASSERT_EQ(f.points.size(), f.ray.size());
   std::vector<char> returned(dirs.size(), 0);
   const Eigen::Matrix3d R = q.toRotationMatrix();
@@ -47,14 +50,22 @@ void check_frame_against_brute_force(const Lidar& lidar, const CylinderWorld& w,
     EXPECT_NEAR(range, *want, 1e-9) << "return " << i << " is not the nearest surface";
     EXPECT_NEAR((f.points[i] - (pos + *want * d)).norm(), 0.0, 1e-9);
   }
+  std::vector<char> in_blind(dirs.size(), 0);
+  for (const std::uint32_t r : f.blind_ray) {
+    ASSERT_LT(r, dirs.size());
+    EXPECT_FALSE(returned[r]) << "ray " << r << " is both a return and blind";
+    in_blind[r] = 1;
+  }
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     if (returned[k]) continue;
     const auto want = brute_ray(w, pos, (R * dirs[k]).normalized());
-    if (want && *want < lidar.config().min_range) ++blind;
+    const bool is_blind = want && *want < lidar.config().min_range;
+    if (is_blind) ++blind;
+    EXPECT_EQ(is_blind, in_blind[k] != 0) << "ray " << k << " blind-zone flag";
     EXPECT_TRUE(!want || *want > lidar.config().max_range || *want < lidar.config().min_range)
         << "ray " << k << " missed a hit at " << *want;
   }
-  EXPECT_EQ(blind, f.blind);
+  EXPECT_EQ(blind, f.blind_ray.size());
 }
 
 TEST(Lidar, Mid360ReturnsAreNearestSurfacesInAForest) {
@@ -83,7 +94,7 @@ TEST(Lidar, UniformPatternBlindZoneOccludes) {
   c.elevation_max_deg = 15;
   const Lidar lidar(c);
   const LidarFrame f = lidar.scan(w, {0, 0, 1}, Eigen::Quaterniond::Identity(), 0);
-  EXPECT_GT(f.blind, 100u);
+  EXPECT_GT(f.blind_ray.size(), 100u);
   // The far trunk (5.7 deg wide) lies entirely behind the near one (72 deg wide).
   for (const auto& pt : f.points)
     EXPECT_GT(distance_to(w.cylinders()[1], pt), 1e-3) << "saw the far trunk through the near one";
