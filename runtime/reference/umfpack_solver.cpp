@@ -91,6 +91,7 @@ SparseSolveResult solveSparseUmfpack(const SparseMatrixCsc& a, const Eigen::Vect
   auto fail = [&](int status, const std::string& stage) {
     result.status = status;
     result.message = stage + ": " + umfpackStatusText(status);
+    result.singular = status == UMFPACK_WARNING_singular_matrix;
     return result;
   };
   // Non-finite data would factor "successfully" into garbage; refuse it up front.

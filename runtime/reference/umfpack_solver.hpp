@@ -12,8 +12,9 @@ namespace loong::reference {
 
 struct SparseSolveResult {
   bool success = false;
-  int status = 0;       // UMFPACK status (UMFPACK_OK, UMFPACK_WARNING_singular_matrix, ...)
-  std::string message;  // what went wrong, empty on success
+  int status = 0;         // UMFPACK status (UMFPACK_OK, UMFPACK_WARNING_singular_matrix, ...)
+  bool singular = false;  // the status was UMFPACK_WARNING_singular_matrix (a zero pivot)
+  std::string message;    // what went wrong, empty on success
   Eigen::VectorXd solution;
   double residual_inf = 0.0;          // ||b - A x||_inf
   double relative_residual = 0.0;     // ||b - A x||_inf / (||A||_inf ||x||_inf + ||b||_inf)

@@ -100,9 +100,22 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
 
     // 5 m/s forward but x <= -0.5 m from stage 1: no input can reverse that fast, so the corridor
     // must be softened (slack > 0) and both solvers must agree on how much.
+    // The start drifts 1 m/s to the left (+y). Without that drift the case is mirror-symmetric in
+    // y (path, wall, start and an X or + rotor layout), and on racer_5inch its optimum is not
+    // unique: the vehicle flips back by ~150 deg to brake and rolls out of it after the corridor,
+    // to the left or to the right at the same cost. Ipopt took one branch (w_x = -12 rad/s on
+    // stages 12-14) and the generated SQP, run with full steps, the exact mirror image (+12 rad/s,
+    // p_y, q_x, q_z negated, rotors 2/3 and 1/4 swapped), and the symmetric point between them is a
+    // saddle: negative curvature of the Lagrangian no Hessian modification can remove, which is
+    // what the SQP's Gauss-Newton fallback and Ipopt's inertia correction (76 of its 103
+    // iterations) were fighting. With the drift the minimiser is unique: Ipopt needs 47 iterations
+    // (21 regularised) and the SQP 10, to 2e-13 in x.
     MpccCase slack = line;
+    slack.x0[L.v + 1] = 1.0;
     slack.name = "corridor_slack";
-    slack.description = "5 m/s forward against a wall x <= -0.5 m behind the start (infeasible)";
+    slack.description =
+        "5 m/s forward, drifting 1 m/s left, against a wall x <= -0.5 m behind the start "
+        "(infeasible)";
     wall(slack, pb, {1, 0, 0}, -0.5);
     out.push_back(slack);
   }

@@ -245,45 +245,87 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
       ++row;
     }
   // Active inequalities (multiplier above the constraint value) as equalities.
+  struct Active {
+    Kind kind;
+    int k, i;
+  };
+  std::vector<Active> active;
   for_each_inequality(w, [&](Kind kind, int k, int i) {
-    if (!(multiplier(w, kind, k, i) > constraint_value(w, kind, k, i))) return;
-    double bi = 0.0;
-    switch (kind) {
-      case Kind::kLbu:
-        add_sym(row, iu(k, i), 1.0);
-        bi = v.lbu[w.bu(k, i)];
-        break;
-      case Kind::kUbu:
-        add_sym(row, iu(k, i), 1.0);
-        bi = v.ubu[w.bu(k, i)];
-        break;
-      case Kind::kLbx:
-        add_sym(row, ix(k, v.idxbx[i]), 1.0);
-        bi = v.lbx[w.bx(k, i)];
-        break;
-      case Kind::kUbx:
-        add_sym(row, ix(k, v.idxbx[i]), 1.0);
-        bi = v.ubx[w.bx(k, i)];
-        break;
-      case Kind::kG:
-        for (int j = 0; j < v.ngc; ++j) add_sym(row, ix(k, j), w.D(k, i, j));
-        add_sym(row, is[static_cast<std::size_t>(w.g(k, i))], -1.0);
-        bi = v.d[w.g(k, i)];
-        break;
-      case Kind::kS:
-        add_sym(row, is[static_cast<std::size_t>(w.g(k, i))], 1.0);
-        break;
-    }
-    b.push_back(bi);
-    ++out.n_active;
-    ++row;
+    if (multiplier(w, kind, k, i) > constraint_value(w, kind, k, i)) active.push_back({kind, k, i});
   });
+  const int base_rows = row;
+  const std::size_t base_entries = ti.size();
+  // The KKT system with the given active constraints as rows after the dynamics.
+  auto solve_with = [&](const std::vector<Active>& rows) {
+    ti.resize(base_entries);
+    tj.resize(base_entries);
+    tv.resize(base_entries);
+    row = base_rows;
+    std::vector<double> full = rhs;
+    full.insert(full.end(), b.begin(), b.end());
+    for (const Active& a : rows) {
+      double bi = 0.0;
+      switch (a.kind) {
+        case Kind::kLbu:
+          add_sym(row, iu(a.k, a.i), 1.0);
+          bi = v.lbu[w.bu(a.k, a.i)];
+          break;
+        case Kind::kUbu:
+          add_sym(row, iu(a.k, a.i), 1.0);
+          bi = v.ubu[w.bu(a.k, a.i)];
+          break;
+        case Kind::kLbx:
+          add_sym(row, ix(a.k, v.idxbx[a.i]), 1.0);
+          bi = v.lbx[w.bx(a.k, a.i)];
+          break;
+        case Kind::kUbx:
+          add_sym(row, ix(a.k, v.idxbx[a.i]), 1.0);
+          bi = v.ubx[w.bx(a.k, a.i)];
+          break;
+        case Kind::kG:
+          for (int j = 0; j < v.ngc; ++j) add_sym(row, ix(a.k, j), w.D(a.k, a.i, j));
+          add_sym(row, is[static_cast<std::size_t>(w.g(a.k, a.i))], -1.0);
+          bi = v.d[w.g(a.k, a.i)];
+          break;
+        case Kind::kS:
+          add_sym(row, is[static_cast<std::size_t>(w.g(a.k, a.i))], 1.0);
+          break;
+      }
+      full.push_back(bi);
+      ++row;
+    }
+    const reference::SparseMatrixCsc kkt =
+        reference::SparseMatrixCsc::fromTriplets(row, row, ti, tj, tv);
+    return reference::solveSparseUmfpack(
+        kkt, Eigen::Map<const Eigen::VectorXd>(full.data(), static_cast<Eigen::Index>(row)));
+  };
+  out.n_active = static_cast<int>(active.size());
+  reference::SparseSolveResult sol = solve_with(active);
+  if (!sol.success && sol.singular) {
+    // A degenerate active set: some active constraints are linear combinations of the others
+    // and the dynamics, so the KKT matrix is singular (an exact zero pivot) although the primal
+    // solution is unique (the QP's Hessian is positive definite on the null space of the
+    // dynamics); only the multipliers are not. Measured on racer_5inch's corridor_slack
+    // cold-start QP: 2 of its 83 active constraints (rotor 4's minimum thrust on stages 13 and
+    // 14, where all four rotors sit at the minimum and the pitch rate at its limit). Keep each
+    // active constraint only if the system with it and the ones kept before stays regular: the
+    // kept rows span the same constraint space, so the primal solution is the same and the
+    // dropped constraints hold there (the comparison with the IPM's point below checks it).
+    std::vector<Active> kept;
+    reference::SparseSolveResult last;
+    for (const Active& a : active) {
+      kept.push_back(a);
+      reference::SparseSolveResult trial = solve_with(kept);
+      if (trial.success) {
+        last = std::move(trial);
+      } else {
+        kept.pop_back();
+      }
+    }
+    out.n_dependent = static_cast<int>(active.size() - kept.size());
+    sol = kept.empty() ? solve_with(kept) : std::move(last);
+  }
   out.dimension = row;
-  rhs.insert(rhs.end(), b.begin(), b.end());
-  const reference::SparseMatrixCsc kkt =
-      reference::SparseMatrixCsc::fromTriplets(row, row, ti, tj, tv);
-  const reference::SparseSolveResult sol = reference::solveSparseUmfpack(
-      kkt, Eigen::Map<const Eigen::VectorXd>(rhs.data(), static_cast<Eigen::Index>(rhs.size())));
   if (!sol.success) {
     out.failure = "UMFPACK on the fixed-active-set KKT system: " + sol.message;
     return out;

@@ -13,8 +13,8 @@
 namespace loong::validation {
 
 struct QpKktCheck {
-  bool ok = false;      // the UMFPACK solve succeeded
-  std::string failure;  // UMFPACK's status text otherwise
+  bool ok = false;                                           // the UMFPACK solve succeeded
+  std::string failure;                                       // UMFPACK's status text otherwise
   double stat = 0, dyn = 0, primal = 0, dual = 0, comp = 0;  // absolute
   // max(1, largest |q_k|, |r_k|): stationarity and complementarity are in cost units, and the
   // generated solver stops its QPs relative to this scale (sqp_rti.c), as Ipopt scales its
@@ -24,7 +24,8 @@ struct QpKktCheck {
   double max_residual() const;
   double max_solution_diff = 0.0;  // |primal IPM - primal UMFPACK|_inf / max(1, |primal|_inf)
   int n_active = 0;
-  int dimension = 0;  // of the KKT system
+  int n_dependent = 0;  // active constraints left out as linear combinations of the others
+  int dimension = 0;    // of the KKT system
 };
 
 QpKktCheck check_qp(const lrti_qp_view& view);

@@ -245,10 +245,15 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
       kkt = std::max(kkt, qc.max_residual());
       double& diff = q == 0 ? qp_diff : qp_diff_converged;
       diff = std::max(diff, qc.max_solution_diff);
-      qp_cases[label] = {{"stat", qc.stat},       {"dyn", qc.dyn},
-                         {"primal", qc.primal},   {"dual", qc.dual},
-                         {"comp", qc.comp},       {"solution_diff", qc.max_solution_diff},
-                         {"active", qc.n_active}, {"kkt_dimension", qc.dimension}};
+      qp_cases[label] = {{"stat", qc.stat},
+                         {"dyn", qc.dyn},
+                         {"primal", qc.primal},
+                         {"dual", qc.dual},
+                         {"comp", qc.comp},
+                         {"solution_diff", qc.max_solution_diff},
+                         {"active", qc.n_active},
+                         {"dependent", qc.n_dependent},
+                         {"kkt_dimension", qc.dimension}};
     }
 
     PlotSeries p;

@@ -34,11 +34,6 @@ struct AirframeCase {
   // (mpcc.integrator_steps: 2) are 4.8e-8, but expanded symbolically they make a 1.6 MB stage file
   // that takes minutes to compile, so its file keeps one step for now: gated at 1e-6 and reported.
   double rk4_step_tol;
-  // Open on the racer: its generated SQP does not converge on the corridor_slack case (an
-  // infeasible wall: the Riccati factorisation of the exact-Hessian QP fails at the warm start,
-  // and its Gauss-Newton fallback converges linearly), so nlp.* / qp.* fail there; the cases it
-  // solves are still asserted to match at the gates' tolerances.
-  bool all_cases_converge;
 };
 
 void PrintTo(const AirframeCase& c, std::ostream* os) {
@@ -62,15 +57,20 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
     ASSERT_NE(c, nullptr) << key;
     EXPECT_TRUE(c->pass) << key << " = " << c->value << ": " << c->detail;
   }
+  // Every case on every airframe, the racer's corridor_slack included (its generated SQP stopped
+  // at 30 iterations with stationarity 2e-2 while the case was mirror-symmetric, see
+  // runtime/validation/mpcc_case.cpp): a case the SQP does not solve fails these checks.
   for (const char* key : {"nlp.max_abs_diff_x", "nlp.max_abs_diff_u", "nlp.rel_cost_gap",
                           "qp.max_kkt_residual", "qp.max_solution_diff"}) {
     const Check* c = r.report.find(key);
     ASSERT_NE(c, nullptr) << key;
-    if (GetParam().all_cases_converge) {
-      EXPECT_TRUE(c->pass) << key << " = " << c->value << ": " << c->detail;
-    } else {  // the value is over the cases that were compared
-      EXPECT_LE(c->value, c->tolerance) << key << ": " << c->detail;
-    }
+    EXPECT_TRUE(c->pass) << key << " = " << c->value << ": " << c->detail;
+  }
+  // Each case converged in the SQP's Newton regime, far below the iteration cap.
+  const Check* dx = r.report.find("nlp.max_abs_diff_x");
+  for (const auto& [name, per_case] : dx->extra.items()) {
+    ASSERT_TRUE(per_case.contains("sqp_iterations")) << name;
+    EXPECT_LE(per_case["sqp_iterations"].get<int>(), 20) << name;
   }
   const Check* rk4 = r.report.find("integrator.rk4_step_max_err");
   const Check* euler = r.report.find("integrator.euler_step_max_err");
@@ -92,10 +92,10 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
-                         ::testing::Values(AirframeCase{"default", 1e-7, true},
-                                           AirframeCase{"racer_5inch", 1e-6, false},
-                                           AirframeCase{"hexa_heavy", 1e-7, true},
-                                           AirframeCase{"quad_plus_7inch", 1e-7, true}),
+                         ::testing::Values(AirframeCase{"default", 1e-7},
+                                           AirframeCase{"racer_5inch", 1e-6},
+                                           AirframeCase{"hexa_heavy", 1e-7},
+                                           AirframeCase{"quad_plus_7inch", 1e-7}),
                          [](const auto& info) { return info.param.stem; });
 
 }  // namespace
