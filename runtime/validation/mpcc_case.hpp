@@ -21,7 +21,8 @@ struct MpccCase {
 };
 
 // The validation set of the issue: hover start, straight and curved references, an active
-// corridor and one the dynamics cannot meet (forces slack). Parameters follow the path at the
+// corridor and one the dynamics cannot meet (forces slack; its start drifts sideways so that
+// the optimum is unique, see mpcc_case.cpp). Parameters follow the path at the
 // case's nominal speed; corridors are skipped when the airframe has no corridor rows.
 std::vector<MpccCase> mpcc_cases(const airframe::Airframe& airframe,
                                  const ocp::OcpProblem& problem);
