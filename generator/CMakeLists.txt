@@ -36,6 +36,7 @@ add_library(loong_ocp
   ocp/integrator.cpp
   ocp/ocp_problem.cpp
   ocp/stage_functions.cpp
+  ocp/substep_composition.cpp
   ocp/quadrotor_mpcc.cpp
   ocp/nlp_functions.cpp
 )

@@ -328,21 +328,80 @@ OpCount count_operations(const std::vector<Expr>& roots) {
   return c;
 }
 
+namespace {
+
+// Header text of one function: its sizes as macros, the prototype and its sparsity accessor.
+std::string declaration(const CFunctionInfo& info) {
+  const std::string N = upper(info.name);
+  const std::size_t n_in = info.input_names.size(), n_out = info.output_names.size();
+  std::string decl =
+      fmt::format("/* {}: {} inputs, {} outputs; {} operations ({} without sharing). */\n",
+                  info.name, n_in, n_out, info.ops.shared, info.ops.tree);
+  decl += fmt::format("#define {}_N_IN {}\n#define {}_N_OUT {}\n#define {}_WORK_SIZE {}\n", N, n_in,
+                      N, n_out, N, std::max(info.work_size, 0));
+  for (std::size_t i = 0; i < n_in; ++i) {
+    decl += fmt::format("#define {}_IN{}_SIZE {} /* {} */\n", N, i, info.input_sizes[i],
+                        info.input_names[i]);
+  }
+  for (std::size_t k = 0; k < n_out; ++k) {
+    const auto& sp = info.output_sparsity[k];
+    decl += fmt::format("#define {}_OUT{}_NNZ {} /* {}: {}x{} */\n", N, k, sp.nnz(),
+                        info.output_names[k], sp.rows, sp.cols);
+  }
+  decl += fmt::format(
+      "int {}(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* "
+      "LOONG_RESTRICT work);\n",
+      info.name);
+  decl += fmt::format(
+      "/* Sparsity of output k: {{rows, cols, colptr[cols + 1], rowind[nnz]}} (CSC); NULL if k is "
+      "out of range. */\n"
+      "const int* {}_sparsity_out(int k);\n",
+      info.name);
+  return decl;
+}
+
+// The banner, the static sparsity arrays and NAME_sparsity_out of one function.
+std::string sparsity_definitions(const CFunctionInfo& info) {
+  std::string body = fmt::format("/* ---- {} ---- */\n", info.name);
+  for (std::size_t k = 0; k < info.output_sparsity.size(); ++k) {
+    const auto& sp = info.output_sparsity[k];
+    std::vector<int> v{sp.rows, sp.cols};
+    v.insert(v.end(), sp.colptr.begin(), sp.colptr.end());
+    v.insert(v.end(), sp.rowind.begin(), sp.rowind.end());
+    body += fmt::format("static const int {}_sp{}[{}] = {{{}}};\n", info.name, k, v.size(),
+                        int_array(v));
+  }
+  body += fmt::format("const int* {}_sparsity_out(int k) {{\n", info.name);
+  body += "  switch (k) {\n";
+  for (std::size_t k = 0; k < info.output_sparsity.size(); ++k)
+    body += fmt::format("    case {}: return {}_sp{};\n", k, info.name, k);
+  body += "    default: return 0;\n  }\n}\n";
+  return body;
+}
+
+}  // namespace
+
 CModule::CModule(std::string stem) : stem_(std::move(stem)) {
   if (!is_c_identifier(stem_))
     throw sym::SymbolicError(fmt::format("emit: module name '{}' is not a C identifier", stem_));
 }
 
+void CModule::check_new_name(const std::string& name) const {
+  if (!is_c_identifier(name))
+    throw sym::SymbolicError(fmt::format("emit: function name '{}' is not a C identifier", name));
+  if (clashes_with_libc(name))
+    throw sym::SymbolicError(
+        fmt::format("emit: function name '{}' clashes with the C library", name));
+  if (has(name)) throw sym::SymbolicError(fmt::format("emit: function '{}' added twice", name));
+}
+
+bool CModule::has(const std::string& name) const {
+  return std::any_of(infos_.begin(), infos_.end(),
+                     [&](const CFunctionInfo& i) { return i.name == name; });
+}
+
 const CFunctionInfo& CModule::add(const sym::Function& f, const CFunctionOptions& options) {
-  if (!is_c_identifier(f.name()))
-    throw sym::SymbolicError(
-        fmt::format("emit: function name '{}' is not a C identifier", f.name()));
-  if (clashes_with_libc(f.name()))
-    throw sym::SymbolicError(
-        fmt::format("emit: function name '{}' clashes with the C library", f.name()));
-  for (const auto& i : infos_)
-    if (i.name == f.name())
-      throw sym::SymbolicError(fmt::format("emit: function '{}' added twice", f.name()));
+  check_new_name(f.name());
   FunctionPlan plan(f, options.work_array);
   CFunctionInfo info;
   info.name = f.name();
@@ -358,49 +417,24 @@ const CFunctionInfo& CModule::add(const sym::Function& f, const CFunctionOptions
   info.work_size = plan.work_size();
   info.temporaries = plan.temporaries();
 
-  const std::string N = upper(f.name());
-  std::string decl =
-      fmt::format("/* {}: {} inputs, {} outputs; {} operations ({} without sharing). */\n",
-                  f.name(), f.inputs().size(), f.outputs().size(), info.ops.shared, info.ops.tree);
-  decl += fmt::format("#define {}_N_IN {}\n#define {}_N_OUT {}\n#define {}_WORK_SIZE {}\n", N,
-                      f.inputs().size(), N, f.outputs().size(), N, std::max(info.work_size, 0));
-  for (std::size_t i = 0; i < f.inputs().size(); ++i) {
-    decl += fmt::format("#define {}_IN{}_SIZE {} /* {} */\n", N, i, info.input_sizes[i],
-                        info.input_names[i]);
-  }
-  for (std::size_t k = 0; k < f.outputs().size(); ++k) {
-    const auto& sp = info.output_sparsity[k];
-    decl += fmt::format("#define {}_OUT{}_NNZ {} /* {}: {}x{} */\n", N, k, sp.nnz(),
-                        info.output_names[k], sp.rows, sp.cols);
-  }
-  decl += fmt::format(
-      "int {}(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* "
-      "LOONG_RESTRICT work);\n",
-      f.name());
-  decl += fmt::format(
-      "/* Sparsity of output k: {{rows, cols, colptr[cols + 1], rowind[nnz]}} (CSC); NULL if k is "
-      "out of range. */\n"
-      "const int* {}_sparsity_out(int k);\n",
-      f.name());
-  declarations_.push_back(decl);
-
-  std::string body = fmt::format("/* ---- {} ---- */\n", f.name());
-  for (std::size_t k = 0; k < f.outputs().size(); ++k) {
-    const auto& sp = info.output_sparsity[k];
-    std::vector<int> v{sp.rows, sp.cols};
-    v.insert(v.end(), sp.colptr.begin(), sp.colptr.end());
-    v.insert(v.end(), sp.rowind.begin(), sp.rowind.end());
-    body += fmt::format("static const int {}_sp{}[{}] = {{{}}};\n", f.name(), k, v.size(),
-                        int_array(v));
-  }
-  body += fmt::format("const int* {}_sparsity_out(int k) {{\n", f.name());
-  body += "  switch (k) {\n";
-  for (std::size_t k = 0; k < f.outputs().size(); ++k)
-    body += fmt::format("    case {}: return {}_sp{};\n", k, f.name(), k);
-  body += "    default: return 0;\n  }\n}\n";
+  declarations_.push_back(declaration(info));
+  std::string body = sparsity_definitions(info);
   body += plan.body(f.name());
   bodies_.push_back(body);
   infos_.push_back(info);
+  return infos_.back();
+}
+
+const CFunctionInfo& CModule::add_handwritten(CFunctionInfo info, const std::string& definition) {
+  check_new_name(info.name);
+  if (info.input_names.size() != info.input_sizes.size() ||
+      info.output_names.size() != info.output_sparsity.size()) {
+    throw sym::SymbolicError(
+        fmt::format("emit: function '{}' has names and sizes of different lengths", info.name));
+  }
+  declarations_.push_back(declaration(info));
+  bodies_.push_back(sparsity_definitions(info) + definition);
+  infos_.push_back(std::move(info));
   return infos_.back();
 }
 

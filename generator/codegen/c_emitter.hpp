@@ -54,6 +54,13 @@ class CModule {
   explicit CModule(std::string stem);
 
   const CFunctionInfo& add(const sym::Function& f, const CFunctionOptions& options = {});
+  // A function written by hand in C (e.g. a run-time composition of emitted functions) with the
+  // same calling convention, header macros, sparsity accessor and metadata as an emitted one.
+  // `definition` is the C text of `int NAME(in, out, work) {...}`; info gives its name, inputs,
+  // output sparsities, work size and (for the record) operation count. Functions it calls must
+  // have been added before it.
+  const CFunctionInfo& add_handwritten(CFunctionInfo info, const std::string& definition);
+  bool has(const std::string& name) const;
 
   std::string source() const;
   std::string header() const;
@@ -64,6 +71,7 @@ class CModule {
   void write(const std::filesystem::path& dir) const;
 
  private:
+  void check_new_name(const std::string& name) const;
   std::string stem_;
   std::vector<CFunctionInfo> infos_;
   std::vector<std::string> bodies_;        // function definitions

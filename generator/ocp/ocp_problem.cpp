@@ -50,6 +50,10 @@ sym::Mat OcpProblem::discrete_dynamics() const {
   return discretise(xdot, x, u, dt, integrator, integrator_steps);
 }
 
+sym::Mat OcpProblem::substep_dynamics() const {
+  return discretise(xdot, x, u, dt / integrator_steps, integrator, 1);
+}
+
 void validate(const OcpProblem& pb) {
   if (pb.horizon < 1) fail(pb, fmt::format("horizon must be >= 1, got {}", pb.horizon));
   if (pb.nx() < 1 || pb.x.cols() != 1) fail(pb, "x must be a non-empty column of symbols");

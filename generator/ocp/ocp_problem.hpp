@@ -54,8 +54,11 @@ struct OcpProblem {
   int nx() const { return x.size(); }
   int nu() const { return u.size(); }
   int np() const { return p.size(); }
-  // F(x, u) by the chosen integrator and sub-steps.
+  // F(x, u) by the chosen integrator and sub-steps, composed symbolically: its expression graph
+  // grows with the sub-steps. The reference of tests; generated code composes phi at run time.
   sym::Mat discrete_dynamics() const;
+  // phi(x, u): one sub-step of length dt / integrator_steps (F is phi applied that many times).
+  sym::Mat substep_dynamics() const;
 };
 
 // Dimensions, symbols, bounds and weights consistent; throws std::invalid_argument naming the

@@ -1,5 +1,6 @@
 #include "ocp/stage_functions.hpp"
 
+#include "ocp/substep_composition.hpp"
 #include "symbolic/ad.hpp"
 
 namespace loong::ocp {
@@ -51,7 +52,70 @@ LeastSquares gauss_newton_model(const Mat& r, const Mat& w, const Mat& x, const 
   return ls;
 }
 
+Mat stacked(const Mat& a, const Mat& b) {
+  std::vector<Expr> v = a.elements();
+  v.insert(v.end(), b.elements().begin(), b.elements().end());
+  return Mat::column(v);
+}
+
+LeastSquares stage_model(const OcpProblem& pb) {
+  return gauss_newton_model(pb.stage_residual, pb.stage_weight, pb.x, pb.u, pb.stage_linear_x,
+                            pb.stage_linear_u);
+}
+
 }  // namespace
+
+sym::Function substep_function(const OcpProblem& pb) {
+  validate(pb);
+  const Mat phi = pb.substep_dynamics();
+  sym::Function fn(pb.name + "_substep");
+  fn.input("x", pb.x).input("u", pb.u);
+  // Row-major Jacobians (transposed for the column-major emitter), as the stage function's.
+  fn.output_dense("x_next", phi)
+      .output_dense("A", sym::jacobian(phi, pb.x).transpose())
+      .output_dense("B", sym::jacobian(phi, pb.u).transpose());
+  return fn;
+}
+
+sym::Function substep_hessian_function(const OcpProblem& pb) {
+  validate(pb);
+  const int nx = pb.nx(), nu = pb.nu();
+  const Mat mu = Mat::symbols(pb.name + "_substep_mu", nx);
+  const Mat h =
+      sym::hessian_lagrangian(Expr(0.0), pb.substep_dynamics(), stacked(pb.x, pb.u), Expr(0.0), mu);
+  sym::Function fn(pb.name + "_substep_hess");
+  fn.input("x", pb.x).input("u", pb.u).input("mu", mu);
+  fn.output_dense("Hxx", symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
+      .output_dense("Hux", h.block(nx, 0, nu, nx).transpose())
+      .output_dense("Huu", symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+  return fn;
+}
+
+sym::Function stage_cost_function(const OcpProblem& pb) {
+  validate(pb);
+  const LeastSquares ls = stage_model(pb);
+  sym::Function fn(pb.name + "_stage_cost");
+  fn.input("x", pb.x).input("u", pb.u).input("p", pb.p);
+  fn.output_dense("Q", ls.hxx.transpose())
+      .output_dense("S", ls.hux.transpose())
+      .output_dense("R", ls.huu.transpose())
+      .output_dense("q", ls.gx)
+      .output_dense("r", ls.gu)
+      .output_dense("cost", Mat{ls.cost});
+  return fn;
+}
+
+sym::Function stage_cost_hessian_function(const OcpProblem& pb) {
+  validate(pb);
+  const int nx = pb.nx(), nu = pb.nu();
+  const Mat h = sym::hessian(stage_model(pb).cost, stacked(pb.x, pb.u));
+  sym::Function fn(pb.name + "_stage_cost_hess");
+  fn.input("x", pb.x).input("u", pb.u).input("p", pb.p);
+  fn.output_dense("Q", symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
+      .output_dense("S", h.block(nx, 0, nu, nx).transpose())
+      .output_dense("R", symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+  return fn;
+}
 
 sym::Function stage_function(const OcpProblem& pb) {
   validate(pb);
@@ -130,12 +194,17 @@ codegen::CFunctionOptions large_function_options() {
 }  // namespace
 
 void emit_ocp_stage_functions(const OcpProblem& pb, codegen::CModule& module) {
-  module.add(stage_function(pb), large_function_options());
+  module.add(substep_function(pb), large_function_options());
+  module.add(stage_cost_function(pb), large_function_options());
+  add_composed_stage(pb, module);
   module.add(terminal_function(pb), large_function_options());
 }
 
 void emit_ocp_hessian_functions(const OcpProblem& pb, codegen::CModule& module) {
-  module.add(stage_hessian_function(pb), large_function_options());
+  if (!module.has(pb.name + "_substep")) module.add(substep_function(pb), large_function_options());
+  module.add(substep_hessian_function(pb), large_function_options());
+  module.add(stage_cost_hessian_function(pb), large_function_options());
+  add_composed_stage_hessian(pb, module);
   module.add(terminal_hessian_function(pb), large_function_options());
 }
 

@@ -45,14 +45,31 @@ namespace loong::ocp {
 enum StageOutput { kF = 0, kA, kB, kQ, kS, kR, kQVec, kRVec, kStageCost };
 enum TerminalOutput { kTermQ = 0, kTermQVec, kTermCost };
 
+// The whole stage as one symbolic function (sub-steps composed symbolically, so its graph grows
+// with integrator_steps): the reference the run-time composition is tested against, and what the
+// interpreter evaluates.
 sym::Function stage_function(const OcpProblem& problem);             // named <name>_stage
 sym::Function terminal_function(const OcpProblem& problem);          // named <name>_terminal
 sym::Function stage_hessian_function(const OcpProblem& problem);     // <name>_stage_hess
 sym::Function terminal_hessian_function(const OcpProblem& problem);  // <name>_terminal_hess
 
+// The pieces the generated C composes at run time (ocp/substep_composition.hpp), each of the
+// size of ONE sub-step whatever integrator_steps is:
+//   <name>_substep(in = {x, u}, out = {x+, A_i, B_i})              phi of length dt / steps
+//   <name>_substep_hess(in = {x, u, mu}, out = {Hxx, Hux, Huu})    d2(mu'phi)/dz2
+//   <name>_stage_cost(in = {x, u, p}, out = {Q, S, R, q, r, cost}) the stage function's cost part
+//   <name>_stage_cost_hess(in = {x, u, p}, out = {Q, S, R})        d2 l/dz2 (exact)
+// Layouts as the stage functions' (dense, row-major, Q/R/Hxx/Huu exactly symmetric).
+sym::Function substep_function(const OcpProblem& problem);
+sym::Function substep_hessian_function(const OcpProblem& problem);
+sym::Function stage_cost_function(const OcpProblem& problem);
+sym::Function stage_cost_hessian_function(const OcpProblem& problem);
+
 // Validate the problem, then add to `module` (work arrays for large ones) the stage and terminal
-// functions (every solver), or the two exact-Hessian functions (the solver's exact-Hessian SQP;
-// the validation's reference stages do not need them).
+// functions (every solver), or the exact-Hessian ones (the solver's exact-Hessian SQP; the
+// validation's reference stages do not need them). <name>_stage and <name>_stage_hess are
+// written in C as run-time compositions of the one-sub-step functions above, with the calling
+// convention, outputs and metadata of emitted functions.
 void emit_ocp_stage_functions(const OcpProblem& problem, codegen::CModule& module);
 void emit_ocp_hessian_functions(const OcpProblem& problem, codegen::CModule& module);
 

@@ -76,8 +76,10 @@ Compiled compile(const OcpProblem& pb, const std::string& tag) {
                                                      dir / ("ocp_" + tag + ".so"));
   c.stage = c.so->get<CFn>(pb.name + "_stage");
   c.terminal = c.so->get<CFn>(pb.name + "_terminal");
-  c.stage_work = module.functions()[0].work_size;
-  c.terminal_work = module.functions()[1].work_size;
+  for (const auto& f : module.functions()) {
+    if (f.name == pb.name + "_stage") c.stage_work = f.work_size;
+    if (f.name == pb.name + "_terminal") c.terminal_work = f.work_size;
+  }
   return c;
 }
 
