@@ -21,8 +21,7 @@ mpcc:
   corridor_stages: 10
   corridor_rows: 16
   integrator: rk4
-  integrator_steps: 1             # RK4 sub-steps per stage. One RK4 step of 0.03 s is 7.4e-7 off the exact
-                                  # flow for this small inertia (issue 4 gates 1e-7); two are 4.8e-8, but the
-                                  # symbolically expanded sub-steps make a 1.6 MB stage file (257 s CPU,
-                                  # 3.3 GB to compile at -O2): kept at 1 until sub-steps compose at run time
+  integrator_steps: 2             # RK4 sub-steps per stage. One RK4 step of 0.03 s is 7.4e-7 off the exact
+                                  # flow for this small inertia (issue 4 gates 1e-7); two are 4.8e-8. The
+                                  # generated code composes the sub-steps at run time: its size is one step's
   weights: {contour: 30000, lag: 1000, progress: 500, body_rate: [1, 1, 1], thrust_rate: 0.02, progress_accel: 0.01}

@@ -17,10 +17,40 @@
 extern "C" {
 #endif
 
+/* loong_default_substep: 2 inputs, 3 outputs; 526 operations (2163 without sharing). */
+#define LOONG_DEFAULT_SUBSTEP_N_IN 2
+#define LOONG_DEFAULT_SUBSTEP_N_OUT 3
+#define LOONG_DEFAULT_SUBSTEP_WORK_SIZE 71
+#define LOONG_DEFAULT_SUBSTEP_IN0_SIZE 19 /* x */
+#define LOONG_DEFAULT_SUBSTEP_IN1_SIZE 5 /* u */
+#define LOONG_DEFAULT_SUBSTEP_OUT0_NNZ 19 /* x_next: 19x1 */
+#define LOONG_DEFAULT_SUBSTEP_OUT1_NNZ 361 /* A: 19x19 */
+#define LOONG_DEFAULT_SUBSTEP_OUT2_NNZ 95 /* B: 5x19 */
+int loong_default_substep(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* loong_default_substep_sparsity_out(int k);
+
+/* loong_default_stage_cost: 3 inputs, 6 outputs; 220 operations (1501 without sharing). */
+#define LOONG_DEFAULT_STAGE_COST_N_IN 3
+#define LOONG_DEFAULT_STAGE_COST_N_OUT 6
+#define LOONG_DEFAULT_STAGE_COST_WORK_SIZE 51
+#define LOONG_DEFAULT_STAGE_COST_IN0_SIZE 19 /* x */
+#define LOONG_DEFAULT_STAGE_COST_IN1_SIZE 5 /* u */
+#define LOONG_DEFAULT_STAGE_COST_IN2_SIZE 7 /* p */
+#define LOONG_DEFAULT_STAGE_COST_OUT0_NNZ 361 /* Q: 19x19 */
+#define LOONG_DEFAULT_STAGE_COST_OUT1_NNZ 95 /* S: 19x5 */
+#define LOONG_DEFAULT_STAGE_COST_OUT2_NNZ 25 /* R: 5x5 */
+#define LOONG_DEFAULT_STAGE_COST_OUT3_NNZ 19 /* q: 19x1 */
+#define LOONG_DEFAULT_STAGE_COST_OUT4_NNZ 5 /* r: 5x1 */
+#define LOONG_DEFAULT_STAGE_COST_OUT5_NNZ 1 /* cost: 1x1 */
+int loong_default_stage_cost(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* loong_default_stage_cost_sparsity_out(int k);
+
 /* loong_default_stage: 3 inputs, 9 outputs; 746 operations (3664 without sharing). */
 #define LOONG_DEFAULT_STAGE_N_IN 3
 #define LOONG_DEFAULT_STAGE_N_OUT 9
-#define LOONG_DEFAULT_STAGE_WORK_SIZE 122
+#define LOONG_DEFAULT_STAGE_WORK_SIZE 1489
 #define LOONG_DEFAULT_STAGE_IN0_SIZE 19 /* x */
 #define LOONG_DEFAULT_STAGE_IN1_SIZE 5 /* u */
 #define LOONG_DEFAULT_STAGE_IN2_SIZE 7 /* p */
@@ -50,10 +80,38 @@ int loong_default_terminal(const double* const* LOONG_RESTRICT in, double* const
 /* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
 const int* loong_default_terminal_sparsity_out(int k);
 
-/* loong_default_stage_hess: 4 inputs, 3 outputs; 892 operations (12328 without sharing). */
+/* loong_default_substep_hess: 3 inputs, 3 outputs; 686 operations (9998 without sharing). */
+#define LOONG_DEFAULT_SUBSTEP_HESS_N_IN 3
+#define LOONG_DEFAULT_SUBSTEP_HESS_N_OUT 3
+#define LOONG_DEFAULT_SUBSTEP_HESS_WORK_SIZE 82
+#define LOONG_DEFAULT_SUBSTEP_HESS_IN0_SIZE 19 /* x */
+#define LOONG_DEFAULT_SUBSTEP_HESS_IN1_SIZE 5 /* u */
+#define LOONG_DEFAULT_SUBSTEP_HESS_IN2_SIZE 19 /* mu */
+#define LOONG_DEFAULT_SUBSTEP_HESS_OUT0_NNZ 361 /* Hxx: 19x19 */
+#define LOONG_DEFAULT_SUBSTEP_HESS_OUT1_NNZ 95 /* Hux: 19x5 */
+#define LOONG_DEFAULT_SUBSTEP_HESS_OUT2_NNZ 25 /* Huu: 5x5 */
+int loong_default_substep_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* loong_default_substep_hess_sparsity_out(int k);
+
+/* loong_default_stage_cost_hess: 3 inputs, 3 outputs; 206 operations (2330 without sharing). */
+#define LOONG_DEFAULT_STAGE_COST_HESS_N_IN 3
+#define LOONG_DEFAULT_STAGE_COST_HESS_N_OUT 3
+#define LOONG_DEFAULT_STAGE_COST_HESS_WORK_SIZE 17
+#define LOONG_DEFAULT_STAGE_COST_HESS_IN0_SIZE 19 /* x */
+#define LOONG_DEFAULT_STAGE_COST_HESS_IN1_SIZE 5 /* u */
+#define LOONG_DEFAULT_STAGE_COST_HESS_IN2_SIZE 7 /* p */
+#define LOONG_DEFAULT_STAGE_COST_HESS_OUT0_NNZ 361 /* Q: 19x19 */
+#define LOONG_DEFAULT_STAGE_COST_HESS_OUT1_NNZ 95 /* S: 19x5 */
+#define LOONG_DEFAULT_STAGE_COST_HESS_OUT2_NNZ 25 /* R: 5x5 */
+int loong_default_stage_cost_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* loong_default_stage_cost_hess_sparsity_out(int k);
+
+/* loong_default_stage_hess: 4 inputs, 3 outputs; 1418 operations (14491 without sharing). */
 #define LOONG_DEFAULT_STAGE_HESS_N_IN 4
 #define LOONG_DEFAULT_STAGE_HESS_N_OUT 3
-#define LOONG_DEFAULT_STAGE_HESS_WORK_SIZE 95
+#define LOONG_DEFAULT_STAGE_HESS_WORK_SIZE 2481
 #define LOONG_DEFAULT_STAGE_HESS_IN0_SIZE 19 /* x */
 #define LOONG_DEFAULT_STAGE_HESS_IN1_SIZE 5 /* u */
 #define LOONG_DEFAULT_STAGE_HESS_IN2_SIZE 7 /* p */

@@ -29,7 +29,7 @@
 #define LRTI_NU 5
 #define LRTI_N 20
 #define LRTI_NP 7
-#define LRTI_DT 0.03 /* s, rk4 */
+#define LRTI_DT 0.03 /* s, rk4, 2 sub-steps per stage */
 #define LRTI_STAGE_EVAL racer_5inch_stage
 #define LRTI_STAGE_WORK RACER_5INCH_STAGE_WORK_SIZE
 #define LRTI_TERMINAL_EVAL racer_5inch_terminal

@@ -17,10 +17,40 @@
 extern "C" {
 #endif
 
-/* racer_5inch_stage: 3 inputs, 9 outputs; 8817 operations (41572294 without sharing). */
+/* racer_5inch_substep: 2 inputs, 3 outputs; 8597 operations (41570793 without sharing). */
+#define RACER_5INCH_SUBSTEP_N_IN 2
+#define RACER_5INCH_SUBSTEP_N_OUT 3
+#define RACER_5INCH_SUBSTEP_WORK_SIZE 775
+#define RACER_5INCH_SUBSTEP_IN0_SIZE 19 /* x */
+#define RACER_5INCH_SUBSTEP_IN1_SIZE 5 /* u */
+#define RACER_5INCH_SUBSTEP_OUT0_NNZ 19 /* x_next: 19x1 */
+#define RACER_5INCH_SUBSTEP_OUT1_NNZ 361 /* A: 19x19 */
+#define RACER_5INCH_SUBSTEP_OUT2_NNZ 95 /* B: 5x19 */
+int racer_5inch_substep(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* racer_5inch_substep_sparsity_out(int k);
+
+/* racer_5inch_stage_cost: 3 inputs, 6 outputs; 220 operations (1501 without sharing). */
+#define RACER_5INCH_STAGE_COST_N_IN 3
+#define RACER_5INCH_STAGE_COST_N_OUT 6
+#define RACER_5INCH_STAGE_COST_WORK_SIZE 51
+#define RACER_5INCH_STAGE_COST_IN0_SIZE 19 /* x */
+#define RACER_5INCH_STAGE_COST_IN1_SIZE 5 /* u */
+#define RACER_5INCH_STAGE_COST_IN2_SIZE 7 /* p */
+#define RACER_5INCH_STAGE_COST_OUT0_NNZ 361 /* Q: 19x19 */
+#define RACER_5INCH_STAGE_COST_OUT1_NNZ 95 /* S: 19x5 */
+#define RACER_5INCH_STAGE_COST_OUT2_NNZ 25 /* R: 5x5 */
+#define RACER_5INCH_STAGE_COST_OUT3_NNZ 19 /* q: 19x1 */
+#define RACER_5INCH_STAGE_COST_OUT4_NNZ 5 /* r: 5x1 */
+#define RACER_5INCH_STAGE_COST_OUT5_NNZ 1 /* cost: 1x1 */
+int racer_5inch_stage_cost(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* racer_5inch_stage_cost_sparsity_out(int k);
+
+/* racer_5inch_stage: 3 inputs, 9 outputs; 17414 operations (83143087 without sharing). */
 #define RACER_5INCH_STAGE_N_IN 3
 #define RACER_5INCH_STAGE_N_OUT 9
-#define RACER_5INCH_STAGE_WORK_SIZE 819
+#define RACER_5INCH_STAGE_WORK_SIZE 2193
 #define RACER_5INCH_STAGE_IN0_SIZE 19 /* x */
 #define RACER_5INCH_STAGE_IN1_SIZE 5 /* u */
 #define RACER_5INCH_STAGE_IN2_SIZE 7 /* p */
@@ -50,10 +80,38 @@ int racer_5inch_terminal(const double* const* LOONG_RESTRICT in, double* const* 
 /* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
 const int* racer_5inch_terminal_sparsity_out(int k);
 
-/* racer_5inch_stage_hess: 4 inputs, 3 outputs; 21842 operations (116043345059 without sharing). */
+/* racer_5inch_substep_hess: 3 inputs, 3 outputs; 21629 operations (116043342722 without sharing). */
+#define RACER_5INCH_SUBSTEP_HESS_N_IN 3
+#define RACER_5INCH_SUBSTEP_HESS_N_OUT 3
+#define RACER_5INCH_SUBSTEP_HESS_WORK_SIZE 1190
+#define RACER_5INCH_SUBSTEP_HESS_IN0_SIZE 19 /* x */
+#define RACER_5INCH_SUBSTEP_HESS_IN1_SIZE 5 /* u */
+#define RACER_5INCH_SUBSTEP_HESS_IN2_SIZE 19 /* mu */
+#define RACER_5INCH_SUBSTEP_HESS_OUT0_NNZ 361 /* Hxx: 19x19 */
+#define RACER_5INCH_SUBSTEP_HESS_OUT1_NNZ 95 /* Hux: 19x5 */
+#define RACER_5INCH_SUBSTEP_HESS_OUT2_NNZ 25 /* Huu: 5x5 */
+int racer_5inch_substep_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* racer_5inch_substep_hess_sparsity_out(int k);
+
+/* racer_5inch_stage_cost_hess: 3 inputs, 3 outputs; 206 operations (2330 without sharing). */
+#define RACER_5INCH_STAGE_COST_HESS_N_IN 3
+#define RACER_5INCH_STAGE_COST_HESS_N_OUT 3
+#define RACER_5INCH_STAGE_COST_HESS_WORK_SIZE 17
+#define RACER_5INCH_STAGE_COST_HESS_IN0_SIZE 19 /* x */
+#define RACER_5INCH_STAGE_COST_HESS_IN1_SIZE 5 /* u */
+#define RACER_5INCH_STAGE_COST_HESS_IN2_SIZE 7 /* p */
+#define RACER_5INCH_STAGE_COST_HESS_OUT0_NNZ 361 /* Q: 19x19 */
+#define RACER_5INCH_STAGE_COST_HESS_OUT1_NNZ 95 /* S: 19x5 */
+#define RACER_5INCH_STAGE_COST_HESS_OUT2_NNZ 25 /* R: 5x5 */
+int racer_5inch_stage_cost_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
+/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
+const int* racer_5inch_stage_cost_hess_sparsity_out(int k);
+
+/* racer_5inch_stage_hess: 4 inputs, 3 outputs; 60658 operations (232169829360 without sharing). */
 #define RACER_5INCH_STAGE_HESS_N_IN 4
 #define RACER_5INCH_STAGE_HESS_N_OUT 3
-#define RACER_5INCH_STAGE_HESS_WORK_SIZE 1203
+#define RACER_5INCH_STAGE_HESS_WORK_SIZE 4083
 #define RACER_5INCH_STAGE_HESS_IN0_SIZE 19 /* x */
 #define RACER_5INCH_STAGE_HESS_IN1_SIZE 5 /* u */
 #define RACER_5INCH_STAGE_HESS_IN2_SIZE 7 /* p */

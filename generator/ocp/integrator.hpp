@@ -5,6 +5,9 @@
 // stage f evaluated at a shifted state by substitution into the one expression graph of f, so the
 // model is built once and shared sub-expressions stay shared across the stages. Sub-steps compose
 // the one-step map (an agile airframe's fast rotation needs them for RK4 at the MPCC's dt).
+// discretise() composes them symbolically, so its graph grows with the steps: the generated
+// solver instead emits one sub-step and composes it at run time (ocp/substep_composition.hpp);
+// the symbolic composition is the reference of tests and of the validation's Ipopt NLP.
 #include "symbolic/matrix.hpp"
 
 namespace loong::ocp {

@@ -16,6 +16,12 @@
 // carries the curvature of the dynamics, so an interior-point solver converges quadratically to
 // the same KKT point. Output sparsities are the structural ones and are fixed at generation time,
 // so the NLP declares its Jacobian and Hessian structure once.
+//
+// F here is the symbolic composition of the sub-steps (OcpProblem::discrete_dynamics), not the
+// run-time composition of the generated solver: an independent path that catches composition
+// errors in the solver's Newton steps. It grows with integrator_steps; measured on racer_5inch
+// (RK4): 1 step 0.5 MB, 2 steps 1.2 MB of reference NLP C, 4.9 s CPU to compile at -O0 (the
+// reference's level), against 257 s at -O2 for the old symbolically composed solver.
 #include "codegen/c_emitter.hpp"
 #include "ocp/ocp_problem.hpp"
 #include "symbolic/function.hpp"

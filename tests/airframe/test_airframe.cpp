@@ -136,6 +136,7 @@ TEST(AirframeErrors, CorridorStagesBeyondHorizon) {
 TEST(Airframe, IntegratorStepsDefaultsToOneAndIsRead) {
   EXPECT_EQ(load_airframe((kDir / "default.yaml").string()).mpcc.integrator_steps, 1);
   EXPECT_EQ(load_airframe((kDir / "quad_plus_7inch.yaml").string()).mpcc.integrator_steps, 2);
+  EXPECT_EQ(load_airframe((kDir / "racer_5inch.yaml").string()).mpcc.integrator_steps, 2);
   const Airframe a = parse_airframe(
       default_with("integrator: euler", "integrator: euler\n  integrator_steps: 3"), "three.yaml");
   EXPECT_EQ(a.mpcc.integrator_steps, 3);

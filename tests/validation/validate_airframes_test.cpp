@@ -29,10 +29,9 @@ void print(const ValidationResult& r) {
 
 struct AirframeCase {
   std::string stem;
-  // RK4 one-step gate on the gated flight states: the 1e-7. The 5-inch racer's small
-  // inertia (0.0025 kg m^2) makes one RK4 step of 0.03 s 7.4e-7 off the exact flow; two sub-steps
-  // (mpcc.integrator_steps: 2) are 4.8e-8, but expanded symbolically they make a 1.6 MB stage file
-  // that takes minutes to compile, so its file keeps one step for now: gated at 1e-6 and reported.
+  // RK4 one-step gate on the gated flight states: the 1e-7 on every airframe. The 5-inch
+  // racer's small inertia (0.0025 kg m^2) makes one RK4 step of 0.03 s 7.4e-7 off the exact flow;
+  // it ships with two sub-steps (mpcc.integrator_steps: 2, 4.8e-8), composed at run time.
   double rk4_step_tol;
   // Open on the racer: its generated SQP does not converge on the corridor_slack case (an
   // infeasible wall: the Riccati factorisation of the exact-Hessian QP fails at the warm start,
@@ -93,7 +92,7 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
                          ::testing::Values(AirframeCase{"default", 1e-7, true},
-                                           AirframeCase{"racer_5inch", 1e-6, false},
+                                           AirframeCase{"racer_5inch", 1e-7, false},
                                            AirframeCase{"hexa_heavy", 1e-7, true},
                                            AirframeCase{"quad_plus_7inch", 1e-7, true}),
                          [](const auto& info) { return info.param.stem; });
