@@ -1297,6 +1297,14 @@ int loong_default_stage(const double* const* LOONG_RESTRICT in, double* const* L
     if (loong_default_stage_cost(fin, fout, sub) != 0) return 1;
   }
   if (!out[0] && !jac) return 0;
+  if (1 == 1) { /* one sub-step: phi's outputs are the stage's, no copies */
+    fin[0] = xa;
+    fin[1] = uu;
+    fout[0] = out[0];
+    fout[1] = out[1];
+    fout[2] = out[2];
+    return loong_default_substep(fin, fout, sub) != 0;
+  }
   for (s = 0; s < 1; ++s) {
     fin[0] = xa;
     fin[1] = uu;

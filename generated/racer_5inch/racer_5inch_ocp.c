@@ -2964,6 +2964,14 @@ int racer_5inch_stage(const double* const* LOONG_RESTRICT in, double* const* LOO
     if (racer_5inch_stage_cost(fin, fout, sub) != 0) return 1;
   }
   if (!out[0] && !jac) return 0;
+  if (2 == 1) { /* one sub-step: phi's outputs are the stage's, no copies */
+    fin[0] = xa;
+    fin[1] = uu;
+    fout[0] = out[0];
+    fout[1] = out[1];
+    fout[2] = out[2];
+    return racer_5inch_substep(fin, fout, sub) != 0;
+  }
   for (s = 0; s < 2; ++s) {
     fin[0] = xa;
     fin[1] = uu;

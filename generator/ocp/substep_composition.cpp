@@ -111,6 +111,14 @@ constexpr const char* kStage =
     if (@NAME@_stage_cost(fin, fout, sub) != 0) return 1;
   }
   if (!out[0] && !jac) return 0;
+  if (@S@ == 1) { /* one sub-step: phi's outputs are the stage's, no copies */
+    fin[0] = xa;
+    fin[1] = uu;
+    fout[0] = out[0];
+    fout[1] = out[1];
+    fout[2] = out[2];
+    return @NAME@_substep(fin, fout, sub) != 0;
+  }
   for (s = 0; s < @S@; ++s) {
     fin[0] = xa;
     fin[1] = uu;
