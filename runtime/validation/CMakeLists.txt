@@ -8,6 +8,7 @@ add_library(loong_validation
   integrator_check.cpp
   mpcc_case.cpp
   mpcc_nlp.cpp
+  nlp_stage_composition.cpp
   generated_folder.cpp
   solver_check.cpp
   qp_kkt_check.cpp

@@ -63,18 +63,22 @@ StageCall stage_call(const ReferenceCode& ref, const Layout& L, const VectorXd& 
                      const MpccCase& c, int k, double sigma, const double* lambda,
                      std::array<bool, 5> need) {
   StageCall r;
-  r.grad.resize(L.nz);
-  r.F.resize(L.nx);
-  r.jac.resize(ref.nlp_jac.nnz());
-  r.hess.resize(ref.nlp_hess.nnz());
   const VectorXd p = c.params.col(k);
   const VectorXd zero = VectorXd::Zero(L.nx);
-  const double* in[5] = {w.data() + L.var_x(k), w.data() + L.var_u(k), p.data(), &sigma,
-                         lambda != nullptr ? lambda : zero.data()};
-  double* out[5] = {need[0] ? &r.cost : nullptr, need[1] ? r.grad.data() : nullptr,
-                    need[2] ? r.F.data() : nullptr, need[3] ? r.jac.data() : nullptr,
-                    need[4] ? r.hess.data() : nullptr};
-  ref.nlp_stage(in, out);
+  NlpStageValues v = ref.nlp_stage(w.data() + L.var_x(k), w.data() + L.var_u(k), p.data(), sigma,
+                                   lambda != nullptr ? lambda : zero.data(),
+                                   {need[0], need[1], need[2], need[3], need[4]});
+  r.cost = v.cost;
+  r.grad = std::move(v.grad);
+  r.F = std::move(v.F);
+  // The dense J and H in the order of the structure declared to Ipopt (CSC, lower H).
+  auto gather = [](const sym::Sparsity& s, const Eigen::MatrixXd& m, VectorXd& to) {
+    to.resize(s.nnz());
+    for (int col = 0; col < s.cols; ++col)
+      for (int e = s.colptr[col]; e < s.colptr[col + 1]; ++e) to[e] = m(s.rowind[e], col);
+  };
+  if (need[3]) gather(ref.nlp_jac, v.J, r.jac);
+  if (need[4]) gather(ref.nlp_hess, v.H, r.hess);
   return r;
 }
 

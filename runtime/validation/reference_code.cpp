@@ -57,9 +57,14 @@ ReferenceCode build_reference(const airframe::Airframe& af, const std::filesyste
 
   codegen::CModule nlp(name + "_ref_nlp");
   ocp::emit_nlp_functions(ref.mpcc.problem, nlp);
-  ref.nlp_jac = nlp.functions()[0].output_sparsity[ocp::kNlpJac];
-  ref.nlp_hess = nlp.functions()[0].output_sparsity[ocp::kNlpHess];
-  ref.nlp_terminal_hess = nlp.functions()[1].output_sparsity[ocp::kNlpTermHess];
+  const ocp::NlpStagePatterns patterns = ocp::composed_nlp_stage_patterns(ref.mpcc.problem);
+  ref.nlp_jac = patterns.jac;
+  ref.nlp_hess = patterns.hess;
+  for (const auto& f : nlp.functions()) {
+    if (f.name == name + "_nlp_terminal") {
+      ref.nlp_terminal_hess = f.output_sparsity[ocp::kNlpTermHess];
+    }
+  }
   nlp.write(src);
   ref.generation_seconds = seconds_since(t0);
 
@@ -71,7 +76,10 @@ ReferenceCode build_reference(const airframe::Airframe& af, const std::filesyste
   ref.model_jac_x = ref.code.function(name + "_jac_x");
   ref.euler_stage = ref.code.function(name + "_euler_stage");
   ref.rk4_stage = ref.code.function(name + "_rk4_stage");
-  ref.nlp_stage = ref.code.function(name + "_nlp_stage");
+  const ocp::OcpProblem& pb = ref.mpcc.problem;
+  ref.nlp_stage = {ref.code.function(name + "_nlp_substep"),
+                   ref.code.function(name + "_nlp_stage_cost"), pb.nx(), pb.nu(),
+                   pb.integrator_steps};
   ref.nlp_terminal = ref.code.function(name + "_nlp_terminal");
   return ref;
 }

@@ -5,8 +5,10 @@
 //
 //   <name>_f, <name>_jac_x           continuous model x' = f(x, u) and df/dx (CVODE's rhs, KLU)
 //   <name>_euler_stage, _rk4_stage   stage functions with the integrator forced to Euler / RK4
-//   <name>_nlp_stage, _nlp_terminal  exact NLP derivatives (ocp/nlp_functions.hpp) of the MPCC
-//                                    with the airframe's own integrator (the Ipopt reference)
+//   <name>_nlp_substep, _nlp_stage_cost, _nlp_terminal
+//                                    exact NLP derivatives (ocp/nlp_functions.hpp) of the MPCC with
+//                                    the airframe's own integrator (the Ipopt reference); the
+//                                    stage's sub-steps composed at run time (nlp_stage)
 #include <filesystem>
 
 #include "airframe/airframe.hpp"
@@ -14,6 +16,7 @@
 #include "reference/sparse_csc.hpp"
 #include "symbolic/sparsity.hpp"
 #include "validation/compiled_code.hpp"
+#include "validation/nlp_stage_composition.hpp"
 
 namespace loong::validation {
 
@@ -23,8 +26,9 @@ struct ReferenceCode {
   CFunction model_f, model_jac_x;
   reference::SparsityCsc jac_x_pattern;
   CFunction euler_stage, rk4_stage;  // out[0] = F
-  CFunction nlp_stage, nlp_terminal;
-  sym::Sparsity nlp_jac, nlp_hess, nlp_terminal_hess;
+  ComposedNlpStage nlp_stage;        // cost, grad, F, J, H of one stage over its sub-steps
+  CFunction nlp_terminal;
+  sym::Sparsity nlp_jac, nlp_hess, nlp_terminal_hess;  // the composed stage's (lower H)
   double generation_seconds = 0.0, compile_seconds = 0.0;
 };
 

@@ -12,3 +12,7 @@ loong_add_test(validation_nlp_functions_test
   SOURCES nlp_functions_test.cpp
   LIBS loong_validation
   LABELS validation)
+loong_add_test(validation_nlp_stage_composition_test
+  SOURCES nlp_stage_composition_test.cpp
+  LIBS loong_validation
+  LABELS validation)
