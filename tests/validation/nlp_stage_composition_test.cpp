@@ -42,8 +42,9 @@ void expect_covers(const sym::Sparsity& pattern, const sym::Sparsity& want,
           << what << " (" << want.rowind[e] << "," << c << ")";
   for (int c = 0; c < m.cols(); ++c)
     for (int r = lower ? c : 0; r < m.rows(); ++r)
-      if (m(r, c) != 0.0)
+      if (m(r, c) != 0.0) {
         EXPECT_TRUE(pattern.has(r, c)) << what << " value (" << r << "," << c << ")";
+      }
 }
 
 class NlpStageComposition : public ::testing::TestWithParam<std::tuple<airframe::Integrator, int>> {
