@@ -159,6 +159,24 @@ INSTANTIATE_TEST_SUITE_P(StepsAndSchemes, SubstepComposition,
                                                               airframe::Integrator::RK4),
                                             ::testing::Values(1, 2, 3)));
 
+// The point of the run-time composition: the emitted code is that of one sub-step whatever the
+// step count (symbolically composed, the racer's stage file grew 0.6 -> 1.6 MB with 2 steps).
+TEST(SubstepComposition, EmittedCodeSizeDoesNotGrowWithTheSteps) {
+  auto source_size = [](int steps) {
+    airframe::Airframe af = airframe::Airframe::paper_default();
+    af.mpcc.integrator = airframe::Integrator::RK4;
+    af.mpcc.integrator_steps = steps;
+    const OcpProblem pb = build_quadrotor_mpcc(af).problem;
+    codegen::CModule module("compose_size");
+    emit_ocp_stage_functions(pb, module);
+    emit_ocp_hessian_functions(pb, module);
+    return static_cast<double>(module.source().size());
+  };
+  const double one = source_size(1), eight = source_size(8);
+  EXPECT_GT(one, 1e4);
+  EXPECT_LT(std::abs(eight - one), 0.01 * one) << one << " vs " << eight << " bytes";
+}
+
 // The composition asks for its pieces: without <name>_substep in the module it names it.
 TEST(SubstepComposition, MissingPieceIsNamed) {
   const OcpProblem pb = build_quadrotor_mpcc(airframe::Airframe::paper_default()).problem;
