@@ -44,8 +44,8 @@ struct ValidateOptions {
   int max_cases = -1;     // use only the first n MPCC cases; -1: all
   int sqp_max_iter = 30;  // Newton SQP: 5-10 iterations where it converges
   // -O level of the code under test. -O2 as an embedder builds it; tests use -O1: the racer's
-  // 1.6 MB of RK4 x2 stage functions take ~280 s of CPU at -O2, ~55 s at -O1 (strict C99, no
-  // fast-math: the same IEEE results).
+  // 0.64 MB of RK4 stage functions (sub-steps composed at run time) take ~37 s of CPU at -O3,
+  // ~12 s at -O1 (strict C99, no fast-math: the same IEEE results).
   std::string under_test_optimisation = "-O2";
   // The generated solver's options for the comparison: QP tolerance (all four residuals) and the
   // SQP's KKT stopping tolerance.
