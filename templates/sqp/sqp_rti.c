@@ -537,6 +537,31 @@ static void lrti_add_diagonal(LRTI_FN(solver) * s, double delta) {
   }
 }
 
+/* One QP solve; in exact-Hessian mode (solve() only) a factorisation that broke down after
+ * the first IPM iteration is retried at the tolerances relative to the gradient scale. Such a
+ * late breakdown is numerical, not a non-convex QP: at the absolute tolerance the IPM drives the
+ * corridor rows' barrier weights W = lam / t (lam ~1e6, t ~1e-8..1e-10) to 1e14..1e16, and the
+ * round-off in P_k (eps W ~ 0.02..2 in cost units) swamps the input curvature (R_df = 0.04).
+ * Measured on racer_5inch's corridor_slack with a 0.5 m/s drift: from the 9th SQP iteration on,
+ * every Gauss-Newton fallback QP broke down at IPM iteration ~47, the delta loop below then took
+ * the step on H_GN + delta I with delta 1..25, which damped it to |d| ~0.1 and the SQP crawled
+ * (30 iterations, stationarity 1.5e-2). With this retry (10-12 IPM iterations, the polish
+ * restores the accuracy on the active set): 13 SQP iterations, to Ipopt's point within 3e-13.
+ * The relative tolerances then stay for the rest of this SQP iteration's attempts. */
+static int lrti_qp_try(LRTI_FN(solver) * s, int exact, int* iterations) {
+  LQP_FN(solver)* qp = &s->qp;
+  const double relative = s->opts.qp_tol * s->stats.kkt_scale;
+  int qst = LQP_FN(solve)(qp);
+  *iterations += qp->stats.iter;
+  if (exact && qst == LQP_STATUS_FACTORIZATION_FAILED && qp->stats.iter > 0 &&
+      qp->opts.tol_stat < relative) {
+    qp->opts.tol_stat = qp->opts.tol_comp = relative;
+    qst = LQP_FN(solve)(qp);
+    *iterations += qp->stats.iter;
+  }
+  return qst;
+}
+
 /* The QP solve; with an exact Hessian, inertia correction. The Riccati recursion factorises
  * R_k + B_k'P_{k+1}B_k (+ barrier terms) by Cholesky, and every pivot is positive exactly when
  * the QP's Hessian is positive definite on the null space of the dynamics (the state
@@ -553,8 +578,9 @@ static void lrti_add_diagonal(LRTI_FN(solver) * s, double delta) {
 static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterations) {
   LQP_FN(solver)* qp = &s->qp;
   double delta = 0.0;
-  int qst = LQP_FN(solve)(qp), tries = 0, fallback = 0;
-  *iterations = qp->stats.iter;
+  int qst, tries = 0, fallback = 0;
+  *iterations = 0;
+  qst = lrti_qp_try(s, exact, iterations);
   if (exact && qst == LQP_STATUS_FACTORIZATION_FAILED) {
     /* Not convex here: take this step on the Gauss-Newton Hessian (convex, R > 0) instead of
      * H + delta I. Measured on racer_5inch: delta ~1..70 in cost units against R_df = 0.04
@@ -563,8 +589,7 @@ static int lrti_qp_solve_regularised(LRTI_FN(solver) * s, int exact, int* iterat
      * carry the iterate to where the exact Hessian is convex, then Newton finishes in 2-3
      * (8..10 iterations on the four cases without an infeasible corridor). */
     if (!lrti_gauss_newton_hessian(s)) return LQP_STATUS_FACTORIZATION_FAILED;
-    qst = LQP_FN(solve)(qp);
-    *iterations += qp->stats.iter;
+    qst = lrti_qp_try(s, exact, iterations);
     fallback = 1;
   }
   while (exact && qst == LQP_STATUS_FACTORIZATION_FAILED) {
