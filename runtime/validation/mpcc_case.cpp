@@ -1,5 +1,7 @@
 #include "validation/mpcc_case.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <functional>
 
@@ -59,7 +61,8 @@ void wall(MpccCase& c, const ocp::OcpProblem& pb, const Eigen::Vector3d& normal,
 
 }  // namespace
 
-std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpProblem& pb) {
+std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpProblem& pb,
+                                 const std::vector<double>& extra_slack_drifts) {
   const models::StateLayout L(af.params.n_rotors());
   const Eigen::Vector3d origin(0.0, 0.0, 2.0);
   std::vector<MpccCase> out;
@@ -118,6 +121,16 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
         "(infeasible)";
     wall(slack, pb, {1, 0, 0}, -0.5);
     out.push_back(slack);
+    for (const double drift : extra_slack_drifts) {
+      MpccCase c = slack;
+      c.x0[L.v + 1] = drift;
+      c.name = fmt::format("corridor_slack_drift_{}", drift);
+      c.description = fmt::format(
+          "5 m/s forward, drifting {} m/s left, against a wall x <= -0.5 m behind the start "
+          "(infeasible)",
+          drift);
+      out.push_back(c);
+    }
   }
   return out;
 }

@@ -24,7 +24,10 @@ struct MpccCase {
 // corridor and one the dynamics cannot meet (forces slack; its start drifts sideways so that
 // the optimum is unique, see mpcc_case.cpp). Parameters follow the path at the
 // case's nominal speed; corridors are skipped when the airframe has no corridor rows.
-std::vector<MpccCase> mpcc_cases(const airframe::Airframe& airframe,
-                                 const ocp::OcpProblem& problem);
+// extra_slack_drifts: further copies of corridor_slack with these sideways drifts (m/s) instead
+// of 1 m/s, named corridor_slack_drift_<v> (tests: the closer to 0, the closer the case is to
+// the mirror-symmetric one with a saddle between its two optima).
+std::vector<MpccCase> mpcc_cases(const airframe::Airframe& airframe, const ocp::OcpProblem& problem,
+                                 const std::vector<double>& extra_slack_drifts = {});
 
 }  // namespace loong::validation

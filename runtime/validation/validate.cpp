@@ -205,7 +205,7 @@ ValidationResult validate(const ValidateOptions& o) {
 
   integrator_checks(af, ref, under, o, res);
 
-  std::vector<MpccCase> cases = mpcc_cases(af, ref.mpcc.problem);
+  std::vector<MpccCase> cases = mpcc_cases(af, ref.mpcc.problem, o.extra_slack_drifts);
   if (o.max_cases >= 0 && o.max_cases < static_cast<int>(cases.size())) {
     cases.resize(static_cast<std::size_t>(o.max_cases));
   }

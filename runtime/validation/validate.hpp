@@ -40,8 +40,11 @@ struct ValidateOptions {
   std::filesystem::path generated_dir;  // code under test; empty: generate it fresh
   std::filesystem::path work_dir;       // scratch; empty: a fresh folder under the temp dir
   bool keep_work_dir = false;
-  int max_states = -1;    // use only the first n flight states (tests); -1: all
-  int max_cases = -1;     // use only the first n MPCC cases; -1: all
+  int max_states = -1;  // use only the first n flight states (tests); -1: all
+  int max_cases = -1;   // use only the first n MPCC cases; -1: all
+  // Test-only variants of corridor_slack with these sideways drifts in m/s (mpcc_case.hpp),
+  // appended after the five cases (max_cases counts them too).
+  std::vector<double> extra_slack_drifts;
   int sqp_max_iter = 30;  // Newton SQP: 5-10 iterations where it converges
   // -O level of the code under test. -O2 as an embedder builds it; tests use -O1: the racer's
   // 1.6 MB of RK4 x2 stage functions take ~280 s of CPU at -O2, ~55 s at -O1 (strict C99, no

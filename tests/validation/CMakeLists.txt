@@ -2,7 +2,7 @@
 # (a perturbed generated copy must fail against the fresh reference).
 loong_add_test(validation_airframes_test
   SOURCES validate_airframes_test.cpp
-  LIBS loong_validation
+  LIBS loong_validation fmt::fmt
   LABELS validation)
 loong_add_test(validation_mutation_test
   SOURCES validate_mutation_test.cpp

@@ -1,11 +1,14 @@
 // `validate` on every shipped airframe: the generated model, discretisation and QP match their
 // references, and the measured errors are where the tolerances put them (RK4 step
 // <= 1e-7 at dt = 0.03; Euler reported).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "validation/validate.hpp"
 
@@ -34,6 +37,11 @@ struct AirframeCase {
   // (mpcc.integrator_steps: 2) are 4.8e-8, but expanded symbolically they make a 1.6 MB stage file
   // that takes minutes to compile, so its file keeps one step for now: gated at 1e-6 and reported.
   double rk4_step_tol;
+  // Test-only variants of corridor_slack (ValidateOptions::extra_slack_drifts). The racer's with
+  // a 0.5 m/s drift: close to the mirror-symmetric case, where generated SQP's exact-Hessian
+  // QPs broke down numerically under the corridor barrier weights and its solve() stopped at 30
+  // iterations with stationarity 1.5e-2 (templates/sqp/sqp_rti.c, lrti_qp_try).
+  std::vector<double> extra_slack_drifts = {};
 };
 
 void PrintTo(const AirframeCase& c, std::ostream* os) {
@@ -49,6 +57,7 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
   ValidateOptions o;
   o.airframe = airframe_file(GetParam().stem);
   o.under_test_optimisation = "-O1";  // compile time (the racer's RK4 x2); same IEEE results
+  o.extra_slack_drifts = GetParam().extra_slack_drifts;
   const ValidationResult r = validate(o);
   print(r);
   for (const char* key : {"integrator.rk4_horizon_max_err", "integrator.generated_scheme_max_err",
@@ -68,6 +77,10 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
   }
   // Each case converged in the SQP's Newton regime, far below the iteration cap.
   const Check* dx = r.report.find("nlp.max_abs_diff_x");
+  for (const double drift : GetParam().extra_slack_drifts) {
+    const std::string name = "corridor_slack_drift_" + fmt::format("{}", drift);
+    EXPECT_TRUE(dx->extra.contains(name)) << name << " was not compared with Ipopt";
+  }
   for (const auto& [name, per_case] : dx->extra.items()) {
     ASSERT_TRUE(per_case.contains("sqp_iterations")) << name;
     EXPECT_LE(per_case["sqp_iterations"].get<int>(), 20) << name;
@@ -93,7 +106,7 @@ TEST_P(ValidateAirframe, GeneratedCodeMatchesTheReferences) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
                          ::testing::Values(AirframeCase{"default", 1e-7},
-                                           AirframeCase{"racer_5inch", 1e-6},
+                                           AirframeCase{"racer_5inch", 1e-6, {0.5}},
                                            AirframeCase{"hexa_heavy", 1e-7},
                                            AirframeCase{"quad_plus_7inch", 1e-7}),
                          [](const auto& info) { return info.param.stem; });
