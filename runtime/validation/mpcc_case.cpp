@@ -112,7 +112,7 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
     // saddle: negative curvature of the Lagrangian no Hessian modification can remove, which is
     // what the SQP's Gauss-Newton fallback and Ipopt's inertia correction (76 of its 103
     // iterations) were fighting. With the drift the minimiser is unique: Ipopt needs 47 iterations
-    // (21 regularised) and the SQP 10, to 2e-13 in x.
+    // (21 regularised) and the SQP 11, to 2e-13 in x.
     MpccCase slack = line;
     slack.x0[L.v + 1] = 1.0;
     slack.name = "corridor_slack";
