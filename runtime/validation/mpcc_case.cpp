@@ -1,5 +1,7 @@
 #include "validation/mpcc_case.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <functional>
 
@@ -59,7 +61,8 @@ void wall(MpccCase& c, const ocp::OcpProblem& pb, const Eigen::Vector3d& normal,
 
 }  // namespace
 
-std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpProblem& pb) {
+std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpProblem& pb,
+                                 const std::vector<double>& extra_slack_drifts) {
   const models::StateLayout L(af.params.n_rotors());
   const Eigen::Vector3d origin(0.0, 0.0, 2.0);
   std::vector<MpccCase> out;
@@ -109,7 +112,7 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
     // saddle: negative curvature of the Lagrangian no Hessian modification can remove, which is
     // what the SQP's Gauss-Newton fallback and Ipopt's inertia correction (76 of its 103
     // iterations) were fighting. With the drift the minimiser is unique: Ipopt needs 47 iterations
-    // (21 regularised) and the SQP 10, to 2e-13 in x.
+    // (21 regularised) and the SQP 11, to 2e-13 in x.
     MpccCase slack = line;
     slack.x0[L.v + 1] = 1.0;
     slack.name = "corridor_slack";
@@ -118,6 +121,16 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
         "(infeasible)";
     wall(slack, pb, {1, 0, 0}, -0.5);
     out.push_back(slack);
+    for (const double drift : extra_slack_drifts) {
+      MpccCase c = slack;
+      c.x0[L.v + 1] = drift;
+      c.name = fmt::format("corridor_slack_drift_{}", drift);
+      c.description = fmt::format(
+          "5 m/s forward, drifting {} m/s left, against a wall x <= -0.5 m behind the start "
+          "(infeasible)",
+          drift);
+      out.push_back(c);
+    }
   }
   return out;
 }
