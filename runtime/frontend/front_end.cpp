@@ -84,7 +84,7 @@ FrontEnd::FrontEnd(const mapping::SlidingVoxelMap& map, const FrontEndConfig& co
 }
 
 FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
-  const double t_start = thread_cpu_ms();
+  LapTimer clock;
   FrontEndResult result;
   FrontEndPlan& work = plans_[1 - current_];
 
@@ -92,7 +92,7 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
                       in.acceleration.allFinite() && in.goal.allFinite() &&
                       (!in.previous_p_G || in.previous_p_G->allFinite());
   result.status =
-      finite ? plan_into(in, work, result.timings, result) : FrontEndStatus::kInvalidInput;
+      finite ? plan_into(in, work, clock, result.timings, result) : FrontEndStatus::kInvalidInput;
 
   if (result.status == FrontEndStatus::kOk) {
     current_ = 1 - current_;
@@ -103,27 +103,28 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
   } else {
     // Nothing to hold: brake at the current position (or the last finite one seen).
     const Eigen::Vector3d hold = in.position.allFinite() ? in.position : last_finite_position_;
-    const double t0 = thread_cpu_ms();
+    clock.lap();
     build_braking_plan(hold, in.velocity.allFinite() ? in.velocity : Eigen::Vector3d::Zero(), work);
-    result.timings.corridors_ms += thread_cpu_ms() - t0;
+    result.timings.corridors_ms += clock.lap();
     current_ = 1 - current_;
   }
   result.plan = &plans_[current_];
-  result.timings.total_ms = thread_cpu_ms() - t_start;
+  clock.lap();
+  result.timings.total_ms = clock.total_at_last_lap();
   return result;
 }
 
-FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, FrontEndTimings& t,
-                                   FrontEndResult& result) {
+FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, LapTimer& clock,
+                                   FrontEndTimings& t, FrontEndResult& result) {
   const Eigen::Vector3d& pc = in.position;
   const bool reuse = config_.trajectory_reuse && in.previous_p_G.has_value();
   const Eigen::Vector3d start = reuse ? *in.previous_p_G : pc;
   if (map_.inflatedAt(in.goal)) return FrontEndStatus::kGoalInObstacle;
 
-  // --- A* and shortening ------------------------------------------------------------------------
-  double t0 = thread_cpu_ms();
+  // --- A* and shortening (each module's time is the lap since the previous one; A*'s includes
+  // the input checks above) ---------------------------------------------------------------------
   const mapping::AStarResult search = astar_.search(start, in.goal);
-  t.astar_ms = thread_cpu_ms() - t0;
+  t.astar_ms = clock.lap();
   result.astar_status = search.status;
   result.astar_expansions = search.expansions;
   if (search.status == mapping::SearchStatus::kStartOutsideWindow)
@@ -132,7 +133,6 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   if (!usable_search(search.status) || search.path.empty()) return FrontEndStatus::kNoPath;
   plan.astar_path.assign(search.path.begin(), search.path.end());
 
-  t0 = thread_cpu_ms();
   std::span<const Eigen::Vector3d> shortened;
   try {
     shortened = shortener_.shorten(map_, search.path);
@@ -147,7 +147,7 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
     if (plan.path.size() >= max_vertices) break;
     if ((v - plan.path.back()).norm() > kMinSegmentLength) plan.path.push_back(v);
   }
-  t.shorten_ms = thread_cpu_ms() - t0;
+  t.shorten_ms = clock.lap();
   plan.braking = false;
   plan.p_c = pc;
   if (plan.path.size() < 2) {  // already at the goal: hold there
@@ -156,7 +156,6 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   }
 
   // --- corridors: one per segment; a failing segment ends the planning horizon ------------------
-  t0 = thread_cpu_ms();
   plan.reused_corridors = 0;
   std::fill(reuse_taken_.begin(), reuse_taken_.end(), 0);
   int segments = static_cast<int>(plan.path.size()) - 1;
@@ -166,7 +165,7 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
                        plan.corridor_stamps[i], &plan.reused_corridors);
     if (!corridor::usable(st)) {
       if (i == 0) {
-        t.corridors_ms = thread_cpu_ms() - t0;
+        t.corridors_ms = clock.lap();
         return FrontEndStatus::kCorridorFailed;
       }
       segments = i;
@@ -175,10 +174,9 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
   }
   plan.num_segments = segments;
   plan.path.resize(static_cast<std::size_t>(segments) + 1);
-  t.corridors_ms = thread_cpu_ms() - t0;
+  t.corridors_ms = clock.lap();
 
   // --- waypoints in the overlaps ----------------------------------------------------------------
-  t0 = thread_cpu_ms();
   plan.waypoint_fallbacks = 0;
   plan.waypoints.col(0) = pc;
   plan.waypoints.col(segments) = plan.path[segments];
@@ -196,16 +194,15 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
       ++plan.waypoint_fallbacks;
     }
   }
-  t.waypoints_ms = thread_cpu_ms() - t0;
+  t.waypoints_ms = clock.lap();
 
   // --- time allocation and MINCO -----------------------------------------------------------------
-  if (!allocate_and_solve(in, segments, plan, t, result)) return FrontEndStatus::kTrajectoryFailed;
+  if (!allocate_and_solve(in, segments, plan, clock, t, result))
+    return FrontEndStatus::kTrajectoryFailed;
 
-  // --- MPCC reference
-  // -----------------------------------------------------------------------------
-  t0 = thread_cpu_ms();
+  // --- MPCC reference ----------------------------------------------------------------------------
   if (plan.arc_length.build(plan.trajectory) != trajectory::Status::kOk) {
-    t.reference_ms = thread_cpu_ms() - t0;
+    t.reference_ms = clock.lap();
     return FrontEndStatus::kTrajectoryFailed;
   }
   const double T = plan.trajectory.total_duration();
@@ -213,13 +210,14 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
     // Progress values follow the planned timing: theta_k = s(k dt).
     double s = 0.0;
     plan.arc_length.length_at(std::min(k * config_.stage_dt, T), &s);
-    if (plan.arc_length.sample(s, &plan.stages[k]) != trajectory::Status::kOk)
+    if (plan.arc_length.sample(s, &plan.stages[k]) != trajectory::Status::kOk) {
+      t.reference_ms = clock.lap();
       return FrontEndStatus::kTrajectoryFailed;
+    }
   }
-  t.reference_ms = thread_cpu_ms() - t0;
+  t.reference_ms = clock.lap();
 
   // --- local corridor of stages 1..G, seeded by p_c -> p_G ---------------------------------------
-  t0 = thread_cpu_ms();
   const Eigen::Vector3d p_G_new = plan.stages[config_.corridor_G].position;
   std::fill(reuse_taken_.begin(), reuse_taken_.end(), 0);  // the local one may be any
   plan.p_G = reuse ? *in.previous_p_G : p_G_new;
@@ -240,16 +238,13 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
     plan.local_corridor_box = plan.corridor_boxes[0];  // where those faces are certified
     plan.local_corridor_stamp = plan.corridor_stamps[0];
   }
-  t.corridors_ms += thread_cpu_ms() - t0;
+  t.corridors_ms += clock.lap();
   return FrontEndStatus::kOk;
 }
 
 bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
-                                  FrontEndTimings& t, FrontEndResult& result) {
-  // Three clock reads in all: one thread-CPU clock read costs ~1.3 us on this VM (measured; a
-  // system call), so the parts after the inference share one reading.
-  const double t_begin = thread_cpu_ms();
-  double t_allocated = t_begin;
+                                  LapTimer& clock, FrontEndTimings& t, FrontEndResult& result) {
+  // Two laps: the inference, then everything after it (MINCO, the limit check, the fallback).
   const auto wps = plan.waypoints.leftCols(segments + 1);
   auto durations = plan.durations.head(segments);
   const auto solve = [&] {
@@ -267,7 +262,7 @@ bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEn
             trajectory::Status::kOk &&
         mlp_->predict(mlp_features_, segments, durations) == trajectory::Status::kOk &&
         durations.allFinite();
-    t_allocated = thread_cpu_ms();
+    t.allocation_ms += clock.lap();
     // The network is not a certificate: check the limits it was trained for along its MINCO.
     if (predicted && solve() &&
         limits_.max_violation(minco_.trajectory(), &result.mlp_violation) ==
@@ -284,8 +279,7 @@ bool FrontEnd::allocate_and_solve(const FrontEndInput& in, int segments, FrontEn
   }
   ok = ok && plan.trajectory.set(segments, plan.durations.data(),
                                  &minco_.trajectory().coefficients(0)) == trajectory::Status::kOk;
-  t.allocation_ms += t_allocated - t_begin;
-  t.minco_ms += thread_cpu_ms() - t_allocated;
+  t.minco_ms += clock.lap();
   return ok;
 }
 

@@ -15,6 +15,7 @@
 
 #include "corridor/ciri.hpp"
 #include "corridor/overlap_waypoint.hpp"
+#include "frontend/cpu_timer.hpp"
 #include "frontend/front_end_config.hpp"
 #include "frontend/front_end_plan.hpp"
 #include "loong/mapping/astar_planner.hpp"
@@ -93,8 +94,8 @@ class FrontEnd {
   const FrontEndPlan& current_plan() const { return plans_[current_]; }
 
  private:
-  FrontEndStatus plan_into(const FrontEndInput& in, FrontEndPlan& plan, FrontEndTimings& t,
-                           FrontEndResult& result);
+  FrontEndStatus plan_into(const FrontEndInput& in, FrontEndPlan& plan, LapTimer& clock,
+                           FrontEndTimings& t, FrontEndResult& result);
   // Corridor of seed a -> b on the map points cropped to the seed box +- margin (box: the crop
   // box used; stamp: the map stamp it is certified at), or a corridor of the previous plan that
   // contains the seed, re-certified on the current map unless the map did not change in its box.
@@ -105,7 +106,7 @@ class FrontEnd {
                       Eigen::AlignedBox3d& box, std::uint32_t& stamp);
   // Durations and MINCO through the plan's waypoints: MLP first (when loaded), heuristic else.
   bool allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
-                          FrontEndTimings& t, FrontEndResult& result);
+                          LapTimer& clock, FrontEndTimings& t, FrontEndResult& result);
   void build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vector3d& velocity,
                           FrontEndPlan& plan);
 

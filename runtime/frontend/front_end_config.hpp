@@ -33,11 +33,12 @@ struct FrontEndConfig {
   corridor::WaypointMode waypoint_mode = corridor::WaypointMode::kChebyshevCenter;
   trajectory::HeuristicAllocationParams allocation;
   // Learned time allocation: weights file of the MLP (runtime/trajectory/weights/); empty = the
-  // heuristic only. The MLP was trained for `limits`; its durations are used when the MINCO
-  // through them exceeds no limit by more than mlp_max_violation (fraction of the limit, at
-  // mlp_check_samples per segment), else the heuristic is the fallback.
+  // heuristic only. Its durations are used when the MINCO through them exceeds no limit by more
+  // than mlp_max_violation (fraction of the limit, at mlp_check_samples per segment), else the
+  // heuristic is the fallback. `limits` has yaw free, as the MPCC flies the reference; the MLP
+  // was trained on the stricter yaw-held-at-0 reading (runtime/trajectory/README.md).
   std::string time_allocation_weights;
-  trajectory::DynamicLimits limits;
+  trajectory::DynamicLimits limits = trajectory::yaw_free_limits();
   double mlp_max_violation = 0.10;
   int mlp_check_samples = 8;
   // Planning horizon in path segments: a longer shortened path is cut after this many.

@@ -82,4 +82,20 @@ Status FlatnessMap::compute(const FlatOutput& flat, FlatState* out) const {
   return Status::kOk;
 }
 
+Status FlatnessMap::thrust_and_tilt_rate(const FlatOutput& flat, double* thrust,
+                                         double* tilt_rate) const {
+  if (drag_.x() != drag_.y()) return Status::kOutOfRange;
+  const Eigen::Vector3d& v = flat.velocity;
+  const Eigen::Vector3d& a = flat.acceleration;
+  if (!v.allFinite() || !a.allFinite() || !flat.jerk.allFinite()) return Status::kNonFiniteInput;
+  const Eigen::Vector3d a_g = a + Eigen::Vector3d(0.0, 0.0, gravity_);
+  Eigen::Vector3d z_b, z_b_dot;
+  if (!normalise_with_rate(a_g + drag_.x() * v, flat.jerk + drag_.x() * a, &z_b, &z_b_dot)) {
+    return Status::kFlatnessSingular;
+  }
+  *thrust = z_b.dot(a_g + drag_.z() * v);
+  *tilt_rate = z_b_dot.norm();
+  return Status::kOk;
+}
+
 }  // namespace loong::trajectory

@@ -51,6 +51,12 @@ class FlatnessMap {
 
   Status compute(const FlatOutput& flat, FlatState* out) const;
 
+  // Thrust c and tilt rate |z_B'| of the flat output for any yaw (flat.yaw and yaw_rate unused):
+  // with dx == dy, z_B = alpha / |alpha| (alpha = a_g + dx v) whatever the heading, c = z_B .
+  // (a_g + dz v) and |(w_x, w_y)| = |z_B'| = |alpha' - z_B (z_B . alpha')| / |alpha|. kOutOfRange
+  // when dx != dy (the heading then tilts the thrust), kFlatnessSingular for |alpha| ~ 0.
+  Status thrust_and_tilt_rate(const FlatOutput& flat, double* thrust, double* tilt_rate) const;
+
  private:
   Eigen::Vector3d drag_;
   double gravity_;

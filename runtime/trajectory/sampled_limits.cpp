@@ -20,32 +20,52 @@ SampledLimits::SampledLimits(const DynamicLimits& limits, const FlatnessMap& fla
         "max_body_rate > 0");
   }
   if (!std::isfinite(yaw)) throw std::invalid_argument("SampledLimits: yaw must be finite");
+  if (limits.yaw_mode == YawMode::kFree && flatness.drag().x() != flatness.drag().y()) {
+    throw std::invalid_argument(
+        "SampledLimits: yaw_mode kFree needs equal x and y drag (the thrust direction would "
+        "depend on the heading)");
+  }
+}
+
+DynamicLimits yaw_free_limits() {
+  DynamicLimits l;
+  l.yaw_mode = YawMode::kFree;
+  return l;
 }
 
 void SampledLimits::bounds(int num_segments, double* lower, double* upper) const {
   const int n = num_constraints(num_segments);
-  for (int i = 0; i < n; i += 4) {
+  const int per = values_per_sample();
+  for (int i = 0; i < n; i += per) {
     lower[i] = limits_.min_thrust / limits_.max_thrust;
     upper[i] = 1.0;
-    for (int k = 0; k < 3; ++k) {
-      lower[i + 1 + k] = -1.0;
-      upper[i + 1 + k] = 1.0;
+    for (int k = 1; k < per; ++k) {
+      lower[i + k] = -1.0;  // the tilt rate is >= 0: its lower bound never binds
+      upper[i + k] = 1.0;
     }
   }
 }
 
 Status SampledLimits::values_at(const PiecewiseQuintic& curve, int seg, double tau,
-                                double* out4) const {
+                                double* out) const {
   FlatOutput flat;
   flat.velocity = curve.segment_derivative(seg, tau, 1);
   flat.acceleration = curve.segment_derivative(seg, tau, 2);
   flat.jerk = curve.segment_derivative(seg, tau, 3);
+  if (limits_.yaw_mode == YawMode::kFree) {
+    double thrust = 0.0, tilt_rate = 0.0;
+    const Status s = flatness_.thrust_and_tilt_rate(flat, &thrust, &tilt_rate);
+    if (s != Status::kOk) return s;
+    out[0] = thrust / limits_.max_thrust;
+    out[1] = tilt_rate / std::min(limits_.max_body_rate.x(), limits_.max_body_rate.y());
+    return Status::kOk;
+  }
   flat.yaw = yaw_;
   FlatState state;
   const Status s = flatness_.compute(flat, &state);
   if (s != Status::kOk) return s;
-  out4[0] = state.thrust / limits_.max_thrust;
-  for (int k = 0; k < 3; ++k) out4[1 + k] = state.body_rates[k] / limits_.max_body_rate[k];
+  out[0] = state.thrust / limits_.max_thrust;
+  for (int k = 0; k < 3; ++k) out[1 + k] = state.body_rates[k] / limits_.max_body_rate[k];
   return Status::kOk;
 }
 
@@ -57,7 +77,7 @@ Status SampledLimits::evaluate(const PiecewiseQuintic& curve, double* values) co
     for (int k = 0; k <= samples_; ++k) {
       const Status s = values_at(curve, i, curve.duration(i) * k / samples_, values + idx);
       if (s != Status::kOk) return s;
-      idx += 4;
+      idx += values_per_sample();
     }
   }
   return Status::kOk;
@@ -66,7 +86,7 @@ Status SampledLimits::evaluate(const PiecewiseQuintic& curve, double* values) co
 double SampledLimits::violation_of(const double* v) const {
   const double lo = limits_.min_thrust / limits_.max_thrust;
   double worst = std::max(v[0] - 1.0, lo - v[0]);
-  for (int k = 1; k < 4; ++k) worst = std::max(worst, std::abs(v[k]) - 1.0);
+  for (int k = 1; k < values_per_sample(); ++k) worst = std::max(worst, std::abs(v[k]) - 1.0);
   return worst;
 }
 

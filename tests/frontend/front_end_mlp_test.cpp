@@ -56,9 +56,8 @@ struct MlpFixture : ::testing::Test {
 };
 
 TEST_F(MlpFixture, UsesTheMlpWhenItKeepsTheLimits) {
-  // On this scene the shipped network's MINCO exceeds a limit by ~70 % (the 0.3 rad/s yaw-rate
-  // limit), so the acceptance threshold is raised here to exercise the MLP path.
-  cfg.mlp_max_violation = 1.0;
+  // With yaw free (the default limits) the shipped network's MINCO keeps every limit on this
+  // scene with ~25 % to spare, at the default acceptance threshold.
   FrontEnd fe(map, cfg);
   const FrontEndInput in = input();
   const FrontEndResult r = fe.cycle(in);
@@ -82,7 +81,11 @@ TEST_F(MlpFixture, UsesTheMlpWhenItKeepsTheLimits) {
   test::expect_valid_plan(map, cfg, p);
 }
 
-TEST_F(MlpFixture, DefaultThresholdRejectsThisSceneAndSaysSo) {
+TEST_F(MlpFixture, YawHeldAtZeroRejectsThisSceneAndSaysSo) {
+  // Read with yaw held at 0, the same MINCO's body z rate exceeds the 0.3 rad/s limit by ~70 %
+  // (the banked turn's -pitch' sin(roll)-like term): the fallback, as before the yaw-free check.
+  cfg.limits = trajectory::DynamicLimits{};
+  ASSERT_EQ(cfg.limits.yaw_mode, trajectory::YawMode::kHeld);
   FrontEnd fe(map, cfg);  // mlp_max_violation = 0.1
   const FrontEndResult r = fe.cycle(input());
   ASSERT_EQ(r.status, FrontEndStatus::kOk);

@@ -5,6 +5,7 @@ loong_add_test(trajectory_tests
     flatness_map_test.cpp
     arc_length_table_test.cpp
     time_allocation_test.cpp
+    yaw_free_limits_test.cpp
     time_allocation_mlp_test.cpp
     packed_dense_layer_test.cpp
     time_allocation_weights_test.cpp
