@@ -38,7 +38,9 @@ struct BenchArgs {
 int run_frontend_bench(const BenchArgs& a) {
   if (a.map.empty()) throw std::runtime_error("--frontend needs --map PATH.pcd");
   const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(a.map);
+  if (a.repeats < 1) throw std::runtime_error("--repeats must be at least 1");
   frontend::MissionBenchOptions opt;
+  opt.passes = a.repeats;
   if (!a.heuristic) opt.config.time_allocation_weights = a.weights;
   const frontend::MissionBenchTimes t = frontend::run_mission_bench(cloud, opt);
 
@@ -46,14 +48,18 @@ int run_frontend_bench(const BenchArgs& a) {
   fmt::print("front end along ({:.0f},{:.0f},{:.1f}) -> ({:.0f},{:.0f},{:.1f}) on {}\n",
              opt.start.x(), opt.start.y(), opt.start.z(), opt.goal.x(), opt.goal.y(), opt.goal.z(),
              a.map);
-  fmt::print("{} cycles, {} planned ok, time allocation: {} ({} MLP)\n", t.cycles, t.planned_ok,
-             a.heuristic ? "heuristic" : "MLP " + a.weights, t.mlp_allocations);
+  fmt::print(
+      "{} cycles ({} passes after {} warm-up), {} planned ok, time allocation: {} ({} MLP)\n",
+      t.cycles, t.passes, opt.warmup_passes, t.planned_ok,
+      a.heuristic ? "heuristic" : "MLP " + a.weights, t.mlp_allocations);
   fmt::print("thread CPU ms        median      p99\n");
   const std::pair<const char*, const std::vector<double>*> rows[] = {
       {"astar", &t.astar},         {"corridors", &t.corridors},
       {"waypoints", &t.waypoints}, {"minco_alloc", &t.minco_alloc},
       {"reference", &t.reference}, {"frontend", &t.total}};
   nlohmann::json j = {{"cycles", t.cycles},
+                      {"passes", t.passes},
+                      {"warmup_passes", opt.warmup_passes},
                       {"planned_ok", t.planned_ok},
                       {"mlp_allocations", t.mlp_allocations},
                       {"time_allocation", a.heuristic ? "heuristic" : "mlp"},
@@ -123,7 +129,9 @@ void register_bench(CLI::App& app, CommandList& commands) {
   sub->add_flag("--frontend", a->frontend, "planning front end along the map's mission");
   sub->add_option("--airframe", a->airframe,
                   "generated SQP-RTI solver of this airframe: one RTI step on a closed loop");
-  sub->add_option("--repeats", a->repeats, "closed-loop runs for --airframe")
+  sub->add_option("--repeats", a->repeats,
+                  "closed-loop runs for --airframe; collected mission passes for --frontend (after "
+                  "one warm-up pass)")
       ->capture_default_str();
   sub->add_flag("--native", a->native,
                 "--airframe: compile the solver with -march=native (this machine's ISA)");

@@ -1,5 +1,6 @@
 // bench_frontend MAP [--json OUT] [--weights FILE]: the front end along the SUPER mission
-// (0,-50,1.5) -> (0,50,1.5) in 1 m steps (frontend/mission_bench.hpp). Prints median / p99 thread
+// (0,-50,1.5) -> (0,50,1.5) in 1 m steps, 5 passes after a warm-up (frontend/mission_bench.hpp).
+// Prints median / p99 thread
 // CPU time per module (the machine is shared; wall time would measure the other users). With
 // --weights the time allocation uses that MLP (heuristic fallback), else the heuristic;
 // --no-corridor-reuse builds every corridor afresh.
@@ -47,10 +48,10 @@ int main(int argc, char** argv) {
     const MissionBenchTimes t = run_mission_bench(cloud, opt);
     const double per_plan = t.planned_ok > 0 ? 1.0 / t.planned_ok : 0.0;
     fmt::print(
-        "{} cycles, {} planned ok ({} MLP allocations, {:.1f} segments and {:.1f} reused "
-        "corridors per plan)\n",
-        t.cycles, t.planned_ok, t.mlp_allocations, t.segments * per_plan,
-        t.reused_corridors * per_plan);
+        "{} cycles ({} passes after {} warm-up), {} planned ok ({} MLP allocations, {:.1f} "
+        "segments and {:.1f} reused corridors per plan)\n",
+        t.cycles, t.passes, opt.warmup_passes, t.planned_ok, t.mlp_allocations,
+        t.segments * per_plan, t.reused_corridors * per_plan);
     fmt::print("thread CPU ms          median      p99\n");
     const auto row = [](const char* name, const std::vector<double>& v) {
       fmt::print("  {:<18} {:8.3f} {:8.3f}\n", name, percentile(v, 0.5), percentile(v, 0.99));

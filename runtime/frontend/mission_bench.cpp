@@ -17,18 +17,16 @@ double percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
-MissionBenchTimes run_mission_bench(const std::vector<Eigen::Vector3d>& cloud,
-                                    const MissionBenchOptions& o) {
-  if (!(o.step > 0.0) || !std::isfinite(o.step))
-    throw std::invalid_argument("mission bench: step must be finite and positive");
-  if (!o.start.allFinite() || !o.goal.allFinite())
-    throw std::invalid_argument("mission bench: start and goal must be finite");
+namespace {
+
+// One pass along the mission on a fresh map and front end; appends to `out` when collecting.
+void fly_pass(const std::vector<Eigen::Vector3d>& cloud, const MissionBenchOptions& o,
+              MissionBenchTimes& out) {
   mapping::LocalMapConfig mcfg;
   mcfg.inflation_radius = o.inflation_radius;
   mapping::SlidingVoxelMap map(mcfg, o.start);
   FrontEnd fe(map, o.config);
 
-  MissionBenchTimes out;
   const double length = (o.goal - o.start).norm();
   const Eigen::Vector3d dir = (o.goal - o.start) / std::max(length, 1e-9);
   std::optional<Eigen::Vector3d> p_G;
@@ -61,6 +59,27 @@ MissionBenchTimes run_mission_bench(const std::vector<Eigen::Vector3d>& cloud,
     out.reference.push_back(t.reference_ms);
     out.total.push_back(t.total_ms);
   }
+}
+
+}  // namespace
+
+MissionBenchTimes run_mission_bench(const std::vector<Eigen::Vector3d>& cloud,
+                                    const MissionBenchOptions& o) {
+  if (!(o.step > 0.0) || !std::isfinite(o.step))
+    throw std::invalid_argument("mission bench: step must be finite and positive");
+  if (!o.start.allFinite() || !o.goal.allFinite())
+    throw std::invalid_argument("mission bench: start and goal must be finite");
+  if (o.passes < 1) throw std::invalid_argument("mission bench: passes must be at least 1");
+  if (o.warmup_passes < 0)
+    throw std::invalid_argument("mission bench: warmup_passes must be non-negative");
+  validate(o.config);  // before the warm-up, so a bad config fails at once
+  for (int i = 0; i < o.warmup_passes; ++i) {
+    MissionBenchTimes discarded;
+    fly_pass(cloud, o, discarded);
+  }
+  MissionBenchTimes out;
+  for (int i = 0; i < o.passes; ++i) fly_pass(cloud, o, out);
+  out.passes = o.passes;
   return out;
 }
 
