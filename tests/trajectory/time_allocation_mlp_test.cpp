@@ -1,5 +1,6 @@
 // The time-allocation MLP: backpropagation against central finite differences of the loss,
-// masking of padded segments, predict() (float32) consistent with the training forward pass, Adam
+// masking of padded segments, predict() (half weights, float32 sums) consistent with the training
+// forward pass, Adam
 // training that learns a known allocation (the trapezoid heuristic, an analytic target) on held-out
 // data, and status codes on bad input.
 #include "trajectory/time_allocation_mlp.hpp"
@@ -65,8 +66,26 @@ TEST(TimeAllocationMlp, PredictIsTheTrainedForwardPass) {
     mask(i, 0) = 1.0;
     return net.loss(x, targets, mask);
   };
+  // predict() stores the weights in half precision: against the unrounded network the
+  // log-durations move by the half rounding of its weights (bounded here by 2e-3) ...
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::sqrt(squared_error(d, i)), 2e-3) << "output " << i;
+  // ... and against the double forward pass of the half-rounded weights (biases stay float)
+  // only by float rounding.
+  const Eigen::VectorXd exact = net.parameters();
+  Eigen::VectorXd rounded = exact;
+  const Eigen::Index n_in = net.num_inputs(), h = net.hidden(), m = net.num_outputs();
+  const Eigen::Index weight_blocks[3][2] = {
+      {0, h * n_in}, {h * n_in + h, h * h}, {h * n_in + h + h * h + h, m * h}};
+  for (const auto& [begin, size] : weight_blocks)
+    for (Eigen::Index k = begin; k < begin + size; ++k)
+      rounded[k] = half_to_float(float_to_half(static_cast<float>(exact[k])));
+  EXPECT_GT((rounded - exact).cwiseAbs().maxCoeff(), 0.0);
+  net.set_parameters(rounded);
   for (int i = 0; i < 3; ++i) EXPECT_LT(std::sqrt(squared_error(d, i)), 1e-5) << "output " << i;
-  // The float copy follows set_parameters: raising the output bias by 0.5 lengthens every
+  Eigen::VectorXd d_rounded(3);
+  ASSERT_EQ(net.predict(x, 3, d_rounded), Status::kOk);
+  EXPECT_EQ(d_rounded, d);  // rounding half-exact weights again changes nothing
+  // The packed copy follows set_parameters: raising the output bias by 0.5 lengthens every
   // duration by exp(0.5).
   Eigen::VectorXd theta = net.parameters();
   theta.tail(4).array() += 0.5;

@@ -127,15 +127,32 @@ bool AStarPlanner::projectGoal(const Eigen::Vector3d& start, const Eigen::Vector
   return found;
 }
 
+void AStarPlanner::setFrame() {
+  // The window does not move during a search: its origin and the key/block strides are fixed.
+  frame_origin_ = map_.windowOrigin();
+  const Eigen::Vector3i& n = map_.dims();
+  key_stride_y_ = n.x();
+  key_stride_z_ = n.x() * n.y();
+  block_stride_y_ = (n.x() + 3) >> 2;
+  block_stride_z_ = block_stride_y_ * ((n.y() + 3) >> 2);
+  for (int k = 0; k < 26; ++k) {
+    neighbour_key_[k] =
+        neighbour_[k].x() + key_stride_y_ * neighbour_[k].y() + key_stride_z_ * neighbour_[k].z();
+  }
+}
+
 AStarPlanner::Slot* AStarPlanner::findSlot(const Voxel& v) {
+  const Voxel l = v - frame_origin_;
+  return findSlotLocal(l, l.x() + key_stride_y_ * l.y() + key_stride_z_ * l.z());
+}
+
+AStarPlanner::Slot* AStarPlanner::findSlotLocal(const Voxel& l, std::int32_t key) {
   // Locality-preserving hash: the 4x4x4 block of the voxel picks a run of 64 slots and the
   // position inside the block picks the slot in that run, so the 26 neighbours probed by one
-  // expansion fall in a few cache lines instead of 26 random ones.
-  const Voxel l = v - map_.windowOrigin();
-  const Eigen::Vector3i& n = map_.dims();
-  const std::int32_t key = l.x() + n.x() * (l.y() + n.y() * l.z());
+  // expansion fall in a few cache lines instead of 26 random ones. l: window-local voxel, key:
+  // its linear index (a neighbour's is the expanded node's plus neighbour_key_).
   const std::uint32_t block = static_cast<std::uint32_t>(
-      (l.x() >> 2) + ((n.x() + 3) >> 2) * ((l.y() >> 2) + ((n.y() + 3) >> 2) * (l.z() >> 2)));
+      (l.x() >> 2) + block_stride_y_ * (l.y() >> 2) + block_stride_z_ * (l.z() >> 2));
   const std::uint64_t inner =
       static_cast<std::uint64_t>((l.x() & 3) | ((l.y() & 3) << 2) | ((l.z() & 3) << 4));
   const std::uint64_t h =
@@ -264,6 +281,7 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
   const Voxel region_lo = lo.cwiseMax(map_.windowOrigin());
   const Voxel region_hi = hi.cwiseMin(map_.windowMax());
 
+  setFrame();
   if (++stamp_ == 0) {  // stamp wrapped: invalidate every slot once
     for (Slot& slot : table_) slot.stamp = 0;
     stamp_ = 1;
@@ -309,11 +327,14 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
     }
     // Inflated or outside the region, for all 26 neighbours at once.
     const std::uint32_t blocked = map_.blockedNeighbours(node.v, region_lo, region_hi);
+    const Voxel node_local = node.v - frame_origin_;
+    const std::int32_t node_key =
+        node_local.x() + key_stride_y_ * node_local.y() + key_stride_z_ * node_local.z();
     for (int k = 0; k < 26; ++k) {
       if ((blocked >> neighbour_bit_[k]) & 1u) continue;
-      const Voxel u = node.v + neighbour_[k];
       const double ng = node.g + step_cost_[k];
-      Slot* slot = findSlot(u);
+      Slot* slot = findSlotLocal(node_local + neighbour_[k], node_key + neighbour_key_[k]);
+      const Voxel u = node.v + neighbour_[k];
       if (slot->node == kNone) {
         if (used == budget) {
           exhausted = true;

@@ -1,6 +1,7 @@
 #include "loong/mapping/sliding_voxel_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -452,14 +453,27 @@ bool SlidingVoxelMap::residueIntervals(const Eigen::Vector3d& lo, const Eigen::V
   return true;
 }
 
+namespace {
+
+// (q + 0.5) / 256 for every 8-bit point offset q: exact in double, so a table lookup gives the
+// same point as the arithmetic, without three int-to-double conversions, adds and multiplies per
+// point (the corridor crop returns ~10^4 points per fresh corridor on the SUPER map).
+constexpr std::array<double, 256> kOffsetFraction = [] {
+  std::array<double, 256> t{};
+  for (int q = 0; q < 256; ++q) t[static_cast<std::size_t>(q)] = (q + 0.5) / 256.0;
+  return t;
+}();
+
+}  // namespace
+
 void SlidingVoxelMap::appendPointsInBox(const Voxel& vlo, const Voxel& vhi,
                                         const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                                         std::vector<Eigen::Vector3d>& out) const {
   forEachOccupiedInBox(vlo, vhi, [&](const Voxel& v, std::size_t s) {
     const auto& q = point_offset_[s];
-    const Eigen::Vector3d p((v.x() + (q[0] + 0.5) / 256.0) * resolution_,
-                            (v.y() + (q[1] + 0.5) / 256.0) * resolution_,
-                            (v.z() + (q[2] + 0.5) / 256.0) * resolution_);
+    const Eigen::Vector3d p((v.x() + kOffsetFraction[q[0]]) * resolution_,
+                            (v.y() + kOffsetFraction[q[1]]) * resolution_,
+                            (v.z() + kOffsetFraction[q[2]]) * resolution_);
     // Border voxels may hold points just outside the box: return only points inside it.
     if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) out.push_back(p);
   });

@@ -96,7 +96,9 @@ class AStarPlanner {
 
   bool relocate(const Voxel& from, Voxel& to) const;
   bool projectGoal(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Voxel& to) const;
+  void setFrame();
   Slot* findSlot(const Voxel& v);
+  Slot* findSlotLocal(const Voxel& local, std::int32_t key);
   void heapPush(std::int32_t n);
   std::int32_t heapPop();
   void siftUp(std::size_t i);
@@ -117,6 +119,11 @@ class AStarPlanner {
   Voxel neighbour_[26];
   int neighbour_bit_[26];  // its bit in SlidingVoxelMap::blockedNeighbours
   double step_cost_[26];
+  // Frame of the current search (setFrame): window origin and strides of keys and hash blocks.
+  Voxel frame_origin_ = Voxel::Zero();
+  std::int32_t key_stride_y_ = 0, key_stride_z_ = 0;
+  std::int32_t block_stride_y_ = 0, block_stride_z_ = 0;
+  std::int32_t neighbour_key_[26] = {};
 };
 
 }  // namespace loong::mapping
