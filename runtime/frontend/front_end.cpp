@@ -109,8 +109,12 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
     current_ = 1 - current_;
   }
   result.plan = &plans_[current_];
-  clock.lap();
-  result.timings.total_ms = clock.total_at_last_lap();
+  const LapTimer::Totals totals = clock.finish();
+  FrontEndTimings& t = result.timings;
+  for (double* module : {&t.astar_ms, &t.shorten_ms, &t.corridors_ms, &t.waypoints_ms,
+                         &t.allocation_ms, &t.minco_ms, &t.reference_ms})
+    *module *= totals.lap_to_cpu;
+  t.total_ms = totals.cpu_ms;
   return result;
 }
 

@@ -49,6 +49,9 @@ enum class AllocationSource {
 const char* to_string(AllocationSource s);
 
 // Thread CPU times of one cycle [ms] (the machine is shared: wall time would measure the others).
+// total_ms is the cycle's thread CPU time; the module times are its shares, split by monotonic
+// laps (LapTimer in cpu_timer.hpp: two thread-CPU clock reads per cycle instead of one per
+// module), so they add up to at most total_ms.
 struct FrontEndTimings {
   double astar_ms = 0.0;
   double shorten_ms = 0.0;
