@@ -113,7 +113,7 @@ void forEachRowRange(const Voxel& lo, const Voxel& hi, const Eigen::Vector3i& di
 }
 
 // Sets / clears bits [begin, begin + len) of a bitset.
-void setBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+void setBits(HugePageVector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
   for (std::size_t pos = begin, end = begin + len; pos < end;) {
     const unsigned off = static_cast<unsigned>(pos & 63);
     const std::size_t n = std::min<std::size_t>(64 - off, end - pos);
@@ -122,7 +122,8 @@ void setBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t le
     pos += n;
   }
 }
-std::size_t countBits(const std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+std::size_t countBits(const HugePageVector<std::uint64_t>& bits, std::size_t begin,
+                      std::size_t len) {
   std::size_t count = 0;
   for (std::size_t pos = begin, end = begin + len; pos < end;) {
     const unsigned off = static_cast<unsigned>(pos & 63);
@@ -133,7 +134,7 @@ std::size_t countBits(const std::vector<std::uint64_t>& bits, std::size_t begin,
   }
   return count;
 }
-void clearBits(std::vector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
+void clearBits(HugePageVector<std::uint64_t>& bits, std::size_t begin, std::size_t len) {
   for (std::size_t pos = begin, end = begin + len; pos < end;) {
     const unsigned off = static_cast<unsigned>(pos & 63);
     const std::size_t n = std::min<std::size_t>(64 - off, end - pos);

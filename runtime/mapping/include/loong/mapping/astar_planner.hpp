@@ -110,7 +110,7 @@ class AStarPlanner {
   AStarConfig config_;
   std::unique_ptr<Node[]> nodes_;  // default-initialised: pages are touched only when used
   std::vector<std::int32_t> heap_;
-  std::vector<Slot> table_;
+  HugePageVector<Slot> table_;
   std::uint64_t table_mask_ = 0;
   int table_shift_ = 0;
   std::uint32_t stamp_ = 0;

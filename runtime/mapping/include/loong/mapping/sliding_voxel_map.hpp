@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "loong/mapping/huge_page_allocator.hpp"
 #include "loong/mapping/local_map_config.hpp"
 
 namespace loong::mapping {
@@ -178,9 +179,9 @@ class SlidingVoxelMap {
   Voxel origin_;
   Voxel origin_mod_;  // origin_ mod dims_, in [0, dims_)
   // Occupancy as a bitset in storage order: queryBox skips 64 free voxels per word.
-  std::vector<std::uint64_t> occupied_bits_;
-  std::vector<std::uint64_t> inflated_bits_;  // storage order, like occupied_bits_
-  std::vector<std::array<std::uint8_t, 3>> point_offset_;
+  HugePageVector<std::uint64_t> occupied_bits_;
+  HugePageVector<std::uint64_t> inflated_bits_;  // storage order, like occupied_bits_
+  HugePageVector<std::array<std::uint8_t, 3>> point_offset_;
   std::vector<Voxel> inflation_offsets_;
   struct InflationRow {
     int dy, dz, half_width;  // the sphere's voxels (dx, dy, dz) with |dx| <= half_width
@@ -190,7 +191,7 @@ class SlidingVoxelMap {
   std::size_t occupied_count_ = 0;
   static constexpr int kBlockShift = 3;  // change-tracking blocks of 8 voxels per axis
   Eigen::Vector3i block_dims_;           // blocks per axis, over storage residues
-  std::vector<std::uint32_t> block_stamp_;
+  HugePageVector<std::uint32_t> block_stamp_;
   std::uint32_t change_stamp_ = 0;
   // Stored points overwritten during the current insert() call, with their value before it: a
   // voxel hit by several points of one call (typical for a map cloud) ends where it started
@@ -201,7 +202,7 @@ class SlidingVoxelMap {
     std::array<std::uint8_t, 3> before;
   };
   std::vector<Overwritten> overwritten_;
-  std::vector<std::uint64_t> overwritten_bits_;  // slots already in overwritten_
+  HugePageVector<std::uint64_t> overwritten_bits_;  // slots already in overwritten_
   void stampBlockOfSlot(std::size_t s);
   InsertStats totals_;
 };
