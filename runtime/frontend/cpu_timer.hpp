@@ -10,13 +10,12 @@ double thread_cpu_ms();
 double monotonic_ms();
 
 // Module timings of one cycle for 2 thread-CPU clock reads. A thread-CPU read is a system call on
-// this VM (1.38 us of CPU each, measured; one per module boundary cost ~14 us per front-end
-// cycle, and with page-table isolation and no PCID every system call also flushes the TLB, so
-// the module after each read started cold: corridors ran ~2x slower), a monotonic read is not. So
-// the laps are monotonic, and finish() returns the cycle's exact thread CPU time together with the
-// factor (CPU / wall over the whole cycle) that turns the laps into the modules' shares of it. Only
-// a cycle that was preempted has a factor < 1; its module split then follows wall time (the
-// preempted module looks larger), its total stays exact.
+// this VM (1.38 us of CPU each, measured, and with page-table isolation and no PCID each one
+// also flushes the TLB; one per module boundary cost ~20 us per front-end cycle), a monotonic
+// read is not (0.027 us). So the laps are monotonic, and finish() returns the cycle's exact
+// thread CPU time together with the factor (CPU / wall over the whole cycle) that turns the laps
+// into the modules' shares of it. Only a cycle that was preempted has a factor < 1; its module
+// split then follows wall time (the preempted module looks larger), its total stays exact.
 class LapTimer {
  public:
   LapTimer() : cpu_start_(thread_cpu_ms()), wall_start_(monotonic_ms()), last_(wall_start_) {}
