@@ -15,6 +15,7 @@
 
 #include "corridor/ciri.hpp"
 #include "corridor/overlap_waypoint.hpp"
+#include "frontend/cpu_timer.hpp"
 #include "frontend/front_end_config.hpp"
 #include "frontend/front_end_plan.hpp"
 #include "loong/mapping/astar_planner.hpp"
@@ -48,6 +49,9 @@ enum class AllocationSource {
 const char* to_string(AllocationSource s);
 
 // Thread CPU times of one cycle [ms] (the machine is shared: wall time would measure the others).
+// total_ms is the cycle's thread CPU time; the module times are its shares, split by monotonic
+// laps (LapTimer in cpu_timer.hpp: two thread-CPU clock reads per cycle instead of one per
+// module), so they add up to at most total_ms.
 struct FrontEndTimings {
   double astar_ms = 0.0;
   double shorten_ms = 0.0;
@@ -93,8 +97,8 @@ class FrontEnd {
   const FrontEndPlan& current_plan() const { return plans_[current_]; }
 
  private:
-  FrontEndStatus plan_into(const FrontEndInput& in, FrontEndPlan& plan, FrontEndTimings& t,
-                           FrontEndResult& result);
+  FrontEndStatus plan_into(const FrontEndInput& in, FrontEndPlan& plan, LapTimer& clock,
+                           FrontEndTimings& t, FrontEndResult& result);
   // Corridor of seed a -> b on the map points cropped to the seed box +- margin (box: the crop
   // box used; stamp: the map stamp it is certified at), or a corridor of the previous plan that
   // contains the seed, re-certified on the current map unless the map did not change in its box.
@@ -105,7 +109,7 @@ class FrontEnd {
                       Eigen::AlignedBox3d& box, std::uint32_t& stamp);
   // Durations and MINCO through the plan's waypoints: MLP first (when loaded), heuristic else.
   bool allocate_and_solve(const FrontEndInput& in, int segments, FrontEndPlan& plan,
-                          FrontEndTimings& t, FrontEndResult& result);
+                          LapTimer& clock, FrontEndTimings& t, FrontEndResult& result);
   void build_braking_plan(const Eigen::Vector3d& hold, const Eigen::Vector3d& velocity,
                           FrontEndPlan& plan);
 
