@@ -17,7 +17,8 @@ const std::filesystem::path kGenerated =
 std::string units() {
   std::string s;
   for (const char* u : {"loong_default_model.c", "loong_default_ocp.c", "loong_default_solver.c"}) {
-    s += " " + (kGenerated / u).string();
+    s += ' ';  // appended in two steps: GCC 12's -Wrestrict misfires on " " + string at -O2
+    s += (kGenerated / u).string();
   }
   return s;
 }
