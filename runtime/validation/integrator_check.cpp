@@ -208,4 +208,10 @@ double model_max_err(const CFunction& f, const ContinuousModel& ref,
   return m;
 }
 
+int rk4_sub_steps_for(double err, double tol, int steps) {
+  if (!(err > tol) || !(tol > 0.0)) return steps;
+  const double need = steps * std::pow(1.5 * err / tol, 0.25);
+  return std::clamp(static_cast<int>(std::ceil(need)), steps, 16);
+}
+
 }  // namespace loong::validation

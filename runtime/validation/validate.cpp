@@ -65,12 +65,12 @@ std::vector<double> times(int n, double dt) {
 
 // One check from the per-block errors of a comparison over the selected states (gated: 1 the
 // RK4-gated set, 0 the others, -1 all).
-void add_block_check(Report& report, const std::string& key, const DiscreteComparison& cmp,
-                     const std::vector<FlightState>& states, int selection, bool horizon,
-                     double tol, bool gated, const std::string& what) {
+Check* add_block_check(Report& report, const std::string& key, const DiscreteComparison& cmp,
+                       const std::vector<FlightState>& states, int selection, bool horizon,
+                       double tol, bool gated, const std::string& what) {
   if (!cmp.ok) {
     report.add_failure(key, tol, gated, cmp.failure);
-    return;
+    return nullptr;
   }
   const BlockErrors e =
       horizon ? cmp.max_horizon(states, selection) : cmp.max_step(states, selection);
@@ -83,6 +83,7 @@ void add_block_check(Report& report, const std::string& key, const DiscreteCompa
   for (const auto& [state, v] : per_state.items()) {
     c.extra["per_state"][state] = v[horizon ? "horizon" : "step"];
   }
+  return &c;
 }
 
 void integrator_checks(const airframe::Airframe& af, const ReferenceCode& ref,
@@ -114,8 +115,20 @@ void integrator_checks(const airframe::Airframe& af, const ReferenceCode& ref,
   const DiscreteComparison cr = compare_discrete(rk4, pb.nx(), pb.np(), states, cvode);
   Report& r = res.report;
   const Tolerances& t = o.tol;
-  add_block_check(r, "integrator.rk4_step_max_err", cr, states, 1, false, t.rk4_step, true,
-                  rk4_src);
+  Check* rk4_step = add_block_check(r, "integrator.rk4_step_max_err", cr, states, 1, false,
+                                    t.rk4_step, true, rk4_src);
+  if (rk4_step && !rk4_step->pass) {
+    // The detail names the sub-step count that clears the gate (racer_5inch: 7.4e-7 -> 4.8e-8
+    // from 1 to 2 sub-steps, the m^-4 of RK4's truncation error within 7 %).
+    const int m = pb.integrator_steps;
+    const int k = rk4_sub_steps_for(rk4_step->value, rk4_step->tolerance, m);
+    if (k > m) {
+      rk4_step->detail += fmt::format(
+          "; RK4's stage error falls as m^-4 with the sub-steps: mpcc.integrator_steps: {} "
+          "should give about {:.1e}",
+          k, rk4_step->value * std::pow(double(m) / k, 4));
+    }
+  }
   add_block_check(r, "integrator.rk4_horizon_max_err", cr, states, 1, true, t.rk4_horizon, true,
                   rk4_src);
   add_block_check(r, "integrator.rk4_step_err_at_rate_limit", cr, states, 0, false, 0.0, false,

@@ -20,3 +20,7 @@ loong_add_test(validation_nlp_stage_composition_test
   SOURCES nlp_stage_composition_test.cpp
   LIBS loong_validation
   LABELS validation)
+loong_add_test(validation_rk4_sub_steps_test
+  SOURCES rk4_sub_steps_test.cpp
+  LIBS loong_validation
+  LABELS validation)
