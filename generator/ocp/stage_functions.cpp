@@ -63,6 +63,26 @@ LeastSquares stage_model(const OcpProblem& pb) {
                             pb.stage_linear_u);
 }
 
+// The Gauss-Newton cost model's outputs Q, S, R (row-major: transposed for the column-major
+// emitter), q, r and cost, shared by the one-step and the composed-stage cost functions.
+void output_cost_model(sym::Function& fn, const LeastSquares& ls) {
+  fn.output_dense("Q", ls.hxx.transpose())
+      .output_dense("S", ls.hux.transpose())
+      .output_dense("R", ls.huu.transpose())
+      .output_dense("q", ls.gx)
+      .output_dense("r", ls.gu)
+      .output_dense("cost", Mat{ls.cost});
+}
+
+// The xx, ux and uu blocks of a Hessian h in z = (x, u), row-major, the diagonal blocks mirrored
+// from their lower triangles so that the emitted blocks are exactly symmetric.
+void output_hessian_blocks(sym::Function& fn, const Mat& h, int nx, int nu, const char* xx,
+                           const char* ux, const char* uu) {
+  fn.output_dense(xx, symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
+      .output_dense(ux, h.block(nx, 0, nu, nx).transpose())
+      .output_dense(uu, symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+}
+
 }  // namespace
 
 sym::Function substep_function(const OcpProblem& pb) {
@@ -85,9 +105,7 @@ sym::Function substep_hessian_function(const OcpProblem& pb) {
       sym::hessian_lagrangian(Expr(0.0), pb.substep_dynamics(), stacked(pb.x, pb.u), Expr(0.0), mu);
   sym::Function fn(pb.name + "_substep_hess");
   fn.input("x", pb.x).input("u", pb.u).input("mu", mu);
-  fn.output_dense("Hxx", symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
-      .output_dense("Hux", h.block(nx, 0, nu, nx).transpose())
-      .output_dense("Huu", symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+  output_hessian_blocks(fn, h, nx, nu, "Hxx", "Hux", "Huu");
   return fn;
 }
 
@@ -96,12 +114,7 @@ sym::Function stage_cost_function(const OcpProblem& pb) {
   const LeastSquares ls = stage_model(pb);
   sym::Function fn(pb.name + "_stage_cost");
   fn.input("x", pb.x).input("u", pb.u).input("p", pb.p);
-  fn.output_dense("Q", ls.hxx.transpose())
-      .output_dense("S", ls.hux.transpose())
-      .output_dense("R", ls.huu.transpose())
-      .output_dense("q", ls.gx)
-      .output_dense("r", ls.gu)
-      .output_dense("cost", Mat{ls.cost});
+  output_cost_model(fn, ls);
   return fn;
 }
 
@@ -111,9 +124,7 @@ sym::Function stage_cost_hessian_function(const OcpProblem& pb) {
   const Mat h = sym::hessian(stage_model(pb).cost, stacked(pb.x, pb.u));
   sym::Function fn(pb.name + "_stage_cost_hess");
   fn.input("x", pb.x).input("u", pb.u).input("p", pb.p);
-  fn.output_dense("Q", symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
-      .output_dense("S", h.block(nx, 0, nu, nx).transpose())
-      .output_dense("R", symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+  output_hessian_blocks(fn, h, nx, nu, "Q", "S", "R");
   return fn;
 }
 
@@ -127,15 +138,8 @@ sym::Function stage_function(const OcpProblem& pb) {
   sym::Function fn(pb.name + "_stage");
   fn.input("x", pb.x).input("u", pb.u).input("p", pb.p);
   // Transposes: the emitter writes column-major, the QP reads row-major.
-  fn.output_dense("F", f)
-      .output_dense("A", a.transpose())
-      .output_dense("B", b.transpose())
-      .output_dense("Q", ls.hxx.transpose())
-      .output_dense("S", ls.hux.transpose())
-      .output_dense("R", ls.huu.transpose())
-      .output_dense("q", ls.gx)
-      .output_dense("r", ls.gu)
-      .output_dense("cost", Mat{ls.cost});
+  fn.output_dense("F", f).output_dense("A", a.transpose()).output_dense("B", b.transpose());
+  output_cost_model(fn, ls);
   return fn;
 }
 
@@ -155,11 +159,7 @@ sym::Function stage_hessian_function(const OcpProblem& pb) {
   const Mat h = sym::hessian_lagrangian(ls.cost, pb.discrete_dynamics(), z, Expr(1.0), lambda);
   sym::Function fn(pb.name + "_stage_hess");
   fn.input("x", pb.x).input("u", pb.u).input("p", pb.p).input("lambda", lambda);
-  // Transposes as in stage_function: row-major for the QP. Lower triangles mirrored so that the
-  // emitted blocks are exactly symmetric.
-  fn.output_dense("Q", symmetric_from_lower(h.block(0, 0, nx, nx)).transpose())
-      .output_dense("S", h.block(nx, 0, nu, nx).transpose())
-      .output_dense("R", symmetric_from_lower(h.block(nx, nx, nu, nu)).transpose());
+  output_hessian_blocks(fn, h, nx, nu, "Q", "S", "R");
   return fn;
 }
 
