@@ -223,9 +223,10 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
   // within 1e-7 of the exact flow at the MPCC's dt).
   if (YAML::Node steps = mp["integrator_steps"]) {
     M.integrator_steps = r.integer(steps, "mpcc.integrator_steps");
-    if (M.integrator_steps < 1 || M.integrator_steps > 16) {
+    if (M.integrator_steps < 1 || M.integrator_steps > kMaxIntegratorSteps) {
       r.fail(steps, "mpcc.integrator_steps",
-             fmt::format("must be an integer in 1..16, got {}", M.integrator_steps));
+             fmt::format("must be an integer in 1..{}, got {}", kMaxIntegratorSteps,
+                         M.integrator_steps));
     }
   }
   YAML::Node w = r.child(mp, "weights", "mpcc.weights");
@@ -296,9 +297,9 @@ void validate(const Airframe& a) {
     }
     throw AirframeError("key 'rotors': the thrust/torque map has rank < 4 (not fully actuated)");
   }
-  if (a.mpcc.integrator_steps < 1 || a.mpcc.integrator_steps > 16) {
-    throw AirframeError(fmt::format("key 'mpcc.integrator_steps': must be in 1..16, got {}",
-                                    a.mpcc.integrator_steps));
+  if (a.mpcc.integrator_steps < 1 || a.mpcc.integrator_steps > kMaxIntegratorSteps) {
+    throw AirframeError(fmt::format("key 'mpcc.integrator_steps': must be in 1..{}, got {}",
+                                    kMaxIntegratorSteps, a.mpcc.integrator_steps));
   }
   if (a.mpcc.corridor_stages > a.mpcc.horizon) {
     throw AirframeError(fmt::format("key 'mpcc.corridor_stages': G = {} > N = {}",

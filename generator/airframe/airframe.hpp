@@ -14,6 +14,10 @@
 
 namespace loong::airframe {
 
+// Most sub-steps of the integration scheme per MPCC stage (mpcc.integrator_steps): the
+// airframe parser, the OCP, the discretisation and validate's suggestion all keep to it.
+inline constexpr int kMaxIntegratorSteps = 16;
+
 struct AirframeError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -42,7 +46,8 @@ struct MpccSettings {
   int corridor_stages = 10;  // G
   int corridor_rows = 16;    // m_max
   Integrator integrator = Integrator::Euler;
-  int integrator_steps = 1;  // sub-steps of the scheme per stage (h = dt / steps), 1..16
+  int integrator_steps =
+      1;  // sub-steps of the scheme per stage (h = dt / steps), 1..kMaxIntegratorSteps
   Weights weights;
 };
 

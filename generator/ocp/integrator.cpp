@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "airframe/airframe.hpp"
 #include "symbolic/substitute.hpp"
 
 namespace loong::ocp {
@@ -22,8 +23,9 @@ sym::Mat discretise(const sym::Mat& xdot, const sym::Mat& x, const sym::Mat& u, 
     throw sym::SymbolicError("discretise: time step must be finite and positive, got " +
                              std::to_string(dt));
   }
-  if (steps < 1 || steps > 16) {
-    throw sym::SymbolicError("discretise: sub-steps must be in 1..16, got " +
+  if (steps < 1 || steps > airframe::kMaxIntegratorSteps) {
+    throw sym::SymbolicError("discretise: sub-steps must be in 1.." +
+                             std::to_string(airframe::kMaxIntegratorSteps) + ", got " +
                              std::to_string(steps));
   }
   const sym::Mat xc = x.rows() == xdot.rows() ? x : x.transpose();

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "airframe/airframe.hpp"
+
 namespace loong::ocp {
 namespace {
 
@@ -68,8 +70,9 @@ void validate(const OcpProblem& pb) {
   }
   check_column(pb, pb.xdot, pb.nx(), "xdot");
   if (!(std::isfinite(pb.dt) && pb.dt > 0.0)) fail(pb, fmt::format("dt = {} not > 0", pb.dt));
-  if (pb.integrator_steps < 1 || pb.integrator_steps > 16) {
-    fail(pb, fmt::format("integrator_steps = {} outside 1..16", pb.integrator_steps));
+  if (pb.integrator_steps < 1 || pb.integrator_steps > airframe::kMaxIntegratorSteps) {
+    fail(pb, fmt::format("integrator_steps = {} outside 1..{}", pb.integrator_steps,
+                         airframe::kMaxIntegratorSteps));
   }
   check_column(pb, pb.stage_weight, pb.stage_residual.size(), "stage_weight");
   check_column(pb, pb.terminal_weight, pb.terminal_residual.size(), "terminal_weight");

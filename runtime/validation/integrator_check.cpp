@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "airframe/airframe.hpp"
+
 namespace loong::validation {
 namespace {
 
@@ -211,7 +213,7 @@ double model_max_err(const CFunction& f, const ContinuousModel& ref,
 int rk4_sub_steps_for(double err, double tol, int steps) {
   if (!(err > tol) || !(tol > 0.0)) return steps;
   const double need = steps * std::pow(1.5 * err / tol, 0.25);
-  return std::clamp(static_cast<int>(std::ceil(need)), steps, 16);
+  return std::clamp(static_cast<int>(std::ceil(need)), steps, airframe::kMaxIntegratorSteps);
 }
 
 }  // namespace loong::validation

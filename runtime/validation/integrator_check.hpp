@@ -74,9 +74,9 @@ double scheme_max_err(const CFunction& stage, int np, const ContinuousModel& ref
 
 // Max relative difference between two continuous models f(x, u) at the flight states.
 // Sub-steps that bring a measured RK4 one-stage error `err` at `steps` sub-steps under `tol` with
-// a 1.5x margin, capped at 16 (the airframe key's range): RK4's truncation error is h^5 per
-// sub-step over m sub-steps of h = dt / m, so the stage error falls as m^-4. Returns `steps`
-// when err already meets tol.
+// a 1.5x margin, capped at airframe::kMaxIntegratorSteps (the key's range): RK4's truncation error
+// is h^5 per sub-step over m sub-steps of h = dt / m, so the stage error falls as m^-4. Returns
+// `steps` when err already meets tol.
 int rk4_sub_steps_for(double err, double tol, int steps);
 
 double model_max_err(const CFunction& f, const ContinuousModel& reference,
