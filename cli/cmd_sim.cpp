@@ -37,12 +37,15 @@ struct SimArgs {
   std::string world, start, goal, airframe, json, report, waypoints;
   std::string controller = "mpcc";
   std::string reference = "straight";
-  std::string lidar = "mid360";
+  std::string lidar = "generic360";
+  double lidar_resolution = 0.3;        // deg, generic360 only
   std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
   std::uint64_t seed = 1;
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
   double cruise_speed = 5.0;  // tracking controller only
+  double window = 90.0;
+  double braking_eta = 0.5;  // m, horizontal map window of the front end
   bool quiet = false;
   bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
 };
@@ -56,6 +59,28 @@ void require_writable_parent(const std::string& path, const char* option) {
   if (!std::filesystem::is_directory(parent))
     throw std::runtime_error(
         fmt::format("{}: folder '{}' does not exist", option, parent.string()));
+}
+
+// The sensor of a `--lidar` name. generic360 is the sensor of the paper's simulations (SUPER's
+// simulator, config high_speed.yaml: a 360 deg LiDAR with a 178 deg vertical field of view,
+// 0.3 deg resolution, 70 m range, 0.1 m blind zone, 10 Hz); mid360 the real vehicle's Livox.
+sim::LidarConfig lidar_config(const SimArgs& args) {
+  sim::LidarConfig lc;
+  if (args.lidar == "uniform") {
+    lc.pattern = sim::LidarPattern::uniform360;
+  } else if (args.lidar == "generic360") {
+    if (!(args.lidar_resolution >= 0.1 && args.lidar_resolution <= 10.0))
+      throw std::runtime_error(fmt::format("--lidar-resolution must be in [0.1, 10] deg, got {}",
+                                           args.lidar_resolution));
+    lc.pattern = sim::LidarPattern::uniform360;
+    lc.elevation_min_deg = -89.0;
+    lc.elevation_max_deg = 89.0;
+    lc.rings = static_cast<int>(std::lround(178.0 / args.lidar_resolution)) + 1;
+    lc.columns = static_cast<int>(std::lround(360.0 / args.lidar_resolution));
+    lc.min_range = 0.1;
+    lc.max_range = 70.0;
+  }
+  return lc;
 }
 
 // Everything a controller needs that must outlive the campaign (solver, reference source).
@@ -127,6 +152,10 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     fc.front_end.corridor.max_faces = c.solver->iface().ng;
     fc.front_end.corridor.robot_radius = args.robot_radius;
     fc.map.inflation_radius = args.robot_radius + fc.map.resolution * std::sqrt(3.0);
+    // The plan ends at the window's edge, and the vehicle must be able to stop at the plan's end:
+    // at the paper's peak speeds (~43 m/s) the stop takes ~40 m (braking ~30 m, turning the
+    // thrust ~10 m), so the window reaches 45 m ahead.
+    fc.map.window_size.x() = fc.map.window_size.y() = args.window;
     std::tie(fc.z_min, fc.z_max) = parse_band(args.flight_band);
     // Reference durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are
     // far slower than the vehicle flies (20-30 m/s), and MINCO from its current velocity through
@@ -136,11 +165,7 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
     // the frames' ray pattern comes from the same LiDAR model as the runner's.
     fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
-    if (fc.limit_to_observed) {
-      sim::LidarConfig lc;
-      if (args.lidar == "uniform") lc.pattern = sim::LidarPattern::uniform360;
-      fc.lidar = lc;
-    }
+    if (fc.limit_to_observed) fc.lidar = lidar_config(args);
     fc.front_end.allocation.max_speed = 20.0;
     fc.front_end.allocation.max_acceleration = 15.0;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
@@ -168,7 +193,7 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // The front end's path ends where the observed space ends, so this braking happens mid-flight,
     // often low over the ground: at 0.8 / 0.9 of the level-flight deceleration the vehicle lost
     // altitude while turning its thrust and hit the ground (SUPER map). Gentler, and earlier.
-    mc.braking.eta = 0.5;
+    mc.braking.eta = args.braking_eta;
   }
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
@@ -179,8 +204,10 @@ int run_sim(const SimArgs& args) {
   const Eigen::Vector3d goal = parse_point(args.goal, "--goal");
   if (args.trials < 1) throw std::runtime_error("--trials must be >= 1");
   if (!(args.time_limit > 0.0)) throw std::runtime_error("--time-limit must be > 0");
-  if (args.lidar != "mid360" && args.lidar != "uniform" && args.lidar != "off")
-    throw std::runtime_error("--lidar must be mid360, uniform or off, got '" + args.lidar + "'");
+  if (args.lidar != "generic360" && args.lidar != "mid360" && args.lidar != "uniform" &&
+      args.lidar != "off")
+    throw std::runtime_error("--lidar must be generic360, mid360, uniform or off, got '" +
+                             args.lidar + "'");
   require_writable_parent(args.json, "--json");
   require_writable_parent(args.report, "--report");
 
@@ -214,7 +241,7 @@ int run_sim(const SimArgs& args) {
   rc.goal_speed = args.goal_speed;
   rc.robot_radius = args.robot_radius;
   rc.lidar_enabled = args.lidar != "off";
-  if (args.lidar == "uniform") rc.lidar.pattern = sim::LidarPattern::uniform360;
+  if (rc.lidar_enabled) rc.lidar = lidar_config(args);
   const scenario::ScenarioRunner runner(*world, rc);
 
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
@@ -305,7 +332,20 @@ void register_sim(CLI::App& app, CommandList& commands) {
                   "ZMIN,ZMAX: height band of the robot centre for --reference frontend (virtual "
                   "ground and ceiling; the LiDAR barely sees the ground under the vehicle)")
       ->capture_default_str();
-  sub->add_option("--lidar", args->lidar, "mid360 | uniform | off")->capture_default_str();
+  sub->add_option("--lidar", args->lidar,
+                  "generic360 (the paper's simulated sensor: 360 x 178 deg, 70 m) | mid360 (Livox "
+                  "Mid-360: 360 x -7..52 deg) | uniform | off")
+      ->capture_default_str();
+  sub->add_option("--lidar-resolution", args->lidar_resolution,
+                  "generic360 angular resolution, deg (SUPER's high-speed setting: 0.3)")
+      ->capture_default_str();
+  sub->add_option(
+         "--window", args->window,
+         "m, horizontal extent of the front end's map window (the plan reaches half of it)")
+      ->capture_default_str();
+  sub->add_option("--braking-eta", args->braking_eta,
+                  "fraction of the level-flight deceleration the front-end braking plans with")
+      ->capture_default_str();
   sub->add_option("--time-limit", args->time_limit, "s per trial")->capture_default_str();
   sub->add_option("--goal-radius", args->goal_radius, "m")->capture_default_str();
   sub->add_option("--goal-speed", args->goal_speed, "arrival speed bound, m/s")

@@ -16,8 +16,8 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
     throw std::invalid_argument("frontend reference: band_margin must be finite and >= 0");
   if (config_.limit_to_observed &&
       (!(config_.observed_cell > 0.0) || config_.observed_stride < 1 ||
-       config_.no_return_stride < 1 || !(config_.observed_margin >= 0.0) ||
-       !(config_.observed_extent >= 0.0)))
+       config_.no_return_stride < 1 || config_.observed_rays_per_frame < 1 ||
+       !(config_.observed_margin >= 0.0) || !(config_.observed_extent >= 0.0)))
     throw std::invalid_argument(
         "frontend reference: observed_cell > 0, observed_stride >= 1, observed_margin >= 0 and "
         "observed_extent >= 0 required");
@@ -30,6 +30,8 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   config_.map.window_size.z() = config_.z_max - config_.z_min;
   if (config_.lidar) lidar_.emplace(*config_.lidar);  // throws naming a bad LiDAR field
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
+  poly_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
+  poly_arc_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
 }
 
 Eigen::Vector3d FrontEndReference::window_centre(const Eigen::Vector3d& p) const {
@@ -62,14 +64,25 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
 bool FrontEndReference::update(const ControllerInput& in, double theta_0,
                                const Eigen::Vector3d& p_G) {
   const Eigen::VectorXd& x = *in.state;
+  // The window follows the vehicle every cycle, frame or not: without frames (no LiDAR) the A*
+  // goal stayed clamped to the first window's edge and the vehicle stopped there.
+  map_->recenter(window_centre(x.segment<3>(0)));
   if (in.frame) {
-    map_->recenter(window_centre(x.segment<3>(0)));
     map_->insert(in.frame->points);
     if (config_.limit_to_observed) {
       // Rays are traced from where the frame was taken (the LiDAR at the body origin then); a
       // return's own cell is surface, not free space.
       const sim::LidarFrame& f = *in.frame;
-      observed_.add_rays(f.origin, f.points, config_.observed_stride, config_.observed_cell);
+      // At most observed_rays_per_frame rays of each kind are traced: a dense sensor (the
+      // generic 360 deg LiDAR casts ~700k rays a frame) would otherwise cost tens of ms a frame,
+      // while a cell of observed_cell is crossed by many rays at the ranges that matter.
+      const auto stride_for = [&](std::size_t n, int configured) {
+        const std::size_t cap = static_cast<std::size_t>(config_.observed_rays_per_frame);
+        return std::max<std::size_t>(static_cast<std::size_t>(configured), (n + cap - 1) / cap) | 1;
+      };
+      observed_.add_rays(f.origin, f.points,
+                         static_cast<int>(stride_for(f.points.size(), config_.observed_stride)),
+                         config_.observed_cell);
       if (lidar_) {
         // Rays without a return: nothing within the range, free up to no_return_range. A ray
         // stopped in the blind zone is not one of them: a surface closer than min_range hides
@@ -82,7 +95,8 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
           if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
         const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
         const double range = std::min(config_.no_return_range, lidar_->config().max_range);
-        for (std::size_t r = 0; r < dirs.size(); r += config_.no_return_stride)
+        const std::size_t stride = stride_for(dirs.size(), config_.no_return_stride);
+        for (std::size_t r = 0; r < dirs.size(); r += stride)
           if (!ray_stopped_[r]) observed_.add_segment(f.origin, f.origin + range * (R * dirs[r]));
       }
       have_frame_ = true;
@@ -105,25 +119,62 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   offset_ = theta_0;
   have_p_G_ = true;
   if (plan_ != nullptr) {
+    build_path();
     limit_to_band(fi.position);
     measure_observed_length();
   }
   return plan_ != nullptr;
 }
 
+void FrontEndReference::build_path() {
+  poly_.clear();
+  poly_arc_.clear();
+  if (plan_->braking || config_.minco_path) return;
+  for (const Eigen::Vector3d& w : plan_->path) {
+    if (!poly_.empty() && (w - poly_.back()).norm() < 1e-6) continue;
+    poly_arc_.push_back(poly_.empty() ? 0.0 : poly_arc_.back() + (w - poly_.back()).norm());
+    poly_.push_back(w);
+  }
+}
+
+double FrontEndReference::path_length() const {
+  if (!config_.minco_path) return poly_arc_.empty() ? 0.0 : poly_arc_.back();
+  return plan_->arc_length.total_length();
+}
+
+bool FrontEndReference::path_sample(double a, Eigen::Vector3d& point,
+                                    Eigen::Vector3d& tangent) const {
+  if (config_.minco_path) {
+    trajectory::PathSample s;
+    if (plan_->arc_length.sample(a, &s) != trajectory::Status::kOk) return false;
+    point = s.position;
+    tangent = s.tangent;
+    return true;
+  }
+  if (poly_.size() < 2 || !std::isfinite(a)) return false;
+  a = std::clamp(a, 0.0, poly_arc_.back());
+  const auto it = std::upper_bound(poly_arc_.begin(), poly_arc_.end(), a);
+  const std::size_t i =
+      std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - poly_arc_.begin(), 1)) - 1,
+               poly_.size() - 2);
+  tangent = (poly_[i + 1] - poly_[i]) / (poly_arc_[i + 1] - poly_arc_[i]);
+  point = poly_[i] + (a - poly_arc_[i]) * tangent;
+  return true;
+}
+
 void FrontEndReference::measure_observed_length() {
   observed_length_ = std::numeric_limits<double>::infinity();
   // Before the first frame nothing is known either way: the first cycle has a frame.
   if (!config_.limit_to_observed || !have_frame_ || plan_->braking) return;
-  const double len = plan_->arc_length.total_length();
+  const double len = path_length();
   const double step = 0.5 * config_.observed_cell;
-  trajectory::PathSample s;
+  Eigen::Vector3d pos, tan;
   for (double a = 0.0; a <= len; a += step) {
-    if (plan_->arc_length.sample(a, &s) != trajectory::Status::kOk) return;
+    if (!path_sample(a, pos, tan)) return;
     // Heights are judged inside the band: the observed grid ends at band -+ margin, and a curve
     // that starts or dips below it (the vehicle on the corridor floor, 0.8 m) was "unobserved"
     // there: the usable length stayed 0 and the vehicle hovered for 15 s (SUPER map).
-    Eigen::Vector3d q = s.position;
+    Eigen::Vector3d q = pos;
     q.z() = std::clamp(q.z(), config_.z_min, config_.z_max);
     if (!observed_.observed(q)) {
       observed_length_ = std::max(0.0, a - config_.observed_margin);
@@ -158,18 +209,24 @@ void FrontEndReference::limit_to_band(const Eigen::Vector3d& p_c) {
 
 void FrontEndReference::sample(double theta, Eigen::Vector3d& point,
                                Eigen::Vector3d& tangent) const {
-  trajectory::PathSample s;
-  const double len = plan_->arc_length.total_length();
+  const double len = path_length();
   const double local = theta - offset_;
-  if (plan_->braking || plan_->arc_length.sample(local, &s) != trajectory::Status::kOk) {
+  if (plan_->braking || !path_sample(std::min(local, len), point, tangent)) {
     point = plan_->p_c;
     tangent.setZero();
     return;
   }
-  point = s.position;
-  tangent = s.tangent;
-  // Past the end of a plan that ends at the goal: a fixed end point (see reference_source.hpp).
-  if (local >= len && (point - goal_).norm() <= config_.goal_tolerance) tangent.setZero();
+  if (local >= len) {
+    // Past the end of a plan that ends at the goal: a fixed end point (see reference_source.hpp).
+    // Past an open end (the map window's edge, 20 m ahead, while the horizon reaches 30 m at top
+    // speed): the path goes on along its last direction; the next cycle's plan replaces it, and
+    // the observed-space limit and the terminal braking guard what lies there. (Clamping such
+    // stages to the vehicle's own position pulled the plan's tail back at high speed.)
+    if ((point - goal_).norm() <= config_.goal_tolerance)
+      tangent.setZero();
+    else
+      point += (local - len) * tangent;
+  }
 }
 
 const corridor::Polytope& FrontEndReference::corridor() const {
@@ -177,13 +234,15 @@ const corridor::Polytope& FrontEndReference::corridor() const {
 }
 
 double FrontEndReference::project(const Eigen::Vector3d& p) const {
-  if (!plan_ || plan_->path.size() < 2) return offset_;
+  if (!plan_) return offset_;
+  const std::vector<Eigen::Vector3d>& path = config_.minco_path ? plan_->path : poly_;
+  if (path.size() < 2) return offset_;
   double best = offset_, best_d2 = std::numeric_limits<double>::infinity(), arc = 0.0;
-  for (std::size_t i = 0; i + 1 < plan_->path.size(); ++i) {
-    const Eigen::Vector3d seg = plan_->path[i + 1] - plan_->path[i];
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector3d seg = path[i + 1] - path[i];
     const double len2 = seg.squaredNorm();
-    const double a = len2 > 0.0 ? std::clamp((p - plan_->path[i]).dot(seg) / len2, 0.0, 1.0) : 0.0;
-    const double d2 = (plan_->path[i] + a * seg - p).squaredNorm();
+    const double a = len2 > 0.0 ? std::clamp((p - path[i]).dot(seg) / len2, 0.0, 1.0) : 0.0;
+    const double d2 = (path[i] + a * seg - p).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;
       best = offset_ + arc + a * std::sqrt(len2);
@@ -198,8 +257,10 @@ double FrontEndReference::remaining(double theta) const {
   if (!plan_ || plan_->braking || plan_->path.empty()) return inf;
   const double local = theta - offset_;
   const double to_observed_end = std::max(0.0, observed_length_ - local);  // inf when unlimited
-  if ((plan_->path.back() - goal_).norm() > config_.goal_tolerance) return to_observed_end;
-  return std::min(to_observed_end, std::max(0.0, plan_->arc_length.total_length() - local));
+  // Every end of the plan is a place to be able to stop at: the goal, the map window's edge
+  // (nothing beyond it is planned) or the observed end. An open end moves on with the vehicle,
+  // so braking for it is released as soon as the next plan reaches further.
+  return std::min(to_observed_end, std::max(0.0, path_length() - local));
 }
 
 }  // namespace loong::scenario

@@ -51,8 +51,16 @@ struct FrontEndReferenceConfig {
   // The LiDAR model the frames come from: its ray pattern gives the rays without a return, free
   // up to no_return_range. Without it only returns are traced (open sky/horizon stays unseen).
   std::optional<sim::LidarConfig> lidar;
-  double no_return_range = 25.0;  // m
-  int no_return_stride = 8;       // every stride-th ray without a return is traced
+  // The MPCC's path: the plan's shortened A* path (p_c, then the search from p_G on: each
+  // segment seeds, and lies in, its corridor), or the plan's MINCO curve. The MINCO starts with
+  // the vehicle's velocity, so its first metres point wherever the vehicle goes, a dive
+  // included: the contour error of a diving vehicle was zero and the reference followed it into
+  // the ground (empty world, 3 s). The corridor-overlap waypoints are no path either: the
+  // overlap of two reused corridors can lie behind the vehicle (seen at 44 m/s).
+  bool minco_path = false;
+  double no_return_range = 30.0;       // m, beyond the map window's reach (20 m ahead)
+  int no_return_stride = 8;            // every stride-th ray without a return is traced
+  int observed_rays_per_frame = 6000;  // cap of each kind (returns, no-return rays); odd strides
 };
 
 class FrontEndReference final : public ReferenceSource {
@@ -93,6 +101,13 @@ class FrontEndReference final : public ReferenceSource {
   std::vector<char> ray_stopped_;  // per pattern ray: a return or a blind-zone stop this frame
   bool have_frame_ = false;
   double observed_length_ = std::numeric_limits<double>::infinity();
+  // The MPCC path (polyline through the waypoints, or the MINCO when minco_path).
+  std::vector<Eigen::Vector3d> poly_;
+  std::vector<double> poly_arc_;
+  void build_path();
+  double path_length() const;
+  // Point and unit tangent at local arc length a in [0, path_length()]; false if not sampled.
+  bool path_sample(double a, Eigen::Vector3d& point, Eigen::Vector3d& tangent) const;
   corridor::Polytope corridor_;
   corridor::Polytope empty_;
 };

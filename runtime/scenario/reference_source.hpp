@@ -32,7 +32,8 @@ class ReferenceSource {
   // Progress of the path point nearest to p (the controller's terminal braking measures the
   // distance left from the true position, not from the MPCC's progress state).
   virtual double project(const Eigen::Vector3d& p) const = 0;
-  // Path length from progress theta to the goal; +infinity while the path does not yet end there.
+  // Path length from progress theta to where the vehicle must be able to stop: the goal, or the
+  // end of what a re-planning source has planned and observed (+infinity: no end known).
   virtual double remaining(double theta) const = 0;
 };
 
