@@ -87,17 +87,18 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
         // Rays without a return: nothing within the range, free up to no_return_range. A ray
         // stopped in the blind zone is not one of them: a surface closer than min_range hides
         // everything behind it (tracing it to 25 m marked the space behind a wall as seen).
-        const std::vector<Eigen::Vector3d> dirs = lidar_->pattern(f.frame);
-        ray_stopped_.assign(dirs.size(), 0);
+        const std::size_t n_rays = lidar_->rays_per_frame();
+        ray_stopped_.assign(n_rays, 0);
         for (const std::uint32_t r : f.ray)
           if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
         for (const std::uint32_t r : f.blind_ray)
           if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
         const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
         const double range = std::min(config_.no_return_range, lidar_->config().max_range);
-        const std::size_t stride = stride_for(dirs.size(), config_.no_return_stride);
-        for (std::size_t r = 0; r < dirs.size(); r += stride)
-          if (!ray_stopped_[r]) observed_.add_segment(f.origin, f.origin + range * (R * dirs[r]));
+        const std::size_t stride = stride_for(n_rays, config_.no_return_stride);
+        for (std::size_t r = 0; r < n_rays; r += stride)
+          if (!ray_stopped_[r])
+            observed_.add_segment(f.origin, f.origin + range * (R * lidar_->ray(f.frame, r)));
       }
       have_frame_ = true;
     }

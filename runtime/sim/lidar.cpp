@@ -57,31 +57,46 @@ std::size_t Lidar::rays_per_frame() const {
   return 4 * static_cast<std::size_t>(config_.points_per_second / config_.frame_rate / 4.0);
 }
 
-std::vector<Eigen::Vector3d> Lidar::pattern(std::uint64_t frame) const {
-  if (config_.pattern == LidarPattern::uniform360) return uniform_;
-  const std::size_t n = rays_per_frame();
+namespace {
+
+// Direction of ray i of emitter e (of per_emitter) in mid360 frame `frame`.
+Eigen::Vector3d mid360_ray(const LidarConfig& c, std::uint64_t frame, int e, std::size_t i,
+                           std::size_t per_emitter) {
   const double pi = std::numbers::pi;
-  const double lo = config_.elevation_min_deg * pi / 180.0;
-  const double span = (config_.elevation_max_deg - config_.elevation_min_deg) * pi / 180.0;
+  const double lo = c.elevation_min_deg * pi / 180.0;
+  const double span = (c.elevation_max_deg - c.elevation_min_deg) * pi / 180.0;
   const double f_el_per_frame = 150.0 + 0.5 * (std::sqrt(5.0) - 1.0);  // sweeps per frame
-  const std::size_t per_emitter = n / 4;
-  std::vector<Eigen::Vector3d> dirs;
-  dirs.reserve(n);
   // Phases are kept in "frames" units and reduced with frac() each step so that large frame
   // numbers do not lose precision.
   const double frame_phase_el = frac(static_cast<double>(frame % 1000000007ULL) * f_el_per_frame);
+  const double s = static_cast<double>(i) / static_cast<double>(per_emitter);  // in [0, 1)
+  const double az = 2.0 * pi * s + 0.5 * pi * e;
+  const double u = frac(frame_phase_el + s * f_el_per_frame + 0.25 * e);
+  const double tri = 1.0 - std::abs(2.0 * u - 1.0);
+  return direction(az, lo + span * tri);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> Lidar::pattern(std::uint64_t frame) const {
+  if (config_.pattern == LidarPattern::uniform360) return uniform_;
+  const std::size_t n = rays_per_frame();
+  const std::size_t per_emitter = n / 4;
+  std::vector<Eigen::Vector3d> dirs;
+  dirs.reserve(n);
   // Emitter-major order: consecutive rays are neighbours in space, which keeps the world's
   // acceleration structures in cache (casting in firing order is about 2x slower).
-  for (int e = 0; e < 4; ++e) {
-    for (std::size_t i = 0; i < per_emitter; ++i) {
-      const double s = static_cast<double>(i) / static_cast<double>(per_emitter);  // in [0, 1)
-      const double az = 2.0 * pi * s + 0.5 * pi * e;
-      const double u = frac(frame_phase_el + s * f_el_per_frame + 0.25 * e);
-      const double tri = 1.0 - std::abs(2.0 * u - 1.0);
-      dirs.push_back(direction(az, lo + span * tri));
-    }
-  }
+  for (int e = 0; e < 4; ++e)
+    for (std::size_t i = 0; i < per_emitter; ++i)
+      dirs.push_back(mid360_ray(config_, frame, e, i, per_emitter));
   return dirs;
+}
+
+Eigen::Vector3d Lidar::ray(std::uint64_t frame, std::size_t index) const {
+  if (config_.pattern == LidarPattern::uniform360) return uniform_[index];
+  const std::size_t per_emitter = rays_per_frame() / 4;
+  return mid360_ray(config_, frame, static_cast<int>(index / per_emitter), index % per_emitter,
+                    per_emitter);
 }
 
 LidarFrame Lidar::scan(const World& world, const Eigen::Vector3d& position,

@@ -63,6 +63,8 @@ class Lidar {
 
   // Unit ray directions in the sensor frame (x forward, z up) of frame number `frame`.
   std::vector<Eigen::Vector3d> pattern(std::uint64_t frame) const;
+  // Ray `index` (< rays_per_frame()) of pattern(frame), without building the whole pattern.
+  Eigen::Vector3d ray(std::uint64_t frame, std::size_t index) const;
 
   // Casts frame `frame` from a sensor at `position` with orientation `orientation` (sensor to
   // world; must be a unit quaternion to 1e-6). Throws std::invalid_argument on bad pose.
