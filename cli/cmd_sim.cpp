@@ -45,7 +45,9 @@ struct SimArgs {
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
   double cruise_speed = 5.0;  // tracking controller only
   double window = 90.0;
-  double braking_eta = 0.5;  // m, horizontal map window of the front end
+  double braking_eta = 0.5;
+  double clearance_margin = 0.1;  // m, frontend corridor radius beyond robot + voxel  // m,
+                                  // horizontal map window of the front end
   bool quiet = false;
   bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
 };
@@ -150,8 +152,13 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     fc.front_end.stage_dt = c.solver->dt();
     fc.front_end.corridor_G = c.solver->iface().g_last;
     fc.front_end.corridor.max_faces = c.solver->iface().ng;
-    fc.front_end.corridor.robot_radius = args.robot_radius;
-    fc.map.inflation_radius = args.robot_radius + fc.map.resolution * std::sqrt(3.0);
+    // The corridor keeps the robot sphere off the map's points, which are voxel centres (up to
+    // half a voxel diagonal from the surface they were sensed on), plus a clearance margin for
+    // what the soft corridor rows and the tracking error give away.
+    const double corridor_radius =
+        args.robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0) + args.clearance_margin;
+    fc.front_end.corridor.robot_radius = corridor_radius;
+    fc.map.inflation_radius = corridor_radius + fc.map.resolution * std::sqrt(3.0);
     // The plan ends at the window's edge, and the vehicle must be able to stop at the plan's end:
     // at the paper's peak speeds (~43 m/s) the stop takes ~40 m (braking ~30 m, turning the
     // thrust ~10 m), so the window reaches 45 m ahead.
@@ -342,6 +349,9 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option(
          "--window", args->window,
          "m, horizontal extent of the front end's map window (the plan reaches half of it)")
+      ->capture_default_str();
+  sub->add_option("--clearance-margin", args->clearance_margin,
+                  "m, front-end corridor clearance beyond the robot radius and the map voxel")
       ->capture_default_str();
   sub->add_option("--braking-eta", args->braking_eta,
                   "fraction of the level-flight deceleration the front-end braking plans with")
