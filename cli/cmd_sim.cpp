@@ -81,6 +81,7 @@ sim::LidarConfig lidar_config(const SimArgs& args) {
     lc.columns = static_cast<int>(std::lround(360.0 / args.lidar_resolution));
     lc.min_range = 0.1;
     lc.max_range = 70.0;
+    lc.downsample = 0.1;
   }
   return lc;
 }

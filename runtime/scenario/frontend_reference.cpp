@@ -91,8 +91,9 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
         ray_stopped_.assign(n_rays, 0);
         for (const std::uint32_t r : f.ray)
           if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
-        for (const std::uint32_t r : f.blind_ray)
-          if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
+        for (const auto* rays : {&f.blind_ray, &f.dropped_ray})
+          for (const std::uint32_t r : *rays)
+            if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
         const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
         const double range = std::min(config_.no_return_range, lidar_->config().max_range);
         const std::size_t stride = stride_for(n_rays, config_.no_return_stride);

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 namespace loong::sim {
 namespace {
@@ -33,6 +34,8 @@ Lidar::Lidar(const LidarConfig& c) : config_(c) {
   require(std::isfinite(c.min_range) && c.min_range >= 0.0, "min_range must be >= 0");
   require(std::isfinite(c.max_range) && c.max_range > c.min_range,
           "max_range must exceed min_range");
+  require(std::isfinite(c.downsample) && (c.downsample == 0.0 || c.downsample >= 1e-3),
+          "downsample must be 0 (off) or a voxel edge >= 1 mm");
   if (c.pattern == LidarPattern::mid360) {
     require(std::isfinite(c.points_per_second) && c.points_per_second >= 4.0 * c.frame_rate &&
                 c.points_per_second / c.frame_rate <= 1e7,
@@ -113,6 +116,7 @@ LidarFrame Lidar::scan(const World& world, const Eigen::Vector3d& position,
   out.orientation = orientation;
   out.points.reserve(dirs.size());
   out.ray.reserve(dirs.size());
+  std::unordered_set<std::uint64_t> occupied;
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     Eigen::Vector3d d = R * dirs[k];
     d.normalize();  // removes rounding so World's unit check never trips
@@ -122,7 +126,19 @@ LidarFrame Lidar::scan(const World& world, const Eigen::Vector3d& position,
       out.blind_ray.push_back(static_cast<std::uint32_t>(k));
       continue;
     }
-    out.points.push_back(position + *t * d);
+    const Eigen::Vector3d hit = position + *t * d;
+    if (config_.downsample > 0.0) {
+      // One return per voxel of the frame (packed 21-bit cell coordinates: +-100 km at 0.1 m).
+      const Eigen::Array3d c = (hit.array() / config_.downsample).floor();
+      const auto key = [&](int i) {
+        return static_cast<std::uint64_t>(static_cast<std::int64_t>(c[i]) + (1 << 20)) & 0x1FFFFF;
+      };
+      if (!occupied.insert((key(0) << 42) | (key(1) << 21) | key(2)).second) {
+        out.dropped_ray.push_back(static_cast<std::uint32_t>(k));
+        continue;
+      }
+    }
+    out.points.push_back(hit);
     out.ray.push_back(static_cast<std::uint32_t>(k));
   }
   return out;

@@ -38,6 +38,9 @@ struct LidarConfig {
   int rings = 40, columns = 500;  // uniform360 only
   double min_range = 0.1;         // blind zone, m
   double max_range = 70.0;        // m
+  // Voxel edge of the frame's downsampling (one return per voxel, as SUPER's simulator
+  // publishes its clouds at downsample_res 0.1 m); 0 = every return.
+  double downsample = 0.0;  // m
 };
 
 // A frame says where it was taken and which pattern it used, so that a consumer can tell the
@@ -47,6 +50,7 @@ struct LidarFrame {
   std::vector<Eigen::Vector3d> points;   // world frame
   std::vector<std::uint32_t> ray;        // index into the frame's pattern, one per point
   std::vector<std::uint32_t> blind_ray;  // pattern indices of the rays stopped in the blind zone
+  std::vector<std::uint32_t> dropped_ray;  // rays with a return the downsampling dropped
   std::size_t rays = 0;                  // rays cast
   std::uint64_t frame = 0;               // pattern number (Lidar::pattern(frame))
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();                 // sensor position, world frame
