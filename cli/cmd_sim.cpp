@@ -148,34 +148,13 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   prc.corridor.robot_radius = args.robot_radius;
   prc.corridor.max_faces = c.solver->iface().ng;
   if (args.reference == "frontend") {
-    scenario::FrontEndReferenceConfig fc;
-    fc.front_end.horizon_N = c.solver->horizon();
-    fc.front_end.stage_dt = c.solver->dt();
-    fc.front_end.corridor_G = c.solver->iface().g_last;
-    fc.front_end.corridor.max_faces = c.solver->iface().ng;
-    // The corridor keeps the robot sphere off the map's points, which are voxel centres (up to
-    // half a voxel diagonal from the surface they were sensed on), plus a clearance margin for
-    // what the soft corridor rows and the tracking error give away.
-    const double corridor_radius =
-        args.robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0) + args.clearance_margin;
-    fc.front_end.corridor.robot_radius = corridor_radius;
-    fc.map.inflation_radius = corridor_radius + fc.map.resolution * std::sqrt(3.0);
-    // The plan ends at the window's edge, and the vehicle must be able to stop at the plan's end:
-    // at the paper's peak speeds (~43 m/s) the stop takes ~40 m (braking ~30 m, turning the
-    // thrust ~10 m), so the window reaches 45 m ahead.
-    fc.map.window_size.x() = fc.map.window_size.y() = args.window;
+    scenario::FrontEndReferenceConfig fc = scenario::frontend_reference_config(
+        c.solver->iface(), args.robot_radius, args.clearance_margin, args.window);
     std::tie(fc.z_min, fc.z_max) = parse_band(args.flight_band);
-    // Reference durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are
-    // far slower than the vehicle flies (20-30 m/s), and MINCO from its current velocity through
-    // them overshot and looped back (the MPCC's contour reference went below the ground and
-    // behind the vehicle, SUPER map). The shipped MLP gave even longer durations on these
-    // inputs (2.4 s for a 1.8 m segment at 4.4 m/s), so the heuristic is used.
     // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
     // the frames' ray pattern comes from the same LiDAR model as the runner's.
     fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
     if (fc.limit_to_observed) fc.lidar = lidar_config(args);
-    fc.front_end.allocation.max_speed = 20.0;
-    fc.front_end.allocation.max_acceleration = 15.0;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
     c.reference =

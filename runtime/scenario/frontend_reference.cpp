@@ -265,4 +265,29 @@ double FrontEndReference::remaining(double theta) const {
   return std::min(to_observed_end, std::max(0.0, path_length() - local));
 }
 
+FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& solver,
+                                                  double robot_radius, double clearance_margin,
+                                                  double window) {
+  FrontEndReferenceConfig fc;
+  fc.front_end.horizon_N = solver.n;
+  fc.front_end.stage_dt = solver.dt;
+  fc.front_end.corridor_G = solver.g_last;
+  fc.front_end.corridor.max_faces = solver.ng;
+  // The corridor keeps the robot sphere off the map's points, which are voxel centres (up to
+  // half a voxel diagonal from the surface they were sensed on), plus a clearance margin for
+  // what the soft corridor rows and the tracking error give away.
+  const double corridor_radius =
+      robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0) + clearance_margin;
+  fc.front_end.corridor.robot_radius = corridor_radius;
+  fc.map.inflation_radius = corridor_radius + fc.map.resolution * std::sqrt(3.0);
+  fc.map.window_size.x() = fc.map.window_size.y() = window;
+  // Durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are far slower
+  // than the vehicle flies. Only p_G of the first cycle comes from the MINCO timing; the MPCC's
+  // path is the A* polyline (minco_path off).
+  fc.front_end.allocation.max_speed = 20.0;
+  fc.front_end.allocation.max_acceleration = 15.0;
+  fc.limit_to_observed = false;
+  return fc;
+}
+
 }  // namespace loong::scenario

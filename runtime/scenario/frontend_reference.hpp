@@ -24,6 +24,7 @@
 #include "frontend/front_end.hpp"
 #include "loong/mapping/local_map_config.hpp"
 #include "loong/mapping/sliding_voxel_map.hpp"
+#include "loong_solver_interface.h"
 #include "scenario/observed_space.hpp"
 #include "scenario/reference_source.hpp"
 #include "sim/lidar.hpp"
@@ -111,5 +112,15 @@ class FrontEndReference final : public ReferenceSource {
   corridor::Polytope corridor_;
   corridor::Polytope empty_;
 };
+
+// The front-end reference for a solver (horizon, dt, G, corridor rows) as `loong sim` flies it:
+// corridor radius = robot radius + half a map voxel's diagonal (the map's points are voxel
+// centres) + clearance_margin; the map inflated one voxel diagonal beyond it; a square window
+// of `window` metres (the plan reaches half of it: the vehicle must be able to stop at the plan's
+// end, ~40 m from the paper's peak speeds); heuristic durations for a fast vehicle. No LiDAR and
+// no observed-space limit: the caller sets both.
+FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& solver,
+                                                  double robot_radius, double clearance_margin,
+                                                  double window);
 
 }  // namespace loong::scenario

@@ -95,12 +95,42 @@ TEST(FrontEndReference, CorridorRowsKeepTheRobotInsideTheFlightBand) {
   EXPECT_THROW(FrontEndReference{bad}, std::invalid_argument);
 }
 
+// The MPCC's path is the map's (the A* polyline from p_c), not the vehicle's: a vehicle diving
+// at 6 m/s gets a level reference towards the goal that starts at its own position, and past
+// the open end (the window edge) the path goes on along its last direction.
+TEST(FrontEndReference, PathStartsAtTheVehicleAndDoesNotFollowItsVelocity) {
+  FrontEndReference ref(config(false));
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 60, 1.5);
+  Mission m;
+  m.start = p;
+  m.goal = goal;
+  Eigen::VectorXd x = hover_at(p);
+  x.segment<3>(7) = Eigen::Vector3d(0.0, 3.0, -6.0);  // diving
+  ref.reset(m, x);
+  const SensedCloud sensed;
+  ControllerInput in;
+  in.state = &x;
+  in.sensed = &sensed;
+  const double theta_0 = 7.0;  // the MPCC's progress of the current state
+  ASSERT_TRUE(ref.update(in, theta_0, p));
+  Eigen::Vector3d point, tangent;
+  ref.sample(theta_0, point, tangent);
+  EXPECT_LT((point - p).norm(), 1e-9);
+  EXPECT_NEAR(tangent.y(), 1.0, 1e-3);  // towards the goal, level
+  EXPECT_LT(std::abs(tangent.z()), 0.02);
+  const double end = ref.remaining(theta_0);  // the window edge, ~20 m ahead
+  ref.sample(theta_0 + end + 5.0, point, tangent);
+  EXPECT_NEAR(point.y(), end + 5.0, 0.1);
+  EXPECT_NEAR(tangent.norm(), 1.0, 1e-9);
+}
+
 TEST(FrontEndReference, PathEndsBeforeUnobservedSpace) {
   const Eigen::Vector3d p(0, 0, 1.5), goal(0, 60, 1.5);
-  // Without the limit the path (to the window edge, not the goal) has no end for the braking.
+  // Without the limit the plan's end is the window's edge (the goal lies beyond it): the
+  // vehicle must be able to stop there, 20 m ahead in the 40 m window, to a voxel or two.
   FrontEndReference open(config(false));
   one_cycle(open, p, goal);
-  EXPECT_TRUE(std::isinf(open.remaining(open.project(p))));
+  EXPECT_NEAR(open.remaining(open.project(p)), 20.0, 0.3);
   // With it: rays without a return are free for no_return_range (25 m), so the usable path ends
   // one margin before the first unobserved cell, short of the 20 m window edge or at it.
   FrontEndReferenceConfig c = config(true);

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "airframe/airframe.hpp"
+#include "scenario/frontend_reference.hpp"
 #include "scenario/level_flight_bound.hpp"
 #include "scenario/mpcc_controller.hpp"
 #include "scenario/point_mass_bound.hpp"
@@ -71,6 +72,50 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
   EXPECT_LE(r.log.end_time, 1.15 * bound.time);       // issue 5, against the looser yardstick
   EXPECT_LE(r.metrics.max_thrust_ratio, 1.0 + 1e-9);  // the plant enforces the limit
   EXPECT_EQ(r.metrics.corridor_violations, 0);
+}
+
+// The same mission through the planning front end (A*, corridors, re-planned every cycle from
+// the sensed map: empty here), the reference `loong sim --reference frontend` flies: it must
+// arrive within 15 % of the straight reference's yardstick (issue 13). Before the A* polyline
+// became the MPCC's path the vehicle stopped 20 m in and limit-cycled for 27 s.
+TEST(MpccMission, EmptyWorldFrontEndArrivesLikeTheStraightReference) {
+  const std::string path = LOONG_SOURCE_DIR "/airframes/default.yaml";
+  const airframe::Airframe af = airframe::load_airframe(path);
+  solver::MpccSolver solver = solver::MpccSolver::from_airframe(path);
+  RunnerConfig rc;
+  rc.plant.params = af.params;
+  rc.model = plant_model_of(solver.iface());
+  rc.body_rate_max = af.limits.body_rate_max;
+  rc.time_limit = 10.0;
+  rc.lidar_enabled = false;
+  sim::EmptyWorld world;
+  ScenarioRunner runner(world, rc);
+  FrontEndReference ref(frontend_reference_config(solver.iface(), 0.2, 0.1, 90.0));
+  MpccControllerConfig mc;
+  mc.body_rate_max = af.limits.body_rate_max;
+  double f_max = 0.0;
+  for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
+  const double a_max = level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
+  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
+                     af.params.drag.z()};
+  mc.braking.speed_max = af.limits.progress_speed_max;
+  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
+                                           af.limits.body_rate_max.head<2>().minCoeff());
+  MpccController ctl(solver, ref, mc);
+  Mission m;
+  m.start = {0.0, -50.0, 1.5};
+  m.goal = {0.0, 50.0, 1.5};
+  m.yaw = heading_to_goal(m.start, m.goal);
+  const TrialResult r = runner.run_trial(ctl, m);
+  const PointMassBound bound =
+      min_time_rest_to_rest(100.0, {a_max, af.params.drag.x(), af.limits.progress_speed_max});
+  std::printf("front end: %.3f s (%s), ratio %.3f, peak %.2f m/s, corridor violations %d\n",
+              r.log.end_time, to_string(r.log.outcome), r.log.end_time / bound.time,
+              r.metrics.peak_speed, r.metrics.corridor_violations);
+  ASSERT_EQ(r.log.outcome, TrialOutcome::kGoal) << r.log.message;
+  EXPECT_LE(r.log.end_time, 1.15 * bound.time);
+  EXPECT_GT(r.metrics.peak_speed, 35.0);  // it flies the mission, it does not creep
+  EXPECT_LE(r.metrics.max_corridor_excess, 0.2);
 }
 
 }  // namespace
