@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "corridor/polytope.hpp"
 #include "plant/plant.hpp"
@@ -35,11 +36,21 @@ enum class ControllerStatus {
 
 const char* to_string(ControllerStatus s);
 
+// What the planner did this cycle, for the runner's failure analysis (not for control). The
+// runner clears the members before each step; a controller assigns them in place, so the
+// strings and the vector keep their capacity between cycles.
+struct ControllerDiagnostics {
+  std::string solver_status;          // e.g. "solved", "softened"; "" when there is no solver
+  std::string frontend_status;        // the front end's last status; "" when there is none
+  std::vector<Eigen::Vector3d> plan;  // predicted positions of this cycle's plan (may be empty)
+};
+
 struct ControllerOutput {
   ControllerStatus status = ControllerStatus::kOk;
   std::string message;          // why, for kFallback / kFailed
   plant::PlantCommand command;  // must be finite and sized for the plant's input mode
   corridor::Polytope corridor;  // the plan's corridor (stages 1..G); empty = none
+  ControllerDiagnostics diagnostics;
 };
 
 class Controller {

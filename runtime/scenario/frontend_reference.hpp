@@ -69,6 +69,7 @@ class FrontEndReference final : public ReferenceSource {
   double remaining(double theta) const override;
 
   frontend::FrontEndStatus last_status() const { return status_; }
+  std::string status() const override { return frontend::to_string(status_); }
   // Cells some ray of the frames so far has crossed (empty grid when limit_to_observed is off).
   const ObservedSpace& observed_space() const { return observed_; }
 

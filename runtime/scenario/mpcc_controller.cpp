@@ -226,6 +226,15 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
     out.command.rotor_thrusts =
         Eigen::VectorXd::Constant(I_.n_rotors, mass_ * I_.gravity / I_.n_rotors);
   }
+  // Diagnostics for the runner's failure analysis (assigned in place: capacity kept).
+  out.diagnostics.solver_status = solver::to_string(last_status_);
+  out.diagnostics.frontend_status = reference_.status();
+  out.diagnostics.plan.resize(static_cast<std::size_t>(I_.n + 1));
+  for (int k = 0; k <= I_.n; ++k) {
+    const auto xk = solver_.x(k);
+    out.diagnostics.plan[static_cast<std::size_t>(k)] = {xk[I_.idx_p], xk[I_.idx_p + 1],
+                                                         xk[I_.idx_p + 2]};
+  }
 }
 
 }  // namespace loong::scenario

@@ -34,6 +34,8 @@ class ReferenceSource {
   virtual double project(const Eigen::Vector3d& p) const = 0;
   // Path length from progress theta to the goal; +infinity while the path does not yet end there.
   virtual double remaining(double theta) const = 0;
+  // The planner's status of the last update, for diagnostics ("" for sources without one).
+  virtual std::string status() const { return ""; }
 };
 
 }  // namespace loong::scenario
