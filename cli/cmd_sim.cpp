@@ -234,6 +234,7 @@ int run_sim(const SimArgs& args) {
   ctx.goal = goal;
   ctx.seed = args.seed;
   ctx.robot_radius = args.robot_radius;
+  ctx.failure = rc.failure;
   ctx.mass = af.params.mass;
   double f_max = 0.0;
   for (const auto& r : af.params.rotors) f_max += r.thrust_max;

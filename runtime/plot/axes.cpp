@@ -41,9 +41,10 @@ Point2 Axes::to_pixel(double x, double y) const {
 }
 
 void Axes::draw(SvgDocument& doc, const std::string& title, const std::string& x_label,
-                const std::string& y_label) const {
-  doc.begin_group("id=\"axes\"");
-  doc.clip_rect("plot-area", {left_, top_}, right_ - left_, bottom_ - top_);
+                const std::string& y_label, const std::string& clip_id) const {
+  doc.begin_group(clip_id == "plot-area" ? std::string("id=\"axes\"")
+                                         : "id=\"axes-" + clip_id + "\"");
+  doc.clip_rect(clip_id, {left_, top_}, right_ - left_, bottom_ - top_);
   for (double v : xt_.values) {
     const Point2 a = to_pixel(v, yt_.lo), b = to_pixel(v, yt_.hi);
     doc.line(a, b, "stroke=\"#e0e0e0\" stroke-width=\"1\"");

@@ -30,8 +30,9 @@ class Axes {
 
   // Draws grid, frame, ticks with labels, axis labels and the title; adds a clip path with the
   // id "plot-area" so data can be drawn inside a group with clip-path="url(#plot-area)".
+  // `clip_id` names the clip path (several axes in one document need distinct ids).
   void draw(SvgDocument& doc, const std::string& title, const std::string& x_label,
-            const std::string& y_label) const;
+            const std::string& y_label, const std::string& clip_id = "plot-area") const;
 
  private:
   Ticks xt_, yt_;

@@ -11,6 +11,8 @@ add_library(loong_scenario
   point_mass_bound.cpp
   level_flight_bound.cpp
   flight_report.cpp
+  failure_analysis.cpp
+  failure_report.cpp
   polyline_reference.cpp
   mpcc_controller.cpp
   terminal_braking.cpp

@@ -11,6 +11,7 @@
 #include "plot/atomic_file.hpp"
 #include "plot/line_plot.hpp"
 #include "plot/top_view_plot.hpp"
+#include "scenario/failure_report.hpp"
 #include "sim/cylinder_world.hpp"
 #include "sim/point_cloud_world.hpp"
 
@@ -55,6 +56,8 @@ nlohmann::json trial_json(int index, const TrialResult& t) {
           {"max_body_rate_ratio", m.max_body_rate_ratio},
           {"corridor_cycles", m.corridor_cycles},
           {"corridor_violations", m.corridor_violations},
+          {"corridor_outside_cycles", m.corridor_violations},
+          {"failure", failure_json(t)},
           {"max_corridor_excess", m.max_corridor_excess},
           {"lidar_frames", t.lidar_frames},
           {"sensed_points", t.sensed_points},
@@ -134,6 +137,8 @@ void write_folder_contents(const std::filesystem::path& dir, const CampaignResul
   view.save((dir / "top_view.svg").string());
   speed.save((dir / "speed.svg").string());
   thrust.save((dir / "thrust.svg").string());
+  for (std::size_t i = 0; i < r.trials.size(); ++i)
+    write_failure_pictures(dir.string(), static_cast<int>(i), r.trials[i], ctx, world);
   plot::write_file_atomically((dir / "summary.md").string(), summary_markdown(r, ctx));
 }
 
@@ -245,7 +250,22 @@ std::string summary_markdown(const CampaignResult& r, const ReportContext& ctx) 
                      to_string(r.trials[i].log.outcome), t.flight_time, t.avg_speed, t.peak_speed,
                      t.compute_ms_mean, t.compute_ms_p99);
   }
-  s += "\nPictures: `top_view.svg` (paths coloured by speed), `speed.svg`, `thrust.svg`.\n";
+  if (m.successes < m.trials) {
+    s += "\n## Failures\n\n";
+    s += fmt::format(
+        "Cause rule: `ground` = contact centre <= robot radius + {:.2f} m above z = {:.2f}; "
+        "`obstacle` = a sensed point within robot radius + {:.2f} m of the contact centre; "
+        "`unobserved_obstacle` = none that near.\n\n",
+        ctx.failure.ground_band, ctx.failure.ground_z, ctx.failure.sensed_margin);
+    s += "| trial | cause | time [s] | position [m] | speed [m/s] | tilt [deg] | solver | "
+         "front end | nearest sensed | corridor outside cycles | pictures |\n";
+    s += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.trials.size(); ++i)
+      s += failure_summary_row(static_cast<int>(i), r.trials[i]);
+  }
+  s += "\nPictures: `top_view.svg` (paths coloured by speed), `speed.svg`, `thrust.svg`";
+  s +=
+      m.successes < m.trials ? "; per failed trial `failure_<i>_{top,side,profile}.svg`.\n" : ".\n";
   return s;
 }
 

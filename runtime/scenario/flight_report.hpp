@@ -32,11 +32,13 @@ struct ReportContext {
   std::optional<LevelFlightBound> body_drag_bound;
   // Speed over time of `bound` (overlaid on speed.svg), if computed.
   std::optional<LevelFlightBound> bound_profile;
+  FailureConfig failure;  // the runner's cause rule (its ground height is drawn in side views)
 };
 
 nlohmann::json campaign_json(const CampaignResult& result, const ReportContext& context);
 
-// Writes top_view.svg, speed.svg, thrust.svg and summary.md into `dir` (replacing an existing
+// Writes top_view.svg, speed.svg, thrust.svg, summary.md and, per failed trial i,
+// failure_<i>_{top,side,profile}.svg (failure_report.hpp) into `dir` (replacing an existing
 // folder of that name only once everything is written). Throws std::runtime_error naming the
 // path on I/O failure; a failed write leaves `dir` as it was.
 void write_report_folder(const std::string& dir, const CampaignResult& result,

@@ -24,13 +24,16 @@ double wall_seconds() {
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
-TrialSample sample_of(const Eigen::VectorXd& x, int n_rotors, double time, double clearance) {
+TrialSample sample_of(const Eigen::VectorXd& x, int n_rotors, double mass, double time,
+                      double clearance) {
   TrialSample s;
   s.time = time;
   s.position = x.segment<3>(0);
   s.velocity = x.segment<3>(7);
   s.body_rate = x.segment<3>(10);
   s.thrust_sum = x.segment(13, n_rotors).sum();
+  s.collective = s.thrust_sum / mass;
+  s.tilt_deg = tilt_deg(x[3], x[4], x[5], x[6]);
   s.clearance = clearance;
   return s;
 }
@@ -87,6 +90,9 @@ ScenarioRunner::ScenarioRunner(const sim::World& world, RunnerConfig config)
   need(config_.max_fallback_cycles >= 0, "max_fallback_cycles must be >= 0");
   need(config_.body_rate_max.minCoeff() > 0.0, "body_rate_max must be > 0");
   need(config_.plant.tick_rate_hz > 0.0, "plant.tick_rate_hz must be > 0");
+  need(config_.failure_sensed_box > 0.0, "failure_sensed_box must be > 0");
+  need(config_.failure.ground_band >= 0.0 && config_.failure.sensed_margin >= 0.0,
+       "failure.ground_band and failure.sensed_margin must be >= 0");
   if (config_.lidar_enabled) {
     need(config_.lidar.frame_rate > 0.0, "lidar.frame_rate must be > 0");
     const double ratio = config_.plant.tick_rate_hz / config_.lidar.frame_rate;
@@ -108,6 +114,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
   pc.input_mode = controller.input_mode();
   plant::Plant plant(pc, config_.model);
   const int n_rotors = pc.params.n_rotors();
+  const double mass = pc.params.mass;
   const Eigen::VectorXd x0 = hover_state(pc.params, mission);
   plant.reset(x0);
   const std::optional<sim::Lidar> lidar =
@@ -120,7 +127,9 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
   Eigen::VectorXd estimate = x0;  // the first cycle sees the exact initial state
   double clearance = world_.distance(mission.start);
   log.samples.reserve(static_cast<std::size_t>(max_ticks) + 1);
-  log.samples.push_back(sample_of(x0, n_rotors, 0.0, clearance));
+  log.samples.push_back(sample_of(x0, n_rotors, mass, 0.0, clearance));
+  log.recent = SnapshotRing(config_.snapshot_cycles);
+  bool collided = false;
   ControllerOutput out;
   sim::LidarFrame frame;
   int fallback_run = 0;
@@ -152,9 +161,14 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     in.frame = new_frame ? &frame : nullptr;
     out.corridor.clear();
     out.message.clear();
+    out.diagnostics.solver_status.clear();
+    out.diagnostics.frontend_status.clear();
+    out.diagnostics.plan.clear();
     const double c0 = frontend::thread_cpu_ms();
     controller.step(in, out);
     const double compute_ms = frontend::thread_cpu_ms() - c0;
+    log.last_solver_status = out.diagnostics.solver_status;
+    log.last_frontend_status = out.diagnostics.frontend_status;
 
     if (out.status == ControllerStatus::kFailed) {
       finish(TrialOutcome::kSolverFailure, t, "controller failed: " + out.message);
@@ -180,7 +194,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     const Eigen::Vector3d p_prev = log.samples.back().position;
     const Eigen::Vector3d p = step.true_state.segment<3>(0);
     const double clear_new = world_.distance(p);
-    TrialSample s = sample_of(step.true_state, n_rotors, step.time, clear_new);
+    TrialSample s = sample_of(step.true_state, n_rotors, mass, step.time, clear_new);
     s.compute_ms = compute_ms;
     s.fallback = out.status == ControllerStatus::kFallback;
     if (out.corridor.size() > 0) {
@@ -191,10 +205,17 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
         swept_collision(world_, p_prev, clearance, p, clear_new, config_.robot_radius);
     s.clearance = std::min(clear_new, sweep.min_clearance);
     log.samples.push_back(s);
+    CycleSnapshot& snap = log.recent.push();
+    snap.time = t;
+    snap.position = p;
+    snap.plan = out.diagnostics.plan;
+    snap.corridor.faces = out.corridor.faces;
     clearance = clear_new;
     estimate = step.measured_state;
     if (sweep.collision) {
       const Eigen::Vector3d c = p_prev + sweep.fraction * (p - p_prev);
+      log.end_position = c;
+      collided = true;
       finish(TrialOutcome::kCollision, t + sweep.fraction * dt,
              "collision at (" + std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
                  std::to_string(c.z()) + ")");
@@ -205,6 +226,13 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
       finish(TrialOutcome::kGoal, step.time, "goal reached");
       break;
     }
+  }
+  if (!collided) log.end_position = log.samples.back().position;
+  result.failure = analyse_failure(log, config_.robot_radius, sensed, config_.failure);
+  if (result.failure) {
+    const Eigen::Vector3d h = Eigen::Vector3d::Constant(config_.failure_sensed_box);
+    sensed.query_box(result.failure->position - h, result.failure->position + h,
+                     result.sensed_near_failure);
   }
   result.metrics = compute_trial_metrics(log, metric_limits(config_));
   result.lidar_frames = frame_index;

@@ -9,11 +9,13 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "models/quadrotor.hpp"
 #include "plant/plant.hpp"
 #include "scenario/controller.hpp"
+#include "scenario/failure_analysis.hpp"
 #include "scenario/flight_metrics.hpp"
 #include "scenario/mission.hpp"
 #include "scenario/trial_log.hpp"
@@ -37,6 +39,9 @@ struct RunnerConfig {
   double sensed_voxel = 0.1;         // m, de-duplication of the sensed points
   int max_fallback_cycles = 20;      // consecutive kFallback cycles before a solver failure
   double corridor_tolerance = 0.01;  // m
+  FailureConfig failure;             // the cause rule of a failed trial (failure_analysis.hpp)
+  std::size_t snapshot_cycles = 50;  // last cycles whose plan and corridor the log keeps
+  double failure_sensed_box = 16.0;  // m, half side of the sensed points kept around a failure
 };
 
 struct TrialResult {
@@ -45,6 +50,9 @@ struct TrialResult {
   TrialMetrics metrics;
   double wall_seconds = 0.0, cpu_seconds = 0.0;  // of the whole trial (plant, LiDAR, controller)
   std::size_t lidar_frames = 0, sensed_points = 0;
+  std::optional<TrialFailure> failure;  // nullopt for a success
+  // Sensed points within failure_sensed_box of the failure position (for the pictures).
+  std::vector<Eigen::Vector3d> sensed_near_failure;
 };
 
 struct CampaignResult {
