@@ -113,11 +113,12 @@ plot::SvgDocument render(const MapView& v) {
   }
   for (const auto& poly : v.world_polygons)
     doc.polygon(pixels(poly), "fill=\"#9a9a9a\" stroke=\"#666\" stroke-width=\"0.6\"");
-  doc.begin_group("fill=\"#8a8a8a\"");
-  for (Point2 p : v.world_points) doc.circle(px(p), 1.3, "");
+  // World points large and pale, sensed points small on top: what was never sensed stays grey.
+  doc.begin_group("fill=\"#b0b0b0\"");
+  for (Point2 p : v.world_points) doc.circle(px(p), 2.2, "");
   doc.end_group();
-  doc.begin_group("fill=\"#f28e2b\"");
-  for (Point2 p : v.sensed_points) doc.circle(px(p), 1.6, "");
+  doc.begin_group("fill=\"#e8710a\"");
+  for (Point2 p : v.sensed_points) doc.circle(px(p), 1.2, "");
   doc.end_group();
   for (std::size_t i = 0; i < v.corridors.size(); ++i) {
     const bool newest = i + 1 == v.corridors.size();
@@ -185,8 +186,8 @@ plot::SvgDocument render(const MapView& v) {
       doc.text({x + 24, y}, label, "font-size=\"12\"");
       x += 30 + 7.0 * static_cast<double>(label.size());
     };
-    item("fill=\"#8a8a8a\"", true, "world obstacles");
-    item("fill=\"#f28e2b\"", true, "sensed points");
+    item("fill=\"#b0b0b0\"", true, "world obstacles");
+    item("fill=\"#e8710a\"", true, "sensed points");
     item("stroke=\"#2b5d99\" stroke-width=\"3\"", false, "corridor (last; older dashed)");
     item("stroke=\"#c2187a\" stroke-width=\"2\"", false, "MPCC plans (last cycles)");
     item("stroke=\"#d62728\" stroke-width=\"3\"", false, "failure");
@@ -294,16 +295,26 @@ void write_top(const std::filesystem::path& file, int index, const TrialResult& 
       v.world_polygons.push_back(ring);
     }
   thin_points(t.sensed_near_failure, box, xy, v.sensed_points);
-  // Corridors sliced at the vehicle's height of their cycle: a x + b y <= c - a_z z.
+  // Corridors sliced at the vehicle's height of their cycle: a x + b y <= c - a_z z. A vehicle
+  // outside the corridor's height range (sinking through its floor) gets the nearest height
+  // (0.1 m steps, up to 3 m away) at which the corridor has a slice.
   const Point2 lo{v.range.x_lo - 5, v.range.y_lo - 5}, hi{v.range.x_hi + 5, v.range.y_hi + 5};
+  bool moved = false;
   for (std::size_t i : corridor_snapshots(log.recent)) {
     const CycleSnapshot& s = log.recent[i];
     std::vector<HalfPlane> hs;
-    for (const auto& h : s.corridor.faces)
-      hs.push_back({h.a.x(), h.a.y(), h.b - h.a.z() * s.position.z()});
-    auto poly = clip_box(lo, hi, hs);
+    std::vector<Point2> poly;
+    for (int step = 0; step <= 60 && poly.empty(); ++step) {
+      const double dz = 0.1 * ((step + 1) / 2) * (step % 2 == 1 ? 1.0 : -1.0);
+      hs.clear();
+      for (const auto& h : s.corridor.faces)
+        hs.push_back({h.a.x(), h.a.y(), h.b - h.a.z() * (s.position.z() + dz)});
+      poly = clip_box(lo, hi, hs);
+      if (!poly.empty() && step > 0) moved = true;
+    }
     if (!poly.empty()) v.corridors.push_back(std::move(poly));
   }
+  if (moved) v.title += "; corridor slices at the nearest height it exists";
   for (std::size_t i : plan_snapshots(log.recent)) {
     std::vector<Point2> line;
     for (const Eigen::Vector3d& p : log.recent[i].plan)
@@ -457,14 +468,15 @@ void write_profile(const std::filesystem::path& file, int index, const TrialResu
     if (p.limit) {
       const Point2 a = axes.to_pixel(0.0, *p.limit), b = axes.to_pixel(t_hi, *p.limit);
       doc.line(a, b, "stroke=\"#d62728\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"");
-      doc.text({a.x + 6, a.y - 5}, p.limit_label, "font-size=\"11\" fill=\"#d62728\"");
+      doc.text({b.x - 30, a.y + 13}, p.limit_label,
+               "font-size=\"11\" fill=\"#d62728\" text-anchor=\"end\"");
     }
     const Point2 a = axes.to_pixel(f.time, 0.0), b = axes.to_pixel(f.time, y_hi);
     doc.line(a, b, "stroke=\"#d62728\" stroke-width=\"1.5\"");
     doc.end_group();
     if (k == 0)
-      doc.text({b.x - 6, b.y + 14}, failure_label(f),
-               "font-size=\"12\" fill=\"#d62728\" text-anchor=\"end\"");
+      doc.text({axes.left() + 8, axes.top() + 16}, "failure (red line): " + failure_label(f),
+               "font-size=\"12\" fill=\"#d62728\"");
   }
   doc.save(file.string());
 }
