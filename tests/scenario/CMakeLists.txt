@@ -21,3 +21,6 @@ add_dependencies(scenario_sim_cli_test loong)
 # The SUPER-map failing state: braking from full forward tilt for an observed-space end.
 loong_add_test(scenario_mpcc_braking_test SOURCES mpcc_braking_test.cpp LIBS loong_scenario
   LABELS scenario)
+# Failure analysis: cause rule, tilt, per-trial failure record, failure pictures.
+loong_add_test(scenario_failure_test SOURCES failure_analysis_test.cpp LIBS loong_scenario
+  fmt::fmt LABELS scenario)
