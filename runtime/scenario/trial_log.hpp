@@ -49,7 +49,8 @@ struct CycleSnapshot {
 // once full, push() copies into existing elements (their vectors keep their capacity).
 class SnapshotRing {
  public:
-  explicit SnapshotRing(std::size_t capacity = 50) : capacity_(capacity) {}
+  SnapshotRing() = default;
+  explicit SnapshotRing(std::size_t capacity) : capacity_(capacity) {}
   // The slot to fill for a new cycle (the oldest one once the ring is full).
   CycleSnapshot& push() {
     if (capacity_ == 0) return scratch_;
@@ -66,7 +67,7 @@ class SnapshotRing {
   }
 
  private:
-  std::size_t capacity_;
+  std::size_t capacity_ = 50;
   std::vector<CycleSnapshot> items_;
   std::size_t next_ = 0;  // oldest element once full
   CycleSnapshot scratch_;
