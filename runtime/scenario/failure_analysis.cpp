@@ -42,6 +42,20 @@ double nearest_sensed_distance(const SensedCloud& sensed, const Eigen::Vector3d&
   return best <= radius ? best : std::numeric_limits<double>::infinity();
 }
 
+std::optional<Eigen::Vector3d> nearest_world_point(const sim::World& world,
+                                                   const Eigen::Vector3d& p) {
+  const double d = world.distance(p);
+  if (!std::isfinite(d)) return std::nullopt;
+  constexpr double h = 0.01;
+  Eigen::Vector3d g;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(i) * h;
+    g[i] = (world.distance(p + e) - world.distance(p - e)) / (2.0 * h);
+  }
+  if (!(g.norm() >= 0.5)) return std::nullopt;
+  return Eigen::Vector3d(p - d * g.normalized());
+}
+
 FailureCause classify_collision(const Eigen::Vector3d& contact, double robot_radius,
                                 const SensedCloud& sensed, const FailureConfig& config) {
   if (contact.z() - config.ground_z <= robot_radius + config.ground_band)
@@ -51,8 +65,8 @@ FailureCause classify_collision(const Eigen::Vector3d& contact, double robot_rad
 }
 
 std::optional<TrialFailure> analyse_failure(const TrialLog& log, double robot_radius,
-                                            const SensedCloud& sensed,
-                                            const FailureConfig& config) {
+                                            const SensedCloud& sensed, const FailureConfig& config,
+                                            const sim::World* world) {
   if (log.outcome == TrialOutcome::kGoal) return std::nullopt;
   TrialFailure f;
   f.time = log.end_time;
@@ -68,6 +82,7 @@ std::optional<TrialFailure> analyse_failure(const TrialLog& log, double robot_ra
   switch (log.outcome) {
     case TrialOutcome::kCollision:
       f.cause = classify_collision(f.position, robot_radius, sensed, config);
+      if (world) f.obstacle_point = nearest_world_point(*world, f.position);
       break;
     case TrialOutcome::kSolverFailure:
       f.cause = FailureCause::kSolverFallback;

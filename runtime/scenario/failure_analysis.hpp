@@ -21,6 +21,7 @@
 
 #include "scenario/sensed_cloud.hpp"
 #include "scenario/trial_log.hpp"
+#include "sim/world.hpp"
 
 namespace loong::scenario {
 
@@ -51,6 +52,9 @@ struct TrialFailure {
   // m, distance from `position` to the nearest sensed point (+inf: none within the search box
   // of robot_radius + sensed_margin + 2 m).
   double nearest_sensed = 0.0;
+  // Collisions: the world point touched, estimated as contact - d * grad d of the world distance
+  // d (central differences, 1 cm); nullopt for other endings or where the gradient is undefined.
+  std::optional<Eigen::Vector3d> obstacle_point;
 };
 
 // Angle between the body z axis and the world z axis [deg] for the unit quaternion (w, x, y, z):
@@ -60,13 +64,20 @@ double tilt_deg(double w, double x, double y, double z);
 // Distance from p to the nearest sensed point within `radius` (+inf if none).
 double nearest_sensed_distance(const SensedCloud& sensed, const Eigen::Vector3d& p, double radius);
 
+// The nearest world point to p from the distance field's gradient (nullopt where |grad d| < 0.5,
+// e.g. on a ridge between two obstacles, or for a world without obstacles).
+std::optional<Eigen::Vector3d> nearest_world_point(const sim::World& world,
+                                                   const Eigen::Vector3d& p);
+
 // Cause of a collision with contact centre `contact`.
 FailureCause classify_collision(const Eigen::Vector3d& contact, double robot_radius,
                                 const SensedCloud& sensed, const FailureConfig& config);
 
 // The failure record of a finished trial; nullopt for a success (kGoal). Uses log.end_time,
-// log.end_position, the last sample and the last diagnostics.
+// log.end_position, the last sample and the last diagnostics; `world` (optional) gives the
+// obstacle point of a collision.
 std::optional<TrialFailure> analyse_failure(const TrialLog& log, double robot_radius,
-                                            const SensedCloud& sensed, const FailureConfig& config);
+                                            const SensedCloud& sensed, const FailureConfig& config,
+                                            const sim::World* world = nullptr);
 
 }  // namespace loong::scenario

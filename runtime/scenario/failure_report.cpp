@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -85,6 +86,7 @@ struct MapView {
   std::vector<double> speed;
   std::optional<double> ground;  // y of a ground line
   Point2 failure;
+  std::optional<Point2> obstacle, goal;
   std::string failure_label;
   double width = 900, height = 760;
 };
@@ -146,12 +148,23 @@ plot::SvgDocument render(const MapView& v) {
     doc.line(px(v.path[i]), px(v.path[i + 1]),
              "stroke=\"" + plot::viridis(unit(0.5 * (v.speed[i] + v.speed[i + 1]))) + "\"");
   doc.end_group();
+  // The failure point: a ring (what is under it stays visible) around a dot; the touched
+  // obstacle point as a dark-red dot joined to it.
   const Point2 f = px(v.failure);
-  doc.circle(f, 9, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\"");
-  doc.line({f.x - 6, f.y - 6}, {f.x + 6, f.y + 6}, "stroke=\"#d62728\" stroke-width=\"2\"");
-  doc.line({f.x - 6, f.y + 6}, {f.x + 6, f.y - 6}, "stroke=\"#d62728\" stroke-width=\"2\"");
+  if (v.obstacle) {
+    const Point2 o = px(*v.obstacle);
+    doc.line(f, o, "stroke=\"#7f0000\" stroke-width=\"1.5\"");
+    doc.circle(o, 3.0, "fill=\"#7f0000\" class=\"obstacle-point\"");
+  }
+  doc.circle(f, 12, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\"");
+  doc.circle(f, 2.0, "fill=\"#d62728\"");
+  if (v.goal) {
+    const Point2 g = px(*v.goal);
+    doc.circle(g, 8, "fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2.5\"");
+    doc.text({g.x + 11, g.y + 4}, "goal", "font-size=\"12\" fill=\"#2ca02c\"");
+  }
   doc.end_group();
-  doc.text({f.x + 13, f.y - 10}, v.failure_label,
+  doc.text({f.x + 15, f.y - 12}, v.failure_label,
            "font-size=\"12\" fill=\"#d62728\" font-weight=\"bold\" class=\"failure-label\"");
 
   // Colour bar (speed).
@@ -327,6 +340,8 @@ void write_top(const std::filesystem::path& file, int index, const TrialResult& 
       v.speed.push_back(s.velocity.norm());
     }
   v.failure = xy(f.position);
+  if (f.obstacle_point) v.obstacle = xy(*f.obstacle_point);
+  if (inside(v.range, xy(t.mission.goal))) v.goal = xy(t.mission.goal);
   v.failure_label = failure_label(f);
   (void)ctx;
   render(v).save(file.string());
@@ -409,6 +424,9 @@ void write_side(const std::filesystem::path& file, int index, const TrialResult&
       v.speed.push_back(s.velocity.norm());
     }
   v.failure = sz(f.position);
+  if (f.obstacle_point) v.obstacle = sz(*f.obstacle_point);
+  if (std::abs(lateral(t.mission.goal)) <= kSlab && inside(v.range, sz(t.mission.goal)))
+    v.goal = sz(t.mission.goal);
   v.failure_label = failure_label(f);
   render(v).save(file.string());
 }
@@ -497,7 +515,11 @@ nlohmann::json failure_json(const TrialResult& t) {
           {"tilt_deg", f.tilt_deg},
           {"last_solver_status", f.last_solver_status},
           {"last_frontend_status", f.last_frontend_status},
-          {"nearest_sensed_distance", finite_or_null(f.nearest_sensed)}};
+          {"nearest_sensed_distance", finite_or_null(f.nearest_sensed)},
+          {"obstacle_point",
+           f.obstacle_point
+               ? nlohmann::json{f.obstacle_point->x(), f.obstacle_point->y(), f.obstacle_point->z()}
+               : nlohmann::json(nullptr)}};
 }
 
 std::string failure_summary_row(int index, const TrialResult& t) {

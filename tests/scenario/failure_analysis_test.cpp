@@ -148,6 +148,10 @@ TEST(FailureAnalysis, ALevelFallOntoTheGroundIsGroundWithTheLastDiagnostics) {
   EXPECT_GT(f.speed, 3.5);
   EXPECT_LT(f.speed, std::sqrt(2.0 * kParams.gravity * 1.3) + 0.05);
   EXPECT_LT(f.tilt_deg, 1.0);  // no torque: it falls level
+  // The touched point is the ground plane right below the contact centre.
+  ASSERT_TRUE(f.obstacle_point.has_value());
+  EXPECT_NEAR(f.obstacle_point->z(), 0.0, 0.01);
+  EXPECT_NEAR((f.obstacle_point->head<2>() - f.position.head<2>()).norm(), 0.0, 0.01);
   EXPECT_EQ(f.last_solver_status, "scripted-solver");
   EXPECT_EQ(f.last_frontend_status, "");
   // Per-sample collective and tilt: hover at t = 0 is g, the tilt of the last sample is f's.
@@ -187,6 +191,14 @@ TEST(FailureAnalysis, APillarSeenOnTheWayInIsAnObstacleAnUnseenOneIsUnobserved) 
     EXPECT_LE(r.failure->nearest_sensed, 0.2 + 0.3);
     EXPECT_GE(r.failure->nearest_sensed, 0.2 - 0.1);  // the points are on the surface
     EXPECT_FALSE(r.sensed_near_failure.empty());
+    // The touched point is on the pillar's surface (radius 1 about (0, 5)), facing the vehicle.
+    ASSERT_TRUE(r.failure->obstacle_point.has_value());
+    const Eigen::Vector3d& o = *r.failure->obstacle_point;
+    EXPECT_NEAR((o.head<2>() - Eigen::Vector2d(0.0, 5.0)).norm(), 1.0, 0.01);
+    EXPECT_NEAR(o.y(), 4.0, 0.05);
+    // About the robot radius: the sweep reports the first bisection point inside the radius,
+    // not the first touch, so the contact centre lies up to a few cm inside (0.177 m here).
+    EXPECT_NEAR((o - r.failure->position).norm(), 0.2, 0.03);
   }
   RunnerConfig blind = fast_config();
   blind.lidar_enabled = false;
@@ -212,6 +224,8 @@ TEST(FailureAnalysis, APillarSeenOnTheWayInIsAnObstacleAnUnseenOneIsUnobserved) 
   EXPECT_EQ(f["last_solver_status"], "");       // the tracker has no solver
   EXPECT_EQ(f["last_frontend_status"], "");
   EXPECT_TRUE(f["nearest_sensed_distance"].is_null());
+  ASSERT_EQ(f["obstacle_point"].size(), 3u);
+  EXPECT_NEAR(f["obstacle_point"][1].get<double>(), 4.0, 0.05);
   EXPECT_EQ(j["corridor_outside_cycles"], 0);
   EXPECT_EQ(j["corridor_violations"], 0);
 }
