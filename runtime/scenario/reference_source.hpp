@@ -35,6 +35,8 @@ class ReferenceSource {
   // Path length from progress theta to where the vehicle must be able to stop: the goal, or the
   // end of what a re-planning source has planned and observed (+infinity: no end known).
   virtual double remaining(double theta) const = 0;
+  // The planner's status of the last update, for diagnostics ("" for sources without one).
+  virtual std::string status() const { return ""; }
 };
 
 }  // namespace loong::scenario
