@@ -45,7 +45,7 @@ struct SimArgs {
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
   double cruise_speed = 5.0;  // tracking controller only
   double window = 90.0;
-  double braking_eta = 0.5;
+  double braking_eta = 0.95;
   double clearance_margin = 0.1;  // m, frontend corridor radius beyond robot + voxel  // m,
                                   // horizontal map window of the front end
   bool quiet = false;
@@ -176,12 +176,9 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   if (mc.braking.enabled())
     mc.braking.turn_time = scenario::braking_turn_time(
         mc.braking.body, mc.braking.speed_max, af.limits.body_rate_max.head<2>().minCoeff());
-  if (args.reference == "frontend") {
-    // The front end's path ends where the observed space ends, so this braking happens mid-flight,
-    // often low over the ground: at 0.8 / 0.9 of the level-flight deceleration the vehicle lost
-    // altitude while turning its thrust and hit the ground (SUPER map). Gentler, and earlier.
-    mc.braking.eta = args.braking_eta;
-  }
+  // The braking plans with braking_eta of the level-flight deceleration (SUPER map, 10 trials
+  // each: 0.95 8/10, 0.5 6/10; docs/notes/2026-12-18-closed-loop.md).
+  mc.braking.eta = args.braking_eta;
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
 }
