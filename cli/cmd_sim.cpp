@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -46,6 +47,7 @@ struct SimArgs {
   double cruise_speed = 5.0;  // tracking controller only
   double window = 90.0;
   double braking_eta = 0.95;
+  double tilt_max_deg = 85.0;     // MPCC tilt bound on the corridor stages (180: none)
   double clearance_margin = 0.1;  // m, frontend corridor radius beyond robot + voxel  // m,
                                   // horizontal map window of the front end
   bool quiet = false;
@@ -146,7 +148,7 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   c.solver = std::make_unique<solver::MpccSolver>(solver::MpccSolver::from_airframe(airframe_path));
   scenario::PolylineReferenceConfig prc;
   prc.corridor.robot_radius = args.robot_radius;
-  prc.corridor.max_faces = c.solver->iface().ng;
+  prc.corridor.max_faces = std::max(1, c.solver->iface().ng - 1);  // one row: the tilt bound
   if (args.reference == "frontend") {
     scenario::FrontEndReferenceConfig fc = scenario::frontend_reference_config(
         c.solver->iface(), args.robot_radius, args.clearance_margin, args.window);
@@ -154,7 +156,11 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
     // the frames' ray pattern comes from the same LiDAR model as the runner's.
     fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
-    if (fc.limit_to_observed) fc.lidar = lidar_config(args);
+    if (fc.limit_to_observed) {
+      fc.lidar = lidar_config(args);
+      // A ray without a return saw free space up to the sensor's range: the plan reaches 45 m.
+      fc.no_return_range = fc.lidar->max_range;
+    }
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
     c.reference =
@@ -179,6 +185,7 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   // The braking plans with braking_eta of the level-flight deceleration (SUPER map, 10 trials
   // each: 0.95 8/10, 0.5 6/10; docs/notes/2026-12-18-closed-loop.md).
   mc.braking.eta = args.braking_eta;
+  mc.tilt_max = args.tilt_max_deg * std::numbers::pi / 180.0;
   c.controller = std::make_unique<scenario::MpccController>(*c.solver, *c.reference, mc);
   return c;
 }
@@ -330,6 +337,9 @@ void register_sim(CLI::App& app, CommandList& commands) {
       ->capture_default_str();
   sub->add_option("--clearance-margin", args->clearance_margin,
                   "m, front-end corridor clearance beyond the robot radius and the map voxel")
+      ->capture_default_str();
+  sub->add_option("--tilt-max", args->tilt_max_deg,
+                  "deg, MPCC tilt bound on the corridor stages (180: none)")
       ->capture_default_str();
   sub->add_option("--braking-eta", args->braking_eta,
                   "fraction of the level-flight deceleration the front-end braking plans with")

@@ -15,7 +15,7 @@
 #define LQP_NBX 8
 #define LQP_IDXBX {10, 11, 12, 13, 14, 15, 16, 18}
 #define LQP_NG 16
-#define LQP_NG_COLS 3
+#define LQP_NG_COLS 7
 #define LQP_G_FIRST 1
 #define LQP_G_LAST 10
 /* Structural nonzeros of A_k = dF/dx (159) and B_k = dF/du (58). */
@@ -47,7 +47,7 @@
 #define LRTI_LBX {(-12.0), (-12.0), (-3.0), 0.2, 0.2, 0.2, 0.2, 0.0}
 #define LRTI_UBX {12.0, 12.0, 3.0, 8.0, 8.0, 8.0, 8.0, 40.0}
 #define LRTI_NG 16
-#define LRTI_NG_COLS 3
+#define LRTI_NG_COLS 7
 #define LRTI_G_FIRST 1
 #define LRTI_G_LAST 10
 #define LRTI_SLACK_L1 1000000.0

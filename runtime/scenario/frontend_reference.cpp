@@ -272,7 +272,8 @@ FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& 
   fc.front_end.horizon_N = solver.n;
   fc.front_end.stage_dt = solver.dt;
   fc.front_end.corridor_G = solver.g_last;
-  fc.front_end.corridor.max_faces = solver.ng;
+  // One soft row per stage stays free for the controller's tilt bound (mpcc_controller.hpp).
+  fc.front_end.corridor.max_faces = std::max(1, solver.ng - 1);
   // The corridor keeps the robot sphere off the map's points, which are voxel centres (up to
   // half a voxel diagonal from the surface they were sensed on), plus a clearance margin for
   // what the soft corridor rows and the tracking error give away.

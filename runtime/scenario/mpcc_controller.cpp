@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace loong::scenario {
@@ -118,13 +119,27 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
     solver_.set_params(k, params_);
   }
   const corridor::Polytope& poly = reference_.corridor();
-  const int rows = std::min(poly.size(), I_.ng);
+  const bool tilt = config_.tilt_max < std::numbers::pi && I_.ng >= 1 && I_.ng_cols >= I_.idx_q + 4;
+  const int rows = std::min(poly.size(), I_.ng - (tilt ? 1 : 0));
+  D_.setZero();
   for (int r = 0; r < rows; ++r) {
-    D_.row(r) = poly.faces[r].a.transpose();
+    D_.row(r).head<3>() = poly.faces[r].a.transpose();
     d_[r] = poly.faces[r].b;
   }
-  for (int k = I_.g_first; k <= I_.g_last; ++k)
-    solver_.set_corridor(k, D_.topRows(rows), d_.head(rows));
+  // z_B . e_z = 1 - 2 (q_x^2 + q_y^2) for a unit q = (w, x, y, z): the tilt bound is a convex
+  // quadratic in (q_x, q_y), linearised at the warm start's attitude of each stage.
+  const double s_max = 0.5 * (1.0 - std::cos(config_.tilt_max));
+  for (int k = I_.g_first; k <= I_.g_last; ++k) {
+    if (tilt) {
+      const auto q = solver_.x(k).subspan(I_.idx_q, 4);
+      const double qx = q[1], qy = q[2];
+      D_(rows, I_.idx_q + 1) = 2.0 * qx;
+      D_(rows, I_.idx_q + 2) = 2.0 * qy;
+      d_[rows] = s_max + qx * qx + qy * qy;
+    }
+    const int n = rows + (tilt ? 1 : 0);
+    solver_.set_corridor(k, D_.topRows(n), d_.head(n));
+  }
 }
 
 void MpccController::store_plan(double time) {

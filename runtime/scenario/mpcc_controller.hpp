@@ -35,6 +35,9 @@ struct MpccControllerConfig {
   Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, clamp of the rate command
   int warmup_iterations = 20;  // full SQP iterations at reset (from hover at the start)
   BrakingModel braking;        // disabled by default: no terminal braking (open path end)
+  // Bound on the tilt (body z axis vs world z) on the corridor stages, rad; >= pi: none. One of
+  // the solver's soft rows, linearised at the warm start: q_x^2 + q_y^2 <= (1 - cos tilt_max) / 2.
+  double tilt_max = 4.0;
 };
 
 class MpccController final : public Controller {

@@ -156,15 +156,20 @@ SolverStatus MpccSolver::set_params(int k, std::span<const double> p) {
 SolverStatus MpccSolver::set_corridor(int k, const Eigen::Ref<const Eigen::MatrixXd>& D,
                                       const Eigen::Ref<const Eigen::VectorXd>& d) {
   const int rows = static_cast<int>(D.rows());
-  if (D.cols() != iface_->ng_cols || d.size() != rows || rows > iface_->ng) {
+  // Position-only rows (3 columns) are padded with zeros on the other row columns.
+  const int cols = static_cast<int>(D.cols());
+  if ((cols != iface_->ng_cols && cols != 3) || cols > iface_->ng_cols || d.size() != rows ||
+      rows > iface_->ng) {
     return SolverStatus::kInvalidArgument;
   }
   // Row-major copy into a fixed buffer (no allocation: ng x ng_cols is small).
-  double buf_D[256 * 3];
-  double buf_d[256];
-  if (rows * iface_->ng_cols > 256 * 3) return SolverStatus::kInvalidArgument;
+  constexpr int kMaxEntries = 64 * 8;
+  double buf_D[kMaxEntries];
+  double buf_d[64];
+  if (rows > 64 || rows * iface_->ng_cols > kMaxEntries) return SolverStatus::kInvalidArgument;
   for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < iface_->ng_cols; ++j) buf_D[i * iface_->ng_cols + j] = D(i, j);
+    for (int j = 0; j < iface_->ng_cols; ++j)
+      buf_D[i * iface_->ng_cols + j] = j < cols ? D(i, j) : 0.0;
     buf_d[i] = d[i];
   }
   return as_status(iface_->set_corridor(raw(), k, rows, buf_D, buf_d));

@@ -60,7 +60,8 @@ class MpccSolver {
   SolverStatus reset(std::span<const double> x);
   SolverStatus set_x0(std::span<const double> x0);
   SolverStatus set_params(int k, std::span<const double> p);
-  // Rows D p <= d on the positions of stage k (D: rows x ng_cols).
+  // Rows D x[0..ng_cols) <= d of stage k (D: rows x ng_cols, or rows x 3 for rows on the
+  // positions only: the other columns are zero).
   SolverStatus set_corridor(int k, const Eigen::Ref<const Eigen::MatrixXd>& D,
                             const Eigen::Ref<const Eigen::VectorXd>& d);
   void clear_corridor();

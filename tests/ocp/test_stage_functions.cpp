@@ -326,7 +326,7 @@ TEST(QuadrotorMpccProblem, BoundsAndCorridorFollowTheAirframe) {
   EXPECT_EQ(pb.soft_rows.first_stage, 1);
   EXPECT_EQ(pb.soft_rows.last_stage, af.mpcc.corridor_stages);
   EXPECT_EQ(pb.soft_rows.rows, af.mpcc.corridor_rows);
-  EXPECT_EQ(pb.soft_rows.cols, 3);
+  EXPECT_EQ(pb.soft_rows.cols, 7);  // p and q: the corridor and the tilt bound
 }
 
 TEST(QuadrotorMpccProblem, InvalidProblemsAreRejected) {

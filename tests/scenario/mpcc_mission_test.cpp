@@ -6,7 +6,9 @@
 // line can beat it). Measured: 4.19 s = 1.147 x 3.653 s = 1.103 x 3.799 s.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "airframe/airframe.hpp"
 #include "scenario/frontend_reference.hpp"
@@ -19,23 +21,28 @@
 namespace loong::scenario {
 namespace {
 
-TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
-  const std::string path = LOONG_SOURCE_DIR "/airframes/default.yaml";
-  const airframe::Airframe af = airframe::load_airframe(path);
-  solver::MpccSolver solver = solver::MpccSolver::from_airframe(path);
+// The default airframe's MPCC with the terminal braking of `loong sim`, flown from rest at
+// (0, -50, 1.5) to (0, 50, 1.5) in the empty world (no LiDAR: nothing to see) along `ref`.
+struct Flight {
+  TrialResult result;
+  double bound = 0.0;       // s, closed-form point-mass bound (horizontal drag)
+  double body_bound = 0.0;  // s, thrust-vector point mass with the body drag
+};
+
+Flight fly_mission(ReferenceSource& ref, solver::MpccSolver& solver, double time_limit,
+                   double tilt_max = 4.0) {
+  const airframe::Airframe af = airframe::load_airframe(LOONG_SOURCE_DIR "/airframes/default.yaml");
   RunnerConfig rc;
   rc.plant.params = af.params;
   rc.model = plant_model_of(solver.iface());
   rc.body_rate_max = af.limits.body_rate_max;
-  rc.time_limit = 15.0;
-  rc.lidar_enabled = false;  // nothing to see in an empty world
+  rc.time_limit = time_limit;
+  rc.lidar_enabled = false;
   sim::EmptyWorld world;
   ScenarioRunner runner(world, rc);
-  PolylineReferenceConfig prc;
-  prc.corridor.max_faces = solver.iface().ng;
-  PolylineReference ref({}, prc);
   MpccControllerConfig mc;
   mc.body_rate_max = af.limits.body_rate_max;
+  mc.tilt_max = tilt_max;
   double f_max = 0.0;
   for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
   const double a_max = level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
@@ -45,31 +52,46 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
   mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
                                            af.limits.body_rate_max.head<2>().minCoeff());
   MpccController ctl(solver, ref, mc);
-
   Mission m;
   m.start = {0.0, -50.0, 1.5};
   m.goal = {0.0, 50.0, 1.5};
   m.yaw = heading_to_goal(m.start, m.goal);
-  const TrialResult r = runner.run_trial(ctl, m);
+  Flight f;
+  f.result = runner.run_trial(ctl, m);
+  f.bound =
+      min_time_rest_to_rest(100.0, {a_max, af.params.drag.x(), af.limits.progress_speed_max}).time;
+  f.body_bound = min_time_level_flight(100.0, mc.braking.body, af.limits.progress_speed_max).time;
+  return f;
+}
 
-  const PointMassBound bound =
-      min_time_rest_to_rest(100.0, {a_max, af.params.drag.x(), af.limits.progress_speed_max});
-  const LevelFlightBound body_bound =
-      min_time_level_flight(100.0, mc.braking.body, af.limits.progress_speed_max);
-  std::printf("bound with the body drag %.3f s, ratio %.3f\n", body_bound.time,
-              r.log.end_time / body_bound.time);
+double max_tilt_deg(const TrialLog& log) {
+  double t = 0.0;
+  for (const TrialSample& s : log.samples) t = std::max(t, s.tilt_deg);
+  return t;
+}
+
+TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
+  const std::string path = LOONG_SOURCE_DIR "/airframes/default.yaml";
+  solver::MpccSolver solver = solver::MpccSolver::from_airframe(path);
+  PolylineReferenceConfig prc;
+  prc.corridor.max_faces = solver.iface().ng;
+  PolylineReference ref({}, prc);
+  const Flight f = fly_mission(ref, solver, 15.0);
+  const TrialResult& r = f.result;
+  std::printf("bound with the body drag %.3f s, ratio %.3f\n", f.body_bound,
+              r.log.end_time / f.body_bound);
   std::printf(
       "flight %.3f s (%s), bound %.3f s, ratio %.3f, peak %.2f m/s, avg %.2f m/s, "
       "compute mean %.3f ms p99 %.3f ms, thrust ratio %.3f, rate ratio %.3f, "
       "corridor violations %d (max %.4f m)\n",
-      r.log.end_time, to_string(r.log.outcome), bound.time, r.log.end_time / bound.time,
+      r.log.end_time, to_string(r.log.outcome), f.bound, r.log.end_time / f.bound,
       r.metrics.peak_speed, r.metrics.avg_speed, r.metrics.compute_ms_mean,
       r.metrics.compute_ms_p99, r.metrics.max_thrust_ratio, r.metrics.max_body_rate_ratio,
       r.metrics.corridor_violations, r.metrics.max_corridor_excess);
   ASSERT_EQ(r.log.outcome, TrialOutcome::kGoal) << r.log.message;
   // A lower bound: the arrival ball (1 m, 1 m/s) is worth less than 0.1 s of it.
-  EXPECT_GE(r.log.end_time, body_bound.time - 0.1);
-  EXPECT_LE(r.log.end_time, 1.15 * bound.time);       // issue 5, against the looser yardstick
+  EXPECT_GE(r.log.end_time, f.body_bound - 0.1);
+  EXPECT_LE(r.log.end_time, 1.15 * f.bound);          // issue 5, against the looser yardstick
   EXPECT_LE(r.metrics.max_thrust_ratio, 1.0 + 1e-9);  // the plant enforces the limit
   EXPECT_EQ(r.metrics.corridor_violations, 0);
 }
@@ -79,43 +101,41 @@ TEST(MpccMission, EmptyWorldStraightHundredMetresArrivesNearThePointMassBound) {
 // arrive within 15 % of the straight reference's yardstick (issue 13). Before the A* polyline
 // became the MPCC's path the vehicle stopped 20 m in and limit-cycled for 27 s.
 TEST(MpccMission, EmptyWorldFrontEndArrivesLikeTheStraightReference) {
-  const std::string path = LOONG_SOURCE_DIR "/airframes/default.yaml";
-  const airframe::Airframe af = airframe::load_airframe(path);
-  solver::MpccSolver solver = solver::MpccSolver::from_airframe(path);
-  RunnerConfig rc;
-  rc.plant.params = af.params;
-  rc.model = plant_model_of(solver.iface());
-  rc.body_rate_max = af.limits.body_rate_max;
-  rc.time_limit = 10.0;
-  rc.lidar_enabled = false;
-  sim::EmptyWorld world;
-  ScenarioRunner runner(world, rc);
+  solver::MpccSolver solver =
+      solver::MpccSolver::from_airframe(LOONG_SOURCE_DIR "/airframes/default.yaml");
   FrontEndReference ref(frontend_reference_config(solver.iface(), 0.2, 0.1, 90.0));
-  MpccControllerConfig mc;
-  mc.body_rate_max = af.limits.body_rate_max;
-  double f_max = 0.0;
-  for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
-  const double a_max = level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
-  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
-                     af.params.drag.z()};
-  mc.braking.speed_max = af.limits.progress_speed_max;
-  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
-                                           af.limits.body_rate_max.head<2>().minCoeff());
-  MpccController ctl(solver, ref, mc);
-  Mission m;
-  m.start = {0.0, -50.0, 1.5};
-  m.goal = {0.0, 50.0, 1.5};
-  m.yaw = heading_to_goal(m.start, m.goal);
-  const TrialResult r = runner.run_trial(ctl, m);
-  const PointMassBound bound =
-      min_time_rest_to_rest(100.0, {a_max, af.params.drag.x(), af.limits.progress_speed_max});
+  const Flight f = fly_mission(ref, solver, 10.0);
+  const TrialResult& r = f.result;
   std::printf("front end: %.3f s (%s), ratio %.3f, peak %.2f m/s, corridor violations %d\n",
-              r.log.end_time, to_string(r.log.outcome), r.log.end_time / bound.time,
+              r.log.end_time, to_string(r.log.outcome), r.log.end_time / f.bound,
               r.metrics.peak_speed, r.metrics.corridor_violations);
   ASSERT_EQ(r.log.outcome, TrialOutcome::kGoal) << r.log.message;
-  EXPECT_LE(r.log.end_time, 1.15 * bound.time);
+  EXPECT_LE(r.log.end_time, 1.15 * f.bound);
   EXPECT_GT(r.metrics.peak_speed, 35.0);  // it flies the mission, it does not creep
   EXPECT_LE(r.metrics.max_corridor_excess, 0.2);
+}
+
+// The tilt bound (one soft row of the corridor stages, linearised at the warm start): the
+// start of the 100 m mission tilts the vehicle ~75 deg to accelerate at the thrust limit; with
+// a 40 deg bound the flown tilt stays below it.
+TEST(MpccMission, TiltBoundHoldsTheFlownAttitude) {
+  solver::MpccSolver solver =
+      solver::MpccSolver::from_airframe(LOONG_SOURCE_DIR "/airframes/default.yaml");
+  PolylineReferenceConfig prc;
+  prc.corridor.max_faces = solver.iface().ng - 1;
+  PolylineReference free_ref({}, prc), bound_ref({}, prc);
+  const double tilt = 40.0 * std::numbers::pi / 180.0;
+  const Flight free = fly_mission(free_ref, solver, 1.5);
+  const Flight bound = fly_mission(bound_ref, solver, 1.5, tilt);
+  const double free_tilt = max_tilt_deg(free.result.log);
+  const double bound_tilt = max_tilt_deg(bound.result.log);
+  std::printf("max tilt: free %.1f deg, bound 40 deg: %.1f deg\n", free_tilt, bound_tilt);
+  EXPECT_GT(free_tilt, 60.0);
+  EXPECT_LT(bound_tilt, 41.0);
+  // The flown tilt stays below the bound (29.6 deg measured): the bound holds stages 1..G only,
+  // and the plan ramps up to it at stage G towards its unbounded tail (46-130 deg, see
+  // docs/notes/2026-12-18-closed-loop.md), so the first stages tilt less than they may.
+  EXPECT_GT(bound_tilt, 25.0);
 }
 
 }  // namespace
