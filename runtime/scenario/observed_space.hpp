@@ -10,10 +10,10 @@
 // Rays without a return are free up to the sensor's range (nothing was there to return): the
 // caller traces them with add_segment (the frame holds only returns; the reference source
 // rebuilds the frame's ray pattern from the LiDAR model).
-// Cells are marked along each ray by stepping at half a cell (a ray that only clips a corner
-// marks the cell: the grid is an observation record, not a free-space certificate; obstacles
-// in seen space are the corridor's business). All memory is allocated by reset(); add_rays() and
-// observed() do not allocate.
+// Each ray marks exactly the cells it crosses (exact Amanatides-Woo traversal of the part inside
+// the grid; a ray that only clips a corner marks the cell: the grid is an observation record,
+// not a free-space certificate; obstacles in seen space are the corridor's business). All memory is
+// allocated by reset(); add_rays() and observed() do not allocate.
 #pragma once
 
 #include <Eigen/Core>

@@ -5,8 +5,12 @@
 // so the vehicle flew at 31 m/s into a pillar no ray had seen.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "scenario/frontend_reference.hpp"
 #include "scenario/observed_space.hpp"
@@ -33,6 +37,80 @@ TEST(ObservedSpace, MarksCellsAlongRaysUpToTheKeepOut) {
   EXPECT_FALSE(o.observed(Eigen::Vector3d(0.1, 0.1, 20.0)));  // outside the grid
   EXPECT_THROW(o.reset(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0),
                std::invalid_argument);
+}
+
+// Exact traversal against brute force: on random segments (inside, leaving, crossing and missing
+// the grid; some axis-parallel, some through cell corners) every cell that a dense sampling of
+// the segment (1e-3 cells apart) lands in, clear of its faces, is marked, and every marked cell's
+// box touches the segment (slab test): the marked set is the set of cells the segment crosses.
+TEST(ObservedSpace, MarksExactlyTheCellsASegmentCrosses) {
+  const Eigen::Vector3d lo(-3.0, -2.0, 0.8), hi(3.0, 4.0, 2.8);
+  const double cell = 0.4;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-5.0, 6.0);
+  std::uniform_int_distribution<int> grid(-10, 20);
+  using Cell = std::tuple<int, int, int>;
+  const auto cell_of = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d c = ((p - lo) / cell).array().floor();
+    return Cell{int(c.x()), int(c.y()), int(c.z())};
+  };
+  const int nx = 15, ny = 15, nz = 5;
+  int crossing = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Eigen::Vector3d a(u(rng), u(rng), 1.8 + 0.4 * u(rng)), b(u(rng), u(rng), 1.8 + 0.4 * u(rng));
+    if (trial % 5 == 1) b = a + Eigen::Vector3d(u(rng), 0, 0);  // axis-parallel
+    if (trial % 5 == 2) {                                       // through grid corners
+      a = lo + cell * Eigen::Vector3d(grid(rng), grid(rng), grid(rng) % 6);
+      b = lo + cell * Eigen::Vector3d(grid(rng), grid(rng), grid(rng) % 6);
+    }
+    ObservedSpace o;
+    o.reset(lo, hi, cell);
+    o.add_segment(a, b);
+    std::set<Cell> sampled;
+    const int samples = int((b - a).norm() / (1e-3 * cell)) + 1;
+    for (int s = 0; s <= samples; ++s) {
+      const Eigen::Vector3d p = a + (b - a) * (double(s) / samples);
+      // Only points clear of every cell face: a segment lying in a face (the corner trials)
+      // touches the cells on both sides and crosses neither; either may be marked.
+      const Eigen::Vector3d g = (p - lo) / cell;
+      if (((g.array() - g.array().round()).abs() < 1e-6).any()) continue;
+      const Cell c = cell_of(p);
+      const auto [x, y, z] = c;
+      if (x >= 0 && x < nx && y >= 0 && y < ny && z >= 0 && z < nz) sampled.insert(c);
+    }
+    std::size_t marked = 0;
+    for (int x = 0; x < nx; ++x)
+      for (int y = 0; y < ny; ++y)
+        for (int z = 0; z < nz; ++z) {
+          const Eigen::Vector3d c_lo = lo + cell * Eigen::Vector3d(x, y, z);
+          const bool m = o.observed(c_lo + Eigen::Vector3d::Constant(0.5 * cell));
+          if (sampled.count({x, y, z}) != 0) {
+            EXPECT_TRUE(m) << "trial " << trial << ": sampled cell " << x << " " << y << " " << z
+                           << " not marked";
+          }
+          if (!m) continue;
+          ++marked;
+          // Slab test of the segment against the cell's box, grown by 1e-9 cells.
+          double t0 = 0.0, t1 = 1.0;
+          for (int k = 0; k < 3; ++k) {
+            const double e = 1e-9 * cell, da = b[k] - a[k];
+            const double bl = c_lo[k] - e, bh = c_lo[k] + cell + e;
+            if (da == 0.0) {
+              if (a[k] < bl || a[k] > bh) t1 = -1.0;
+              continue;
+            }
+            double ta = (bl - a[k]) / da, tb = (bh - a[k]) / da;
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+          }
+          EXPECT_LE(t0, t1) << "trial " << trial << ": marked cell " << x << " " << y << " " << z
+                            << " is not on the segment";
+        }
+    EXPECT_EQ(o.marked(), marked);
+    crossing += marked > 0;
+  }
+  EXPECT_GT(crossing, 150);  // most segments cross the grid: the checks are not vacuous
 }
 
 FrontEndReferenceConfig config(bool observed) {
