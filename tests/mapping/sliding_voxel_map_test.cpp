@@ -167,6 +167,48 @@ TEST(SlidingVoxelMap, NonFiniteAndOutsidePointsAreCountedAndDropped) {
   EXPECT_LE((map.storedPoint(Voxel(0, 0, 0)) - pts[6]).cwiseAbs().maxCoeff(), 0.1 / 512.0);
 }
 
+// insert() rejects most outside points by a comparison in metres before dividing: points on and
+// near every face of the window (exact voxel boundaries, one ulp either side, a voxel out) and
+// far outside are counted and stored exactly as floor(p / res) says.
+TEST(SlidingVoxelMap, PointsAtTheWindowFacesAreInsideExactlyWhenTheirVoxelIs) {
+  SlidingVoxelMap map(smallConfig(0.2));
+  map.recenter(Eigen::Vector3d(0.33, -0.71, 0.45));
+  const double res = map.resolution();
+  const Voxel lo = map.windowOrigin(), hi = map.windowMax();
+  std::vector<Eigen::Vector3d> pts;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int a = 0; a < 3; ++a)
+    for (const int face : {lo[a], hi[a] + 1})
+      for (const int dv : {-2, -1, 0, 1})
+        for (const double nudge : {-1.0, 0.0, 1.0})
+          for (int k = 0; k < 4; ++k) {
+            Eigen::Vector3d p;
+            for (int b = 0; b < 3; ++b) p[b] = (lo[b] + u(rng) * (hi[b] + 1 - lo[b])) * res;
+            const double x = (face + dv) * res;
+            p[a] = nudge == 0.0 ? x : std::nextafter(x, nudge * 1e300);
+            pts.push_back(p);
+          }
+  pts.push_back(Eigen::Vector3d(0.0, 0.0, 1e6));
+  std::size_t inside = 0;
+  for (const Eigen::Vector3d& p : pts) {
+    const Eigen::Vector3d f = (p / res).array().floor();
+    inside += (f.array() >= lo.cast<double>().array()).all() &&
+              (f.array() <= hi.cast<double>().array()).all();
+  }
+  const InsertStats st = map.insert(pts);
+  EXPECT_EQ(st.inserted, inside);
+  EXPECT_EQ(st.outside_window, pts.size() - inside);
+  EXPECT_GT(inside, 50u);
+  EXPECT_GT(pts.size() - inside, 50u);
+  for (const Eigen::Vector3d& p : pts) {
+    const Eigen::Vector3d f = (p / res).array().floor();
+    const bool in = (f.array() >= lo.cast<double>().array()).all() &&
+                    (f.array() <= hi.cast<double>().array()).all();
+    EXPECT_EQ(map.occupiedAt(p), in) << p.transpose();
+  }
+}
+
 // queryBox scans the occupancy bitset row by row across the ring buffer's wrap: after the window
 // slid (voxels left, storage reused), it must return exactly the occupied voxels' points in the
 // box, found here by visiting every voxel of the window.

@@ -303,6 +303,19 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   Voxel voxels[kBatch];
   std::size_t slots[kBatch];
   const Eigen::Vector3d* batch_points[kBatch];
+  // Most points of a frame lie outside the window (a window one flight band high sees the
+  // ground returns of a 360-degree LiDAR below it): reject them by comparing in metres against
+  // the window grown by a voxel, before voxelOf's divisions. A point rejected here is outside
+  // whatever floor(p / res) rounds to; the ones near the window go through voxelOf as before.
+  double lo_m[3], hi_m[3];
+  for (int a = 0; a < 3; ++a) {
+    lo_m[a] = (origin_[a] - 1.0) * resolution_;
+    hi_m[a] = (static_cast<double>(origin_[a]) + dims_[a] + 1.0) * resolution_;
+  }
+  const auto far_outside = [&](const Eigen::Vector3d& p) {
+    return p.z() < lo_m[2] || p.z() >= hi_m[2] || p.x() < lo_m[0] || p.x() >= hi_m[0] ||
+           p.y() < lo_m[1] || p.y() >= hi_m[1];
+  };
   for (std::size_t begin = 0; begin < points.size(); begin += kBatch) {
     const std::size_t end = std::min(points.size(), begin + kBatch);
     std::size_t n = 0;
@@ -312,7 +325,7 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
         ++st.non_finite;
         continue;
       }
-      if (!voxelOf(p, voxels[n])) {
+      if (far_outside(p) || !voxelOf(p, voxels[n])) {
         ++st.outside_window;
         continue;
       }
