@@ -8,6 +8,9 @@
 #include <string>
 
 namespace loong::scenario {
+namespace {
+constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
+}  // namespace
 
 FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(std::move(config)) {
   frontend::validate(config_.front_end);
@@ -17,10 +20,11 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   if (config_.limit_to_observed &&
       (!(config_.observed_cell > 0.0) || config_.observed_stride < 1 ||
        config_.no_return_stride < 1 || config_.observed_rays_per_frame < 1 ||
-       !(config_.observed_margin >= 0.0) || !(config_.observed_extent >= 0.0)))
+       config_.observed_spread_cycles < 0 || !(config_.observed_margin >= 0.0) ||
+       !(config_.observed_extent >= 0.0)))
     throw std::invalid_argument(
-        "frontend reference: observed_cell > 0, observed_stride >= 1, observed_margin >= 0 and "
-        "observed_extent >= 0 required");
+        "frontend reference: observed_cell > 0, observed_stride >= 1, observed_margin >= 0, "
+        "observed_extent >= 0 and observed_spread_cycles >= 0 required");
   if (!std::isfinite(config_.z_min) || !std::isfinite(config_.z_max) ||
       !(config_.z_max - config_.z_min >= 4.0 * res))
     throw std::invalid_argument(
@@ -32,6 +36,7 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
   poly_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
   poly_arc_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
+  ray_ends_.reserve(2 * static_cast<std::size_t>(std::max(config_.observed_rays_per_frame, 1)));
 }
 
 Eigen::Vector3d FrontEndReference::window_centre(const Eigen::Vector3d& p) const {
@@ -47,6 +52,10 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
   have_p_G_ = false;
   have_frame_ = false;
   observed_length_ = std::numeric_limits<double>::infinity();
+  ray_ends_.clear();
+  rays_traced_ = 0;
+  spread_left_ = 0;
+  frames_ = 0;
   if (config_.limit_to_observed) {
     const Eigen::Vector3d e(config_.observed_extent, config_.observed_extent, 0.0);
     const Eigen::Vector3d lo =
@@ -70,39 +79,15 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   if (in.frame) {
     map_->insert(in.frame->points);
     if (config_.limit_to_observed) {
-      // Rays are traced from where the frame was taken (the LiDAR at the body origin then); a
-      // return's own cell is surface, not free space.
-      const sim::LidarFrame& f = *in.frame;
-      // At most observed_rays_per_frame rays of each kind are traced: a dense sensor (the
-      // generic 360 deg LiDAR casts ~700k rays a frame) would otherwise cost tens of ms a frame,
-      // while a cell of observed_cell is crossed by many rays at the ranges that matter.
-      const auto stride_for = [&](std::size_t n, int configured) {
-        const std::size_t cap = static_cast<std::size_t>(config_.observed_rays_per_frame);
-        return std::max<std::size_t>(static_cast<std::size_t>(configured), (n + cap - 1) / cap) | 1;
-      };
-      observed_.add_rays(f.origin, f.points,
-                         static_cast<int>(stride_for(f.points.size(), config_.observed_stride)),
-                         config_.observed_cell);
-      if (lidar_) {
-        // Rays without a return: nothing within the range, free up to no_return_range. A ray
-        // stopped in the blind zone is not one of them: a surface closer than min_range hides
-        // everything behind it (tracing it to 25 m marked the space behind a wall as seen).
-        const std::size_t n_rays = lidar_->rays_per_frame();
-        ray_stopped_.assign(n_rays, 0);
-        for (const std::uint32_t r : f.ray)
-          if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
-        for (const auto* rays : {&f.blind_ray, &f.dropped_ray})
-          for (const std::uint32_t r : *rays)
-            if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
-        const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
-        const double range = std::min(config_.no_return_range, lidar_->config().max_range);
-        const std::size_t stride = stride_for(n_rays, config_.no_return_stride);
-        for (std::size_t r = 0; r < n_rays; r += stride)
-          if (!ray_stopped_[r])
-            observed_.add_segment(f.origin, f.origin + range * (R * lidar_->ray(f.frame, r)));
-      }
+      queue_rays(*in.frame);
       have_frame_ = true;
     }
+    if (config_.limit_to_observed && config_.observed_spread_cycles == 0) trace_queued(kAll);
+  } else if (config_.limit_to_observed && spread_left_ > 0) {
+    // An equal share of what is left, over the cycles left.
+    const std::size_t left = ray_ends_.size() - rays_traced_;
+    trace_queued((left + spread_left_ - 1) / static_cast<std::size_t>(spread_left_));
+    --spread_left_;
   }
   frontend::FrontEndInput fi;
   fi.position = x.segment<3>(0);
@@ -126,6 +111,61 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
     measure_observed_length();
   }
   return plan_ != nullptr;
+}
+
+void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
+  trace_queued(kAll);  // the previous frame's rays first
+  ray_ends_.clear();
+  rays_traced_ = 0;
+  spread_left_ = config_.observed_spread_cycles;
+  ray_origin_ = f.origin;
+  if (!f.origin.allFinite()) return;
+  // Rays are traced from where the frame was taken (the LiDAR at the body origin then). At most
+  // observed_rays_per_frame rays of each kind are traced: a dense sensor (the generic 360 deg
+  // LiDAR casts ~700k rays a frame) would otherwise cost tens of ms a frame, while a cell of
+  // observed_cell is crossed by many rays at the ranges that matter. The first traced ray of a
+  // kind rotates from frame to frame (golden-ratio steps over the stride), so consecutive frames
+  // trace different rays.
+  const std::size_t cap = static_cast<std::size_t>(config_.observed_rays_per_frame);
+  const auto stride_for = [&](std::size_t n, int configured) {
+    return std::max<std::size_t>(static_cast<std::size_t>(configured), (n + cap - 1) / cap) | 1;
+  };
+  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  const double phase = static_cast<double>(frames_ % 1000003) * golden;
+  const auto first_of = [&](std::size_t stride) {
+    return std::min(stride - 1,
+                    static_cast<std::size_t>((phase - std::floor(phase)) * double(stride)));
+  };
+  ++frames_;
+  // Returns: free space up to observed_cell before the return (its own cell is surface).
+  const std::size_t stride = stride_for(f.points.size(), config_.observed_stride);
+  for (std::size_t k = first_of(stride); k < f.points.size(); k += stride) {
+    const Eigen::Vector3d d = f.points[k] - f.origin;
+    const double norm = d.norm(), len = norm - config_.observed_cell;
+    if (len > 0.0) ray_ends_.push_back(f.origin + (len / norm) * d);
+  }
+  if (!lidar_) return;
+  // Rays without a return: nothing within the range, free up to no_return_range. A ray stopped
+  // in the blind zone is not one of them: a surface closer than min_range hides everything
+  // behind it (tracing it to 25 m marked the space behind a wall as seen); nor is a ray whose
+  // return the downsampling dropped.
+  const std::size_t n_rays = lidar_->rays_per_frame();
+  ray_stopped_.assign(n_rays, 0);
+  for (const auto* rays : {&f.ray, &f.blind_ray, &f.dropped_ray})
+    for (const std::uint32_t r : *rays)
+      if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
+  const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
+  const double range = std::min(config_.no_return_range, lidar_->config().max_range);
+  const std::size_t no_return_stride = stride_for(n_rays, config_.no_return_stride);
+  for (std::size_t r = first_of(no_return_stride); r < n_rays; r += no_return_stride)
+    if (!ray_stopped_[r]) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
+}
+
+void FrontEndReference::trace_queued(std::size_t count) {
+  const std::size_t end =
+      ray_ends_.size() - rays_traced_ <= count ? ray_ends_.size() : rays_traced_ + count;
+  for (; rays_traced_ < end; ++rays_traced_)
+    observed_.add_segment(ray_origin_, ray_ends_[rays_traced_]);
 }
 
 void FrontEndReference::build_path() {

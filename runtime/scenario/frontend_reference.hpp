@@ -62,6 +62,17 @@ struct FrontEndReferenceConfig {
   double no_return_range = 30.0;       // m, beyond the map window's reach (20 m ahead)
   int no_return_stride = 8;            // every stride-th ray without a return is traced
   int observed_rays_per_frame = 6000;  // cap of each kind (returns, no-return rays); odd strides
+  // A frame's rays are traced over the observed_spread_cycles update() calls after the frame's
+  // (an equal share each; the frame's own cycle only inserts it into the map and queues its
+  // rays): the frame cycle also pays the map insertion and the front end's re-certification,
+  // and tracing all rays there made it the slowest cycle (SUPER map, generic 360: 2.5 of 5.5 ms).
+  // The observed-space limit therefore sees a frame's rays completely observed_spread_cycles
+  // cycles after it (90 ms at 100 Hz); until then it is more conservative (cells only get marked
+  // later, never wrongly). A new frame first traces what is left of the previous one. 0: all in
+  // the frame's cycle. Consecutive frames trace different rays of the same pattern (the first
+  // traced ray rotates by the golden ratio of the stride): over a second the no-return rays
+  // cover ~10x the directions of one frame.
+  int observed_spread_cycles = 9;
 };
 
 class FrontEndReference final : public ReferenceSource {
@@ -101,6 +112,16 @@ class FrontEndReference final : public ReferenceSource {
   ObservedSpace observed_;
   std::optional<sim::Lidar> lidar_;
   std::vector<char> ray_stopped_;  // per pattern ray: a return or a blind-zone stop this frame
+  // Queues the rays of frame f to trace (observed_spread_cycles), tracing first what is left of
+  // the previous frame.
+  void queue_rays(const sim::LidarFrame& f);
+  // Traces the next `count` queued rays (at most all that are left).
+  void trace_queued(std::size_t count);
+  Eigen::Vector3d ray_origin_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> ray_ends_;  // queued rays origin -> end (reserved: no allocation)
+  std::size_t rays_traced_ = 0;            // of ray_ends_
+  int spread_left_ = 0;                    // cycles left to trace ray_ends_ in
+  std::uint64_t frames_ = 0;               // frames since reset (the rotation of the ray subset)
   bool have_frame_ = false;
   double observed_length_ = std::numeric_limits<double>::infinity();
   // The MPCC path (polyline through the waypoints, or the MINCO when minco_path).

@@ -125,6 +125,7 @@ FrontEndReferenceConfig config(bool observed) {
   c.map.inflation_radius = 0.2 + c.map.resolution * std::sqrt(3.0);
   c.limit_to_observed = observed;
   if (observed) c.lidar = sim::LidarConfig{};
+  c.observed_spread_cycles = 0;  // one cycle traces its frame (the spread: its own test)
   return c;
 }
 
@@ -243,6 +244,64 @@ TEST(FrontEndReference, BlindZoneRaysDoNotSeeBehindTheSurfaceThatStoppedThem) {
   const int open_side = observed_cells(o, {-15, -0.6, 1.4}, {-2.6, 0.6, 3.0});
   EXPECT_EQ(shadow, 0) << "cells behind the trunk marked as seen";
   EXPECT_GT(open_side, 20) << "the free side must be seen (the check above is not vacuous)";
+}
+
+// A frame's rays are traced over the observed_spread_cycles cycles after its own: nothing is
+// marked in the frame's cycle, the marks grow cycle by cycle, and after the spread they are the
+// cells one cycle traces with the spread off (the same rays). The next frame traces other rays
+// of the same pattern (rotating subset): more cells are seen from the same pose.
+TEST(FrontEndReference, FrameRaysAreTracedOverTheCyclesAfterTheFrame) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 15, 1.5);
+  const sim::CylinderWorld trees(
+      {sim::Cylinder{{3.0, 2.0}, 0.4, 0, 6}, sim::Cylinder{{-4.0, 6.0}, 0.3, 0, 6}}, false,
+      "trees");
+  FrontEndReference at_once(config(true));
+  one_cycle(at_once, p, goal, trees);
+  const std::size_t all = at_once.observed_space().marked();
+  ASSERT_GT(all, 100u);
+
+  FrontEndReferenceConfig c = config(true);
+  c.observed_spread_cycles = 9;
+  FrontEndReference spread(c);
+  Mission m;
+  m.start = p;
+  m.goal = goal;
+  const Eigen::VectorXd x = hover_at(p);
+  spread.reset(m, x);
+  const sim::Lidar lidar{sim::LidarConfig{}};
+  const SensedCloud sensed;
+  ControllerInput in;
+  in.state = &x;
+  in.sensed = &sensed;
+  const sim::LidarFrame frame = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 0);
+  in.frame = &frame;
+  ASSERT_TRUE(spread.update(in, 0.0, p));
+  EXPECT_EQ(spread.observed_space().marked(), 0u);
+  in.frame = nullptr;
+  std::size_t before = 0;
+  for (int k = 0; k < c.observed_spread_cycles; ++k) {
+    ASSERT_TRUE(spread.update(in, 0.0, p));
+    const std::size_t now = spread.observed_space().marked();
+    EXPECT_GT(now, before) << "cycle " << k << " traced nothing";
+    before = now;
+  }
+  EXPECT_EQ(before, all);
+  for (double xx = -20; xx <= 20; xx += 0.4)
+    for (double yy = -20; yy <= 20; yy += 0.4)
+      for (double zz = 0.9; zz <= 3.6; zz += 0.4) {
+        const Eigen::Vector3d q(xx, yy, zz);
+        ASSERT_EQ(spread.observed_space().observed(q), at_once.observed_space().observed(q))
+            << q.transpose();
+      }
+  ASSERT_TRUE(spread.update(in, 0.0, p));  // nothing left to trace
+  EXPECT_EQ(spread.observed_space().marked(), all);
+  // The next frame (same pose, same pattern) traces other rays, first what was left.
+  const sim::LidarFrame next = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 1);
+  in.frame = &next;
+  ASSERT_TRUE(spread.update(in, 0.0, p));
+  in.frame = nullptr;
+  for (int k = 0; k < c.observed_spread_cycles; ++k) ASSERT_TRUE(spread.update(in, 0.0, p));
+  EXPECT_GT(spread.observed_space().marked(), all);
 }
 
 }  // namespace
