@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -150,13 +152,38 @@ void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
   // behind it (tracing it to 25 m marked the space behind a wall as seen); nor is a ray whose
   // return the downsampling dropped.
   const std::size_t n_rays = lidar_->rays_per_frame();
-  ray_stopped_.assign(n_rays, 0);
-  for (const auto* rays : {&f.ray, &f.blind_ray, &f.dropped_ray})
-    for (const std::uint32_t r : *rays)
-      if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
   const Eigen::Matrix3d R = f.orientation.normalized().toRotationMatrix();
   const double range = std::min(config_.no_return_range, lidar_->config().max_range);
   const std::size_t no_return_stride = stride_for(n_rays, config_.no_return_stride);
+  const std::array<const std::vector<std::uint32_t>*, 3> lists{&f.ray, &f.blind_ray,
+                                                               &f.dropped_ray};
+  const bool ascending = std::all_of(lists.begin(), lists.end(), [](const auto* l) {
+    return std::adjacent_find(l->begin(), l->end(), std::greater_equal<>()) == l->end();
+  });
+  if (ascending) {
+    // The lists are strictly ascending (LidarFrame): a selected ray is looked up in each list
+    // from where the previous one was found, within the next `stride` entries (the whole
+    // frame has ~700k stopped rays to mark otherwise, 6000 are needed).
+    std::array<std::size_t, 3> at{0, 0, 0};
+    for (std::size_t r = first_of(no_return_stride); r < n_rays; r += no_return_stride) {
+      bool stopped = false;
+      for (int l = 0; l < 3; ++l) {
+        const std::vector<std::uint32_t>& v = *lists[l];
+        const auto from = v.begin() + static_cast<std::ptrdiff_t>(at[l]);
+        const auto to = v.begin() + static_cast<std::ptrdiff_t>(
+                                        std::min(v.size(), at[l] + no_return_stride + 1));
+        const auto it = std::lower_bound(from, to, r);
+        at[l] = static_cast<std::size_t>(it - v.begin());
+        stopped = stopped || (it != v.end() && *it == r);
+      }
+      if (!stopped) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
+    }
+    return;
+  }
+  ray_stopped_.assign(n_rays, 0);
+  for (const auto* rays : lists)
+    for (const std::uint32_t r : *rays)
+      if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
   for (std::size_t r = first_of(no_return_stride); r < n_rays; r += no_return_stride)
     if (!ray_stopped_[r]) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
 }

@@ -46,13 +46,14 @@ struct LidarConfig {
 // A frame says where it was taken and which pattern it used, so that a consumer can tell the
 // rays without a return (nothing within max_range: free space along them) from the returns and
 // from the blind-zone rays (stopped by a surface closer than min_range: nothing behind is seen).
+// ray, blind_ray and dropped_ray are strictly ascending pattern indices, pairwise disjoint.
 struct LidarFrame {
-  std::vector<Eigen::Vector3d> points;   // world frame
-  std::vector<std::uint32_t> ray;        // index into the frame's pattern, one per point
-  std::vector<std::uint32_t> blind_ray;  // pattern indices of the rays stopped in the blind zone
+  std::vector<Eigen::Vector3d> points;     // world frame
+  std::vector<std::uint32_t> ray;          // index into the frame's pattern, one per point
+  std::vector<std::uint32_t> blind_ray;    // pattern indices of the rays stopped in the blind zone
   std::vector<std::uint32_t> dropped_ray;  // rays with a return the downsampling dropped
-  std::size_t rays = 0;                  // rays cast
-  std::uint64_t frame = 0;               // pattern number (Lidar::pattern(frame))
+  std::size_t rays = 0;                    // rays cast
+  std::uint64_t frame = 0;                 // pattern number (Lidar::pattern(frame))
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();                 // sensor position, world frame
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // sensor to world
 };

@@ -1,6 +1,8 @@
 // LiDAR model: returns are the nearest surface along each ray (brute force over every
 // obstacle), the Mid-360 pattern fills its field of view, and configuration errors are named.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <functional>
 
 #include <cmath>
 #include <limits>
@@ -99,6 +101,33 @@ TEST(Lidar, UniformPatternBlindZoneOccludes) {
   for (const auto& pt : f.points)
     EXPECT_GT(distance_to(w.cylinders()[1], pt), 1e-3) << "saw the far trunk through the near one";
   check_frame_against_brute_force(lidar, w, {0, 0, 1}, Eigen::Quaterniond::Identity(), 0);
+}
+
+// The frame's ray lists are strictly ascending pattern indices and disjoint (the front-end
+// reference looks the no-return rays up in them by binary search): with a blind zone and a
+// downsampling that drops most returns.
+TEST(Lidar, FrameRayListsAreAscendingAndDisjoint) {
+  const CylinderWorld w({Cylinder{{1.05, 0}, 1.0, 0, 5}, Cylinder{{-4, 2}, 0.5, 0, 5}}, true,
+                        "two");
+  LidarConfig c;
+  c.pattern = LidarPattern::uniform360;
+  c.rings = 60;
+  c.columns = 720;
+  c.elevation_min_deg = -89;
+  c.elevation_max_deg = 89;
+  c.downsample = 0.1;
+  const Lidar lidar(c);
+  const LidarFrame f = lidar.scan(w, {0, 0, 1}, Eigen::Quaterniond::Identity(), 0);
+  EXPECT_GT(f.blind_ray.size(), 100u);
+  EXPECT_GT(f.dropped_ray.size(), 100u);
+  std::vector<int> kind(lidar.rays_per_frame(), 0);
+  for (const auto* l : {&f.ray, &f.blind_ray, &f.dropped_ray}) {
+    EXPECT_TRUE(std::adjacent_find(l->begin(), l->end(), std::greater_equal<>()) == l->end());
+    for (const std::uint32_t r : *l) {
+      ASSERT_LT(r, kind.size());
+      EXPECT_EQ(kind[r]++, 0) << "ray " << r << " in two lists";
+    }
+  }
 }
 
 TEST(Lidar, ReturnsInWorldFrame) {
