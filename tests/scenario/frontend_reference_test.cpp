@@ -5,8 +5,12 @@
 // so the vehicle flew at 31 m/s into a pillar no ray had seen.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "scenario/frontend_reference.hpp"
 #include "scenario/observed_space.hpp"
@@ -35,6 +39,80 @@ TEST(ObservedSpace, MarksCellsAlongRaysUpToTheKeepOut) {
                std::invalid_argument);
 }
 
+// Exact traversal against brute force: on random segments (inside, leaving, crossing and missing
+// the grid; some axis-parallel, some through cell corners) every cell that a dense sampling of
+// the segment (1e-3 cells apart) lands in, clear of its faces, is marked, and every marked cell's
+// box touches the segment (slab test): the marked set is the set of cells the segment crosses.
+TEST(ObservedSpace, MarksExactlyTheCellsASegmentCrosses) {
+  const Eigen::Vector3d lo(-3.0, -2.0, 0.8), hi(3.0, 4.0, 2.8);
+  const double cell = 0.4;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-5.0, 6.0);
+  std::uniform_int_distribution<int> grid(-10, 20);
+  using Cell = std::tuple<int, int, int>;
+  const auto cell_of = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d c = ((p - lo) / cell).array().floor();
+    return Cell{int(c.x()), int(c.y()), int(c.z())};
+  };
+  const int nx = 15, ny = 15, nz = 5;
+  int crossing = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Eigen::Vector3d a(u(rng), u(rng), 1.8 + 0.4 * u(rng)), b(u(rng), u(rng), 1.8 + 0.4 * u(rng));
+    if (trial % 5 == 1) b = a + Eigen::Vector3d(u(rng), 0, 0);  // axis-parallel
+    if (trial % 5 == 2) {                                       // through grid corners
+      a = lo + cell * Eigen::Vector3d(grid(rng), grid(rng), grid(rng) % 6);
+      b = lo + cell * Eigen::Vector3d(grid(rng), grid(rng), grid(rng) % 6);
+    }
+    ObservedSpace o;
+    o.reset(lo, hi, cell);
+    o.add_segment(a, b);
+    std::set<Cell> sampled;
+    const int samples = int((b - a).norm() / (1e-3 * cell)) + 1;
+    for (int s = 0; s <= samples; ++s) {
+      const Eigen::Vector3d p = a + (b - a) * (double(s) / samples);
+      // Only points clear of every cell face: a segment lying in a face (the corner trials)
+      // touches the cells on both sides and crosses neither; either may be marked.
+      const Eigen::Vector3d g = (p - lo) / cell;
+      if (((g.array() - g.array().round()).abs() < 1e-6).any()) continue;
+      const Cell c = cell_of(p);
+      const auto [x, y, z] = c;
+      if (x >= 0 && x < nx && y >= 0 && y < ny && z >= 0 && z < nz) sampled.insert(c);
+    }
+    std::size_t marked = 0;
+    for (int x = 0; x < nx; ++x)
+      for (int y = 0; y < ny; ++y)
+        for (int z = 0; z < nz; ++z) {
+          const Eigen::Vector3d c_lo = lo + cell * Eigen::Vector3d(x, y, z);
+          const bool m = o.observed(c_lo + Eigen::Vector3d::Constant(0.5 * cell));
+          if (sampled.count({x, y, z}) != 0) {
+            EXPECT_TRUE(m) << "trial " << trial << ": sampled cell " << x << " " << y << " " << z
+                           << " not marked";
+          }
+          if (!m) continue;
+          ++marked;
+          // Slab test of the segment against the cell's box, grown by 1e-9 cells.
+          double t0 = 0.0, t1 = 1.0;
+          for (int k = 0; k < 3; ++k) {
+            const double e = 1e-9 * cell, da = b[k] - a[k];
+            const double bl = c_lo[k] - e, bh = c_lo[k] + cell + e;
+            if (da == 0.0) {
+              if (a[k] < bl || a[k] > bh) t1 = -1.0;
+              continue;
+            }
+            double ta = (bl - a[k]) / da, tb = (bh - a[k]) / da;
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta);
+            t1 = std::min(t1, tb);
+          }
+          EXPECT_LE(t0, t1) << "trial " << trial << ": marked cell " << x << " " << y << " " << z
+                            << " is not on the segment";
+        }
+    EXPECT_EQ(o.marked(), marked);
+    crossing += marked > 0;
+  }
+  EXPECT_GT(crossing, 150);  // most segments cross the grid: the checks are not vacuous
+}
+
 FrontEndReferenceConfig config(bool observed) {
   FrontEndReferenceConfig c;
   c.front_end.horizon_N = 20;
@@ -47,6 +125,7 @@ FrontEndReferenceConfig config(bool observed) {
   c.map.inflation_radius = 0.2 + c.map.resolution * std::sqrt(3.0);
   c.limit_to_observed = observed;
   if (observed) c.lidar = sim::LidarConfig{};
+  c.observed_spread_cycles = 0;  // one cycle traces its frame (the spread: its own test)
   return c;
 }
 
@@ -165,6 +244,64 @@ TEST(FrontEndReference, BlindZoneRaysDoNotSeeBehindTheSurfaceThatStoppedThem) {
   const int open_side = observed_cells(o, {-15, -0.6, 1.4}, {-2.6, 0.6, 3.0});
   EXPECT_EQ(shadow, 0) << "cells behind the trunk marked as seen";
   EXPECT_GT(open_side, 20) << "the free side must be seen (the check above is not vacuous)";
+}
+
+// A frame's rays are traced over the observed_spread_cycles cycles after its own: nothing is
+// marked in the frame's cycle, the marks grow cycle by cycle, and after the spread they are the
+// cells one cycle traces with the spread off (the same rays). The next frame traces other rays
+// of the same pattern (rotating subset): more cells are seen from the same pose.
+TEST(FrontEndReference, FrameRaysAreTracedOverTheCyclesAfterTheFrame) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 15, 1.5);
+  const sim::CylinderWorld trees(
+      {sim::Cylinder{{3.0, 2.0}, 0.4, 0, 6}, sim::Cylinder{{-4.0, 6.0}, 0.3, 0, 6}}, false,
+      "trees");
+  FrontEndReference at_once(config(true));
+  one_cycle(at_once, p, goal, trees);
+  const std::size_t all = at_once.observed_space().marked();
+  ASSERT_GT(all, 100u);
+
+  FrontEndReferenceConfig c = config(true);
+  c.observed_spread_cycles = 9;
+  FrontEndReference spread(c);
+  Mission m;
+  m.start = p;
+  m.goal = goal;
+  const Eigen::VectorXd x = hover_at(p);
+  spread.reset(m, x);
+  const sim::Lidar lidar{sim::LidarConfig{}};
+  const SensedCloud sensed;
+  ControllerInput in;
+  in.state = &x;
+  in.sensed = &sensed;
+  const sim::LidarFrame frame = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 0);
+  in.frame = &frame;
+  ASSERT_TRUE(spread.update(in, 0.0, p));
+  EXPECT_EQ(spread.observed_space().marked(), 0u);
+  in.frame = nullptr;
+  std::size_t before = 0;
+  for (int k = 0; k < c.observed_spread_cycles; ++k) {
+    ASSERT_TRUE(spread.update(in, 0.0, p));
+    const std::size_t now = spread.observed_space().marked();
+    EXPECT_GT(now, before) << "cycle " << k << " traced nothing";
+    before = now;
+  }
+  EXPECT_EQ(before, all);
+  for (double xx = -20; xx <= 20; xx += 0.4)
+    for (double yy = -20; yy <= 20; yy += 0.4)
+      for (double zz = 0.9; zz <= 3.6; zz += 0.4) {
+        const Eigen::Vector3d q(xx, yy, zz);
+        ASSERT_EQ(spread.observed_space().observed(q), at_once.observed_space().observed(q))
+            << q.transpose();
+      }
+  ASSERT_TRUE(spread.update(in, 0.0, p));  // nothing left to trace
+  EXPECT_EQ(spread.observed_space().marked(), all);
+  // The next frame (same pose, same pattern) traces other rays, first what was left.
+  const sim::LidarFrame next = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 1);
+  in.frame = &next;
+  ASSERT_TRUE(spread.update(in, 0.0, p));
+  in.frame = nullptr;
+  for (int k = 0; k < c.observed_spread_cycles; ++k) ASSERT_TRUE(spread.update(in, 0.0, p));
+  EXPECT_GT(spread.observed_space().marked(), all);
 }
 
 }  // namespace
