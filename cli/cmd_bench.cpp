@@ -96,7 +96,7 @@ int run_solver_bench(const BenchArgs& a) {
   j["nx"] = s.nx();
   j["nu"] = s.nu();
   j["horizon"] = s.horizon();
-  j["corridor_stages"] = s.iface().g_last - s.iface().g_first + 1;
+  j["corridor_stages"] = s.iface().corridor_last - s.iface().g_first + 1;
   j["corridor_rows"] = s.iface().ng;
   j["workload"] = fmt::format("closed-loop circle r = {} m, {} cycles x {} runs, tube {} m",
                               scenario.radius, scenario.steps, a.repeats, scenario.tube_half_width);

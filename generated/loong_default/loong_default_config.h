@@ -17,7 +17,7 @@
 #define LQP_NG 16
 #define LQP_NG_COLS 7
 #define LQP_G_FIRST 1
-#define LQP_G_LAST 10
+#define LQP_G_LAST 20
 /* Structural nonzeros of A_k = dF/dx (95) and B_k = dF/du (5). */
 #define LQP_A_PATTERN {{0, 0}, {0, 7}, {1, 1}, {1, 8}, {2, 2}, {2, 9}, {3, 3}, {3, 4}, {3, 5}, {3, 6}, {3, 10}, {3, 11}, {3, 12}, {4, 3}, {4, 4}, {4, 5}, {4, 6}, {4, 10}, {4, 11}, {4, 12}, {5, 3}, {5, 4}, {5, 5}, {5, 6}, {5, 10}, {5, 11}, {5, 12}, {6, 3}, {6, 4}, {6, 5}, {6, 6}, {6, 10}, {6, 11}, {6, 12}, {7, 3}, {7, 4}, {7, 5}, {7, 6}, {7, 7}, {7, 8}, {7, 9}, {7, 13}, {7, 14}, {7, 15}, {7, 16}, {8, 3}, {8, 4}, {8, 5}, {8, 6}, {8, 7}, {8, 8}, {8, 9}, {8, 13}, {8, 14}, {8, 15}, {8, 16}, {9, 3}, {9, 4}, {9, 5}, {9, 6}, {9, 7}, {9, 8}, {9, 9}, {9, 13}, {9, 14}, {9, 15}, {9, 16}, {10, 10}, {10, 11}, {10, 12}, {10, 13}, {10, 14}, {10, 15}, {10, 16}, {11, 10}, {11, 11}, {11, 12}, {11, 13}, {11, 14}, {11, 15}, {11, 16}, {12, 10}, {12, 11}, {12, 12}, {12, 13}, {12, 14}, {12, 15}, {12, 16}, {13, 13}, {14, 14}, {15, 15}, {16, 16}, {17, 17}, {17, 18}, {18, 18}}
 #define LQP_B_PATTERN {{13, 0}, {14, 1}, {15, 2}, {16, 3}, {18, 4}}
@@ -49,7 +49,7 @@
 #define LRTI_NG 16
 #define LRTI_NG_COLS 7
 #define LRTI_G_FIRST 1
-#define LRTI_G_LAST 10
+#define LRTI_G_LAST 20
 #define LRTI_SLACK_L1 1000000.0
 #define LRTI_SLACK_L2 1000000.0
 #define LRTI_X_INIT {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.801375, 3.801375, 3.801375, 3.801375, 0.0, 0.0} /* hover */
@@ -65,6 +65,7 @@
 #define LRTI_IDX_VTHETA 18
 #define LRTI_IDX_DF 0
 #define LRTI_IDX_DVTHETA 4
+#define LRTI_CORRIDOR_LAST 10 /* G: the corridor's last stage */
 #define LRTI_PAR_THETA_HAT 0
 #define LRTI_PAR_PATH_POINT 1
 #define LRTI_PAR_TANGENT 4

@@ -1111,6 +1111,7 @@ static const loong_solver_interface LRTI_FN(interface_table) = {
     RNGC,
     RGF,
     RGL,
+    LRTI_CORRIDOR_LAST,
     LRTI_DT,
     sizeof(LRTI_FN(solver)),
     LRTI_N_ROTORS,

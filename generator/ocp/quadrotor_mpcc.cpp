@@ -66,12 +66,12 @@ QuadrotorMpcc build_quadrotor_mpcc(const airframe::Airframe& af, const CorridorS
   }
   pb.input_bounds.push_back({nr, -lim.progress_accel_max, lim.progress_accel_max});
 
-  const int g = af.mpcc.corridor_stages;
-  // The soft rows act on p and q: the corridor bounds positions, and a linearised tilt bound
-  // (q_x^2 + q_y^2 <= (1 - cos tilt_max) / 2, one row, set at run time like the corridor) the
-  // attitude. Without it the plan flipped past 90 deg while braking near the ground, thrust cut to
-  // zero, and fell (SUPER map, every ground contact of the front-end campaigns).
-  pb.soft_rows = {1, g > 0 ? g : 1, g > 0 ? af.mpcc.corridor_rows : 0, L.q + 4, slack.l1, slack.l2};
+  // The soft rows act on p and q of every stage 1..N: the corridor on stages 1..G bounds the
+  // positions, and rows set at run time bound the attitude (a linearised tilt bound,
+  // q_x^2 + q_y^2 <= (1 - cos tilt_max) / 2) and the flight band on all stages. Rows on the
+  // first G stages only left the tail free: it flipped past 90 deg and dived below the band for
+  // progress, and the first stages followed it into the ground (SUPER map, forest).
+  pb.soft_rows = {1, pb.horizon, af.mpcc.corridor_rows, L.q + 4, slack.l1, slack.l2};
   validate(pb);
   return m;
 }

@@ -155,6 +155,8 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
       "{}\n#define LRTI_IDX_F {}\n#define LRTI_IDX_THETA {}\n#define LRTI_IDX_VTHETA {}\n",
       L.p, L.q, L.v, L.w, L.f, L.theta, L.v_theta);
   h += fmt::format("#define LRTI_IDX_DF 0\n#define LRTI_IDX_DVTHETA {}\n", af.params.n_rotors());
+  h += fmt::format("#define LRTI_CORRIDOR_LAST {} /* G: the corridor's last stage */\n",
+                   af.mpcc.corridor_stages);
   h += fmt::format(
       "#define LRTI_PAR_THETA_HAT {}\n#define LRTI_PAR_PATH_POINT {}\n#define LRTI_PAR_TANGENT "
       "{}\n",

@@ -199,8 +199,14 @@ void FrontEndReference::build_path() {
   poly_.clear();
   poly_arc_.clear();
   if (plan_->braking || config_.minco_path) return;
-  for (const Eigen::Vector3d& w : plan_->path) {
-    if (!poly_.empty() && (w - poly_.back()).norm() < 1e-6) continue;
+  // Vertices within a voxel diagonal of the previous one are dropped (the last one kept): the
+  // A* start is the voxel centre next to p_G, and a p_G at the vehicle made a first segment of a
+  // few cm whose direction was the voxel's diagonal, not the path's.
+  const double merge = config_.map.resolution * std::sqrt(3.0);
+  const std::size_t n = plan_->path.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& w = plan_->path[i];
+    if (!poly_.empty() && (w - poly_.back()).norm() < (i + 1 < n ? merge : 1e-6)) continue;
     poly_arc_.push_back(poly_.empty() ? 0.0 : poly_arc_.back() + (w - poly_.back()).norm());
     poly_.push_back(w);
   }
@@ -338,7 +344,7 @@ FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& 
   FrontEndReferenceConfig fc;
   fc.front_end.horizon_N = solver.n;
   fc.front_end.stage_dt = solver.dt;
-  fc.front_end.corridor_G = solver.g_last;
+  fc.front_end.corridor_G = solver.corridor_last;
   // One soft row per stage stays free for the controller's tilt bound (mpcc_controller.hpp).
   fc.front_end.corridor.max_faces = std::max(1, solver.ng - 1);
   // The corridor keeps the robot sphere off the map's points, which are voxel centres (up to

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
+#include "scenario/point_mass_bound.hpp"
 
 namespace loong::scenario {
 
@@ -14,6 +18,8 @@ constexpr double kReleaseFactor = 1.5;
 constexpr double kReleaseDistance = 2.0;  // m
 // A braking end this close to the goal is the goal (exact tracking of the stop).
 constexpr double kGoalEnd = 1.0;  // m
+// A relaxed corridor face passes this far beyond the vehicle's stopping point.
+constexpr double kRelaxMargin = 0.05;  // m
 
 bool usable(solver::SolverStatus s) {
   return s == solver::SolverStatus::kSolved || s == solver::SolverStatus::kMaxIter ||
@@ -41,6 +47,11 @@ MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& refe
   params_.resize(static_cast<std::size_t>(I_.np));
   D_.resize(I_.ng, I_.ng_cols);
   d_.resize(I_.ng);
+  Dt_.setZero(I_.ng, I_.ng_cols);
+  dt_.resize(I_.ng);
+  if (config_.braking.enabled())
+    relax_accel_ =
+        level_flight_accel_max(config_.braking.body.collective_max, config_.braking.body.gravity);
 }
 
 void MpccController::set_stage_data(Eigen::VectorXd& est) {
@@ -122,23 +133,55 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
   const bool tilt = config_.tilt_max < std::numbers::pi && I_.ng >= 1 && I_.ng_cols >= I_.idx_q + 4;
   const int rows = std::min(poly.size(), I_.ng - (tilt ? 1 : 0));
   D_.setZero();
+  // Every face keeps room for the vehicle to stop its motion towards it: b >= a.p + v_n^2 / 2a
+  // with v_n = max(0, a.v) and a the level-flight acceleration limit. A face the vehicle is
+  // already past (a corridor built a cycle ago, a seed closer to an obstacle than the corridor
+  // radius) or cannot stop before made the QP infeasible from its first stage; its L1 slack
+  // penalty then outweighed every other cost and the plan cut the thrust and dived to shave the
+  // violation (forest, 8 m/s: ground). Relaxed, the face still forbids going further than the
+  // stop; the other faces are the corridor as built.
+  const Eigen::Vector3d pos = est.segment<3>(I_.idx_p), vel = est.segment<3>(I_.idx_v);
+  relaxed_rows_ = 0;
   for (int r = 0; r < rows; ++r) {
-    D_.row(r).head<3>() = poly.faces[r].a.transpose();
-    d_[r] = poly.faces[r].b;
+    const Eigen::Vector3d& a = poly.faces[r].a;
+    D_.row(r).head<3>() = a.transpose();
+    double b = poly.faces[r].b;
+    if (relax_accel_ > 0.0) {
+      const double vn = std::max(0.0, a.dot(vel));
+      const double need = a.dot(pos) + vn * vn / (2.0 * relax_accel_) + kRelaxMargin;
+      if (need > b) {
+        b = need;
+        ++relaxed_rows_;
+      }
+    }
+    d_[r] = b;
+  }
+  // Past the corridor (stages G+1..N) only its horizontal faces hold: the flight band's floor
+  // and ceiling (or the crop box's), so the plan's tail cannot dive below the band.
+  int tail_rows = 0;
+  for (int r = 0; r < rows && tail_rows < I_.ng - (tilt ? 1 : 0); ++r) {
+    if (std::abs(poly.faces[r].a.z()) < 1.0 - 1e-9) continue;
+    Dt_.row(tail_rows) = D_.row(r);
+    dt_[tail_rows++] = d_[r];
   }
   // z_B . e_z = 1 - 2 (q_x^2 + q_y^2) for a unit q = (w, x, y, z): the tilt bound is a convex
-  // quadratic in (q_x, q_y), linearised at the warm start's attitude of each stage.
+  // quadratic in (q_x, q_y), linearised at the warm start's attitude of each stage; on every
+  // stage of the rows.
   const double s_max = 0.5 * (1.0 - std::cos(config_.tilt_max));
   for (int k = I_.g_first; k <= I_.g_last; ++k) {
+    const bool in_corridor = k <= I_.corridor_last;
+    Eigen::MatrixXd& D = in_corridor ? D_ : Dt_;
+    Eigen::VectorXd& d = in_corridor ? d_ : dt_;
+    const int n = in_corridor ? rows : tail_rows;
     if (tilt) {
       const auto q = solver_.x(k).subspan(I_.idx_q, 4);
       const double qx = q[1], qy = q[2];
-      D_(rows, I_.idx_q + 1) = 2.0 * qx;
-      D_(rows, I_.idx_q + 2) = 2.0 * qy;
-      d_[rows] = s_max + qx * qx + qy * qy;
+      D.row(n).setZero();
+      D(n, I_.idx_q + 1) = 2.0 * qx;
+      D(n, I_.idx_q + 2) = 2.0 * qy;
+      d[n] = s_max + qx * qx + qy * qy;
     }
-    const int n = rows + (tilt ? 1 : 0);
-    solver_.set_corridor(k, D_.topRows(n), d_.head(n));
+    solver_.set_corridor(k, D.topRows(n + (tilt ? 1 : 0)), d.head(n + (tilt ? 1 : 0)));
   }
 }
 
@@ -212,8 +255,20 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
     x0_[I_.idx_theta] = 0.0;
     x0_[I_.idx_vtheta] = 0.0;
   }
-  const Eigen::Vector3d p_G(solver_.x(I_.g_last)[I_.idx_p], solver_.x(I_.g_last)[I_.idx_p + 1],
-                            solver_.x(I_.g_last)[I_.idx_p + 2]);
+  // Trajectory reuse: p_G (the next plan's A* start and corridor seed end) is the previous
+  // reference at the plan's stage-G progress, not the plan's stage-G position. The position
+  // closes a loop through the MPCC's own tracking error: a plan that sagged below the path
+  // pulled the next path down to it, the next plan sagged further, and the vehicle followed
+  // its reference into the ground (forest, 8 m/s). The reference point keeps the reuse's
+  // consistency (where along the path the vehicle will be) without the error.
+  Eigen::Vector3d p_G, t_G;
+  const int G = std::max(I_.corridor_last, 0);
+  if (have_plan_) {
+    reference_.sample(solver_.x(G)[I_.idx_theta], p_G, t_G);
+  } else {
+    p_G = Eigen::Vector3d(solver_.x(G)[I_.idx_p], solver_.x(G)[I_.idx_p + 1],
+                          solver_.x(G)[I_.idx_p + 2]);
+  }
   const bool ref_ok = reference_.update(in, x0_[I_.idx_theta], p_G);
   out.corridor = reference_.corridor();
   solver::SolverStatus st = solver::SolverStatus::kInvalidArgument;

@@ -56,6 +56,8 @@ class MpccController final : public Controller {
   // Statistics of the last cycle.
   solver::SolverStatus last_status() const { return last_status_; }
   int last_qp_iterations() const { return solver_.stats().qp_iter; }
+  // Corridor faces moved out this cycle so that the vehicle can stop before them (set_stage_data).
+  int last_relaxed_rows() const { return relaxed_rows_; }
 
  private:
   // Stage parameters and corridor rows from x0 (the estimate with the plan's thrusts and
@@ -79,15 +81,17 @@ class MpccController final : public Controller {
   bool have_plan_ = false;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   std::vector<double> params_;
-  Eigen::MatrixXd D_;
-  Eigen::VectorXd d_;
+  Eigen::MatrixXd D_, Dt_;  // rows of the corridor stages 1..G, of the stages after G
+  Eigen::VectorXd d_, dt_;
   solver::SolverStatus last_status_ = solver::SolverStatus::kSolved;
   BrakingProfile braking_profile_;
   std::vector<double> brake_s_;  // reference arc length per stage while braking
   bool braking_ = false;
-  double v_along_ = 0.0;     // m/s, the vehicle's speed along the path (>= 0)
-  bool released_ = false;    // this cycle ends a braking
-  bool soft_brake_ = false;  // the braking is for an end that is not the goal (along-track soft)
+  double v_along_ = 0.0;      // m/s, the vehicle's speed along the path (>= 0)
+  bool released_ = false;     // this cycle ends a braking
+  bool soft_brake_ = false;   // the braking is for an end that is not the goal (along-track soft)
+  double relax_accel_ = 0.0;  // m/s^2, deceleration the corridor relaxation allows (0: none)
+  int relaxed_rows_ = 0;      // corridor faces relaxed this cycle
 };
 
 }  // namespace loong::scenario

@@ -114,7 +114,7 @@ CircleRunLog run_circle(MpccSolver& s, const CircleScenario& sc, const std::vect
         p[I.par_tangent + i] = t[i];
       }
       s.set_params(k, p);
-      if (k >= I.g_first && k <= I.g_last && rows > 0) {
+      if (k >= I.g_first && k <= I.corridor_last && rows > 0) {
         corridor_at(pd, t);
         s.set_corridor(k, D, d);
       }

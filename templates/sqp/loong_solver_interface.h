@@ -13,7 +13,7 @@
 
 #include <stddef.h>
 
-#define LOONG_SOLVER_ABI_VERSION 1
+#define LOONG_SOLVER_ABI_VERSION 2
 
 #ifdef __cplusplus
 extern "C" {
@@ -87,7 +87,8 @@ typedef struct {
   int abi_version; /* LOONG_SOLVER_ABI_VERSION */
   const char* name;
   int nx, nu, n, np;                   /* states, inputs, horizon, parameters per stage */
-  int ng, ng_cols, g_first, g_last;    /* corridor rows per stage, their columns, stage range */
+  int ng, ng_cols, g_first, g_last;    /* soft rows per stage, their columns, stage range */
+  int corridor_last;                   /* G: the corridor uses stages g_first..G of the rows */
   double dt;                           /* stage length [s] */
   size_t solver_size;                  /* bytes of the solver struct (caller allocates) */
   /* MPCC layout: state x = [p q v w f theta v_theta], input u = [df dv_theta],
