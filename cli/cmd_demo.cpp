@@ -92,13 +92,16 @@ void register_demo(CLI::App& app, CommandList& commands) {
         << " ms including writing).\n\n```\n";
     print_codegen_table(r, rep);
     rep << table << "```\n\n";
-    // The closed-loop flight: generated solver, CVODE plant, empty world, 100 m mission.
-    std::cout << "\nloong demo: closed-loop flight of the generated MPCC (default airframe, "
-                 "100 m straight mission, CVODE plant)\n";
+    // The closed-loop flights: the paper's SUPER-map mission through the front end, then the
+    // straight 100 m mission against its point-mass bound.
+    std::cout << "\nloong demo: closed-loop flights of the generated MPCC (default airframe, "
+                 "CVODE plant, simulated LiDAR)\n";
     const int flight = run_demo_flight(*out);
-    rep << "## Closed-loop flight\n\nThe default airframe's generated SQP-RTI MPCC flies "
-           "(0,-50,1.5) -> (0,50,1.5) on the CVODE plant: metrics in `flight.json`, pictures and "
-           "summary in `flight/` (`top_view.svg`, `speed.svg`, `thrust.svg`, `summary.md`).\n";
+    rep << "## Closed-loop flights\n\nThe default airframe's generated SQP-RTI MPCC flies "
+           "(0,-50,1.5) -> (0,50,1.5) on the CVODE plant: the SUPER map through the planning "
+           "front end, 10 trials (`flight.json`, pictures and summary in `flight/`, failed trials "
+           "drawn as `failure_<i>_*.svg`), and the empty world along the straight reference "
+           "(`straight.json`, `straight/`).\n";
     rep.close();
     std::cout << "\nreport: " << (std::filesystem::path(*out) / "report.md").string() << "\n";
     return flight;

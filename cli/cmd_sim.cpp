@@ -287,15 +287,39 @@ int run_sim(const SimArgs& args) {
 }  // namespace
 
 int run_demo_flight(const std::string& out_dir) {
+  const auto dir = std::filesystem::path(out_dir);
+  std::filesystem::create_directories(out_dir);
+  // The paper's mission (Table II): the SUPER map, (0,-50,1.5) -> (0,50,1.5), the planning front
+  // end on the sensed map, 10 seeded trials, the paper's simulated sensor.
   SimArgs a;
-  a.world = "empty";
+  const std::string map = super_map_path();
+  std::error_code ec;
+  if (std::filesystem::exists(map, ec)) {
+    fmt::print("\nSUPER map mission, planning front end, 10 trials ({})\n", map);
+    a.world = "map:" + map;
+    a.reference = "frontend";
+    a.trials = 10;
+    a.time_limit = 20.0;
+  } else {
+    fmt::print("\nSUPER map not found at {}: flying the empty-world 100 m mission instead\n", map);
+    a.world = "empty";
+  }
   a.start = "0,-50,1.5";
   a.goal = "0,50,1.5";
   a.airframe = default_airframe_path();
-  std::filesystem::create_directories(out_dir);
-  a.json = (std::filesystem::path(out_dir) / "flight.json").string();
-  a.report = (std::filesystem::path(out_dir) / "flight").string();
-  return run_sim(a);
+  a.json = (dir / "flight.json").string();
+  a.report = (dir / "flight").string();
+  const int rc = run_sim(a);
+  // The straight 100 m mission against its point-mass bound (the solver's own yardstick).
+  SimArgs s;
+  s.world = "empty";
+  s.start = "0,-50,1.5";
+  s.goal = "0,50,1.5";
+  s.airframe = a.airframe;
+  s.json = (dir / "straight.json").string();
+  s.report = (dir / "straight").string();
+  fmt::print("\nEmpty world, straight reference, 100 m\n");
+  return std::max(rc, run_sim(s));
 }
 
 void register_sim(CLI::App& app, CommandList& commands) {

@@ -33,6 +33,11 @@ std::string default_airframe_path() {
   return find_shipped("airframes/default.yaml", "airframes/default.yaml");
 }
 
+std::string super_map_path() {
+  return find_shipped("maps/super_random_map_24_6635.pcd",
+                      "../shared/data/maps/super_random_map_24_6635.pcd");
+}
+
 std::string timealloc_weights_path() {
   return find_shipped("weights/timealloc_mlp.bin", "runtime/trajectory/weights/timealloc_mlp.bin");
 }

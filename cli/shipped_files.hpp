@@ -9,6 +9,9 @@ namespace loong::cli {
 // The default airframe file: airframes/default.yaml.
 std::string default_airframe_path();
 
+// The SUPER benchmark map of the demo mission (the shared data folder beside the source tree).
+std::string super_map_path();
+
 // The shipped time-allocation MLP weights: runtime/trajectory/weights/timealloc_mlp.bin.
 std::string timealloc_weights_path();
 

@@ -32,10 +32,18 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
     throw std::invalid_argument(
         "frontend reference: flight band z_min " + std::to_string(config_.z_min) + ", z_max " +
         std::to_string(config_.z_max) + " must be finite with z_max - z_min >= 4 map voxels");
-  // The window spans the band vertically (recentred at the band's middle height).
-  config_.map.window_size.z() = config_.z_max - config_.z_min;
+  // The window spans the band and, beyond it, the corridor rows' band_margin plus one corridor
+  // radius and a voxel: the corridor may let the robot centre band_margin outside the band, so
+  // its certificate must cover the obstacles there (a window of the band alone left the points
+  // between the floor row and the band out of every corridor: low obstacles at 0.8-1.0 m were
+  // hit, SUPER map, f_max 25).
+  config_.map.window_size.z() =
+      config_.z_max - config_.z_min +
+      2.0 *
+          (config_.band_margin + config_.front_end.corridor.robot_radius + config_.map.resolution);
   if (config_.lidar) lidar_.emplace(*config_.lidar);  // throws naming a bad LiDAR field
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
+  band_.faces.reserve(2);
   poly_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
   poly_arc_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
   ray_ends_.reserve(2 * static_cast<std::size_t>(std::max(config_.observed_rays_per_frame, 1)));
@@ -105,7 +113,11 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   const frontend::FrontEndResult r = front_end_->cycle(fi);
   status_ = r.status;
   plan_ = r.plan;
-  offset_ = theta_0;
+  // A new plan starts at the current position: its arc length 0 is this cycle's progress. A
+  // held plan (this cycle's planning failed) keeps the anchor it was made with: re-anchoring it
+  // put its old start, metres behind the vehicle, at the vehicle's progress, and the MPCC turned
+  // back towards it (SUPER map: every "corridor failed" collision).
+  if (!r.holding_previous) offset_ = theta_0;
   have_p_G_ = true;
   if (plan_ != nullptr) {
     build_path();
@@ -264,6 +276,9 @@ void FrontEndReference::limit_to_band(const Eigen::Vector3d& p_c) {
   // reachable from it.
   const double lo = std::min(config_.z_min - config_.band_margin, p_c.z());
   const double hi = std::max(config_.z_max + config_.band_margin, p_c.z());
+  band_.faces.clear();  // capacity reserved: no allocation
+  band_.add({Eigen::Vector3d(0, 0, -1), -lo});
+  band_.add({Eigen::Vector3d(0, 0, 1), hi});
   constexpr double kAxis = 1.0 - 1e-9;  // box faces are exactly axis-aligned
   bool floor = false, ceiling = false;
   for (corridor::Halfspace& h : corridor_.faces) {

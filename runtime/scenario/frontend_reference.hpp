@@ -61,7 +61,9 @@ struct FrontEndReferenceConfig {
   bool minco_path = false;
   double no_return_range = 30.0;       // m, beyond the map window's reach (20 m ahead)
   int no_return_stride = 8;            // every stride-th ray without a return is traced
-  int observed_rays_per_frame = 6000;  // cap of each kind (returns, no-return rays); odd strides
+  // Cap of each kind (returns, no-return rays), odd strides. 6000 left gaps between the rays at
+  // the plan's far end: the empty-world flight braked for "unobserved" space (5.5 s vs 4.2 s).
+  int observed_rays_per_frame = 40000;
   // A frame's rays are traced over the observed_spread_cycles update() calls after the frame's
   // (an equal share each; the frame's own cycle only inserts it into the map and queues its
   // rays): the frame cycle also pays the map insertion and the front end's re-certification,
@@ -85,6 +87,8 @@ class FrontEndReference final : public ReferenceSource {
   bool update(const ControllerInput& in, double theta_0, const Eigen::Vector3d& p_G) override;
   void sample(double theta, Eigen::Vector3d& point, Eigen::Vector3d& tangent) const override;
   const corridor::Polytope& corridor() const override;
+  // The flight band's floor and ceiling (never cutting off the current position).
+  const corridor::Polytope& horizon_rows() const override { return band_; }
   double project(const Eigen::Vector3d& p) const override;
   double remaining(double theta) const override;
 
@@ -132,6 +136,7 @@ class FrontEndReference final : public ReferenceSource {
   // Point and unit tangent at local arc length a in [0, path_length()]; false if not sampled.
   bool path_sample(double a, Eigen::Vector3d& point, Eigen::Vector3d& tangent) const;
   corridor::Polytope corridor_;
+  corridor::Polytope band_;
   corridor::Polytope empty_;
 };
 

@@ -3,10 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
+
 #include "scenario/point_mass_bound.hpp"
 
 namespace loong::scenario {
@@ -156,13 +154,15 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
     }
     d_[r] = b;
   }
-  // Past the corridor (stages G+1..N) only its horizontal faces hold: the flight band's floor
-  // and ceiling (or the crop box's), so the plan's tail cannot dive below the band.
+  // Past the corridor (stages G+1..N) the reference's horizon rows hold (the flight band's
+  // floor and ceiling), so the plan's tail cannot dive below the band. (The local corridor's own
+  // horizontal faces are its crop box, +-1 m around the seed: too tight for a tail 20 m on.)
+  const corridor::Polytope& band = reference_.horizon_rows();
   int tail_rows = 0;
-  for (int r = 0; r < rows && tail_rows < I_.ng - (tilt ? 1 : 0); ++r) {
-    if (std::abs(poly.faces[r].a.z()) < 1.0 - 1e-9) continue;
-    Dt_.row(tail_rows) = D_.row(r);
-    dt_[tail_rows++] = d_[r];
+  for (int r = 0; r < band.size() && tail_rows < I_.ng - (tilt ? 1 : 0); ++r) {
+    Dt_.row(tail_rows).setZero();
+    Dt_.row(tail_rows).head<3>() = band.faces[r].a.transpose();
+    dt_[tail_rows++] = band.faces[r].b;
   }
   // z_B . e_z = 1 - 2 (q_x^2 + q_y^2) for a unit q = (w, x, y, z): the tilt bound is a convex
   // quadratic in (q_x, q_y), linearised at the warm start's attitude of each stage; on every
@@ -255,20 +255,15 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
     x0_[I_.idx_theta] = 0.0;
     x0_[I_.idx_vtheta] = 0.0;
   }
-  // Trajectory reuse: p_G (the next plan's A* start and corridor seed end) is the previous
-  // reference at the plan's stage-G progress, not the plan's stage-G position. The position
-  // closes a loop through the MPCC's own tracking error: a plan that sagged below the path
-  // pulled the next path down to it, the next plan sagged further, and the vehicle followed
-  // its reference into the ground (forest, 8 m/s). The reference point keeps the reuse's
-  // consistency (where along the path the vehicle will be) without the error.
-  Eigen::Vector3d p_G, t_G;
+  // Trajectory reuse: p_G (the next plan's A* start and corridor seed end) is the plan's
+  // stage-G position. It lies in the corridor the plan was built in (convex, obstacle-free), so
+  // the seed p_c -> p_G keeps the corridor's clearance; the previous reference's point at the
+  // stage-G progress does not (the vehicle cuts the corners of an A* path that hugs obstacles):
+  // "corridor failed" on 5 of 10 SUPER-map trials. The plan's own dive below the band, which
+  // this position fed back into the next path, is held by the band rows on every stage.
   const int G = std::max(I_.corridor_last, 0);
-  if (have_plan_) {
-    reference_.sample(solver_.x(G)[I_.idx_theta], p_G, t_G);
-  } else {
-    p_G = Eigen::Vector3d(solver_.x(G)[I_.idx_p], solver_.x(G)[I_.idx_p + 1],
-                          solver_.x(G)[I_.idx_p + 2]);
-  }
+  const Eigen::Vector3d p_G(solver_.x(G)[I_.idx_p], solver_.x(G)[I_.idx_p + 1],
+                            solver_.x(G)[I_.idx_p + 2]);
   const bool ref_ok = reference_.update(in, x0_[I_.idx_theta], p_G);
   out.corridor = reference_.corridor();
   solver::SolverStatus st = solver::SolverStatus::kInvalidArgument;

@@ -35,8 +35,14 @@ class ReferenceSource {
   // Path length from progress theta to where the vehicle must be able to stop: the goal, or the
   // end of what a re-planning source has planned and observed (+infinity: no end known).
   virtual double remaining(double theta) const = 0;
+  // Rows for the stages after the corridor (G+1..N), e.g. a flight band's floor and ceiling
+  // (empty: none). They hold for the whole horizon, unlike the local corridor.
+  virtual const corridor::Polytope& horizon_rows() const { return no_rows_; }
   // The planner's status of the last update, for diagnostics ("" for sources without one).
   virtual std::string status() const { return ""; }
+
+ private:
+  corridor::Polytope no_rows_;
 };
 
 }  // namespace loong::scenario

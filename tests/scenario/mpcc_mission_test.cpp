@@ -117,7 +117,7 @@ TEST(MpccMission, EmptyWorldFrontEndArrivesLikeTheStraightReference) {
 
 // The tilt bound (one soft row of the corridor stages, linearised at the warm start): the
 // start of the 100 m mission tilts the vehicle ~75 deg to accelerate at the thrust limit; with
-// a 40 deg bound the flown tilt stays below it.
+// a 40 deg bound the flown tilt stays at the bound.
 TEST(MpccMission, TiltBoundHoldsTheFlownAttitude) {
   solver::MpccSolver solver =
       solver::MpccSolver::from_airframe(LOONG_SOURCE_DIR "/airframes/default.yaml");
@@ -131,11 +131,10 @@ TEST(MpccMission, TiltBoundHoldsTheFlownAttitude) {
   const double bound_tilt = max_tilt_deg(bound.result.log);
   std::printf("max tilt: free %.1f deg, bound 40 deg: %.1f deg\n", free_tilt, bound_tilt);
   EXPECT_GT(free_tilt, 60.0);
+  // The rows hold every stage 1..N: the plan flies at the bound (40.0 deg measured). With the
+  // rows on stages 1..G only the tail flipped (46-130 deg) and the flown tilt stayed at 29.6 deg.
   EXPECT_LT(bound_tilt, 41.0);
-  // The flown tilt stays below the bound (29.6 deg measured): the bound holds stages 1..G only,
-  // and the plan ramps up to it at stage G towards its unbounded tail (46-130 deg, see
-  // docs/notes/2026-12-18-closed-loop.md), so the first stages tilt less than they may.
-  EXPECT_GT(bound_tilt, 25.0);
+  EXPECT_GT(bound_tilt, 38.0);
 }
 
 }  // namespace
