@@ -61,9 +61,12 @@ struct FrontEndReferenceConfig {
   bool minco_path = false;
   double no_return_range = 30.0;       // m, beyond the map window's reach (20 m ahead)
   int no_return_stride = 8;            // every stride-th ray without a return is traced
-  // Cap of each kind (returns, no-return rays), odd strides. 6000 left gaps between the rays at
-  // the plan's far end: the empty-world flight braked for "unobserved" space (5.5 s vs 4.2 s).
-  int observed_rays_per_frame = 40000;
+  // Cap of each kind (returns, no-return rays), odd strides. 6000 leaves gaps between the rays
+  // at the plan's far end (45 m): the empty-world flight brakes for "unobserved" space there
+  // (5.5 s; 4.2 s at 40000). At 40000 the SUPER-map flights are faster and collide more (6/10
+  // vs 9/10, docs/notes/2026-12-18-closed-loop.md): the coverage acts as a speed limit, which
+  // a clearance- and curvature-aware speed limit should replace.
+  int observed_rays_per_frame = 6000;
   // A frame's rays are traced over the observed_spread_cycles update() calls after the frame's
   // (an equal share each; the frame's own cycle only inserts it into the map and queues its
   // rays): the frame cycle also pays the map insertion and the front end's re-certification,
