@@ -1,5 +1,6 @@
 #include "ocp/quadrotor_mpcc.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/quadrotor.hpp"
@@ -66,12 +67,15 @@ QuadrotorMpcc build_quadrotor_mpcc(const airframe::Airframe& af, const CorridorS
   }
   pb.input_bounds.push_back({nr, -lim.progress_accel_max, lim.progress_accel_max});
 
-  // The soft rows act on p and q of every stage 1..N: the corridor on stages 1..G bounds the
+  // The soft rows act on p and q of every stage 1..N-1: the corridor on stages 1..G bounds the
   // positions, and rows set at run time bound the attitude (a linearised tilt bound,
   // q_x^2 + q_y^2 <= (1 - cos tilt_max) / 2) and the flight band on all stages. Rows on the
   // first G stages only left the tail free: it flipped past 90 deg and dived below the band for
   // progress, and the first stages followed it into the ground (SUPER map, forest).
-  pb.soft_rows = {1, pb.horizon, af.mpcc.corridor_rows, L.q + 4, slack.l1, slack.l2};
+  // The terminal stage carries none: its QP stage has no input to act through, and the rows
+  // there broke the QP's agreement with the UMFPACK KKT oracle (loong validate).
+  pb.soft_rows = {1,       std::max(1, pb.horizon - 1), af.mpcc.corridor_rows, L.q + 4, slack.l1,
+                  slack.l2};
   validate(pb);
   return m;
 }

@@ -47,12 +47,20 @@ Path circle(const Eigen::Vector3d& start, double r) {
   };
 }
 
-// One half-space row n'p <= b on every corridor stage.
-void wall(MpccCase& c, const ocp::OcpProblem& pb, const Eigen::Vector3d& normal, double b) {
+// One half-space row n'p <= b on every corridor stage (1..G); the soft-row stages after the
+// corridor get none, as in flight (they carry only the run-time state rows).
+void wall(MpccCase& c, const ocp::OcpProblem& pb, int corridor_last, const Eigen::Vector3d& normal,
+          double b) {
   const ocp::SoftRows& rows = pb.soft_rows;
   if (rows.rows == 0) return;
   for (int k = rows.first_stage; k <= rows.last_stage; ++k) {
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(1, rows.cols);
+    const int n = k <= corridor_last ? 1 : 0;
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, rows.cols);
+    if (n == 0) {
+      c.D.push_back(D);
+      c.d.push_back(Eigen::VectorXd::Zero(0));
+      continue;
+    }
     D.row(0).head(3) = normal.transpose();
     c.D.push_back(D);
     c.d.push_back(Eigen::VectorXd::Constant(1, b));
@@ -98,7 +106,7 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
     MpccCase active = curve;
     active.name = "corridor_active";
     active.description = "the curved case with a wall y <= 0.02 m on the corridor stages";
-    wall(active, pb, {0, 1, 0}, 0.02);
+    wall(active, pb, af.mpcc.corridor_stages, {0, 1, 0}, 0.02);
     out.push_back(active);
 
     // 5 m/s forward but x <= -0.5 m from stage 1: no input can reverse that fast, so the corridor
@@ -119,7 +127,7 @@ std::vector<MpccCase> mpcc_cases(const airframe::Airframe& af, const ocp::OcpPro
     slack.description =
         "5 m/s forward, drifting 1 m/s left, against a wall x <= -0.5 m behind the start "
         "(infeasible)";
-    wall(slack, pb, {1, 0, 0}, -0.5);
+    wall(slack, pb, af.mpcc.corridor_stages, {1, 0, 0}, -0.5);
     out.push_back(slack);
     for (const double drift : extra_slack_drifts) {
       MpccCase c = slack;

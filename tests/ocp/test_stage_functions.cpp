@@ -324,7 +324,7 @@ TEST(QuadrotorMpccProblem, BoundsAndCorridorFollowTheAirframe) {
   ASSERT_EQ(pb.input_bounds.size(), 5u);
   EXPECT_EQ(pb.input_bounds[4].upper, af.limits.progress_accel_max);
   EXPECT_EQ(pb.soft_rows.first_stage, 1);
-  EXPECT_EQ(pb.soft_rows.last_stage, af.mpcc.corridor_stages);
+  EXPECT_EQ(pb.soft_rows.last_stage, pb.horizon - 1);  // corridor on 1..G, state rows on all
   EXPECT_EQ(pb.soft_rows.rows, af.mpcc.corridor_rows);
   EXPECT_EQ(pb.soft_rows.cols, 7);  // p and q: the corridor and the tilt bound
 }

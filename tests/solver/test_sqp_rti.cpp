@@ -298,7 +298,7 @@ TEST(SqpRtiBadInput, ContradictoryCorridorIsSoftenedNotInfeasible) {
   D << 1.0, 0.0, 0.0, -1.0, 0.0, 0.0;
   Eigen::VectorXd d(2);
   d << 5.0, -7.0;
-  for (int k = r.s.iface().g_first; k <= r.s.iface().g_last; ++k) {
+  for (int k = r.s.iface().g_first; k <= r.s.iface().corridor_last; ++k) {
     ASSERT_EQ(r.s.set_corridor(k, D, d), SolverStatus::kSolved);
   }
   r.s.shift();
