@@ -167,6 +167,20 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
     const corridor::CorridorStatus st =
         build_corridor(plan.path[i], plan.path[i + 1], plan.corridors[i], plan.corridor_boxes[i],
                        plan.corridor_stamps[i], &plan.reused_corridors);
+    if (!corridor::usable(st) && i == 0 && config_.fallback_robot_radius > 0.0) {
+      const double r = config_.corridor.robot_radius;
+      config_.corridor.robot_radius = config_.fallback_robot_radius;
+      const corridor::CorridorStatus retry =
+          build_corridor(plan.path[0], plan.path[1], plan.corridors[0], plan.corridor_boxes[0],
+                         plan.corridor_stamps[0]);
+      config_.corridor.robot_radius = r;
+      if (corridor::usable(retry)) {
+        // Certified at the smaller radius only: stamp 0 makes a reuse re-check every point of
+        // its box at the full radius (reuse_corridor), which it fails near the obstacle.
+        plan.corridor_stamps[0] = 0;
+        continue;
+      }
+    }
     if (!corridor::usable(st)) {
       if (i == 0) {
         t.corridors_ms = clock.lap();

@@ -22,6 +22,9 @@ void validate(const FrontEndConfig& c) {
           "must be finite and positive");
   require(std::isfinite(c.corridor.robot_radius) && c.corridor.robot_radius >= 0.0,
           "corridor.robot_radius", "must be finite and non-negative");
+  require(std::isfinite(c.fallback_robot_radius) && c.fallback_robot_radius >= 0.0 &&
+              c.fallback_robot_radius <= c.corridor.robot_radius,
+          "fallback_robot_radius", "must be finite, >= 0 and at most corridor.robot_radius");
   require(c.max_segments >= 1 && c.max_segments <= 1000, "max_segments", "must be in 1..1000");
   require(c.horizon_N >= 1 && c.horizon_N <= 10000, "horizon_N", "must be in 1..10000");
   require(c.corridor_G >= 1 && c.corridor_G <= c.horizon_N, "corridor_G",

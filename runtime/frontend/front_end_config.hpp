@@ -21,6 +21,12 @@ struct FrontEndConfig {
   // robot_radius + resolution * sqrt(3) so that segments between free voxel centres keep r
   // clearance to raw points (each raw point is up to resolution*sqrt(3)/2 from its voxel centre).
   corridor::CorridorOptions corridor;
+  // When the first path segment (from the vehicle) gets no corridor at corridor.robot_radius,
+  // one more try at this radius (0: none). The corridor radius carries a clearance margin
+  // beyond the robot; a vehicle that has come closer than the margin to an obstacle still needs
+  // a corridor from where it is, or the planner holds a stale plan (SUPER map: every collision
+  // came after "corridor failed"). The margin yields before the robot radius does.
+  double fallback_robot_radius = 0.0;
   // Crop/bounding box = seed bounding box +- margin horizontally, +- corridor_margin_z
   // vertically [m]. The smaller vertical margin keeps the ground (most of a forest map's points)
   // out of the crop when flying a metre or more above it: 3x fewer points per CIRI call on the

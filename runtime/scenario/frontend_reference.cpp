@@ -368,6 +368,7 @@ FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& 
   const double corridor_radius =
       robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0) + clearance_margin;
   fc.front_end.corridor.robot_radius = corridor_radius;
+  fc.front_end.fallback_robot_radius = robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0);
   fc.map.inflation_radius = corridor_radius + fc.map.resolution * std::sqrt(3.0);
   fc.map.window_size.x() = fc.map.window_size.y() = window;
   // Durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are far slower

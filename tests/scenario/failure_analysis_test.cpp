@@ -16,6 +16,7 @@
 #include "scenario/flight_report.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "scenario/tracking_controller.hpp"
+#include "scenario_fixtures.hpp"
 #include "sim/cylinder_world.hpp"
 
 namespace loong::scenario {
@@ -30,22 +31,8 @@ RunnerConfig fast_config() {
   return c;
 }
 
-Mission mission_along_y(double length) {
-  Mission m;
-  m.start = {0.0, 0.0, 1.5};
-  m.goal = {0.0, length, 1.5};
-  m.yaw = heading_to_goal(m.start, m.goal);
-  return m;
-}
-
-std::unique_ptr<sim::CylinderWorld> pillar_world() {
-  sim::Cylinder c;
-  c.center = {0.0, 5.0};
-  c.radius = 1.0;
-  c.z_min = 0.0;
-  c.z_max = 4.0;
-  return std::make_unique<sim::CylinderWorld>(std::vector<sim::Cylinder>{c}, false, "pillar");
-}
+using fixtures::mission_along_y;
+using fixtures::pillar_world;
 
 // Rotor thrusts cut to zero from hover: the vehicle falls level onto the ground. It reports
 // scripted diagnostics and a corridor whose floor is at z = 1 m.

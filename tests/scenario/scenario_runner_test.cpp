@@ -8,6 +8,7 @@
 
 #include "scenario/scenario_runner.hpp"
 #include "scenario/tracking_controller.hpp"
+#include "scenario_fixtures.hpp"
 #include "sim/cylinder_world.hpp"
 
 namespace loong::scenario {
@@ -22,23 +23,8 @@ RunnerConfig fast_config() {
   return c;
 }
 
-Mission mission_along_y(double length) {
-  Mission m;
-  m.start = {0.0, 0.0, 1.5};
-  m.goal = {0.0, length, 1.5};
-  m.yaw = heading_to_goal(m.start, m.goal);
-  return m;
-}
-
-// A pillar of radius 1 m across the straight path at y = 5 (no ground plane: nothing else).
-std::unique_ptr<sim::CylinderWorld> pillar_world() {
-  sim::Cylinder c;
-  c.center = {0.0, 5.0};
-  c.radius = 1.0;
-  c.z_min = 0.0;
-  c.z_max = 4.0;
-  return std::make_unique<sim::CylinderWorld>(std::vector<sim::Cylinder>{c}, false, "pillar");
-}
+using fixtures::mission_along_y;
+using fixtures::pillar_world;
 
 TEST(ScenarioRunner, TrackingFlightEndsAtTheGoalSlowlyAndOnTime) {
   sim::EmptyWorld world;
