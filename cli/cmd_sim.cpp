@@ -44,12 +44,11 @@ struct SimArgs {
   int trials = 1;
   std::uint64_t seed = 1;
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
-  double cruise_speed = 5.0;  // tracking controller only
-  double window = 90.0;
-  double braking_eta = 0.95;
-  double tilt_max_deg = 85.0;     // MPCC tilt bound on the corridor stages (180: none)
-  double clearance_margin = 0.1;  // m, frontend corridor radius beyond robot + voxel  // m,
-                                  // horizontal map window of the front end
+  double cruise_speed = 5.0;      // tracking controller only
+  double window = 90.0;           // m, horizontal map window of the front end
+  double braking_eta = 0.95;      // fraction of the level-flight deceleration braking plans with
+  double tilt_max_deg = 85.0;     // MPCC tilt bound on every soft-row stage (180: none)
+  double clearance_margin = 0.1;  // m, front-end corridor radius beyond robot + voxel
   bool quiet = false;
   bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
 };
@@ -363,7 +362,7 @@ void register_sim(CLI::App& app, CommandList& commands) {
                   "m, front-end corridor clearance beyond the robot radius and the map voxel")
       ->capture_default_str();
   sub->add_option("--tilt-max", args->tilt_max_deg,
-                  "deg, MPCC tilt bound on the corridor stages (180: none)")
+                  "deg, MPCC tilt bound on every stage of the horizon (180: none)")
       ->capture_default_str();
   sub->add_option("--braking-eta", args->braking_eta,
                   "fraction of the level-flight deceleration the front-end braking plans with")

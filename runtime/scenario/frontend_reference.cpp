@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -169,35 +168,24 @@ void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
   const std::size_t no_return_stride = stride_for(n_rays, config_.no_return_stride);
   const std::array<const std::vector<std::uint32_t>*, 3> lists{&f.ray, &f.blind_ray,
                                                                &f.dropped_ray};
-  const bool ascending = std::all_of(lists.begin(), lists.end(), [](const auto* l) {
-    return std::adjacent_find(l->begin(), l->end(), std::greater_equal<>()) == l->end();
-  });
-  if (ascending) {
-    // The lists are strictly ascending (LidarFrame): a selected ray is looked up in each list
-    // from where the previous one was found, within the next `stride` entries (the whole
-    // frame has ~700k stopped rays to mark otherwise, 6000 are needed).
-    std::array<std::size_t, 3> at{0, 0, 0};
-    for (std::size_t r = first_of(no_return_stride); r < n_rays; r += no_return_stride) {
-      bool stopped = false;
-      for (int l = 0; l < 3; ++l) {
-        const std::vector<std::uint32_t>& v = *lists[l];
-        const auto from = v.begin() + static_cast<std::ptrdiff_t>(at[l]);
-        const auto to = v.begin() + static_cast<std::ptrdiff_t>(
-                                        std::min(v.size(), at[l] + no_return_stride + 1));
-        const auto it = std::lower_bound(from, to, r);
-        at[l] = static_cast<std::size_t>(it - v.begin());
-        stopped = stopped || (it != v.end() && *it == r);
-      }
-      if (!stopped) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
+  // The lists are strictly ascending (LidarFrame, tested in test_lidar): a selected ray is
+  // looked up in each list from where the previous one was found, within the next `stride`
+  // entries (the whole frame has ~700k stopped rays to mark otherwise, 6000 are needed). The
+  // search stays inside each list whatever its order.
+  std::array<std::size_t, 3> at{0, 0, 0};
+  for (std::size_t r = first_of(no_return_stride); r < n_rays; r += no_return_stride) {
+    bool stopped = false;
+    for (int l = 0; l < 3; ++l) {
+      const std::vector<std::uint32_t>& v = *lists[l];
+      const auto from = v.begin() + static_cast<std::ptrdiff_t>(at[l]);
+      const auto to =
+          v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), at[l] + no_return_stride + 1));
+      const auto it = std::lower_bound(from, to, r);
+      at[l] = static_cast<std::size_t>(it - v.begin());
+      stopped = stopped || (it != v.end() && *it == r);
     }
-    return;
+    if (!stopped) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
   }
-  ray_stopped_.assign(n_rays, 0);
-  for (const auto* rays : lists)
-    for (const std::uint32_t r : *rays)
-      if (r < ray_stopped_.size()) ray_stopped_[r] = 1;
-  for (std::size_t r = first_of(no_return_stride); r < n_rays; r += no_return_stride)
-    if (!ray_stopped_[r]) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
 }
 
 void FrontEndReference::trace_queued(std::size_t count) {
@@ -365,10 +353,10 @@ FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& 
   // The corridor keeps the robot sphere off the map's points, which are voxel centres (up to
   // half a voxel diagonal from the surface they were sensed on), plus a clearance margin for
   // what the soft corridor rows and the tracking error give away.
-  const double corridor_radius =
-      robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0) + clearance_margin;
+  const double robot_and_voxel = robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0);
+  const double corridor_radius = robot_and_voxel + clearance_margin;
   fc.front_end.corridor.robot_radius = corridor_radius;
-  fc.front_end.fallback_robot_radius = robot_radius + 0.5 * fc.map.resolution * std::sqrt(3.0);
+  fc.front_end.fallback_robot_radius = robot_and_voxel;
   fc.map.inflation_radius = corridor_radius + fc.map.resolution * std::sqrt(3.0);
   fc.map.window_size.x() = fc.map.window_size.y() = window;
   // Durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are far slower

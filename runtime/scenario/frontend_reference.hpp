@@ -59,8 +59,8 @@ struct FrontEndReferenceConfig {
   // the ground (empty world, 3 s). The corridor-overlap waypoints are no path either: the
   // overlap of two reused corridors can lie behind the vehicle (seen at 44 m/s).
   bool minco_path = false;
-  double no_return_range = 30.0;       // m, beyond the map window's reach (20 m ahead)
-  int no_return_stride = 8;            // every stride-th ray without a return is traced
+  double no_return_range = 30.0;  // m, beyond the map window's reach (20 m ahead)
+  int no_return_stride = 8;       // every stride-th ray without a return is traced
   // Cap of each kind (returns, no-return rays), odd strides. 6000 leaves gaps between the rays
   // at the plan's far end (45 m): the empty-world flight brakes for "unobserved" space there
   // (5.5 s; 4.2 s at 40000). At 40000 the SUPER-map flights are faster and collide more (6/10
@@ -118,7 +118,6 @@ class FrontEndReference final : public ReferenceSource {
   void measure_observed_length();
   ObservedSpace observed_;
   std::optional<sim::Lidar> lidar_;
-  std::vector<char> ray_stopped_;  // per pattern ray: a return or a blind-zone stop this frame
   // Queues the rays of frame f to trace (observed_spread_cycles), tracing first what is left of
   // the previous frame.
   void queue_rays(const sim::LidarFrame& f);

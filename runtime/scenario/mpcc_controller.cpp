@@ -139,18 +139,13 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
   // violation (forest, 8 m/s: ground). Relaxed, the face still forbids going further than the
   // stop; the other faces are the corridor as built.
   const Eigen::Vector3d pos = est.segment<3>(I_.idx_p), vel = est.segment<3>(I_.idx_v);
-  relaxed_rows_ = 0;
   for (int r = 0; r < rows; ++r) {
     const Eigen::Vector3d& a = poly.faces[r].a;
     D_.row(r).head<3>() = a.transpose();
     double b = poly.faces[r].b;
     if (relax_accel_ > 0.0) {
       const double vn = std::max(0.0, a.dot(vel));
-      const double need = a.dot(pos) + vn * vn / (2.0 * relax_accel_) + kRelaxMargin;
-      if (need > b) {
-        b = need;
-        ++relaxed_rows_;
-      }
+      b = std::max(b, a.dot(pos) + vn * vn / (2.0 * relax_accel_) + kRelaxMargin);
     }
     d_[r] = b;
   }

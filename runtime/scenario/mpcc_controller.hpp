@@ -35,7 +35,7 @@ struct MpccControllerConfig {
   Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, clamp of the rate command
   int warmup_iterations = 20;  // full SQP iterations at reset (from hover at the start)
   BrakingModel braking;        // disabled by default: no terminal braking (open path end)
-  // Bound on the tilt (body z axis vs world z) on the corridor stages, rad; >= pi: none. One of
+  // Bound on the tilt (body z axis vs world z) on every soft-row stage, rad; >= pi: none. One of
   // the solver's soft rows, linearised at the warm start: q_x^2 + q_y^2 <= (1 - cos tilt_max) / 2.
   double tilt_max = 4.0;
 };
@@ -56,8 +56,6 @@ class MpccController final : public Controller {
   // Statistics of the last cycle.
   solver::SolverStatus last_status() const { return last_status_; }
   int last_qp_iterations() const { return solver_.stats().qp_iter; }
-  // Corridor faces moved out this cycle so that the vehicle can stop before them (set_stage_data).
-  int last_relaxed_rows() const { return relaxed_rows_; }
 
  private:
   // Stage parameters and corridor rows from x0 (the estimate with the plan's thrusts and
@@ -91,7 +89,6 @@ class MpccController final : public Controller {
   bool released_ = false;     // this cycle ends a braking
   bool soft_brake_ = false;   // the braking is for an end that is not the goal (along-track soft)
   double relax_accel_ = 0.0;  // m/s^2, deceleration the corridor relaxation allows (0: none)
-  int relaxed_rows_ = 0;      // corridor faces relaxed this cycle
 };
 
 }  // namespace loong::scenario
