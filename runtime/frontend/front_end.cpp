@@ -83,6 +83,26 @@ FrontEnd::FrontEnd(const mapping::SlidingVoxelMap& map, const FrontEndConfig& co
   }
 }
 
+namespace {
+
+// Statuses of a reuse-seeded plan that a plan from p_c alone may not have.
+bool reuse_failed(FrontEndStatus s) {
+  return s == FrontEndStatus::kCorridorFailed || s == FrontEndStatus::kNoPath ||
+         s == FrontEndStatus::kStartOutsideWindow;
+}
+
+void add_timings(const FrontEndTimings& a, FrontEndTimings& b) {
+  b.astar_ms += a.astar_ms;
+  b.shorten_ms += a.shorten_ms;
+  b.corridors_ms += a.corridors_ms;
+  b.waypoints_ms += a.waypoints_ms;
+  b.allocation_ms += a.allocation_ms;
+  b.minco_ms += a.minco_ms;
+  b.reference_ms += a.reference_ms;
+}
+
+}  // namespace
+
 FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
   LapTimer clock;
   FrontEndResult result;
@@ -93,6 +113,21 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
                       (!in.previous_p_G || in.previous_p_G->allFinite());
   result.status =
       finite ? plan_into(in, work, clock, result.timings, result) : FrontEndStatus::kInvalidInput;
+  // Trajectory reuse starts A* at p_G, the previous plan's stage-G point, and seeds the first
+  // corridor with p_c -> p_G. Once the vehicle has strayed from that plan (newly sensed
+  // obstacles, tracking error at speed) the seed can pass closer to an obstacle than the
+  // corridor radius: the first corridor fails every cycle and the stale plan, held, flew the
+  // vehicle into the obstacle. Then the cycle is planned again from p_c alone (as without reuse).
+  if (finite && reuse_failed(result.status) && config_.trajectory_reuse &&
+      in.previous_p_G.has_value()) {
+    FrontEndInput fresh = in;
+    fresh.previous_p_G.reset();
+    const FrontEndTimings first = result.timings;
+    result.timings = FrontEndTimings{};
+    result.status = plan_into(fresh, work, clock, result.timings, result);
+    result.reuse_dropped = true;
+    add_timings(first, result.timings);
+  }
 
   if (result.status == FrontEndStatus::kOk) {
     current_ = 1 - current_;

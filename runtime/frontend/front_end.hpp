@@ -77,6 +77,8 @@ struct FrontEndResult {
   // The plan to use: the new one on kOk, otherwise the held previous plan or a braking plan.
   const FrontEndPlan* plan = nullptr;
   bool holding_previous = false;
+  // The reuse-seeded plan failed and this cycle was planned from p_c alone.
+  bool reuse_dropped = false;
   FrontEndTimings timings;
   AllocationSource allocation = AllocationSource::kHeuristic;
   double mlp_violation = 0.0;  // max normalised limit violation of the MLP's MINCO (if used)

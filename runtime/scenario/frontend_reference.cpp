@@ -40,6 +40,10 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
       config_.z_max - config_.z_min +
       2.0 *
           (config_.band_margin + config_.front_end.corridor.robot_radius + config_.map.resolution);
+  // ... but A* keeps to the band itself: in the wider window it found paths at 0.65 m through
+  // low tangles of slanted poles that the corridors then had to squeeze along (SUPER map).
+  config_.front_end.astar.z_min = config_.z_min;
+  config_.front_end.astar.z_max = config_.z_max;
   if (config_.lidar) lidar_.emplace(*config_.lidar);  // throws naming a bad LiDAR field
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
   band_.faces.reserve(2);

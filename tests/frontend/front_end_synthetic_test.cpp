@@ -100,6 +100,36 @@ TEST_F(Fixture, SeedMidpointAblationAndTrajectoryReuseKeepInvariants) {
   test::expect_valid_plan(map, cfg, *second.plan);
 }
 
+TEST_F(Fixture, ReuseSeedThroughAnObstaclePlansFromTheVehicle) {
+  FrontEnd fe(map, cfg);
+  FrontEndInput in = input();
+  const FrontEndResult first = fe.cycle(in);
+  ASSERT_EQ(first.status, FrontEndStatus::kOk);
+  // The vehicle has strayed next to the pillar at (1, -2.5) and the previous p_G lies behind it:
+  // the seed p_c -> p_G passes through the pillar, so no corridor of it exists.
+  in.position = Eigen::Vector3d(1.0, -3.5, 1.5);
+  in.previous_p_G = Eigen::Vector3d(1.0, -1.5, 1.5);
+  const FrontEndResult r = fe.cycle(in);
+  ASSERT_EQ(r.status, FrontEndStatus::kOk) << to_string(r.status);
+  EXPECT_TRUE(r.reuse_dropped);
+  EXPECT_FALSE(r.holding_previous);
+  EXPECT_LE((r.plan->p_c - in.position).norm(), 0.0);
+  EXPECT_GT((r.plan->p_G - *in.previous_p_G).norm(), 0.3);  // not the unusable seed end
+  test::expect_valid_plan(map, cfg, *r.plan);
+  // The seed a reuse plan would have used is blocked: the pillar (radius 0.3) is on it.
+  EXPECT_LT(std::abs(in.position.x() - 1.0), 0.3);
+  // Without reuse the same cycle is the plan itself, not a fallback.
+  FrontEndConfig no_reuse = cfg;
+  no_reuse.trajectory_reuse = false;
+  FrontEnd plain(map, no_reuse);
+  const FrontEndResult p = plain.cycle(in);
+  ASSERT_EQ(p.status, FrontEndStatus::kOk);
+  EXPECT_FALSE(p.reuse_dropped);
+  ASSERT_EQ(p.plan->path.size(), r.plan->path.size());
+  for (std::size_t i = 0; i < p.plan->path.size(); ++i)
+    EXPECT_LE((p.plan->path[i] - r.plan->path[i]).norm(), 1e-12) << i;
+}
+
 TEST_F(Fixture, NanPositionHoldsPreviousPlan) {
   FrontEnd fe(map, cfg);
   const FrontEndResult good = fe.cycle(input());

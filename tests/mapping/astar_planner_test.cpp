@@ -6,6 +6,7 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "mapping_test_oracles.hpp"
@@ -15,7 +16,9 @@ namespace {
 
 // Plain reference Dijkstra over every free voxel of the window, 26-connected, Euclidean step
 // lengths. Returns +inf when the goal is unreachable.
-double referenceDijkstra(const SlidingVoxelMap& map, const Voxel& start, const Voxel& goal) {
+double referenceDijkstra(const SlidingVoxelMap& map, const Voxel& start, const Voxel& goal,
+                         int z_lo = std::numeric_limits<int>::min(),
+                         int z_hi = std::numeric_limits<int>::max()) {
   const Voxel o = map.windowOrigin();
   const Eigen::Vector3i n = map.dims();
   auto index = [&](const Voxel& v) {
@@ -39,7 +42,8 @@ double referenceDijkstra(const SlidingVoxelMap& map, const Voxel& start, const V
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           const Voxel u = v + Voxel(dx, dy, dz);
-          if (u == v || !map.inWindow(u) || map.inflated(u)) continue;
+          if (u == v || !map.inWindow(u) || map.inflated(u) || u.z() < z_lo || u.z() > z_hi)
+            continue;
           const double nd = d + std::sqrt(dx * dx + dy * dy + dz * dz) * map.resolution();
           if (nd < dist[index(u)]) {
             dist[index(u)] = nd;
@@ -158,6 +162,54 @@ TEST(AStarPlanner, WeightedSearchStaysWithinItsSuboptimalityBound) {
   }
   EXPECT_GE(compared, 30);
   EXPECT_GE(fewer, compared / 2);
+}
+
+TEST(AStarPlanner, FlightBandKeepsThePathToItsHeights) {
+  SlidingVoxelMap map(gridConfig(0.0));
+  // A wall across the window at x = 0 with a hole below the band (z < -0.25) and one inside it
+  // (z in [0.1, 0.2], y in [0.5, 0.7]).
+  std::vector<Eigen::Vector3d> wall;
+  for (double y = -0.995; y < 1.0; y += 0.05)
+    for (double z = -0.495; z < 0.5; z += 0.05) {
+      const bool low_hole = z < -0.25;
+      const bool band_hole = z > 0.1 && z < 0.2 && y > 0.5 && y < 0.7;
+      if (!low_hole && !band_hole) wall.emplace_back(0.02, y, z);
+    }
+  map.insert(wall);
+  const Eigen::Vector3d s(-0.55, 0.05, 0.05), g(0.55, 0.05, 0.05);
+  AStarConfig free_cfg;
+  free_cfg.search_margin = 10.0;
+  AStarPlanner free_search(map, free_cfg);
+  const AStarResult low = free_search.search(s, g);
+  ASSERT_EQ(low.status, SearchStatus::kFound);
+  double z_low = 1.0;
+  for (const Eigen::Vector3d& p : low.path) z_low = std::min(z_low, p.z());
+  EXPECT_LT(z_low, -0.2);  // the shortest path dives through the low hole
+  AStarConfig band_cfg = free_cfg;
+  band_cfg.z_min = -0.1;
+  band_cfg.z_max = 0.3;
+  AStarPlanner band_search(map, band_cfg);
+  const AStarResult r = band_search.search(s, g);
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  for (const Eigen::Vector3d& p : r.path) {
+    EXPECT_GE(p.z(), band_cfg.z_min);
+    EXPECT_LE(p.z(), band_cfg.z_max);
+  }
+  // Voxel centres in [-0.1, 0.3]: indices -1..2.
+  EXPECT_NEAR(r.length, referenceDijkstra(map, voxelOf(map, s), voxelOf(map, g), -1, 2), 1e-9);
+  EXPECT_GT(r.length, low.length);
+  expectValidGridPath(map, r);
+  // Without the band hole there is no path inside the band.
+  std::vector<Eigen::Vector3d> plug;
+  for (double y = 0.505; y < 0.7; y += 0.05)
+    for (double z = 0.105; z < 0.2; z += 0.05) plug.emplace_back(0.02, y, z);
+  map.insert(plug);
+  EXPECT_EQ(band_search.search(s, g).status, SearchStatus::kNoPath);
+  EXPECT_EQ(free_search.search(s, g).status, SearchStatus::kFound);
+  AStarConfig bad = free_cfg;
+  bad.z_min = 1.0;
+  bad.z_max = 0.5;
+  EXPECT_THROW(AStarPlanner(map, bad), std::invalid_argument);
 }
 
 TEST(AStarPlanner, EnclosedGoalGivesNoPath) {

@@ -54,6 +54,9 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
     throw std::invalid_argument("AStarConfig.heuristic_weight must be in [1, 100], got " +
                                 std::to_string(config.heuristic_weight));
   }
+  if (std::isnan(config.z_min) || std::isnan(config.z_max) || !(config.z_min < config.z_max)) {
+    throw std::invalid_argument("AStarConfig: z_min < z_max required (infinite: no bound)");
+  }
   const double rr = config.relocation_radius / map.resolution();
   if (!std::isfinite(rr) || rr < 0.0 || rr > 20.0) {
     throw std::invalid_argument(
@@ -278,8 +281,18 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
   const int margin = static_cast<int>(std::ceil(config_.search_margin / map_.resolution()));
   const Voxel lo = s.cwiseMin(g).array() - margin;
   const Voxel hi = s.cwiseMax(g).array() + margin;
-  const Voxel region_lo = lo.cwiseMax(map_.windowOrigin());
-  const Voxel region_hi = hi.cwiseMin(map_.windowMax());
+  Voxel region_lo = lo.cwiseMax(map_.windowOrigin());
+  Voxel region_hi = hi.cwiseMin(map_.windowMax());
+  // The band: voxels whose centre lies in [z_min, z_max], widened to the start and goal voxels.
+  const double res_z = map_.resolution();
+  if (std::isfinite(config_.z_min))
+    region_lo.z() = std::max(
+        region_lo.z(),
+        std::min({static_cast<int>(std::ceil(config_.z_min / res_z - 0.5)), s.z(), g.z()}));
+  if (std::isfinite(config_.z_max))
+    region_hi.z() = std::min(
+        region_hi.z(),
+        std::max({static_cast<int>(std::floor(config_.z_max / res_z - 0.5)), s.z(), g.z()}));
 
   setFrame();
   if (++stamp_ == 0) {  // stamp wrapped: invalidate every slot once

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -38,6 +39,11 @@ struct AStarConfig {
   // nodes in 3-D clutter and still bounds the path length by w times the shortest (the bound
   // holds without re-expansions for a consistent h, Likhachev et al., ARA*, 2003).
   double heuristic_weight = 1.0;
+  // Heights of the voxel centres the search may use [m] (a flight band narrower than the map
+  // window: the window may hold obstacles below and above the band for the corridors to see;
+  // the path must not use that room). The start's and goal's own heights are always allowed.
+  double z_min = -std::numeric_limits<double>::infinity();
+  double z_max = std::numeric_limits<double>::infinity();
 };
 
 struct AStarResult {
