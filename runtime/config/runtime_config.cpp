@@ -1,0 +1,166 @@
+#include "config/runtime_config.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "config/yaml_reader.hpp"
+
+namespace loong::config {
+namespace {
+
+const std::vector<const char*> kLidarNames = {"generic360", "mid360", "uniform", "off"};
+const std::vector<const char*> kAllocationNames = {"heuristic", "mlp"};
+const std::vector<const char*> kControllerNames = {"mpcc", "tracking"};
+const std::vector<const char*> kReferenceNames = {"straight", "frontend"};
+
+constexpr bool kOpen = true, kClosed = false;
+
+// Reads `key` of section `path` into `out` when it is present.
+struct Section {
+  const YamlReader& r;
+  std::string path;
+  std::map<std::string, YAML::Node> e;
+
+  const YAML::Node* find(const char* key) const {
+    const auto it = e.find(key);
+    return it == e.end() ? nullptr : &it->second;
+  }
+  std::string key(const char* k) const { return path + "." + k; }
+  void number(const char* k, double& out, double lo, double hi, bool lo_open) const {
+    if (const YAML::Node* n = find(k)) out = r.number(*n, key(k), lo, hi, lo_open);
+  }
+  void boolean(const char* k, bool& out) const {
+    if (const YAML::Node* n = find(k)) out = r.boolean(*n, key(k));
+  }
+  template <class Enum>
+  void choice(const char* k, Enum& out, const std::vector<const char*>& names) const {
+    if (const YAML::Node* n = find(k)) out = static_cast<Enum>(r.choice(*n, key(k), names));
+  }
+};
+
+// The top-level section `path` (empty when the file does not have it).
+Section section(const YamlReader& r, const std::map<std::string, YAML::Node>& top,
+                const std::string& path, std::initializer_list<const char*> allowed) {
+  Section s{r, path, {}};
+  const auto it = top.find(path);
+  if (it != top.end()) s.e = r.entries(it->second, path, allowed);
+  return s;
+}
+
+void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
+  s.number("window", f.window, 1.0, 500.0, kOpen);
+  s.number("clearance_margin", f.clearance_margin, 0.0, 2.0, kClosed);
+  if (const YAML::Node* band = s.find("flight_band")) {
+    const std::string k = s.key("flight_band");
+    if (!band->IsSequence() || band->size() != 2)
+      r.fail(*band, k, "expected [z_min, z_max] (two numbers, metres)");
+    const double big = 1000.0;
+    const double lo = r.number((*band)[0], k + "[0]", -big, big, kClosed);
+    const double hi = r.number((*band)[1], k + "[1]", -big, big, kClosed);
+    if (!(lo < hi)) r.fail(*band, k, fmt::format("need z_min < z_max, got [{}, {}]", lo, hi));
+    f.z_min = lo;
+    f.z_max = hi;
+  }
+  s.boolean("observed_limit", f.observed_limit);
+  s.choice("time_allocation", f.time_allocation, kAllocationNames);
+  if (const YAML::Node* a = s.find("allocation")) {
+    const Section al{r, s.key("allocation"),
+                     r.entries(*a, s.key("allocation"), {"max_speed", "max_acceleration"})};
+    al.number("max_speed", f.allocation_max_speed, 0.0, 100.0, kOpen);
+    al.number("max_acceleration", f.allocation_max_acceleration, 0.0, 100.0, kOpen);
+  }
+}
+
+template <class Enum>
+bool from_name(std::string_view name, Enum& out, const std::vector<const char*>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (name == names[i]) {
+      out = static_cast<Enum>(i);
+      return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+bool from_string(std::string_view name, LidarKind& out) {
+  return from_name(name, out, kLidarNames);
+}
+bool from_string(std::string_view name, TimeAllocation& out) {
+  return from_name(name, out, kAllocationNames);
+}
+bool from_string(std::string_view name, ControllerKind& out) {
+  return from_name(name, out, kControllerNames);
+}
+bool from_string(std::string_view name, ReferenceKind& out) {
+  return from_name(name, out, kReferenceNames);
+}
+
+const char* to_string(LidarKind k) {
+  return kLidarNames[static_cast<std::size_t>(k)];
+}
+const char* to_string(TimeAllocation a) {
+  return kAllocationNames[static_cast<std::size_t>(a)];
+}
+const char* to_string(ControllerKind k) {
+  return kControllerNames[static_cast<std::size_t>(k)];
+}
+const char* to_string(ReferenceKind k) {
+  return kReferenceNames[static_cast<std::size_t>(k)];
+}
+
+RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::string& origin) {
+  const YamlReader r(origin);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw RuntimeConfigError(
+        fmt::format("{}:{}: not valid YAML: {}", origin, e.mark.line + 1, e.msg));
+  }
+  RuntimeConfig c;
+  c.source = origin;
+  // An empty file (or one of comments only) is the defaults.
+  if (!root || root.IsNull()) return c;
+  const auto top = r.entries(root, "", {"vehicle", "sensor", "frontend", "controller", "trial"});
+
+  section(r, top, "vehicle", {"robot_radius"})
+      .number("robot_radius", c.vehicle.robot_radius, 0.0, 2.0, kOpen);
+
+  const Section sensor = section(r, top, "sensor", {"lidar", "resolution_deg"});
+  sensor.choice("lidar", c.sensor.lidar, kLidarNames);
+  sensor.number("resolution_deg", c.sensor.resolution_deg, 0.1, 10.0, kClosed);
+
+  read_frontend(r,
+                section(r, top, "frontend",
+                        {"window", "clearance_margin", "flight_band", "observed_limit",
+                         "time_allocation", "allocation"}),
+                c.frontend);
+
+  const Section ctl = section(r, top, "controller",
+                              {"kind", "reference", "braking_eta", "tilt_max_deg", "cruise_speed"});
+  ctl.choice("kind", c.controller.kind, kControllerNames);
+  ctl.choice("reference", c.controller.reference, kReferenceNames);
+  ctl.number("braking_eta", c.controller.braking_eta, 0.0, 1.0, kOpen);
+  ctl.number("tilt_max_deg", c.controller.tilt_max_deg, 0.0, 180.0, kOpen);
+  ctl.number("cruise_speed", c.controller.cruise_speed, 0.0, 100.0, kOpen);
+
+  const Section trial = section(r, top, "trial", {"time_limit", "goal_radius", "goal_speed"});
+  trial.number("time_limit", c.trial.time_limit, 0.0, 3600.0, kOpen);
+  trial.number("goal_radius", c.trial.goal_radius, 0.0, 100.0, kOpen);
+  trial.number("goal_speed", c.trial.goal_speed, 0.0, 100.0, kOpen);
+  return c;
+}
+
+RuntimeConfig load_runtime_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw RuntimeConfigError(fmt::format("{}: cannot open the runtime config file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_runtime_config(ss.str(), path);
+}
+
+}  // namespace loong::config

@@ -1,0 +1,94 @@
+#pragma once
+// The runtime configuration of a closed-loop flight: sensor, planning front end, controller and
+// trial settings that `loong sim` flies and `loong plan` plans with (configs/default.yaml lists
+// every key with its default; README.md in this folder describes them).
+//
+// Every key is optional (a missing key keeps its default), so a file can hold only what it
+// changes. What is there is checked strictly, like an airframe file: an unknown or duplicate key,
+// a wrong type, NaN/Inf or a value out of its range throws RuntimeConfigError naming the file,
+// the line, the key and the reason.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace loong::config {
+
+struct RuntimeConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class LidarKind { generic360, mid360, uniform, off };
+enum class TimeAllocation { heuristic, mlp };
+enum class ControllerKind { mpcc, tracking };
+enum class ReferenceKind { straight, frontend };
+
+const char* to_string(LidarKind k);
+const char* to_string(TimeAllocation a);
+const char* to_string(ControllerKind k);
+const char* to_string(ReferenceKind k);
+// The value of a name as in the file; false (out unchanged) for any other text.
+bool from_string(std::string_view name, LidarKind& out);
+bool from_string(std::string_view name, TimeAllocation& out);
+bool from_string(std::string_view name, ControllerKind& out);
+bool from_string(std::string_view name, ReferenceKind& out);
+
+// The defaults are `loong sim`'s flag defaults (cli/cmd_sim.cpp), so a flight without a file is
+// the flight it was before the file existed.
+struct VehicleSettings {
+  double robot_radius = 0.2;  // m, collision truth and the corridor's robot sphere
+  bool operator==(const VehicleSettings&) const = default;
+};
+
+struct SensorSettings {
+  LidarKind lidar = LidarKind::generic360;
+  double resolution_deg = 0.3;  // generic360 only
+  bool operator==(const SensorSettings&) const = default;
+};
+
+struct FrontEndSettings {
+  double window = 90.0;                // m, horizontal edge of the sliding map window
+  double clearance_margin = 0.1;       // m, corridor radius beyond robot + half a voxel diagonal
+  double z_min = 1.0, z_max = 3.5;     // m, flight band of the robot centre
+  bool observed_limit = true;          // the path ends before space no LiDAR ray has crossed
+  double allocation_max_speed = 20.0;  // m/s, heuristic segment durations
+  double allocation_max_acceleration = 15.0;  // m/s^2
+  TimeAllocation time_allocation = TimeAllocation::heuristic;
+  bool operator==(const FrontEndSettings&) const = default;
+};
+
+struct ControllerSettings {
+  ControllerKind kind = ControllerKind::mpcc;
+  ReferenceKind reference = ReferenceKind::straight;
+  double braking_eta = 0.95;   // fraction of the level-flight deceleration braking plans with
+  double tilt_max_deg = 85.0;  // MPCC tilt bound on the soft-row stages (180: none)
+  double cruise_speed = 5.0;   // m/s, tracking controller only
+  bool operator==(const ControllerSettings&) const = default;
+};
+
+struct TrialSettings {
+  double time_limit = 30.0;  // s per trial
+  double goal_radius = 1.0;  // m
+  double goal_speed = 1.0;   // m/s, arrival speed bound
+  bool operator==(const TrialSettings&) const = default;
+};
+
+struct RuntimeConfig {
+  VehicleSettings vehicle;
+  SensorSettings sensor;
+  FrontEndSettings frontend;
+  ControllerSettings controller;
+  TrialSettings trial;
+  std::string source = "<built-in defaults>";  // the file it came from
+
+  // Equal settings, whichever file they came from.
+  bool operator==(const RuntimeConfig& o) const {
+    return vehicle == o.vehicle && sensor == o.sensor && frontend == o.frontend &&
+           controller == o.controller && trial == o.trial;
+  }
+};
+
+// `origin` names the text in error messages (a file path).
+RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::string& origin);
+RuntimeConfig load_runtime_config(const std::string& path);
+
+}  // namespace loong::config
