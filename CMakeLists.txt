@@ -45,4 +45,5 @@ install(FILES ${PROJECT_BINARY_DIR}/loongConfig.cmake ${PROJECT_BINARY_DIR}/loon
               cmake/LoongAddSolver.cmake DESTINATION lib/cmake/loong)
 install(DIRECTORY generated/ DESTINATION share/loong/generated)
 install(DIRECTORY airframes/ DESTINATION share/loong/airframes)
+install(DIRECTORY configs/ DESTINATION share/loong/configs)
 install(FILES runtime/trajectory/weights/timealloc_mlp.bin DESTINATION share/loong/weights)

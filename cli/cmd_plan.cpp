@@ -13,8 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "airframe/airframe.hpp"
 #include "cli_io.hpp"
 #include "commands.hpp"
+#include "config/closed_loop_config.hpp"
+#include "config/frontend_config_json.hpp"
+#include "config/runtime_config.hpp"
 #include "frontend/front_end.hpp"
 #include "frontend/polytope_slice.hpp"
 #include "loong/mapping/path_shortening.hpp"
@@ -27,12 +31,29 @@ namespace loong::cli {
 namespace {
 
 struct PlanArgs {
-  std::string map, from, to, json, report;
-  double window = 40.0;
+  std::string map, from, to, json, report, airframe;
+  double window = config::FrontEndSettings{}.window;  // the runtime config's, unless given
   double band = 0.5;  // half-height of the map slice drawn in the top view [m]
   std::string weights = timealloc_weights_path();  // the shipped time-allocation MLP
   bool heuristic = false;
+  std::string config;              // --config (empty: the built-in defaults)
+  config::RuntimeConfig settings;  // the file's, with the flags given applied (resolve_settings)
 };
+
+// The runtime config the plan uses: the file's, then the flags given (flags win). --heuristic
+// and --weights choose the time allocation (heuristic / the MLP in that file).
+void resolve_settings(PlanArgs& args, const CLI::App& sub) {
+  if (!args.config.empty()) args.settings = config::load_runtime_config(args.config);
+  config::FrontEndSettings& f = args.settings.frontend;
+  if (sub.count("--window") > 0)
+    f.window = args.window;
+  else
+    args.window = f.window;
+  if (args.heuristic)
+    f.time_allocation = config::TimeAllocation::heuristic;
+  else if (sub.count("--weights") > 0)
+    f.time_allocation = config::TimeAllocation::mlp;
+}
 
 nlohmann::json xyz(const Eigen::Vector3d& p) {
   return {p.x(), p.y(), p.z()};
@@ -138,16 +159,23 @@ int run_plan(const PlanArgs& args) {
   const Eigen::Vector3d from = parse_point(args.from, "--from");
   const Eigen::Vector3d to = parse_point(args.to, "--to");
   if (!(args.window > 1.0)) throw std::runtime_error("--window must be larger than 1 m");
+  // The front end `loong sim --reference frontend` flies with this runtime config and airframe
+  // (the same function builds both): corridor radius, map inflation, window, flight band, time
+  // allocation and the solver's horizon and corridor rows.
+  const airframe::Airframe af =
+      airframe::load_airframe(args.airframe.empty() ? default_airframe_path() : args.airframe);
+  const scenario::FrontEndReferenceConfig fc =
+      config::frontend_config(args.settings, config::shape_of(af), args.weights);
+  for (const auto& [what, p] : {std::pair{"--from", from}, std::pair{"--to", to}})
+    if (p.z() < fc.z_min || p.z() > fc.z_max)
+      throw std::runtime_error(fmt::format("{}: z = {} is outside the flight band [{}, {}]", what,
+                                           p.z(), fc.z_min, fc.z_max));
   const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(args.map);
 
-  mapping::LocalMapConfig mcfg;
-  mcfg.window_size = Eigen::Vector3d(args.window, args.window, 6.0);
-  mcfg.inflation_radius = 0.4;  // robot radius 0.2 + resolution * sqrt(3) (see FrontEndConfig)
-  mapping::SlidingVoxelMap map(mcfg, from);
+  mapping::SlidingVoxelMap map(config::frontend_map_window(fc),
+                               config::frontend_map_centre(fc, from));
   const mapping::InsertStats ins = map.insert(cloud);
-  frontend::FrontEndConfig cfg;
-  if (!args.heuristic) cfg.time_allocation_weights = args.weights;
-  frontend::FrontEnd fe(map, cfg);
+  frontend::FrontEnd fe(map, fc.front_end);
   frontend::FrontEndInput in;
   in.position = from;
   in.goal = to;
@@ -176,7 +204,9 @@ int run_plan(const PlanArgs& args) {
   if (!args.json.empty()) {
     std::ofstream out(args.json);
     if (!out) throw std::runtime_error("cannot write '" + args.json + "'");
-    out << plan_json(r).dump(2) << "\n";
+    nlohmann::json j = plan_json(r);
+    j["frontend_config"] = config::frontend_config_json(fc);
+    out << j.dump(2) << "\n";
   }
   if (!args.report.empty()) write_report(args.report, cloud, r, from.z(), args.band);
   return r.status == frontend::FrontEndStatus::kOk ? 0 : 2;
@@ -190,12 +220,24 @@ void register_plan(CLI::App& app, CommandList& commands) {
   sub->add_option("--map", args->map, "point-cloud map (PCD)")->required();
   sub->add_option("--from", args->from, "start position X,Y,Z")->required();
   sub->add_option("--to", args->to, "goal X,Y,Z")->required();
-  sub->add_option("--window", args->window, "sliding map window edge (m)")->capture_default_str();
+  sub->add_option("--window", args->window, "sliding map window edge (m; default: the config's)")
+      ->capture_default_str();
   sub->add_option("--json", args->json, "write path, corridors, waypoints, polynomial as JSON");
   sub->add_option("--report", args->report, "directory for the SVG top view");
-  sub->add_option("--weights", args->weights, "time-allocation MLP weights")->capture_default_str();
-  sub->add_flag("--heuristic", args->heuristic, "heuristic time allocation instead of the MLP");
-  commands.emplace_back(sub, [args] { return run_plan(*args); });
+  sub->add_option("--weights", args->weights,
+                  "time-allocation MLP weights; given: the MLP (else the config's "
+                  "frontend.time_allocation, heuristic by default, as `loong sim`)")
+      ->capture_default_str();
+  sub->add_flag("--heuristic", args->heuristic, "heuristic time allocation, whatever the config");
+  sub->add_option("--airframe", args->airframe,
+                  "airframe whose solver the plan feeds (default: airframes/default.yaml)");
+  sub->add_option("--config", args->config,
+                  "runtime configuration (YAML, as `loong sim --config`); the flags given "
+                  "override it");
+  commands.emplace_back(sub, [args, sub] {
+    resolve_settings(*args, *sub);
+    return run_plan(*args);
+  });
 }
 
 }  // namespace loong::cli

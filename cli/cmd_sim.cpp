@@ -17,6 +17,9 @@
 #include "airframe/airframe.hpp"
 #include "cli_io.hpp"
 #include "commands.hpp"
+#include "config/closed_loop_config.hpp"
+#include "config/frontend_config_json.hpp"
+#include "config/runtime_config.hpp"
 #include "plot/atomic_file.hpp"
 #include "scenario/flight_report.hpp"
 #include "scenario/frontend_reference.hpp"
@@ -51,7 +54,14 @@ struct SimArgs {
   double clearance_margin = 0.1;  // m, front-end corridor radius beyond robot + voxel
   bool quiet = false;
   bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
+  // --config: the runtime configuration file (empty: the built-in defaults, which equal the
+  // flag defaults above). apply_config_file fills every flag not given from it.
+  std::string config;
+  config::RuntimeConfig file;
 };
+
+// The settings this run flies: the file's, with the flag-backed ones as the flags now hold them.
+config::RuntimeConfig settings_of(const SimArgs& args);
 
 // An output path whose folder does not exist is an error before the (possibly long) run, not
 // after it.
@@ -68,23 +78,10 @@ void require_writable_parent(const std::string& path, const char* option) {
 // simulator, config high_speed.yaml: a 360 deg LiDAR with a 178 deg vertical field of view,
 // 0.3 deg resolution, 70 m range, 0.1 m blind zone, 10 Hz); mid360 the real vehicle's Livox.
 sim::LidarConfig lidar_config(const SimArgs& args) {
-  sim::LidarConfig lc;
-  if (args.lidar == "uniform") {
-    lc.pattern = sim::LidarPattern::uniform360;
-  } else if (args.lidar == "generic360") {
-    if (!(args.lidar_resolution >= 0.1 && args.lidar_resolution <= 10.0))
-      throw std::runtime_error(fmt::format("--lidar-resolution must be in [0.1, 10] deg, got {}",
-                                           args.lidar_resolution));
-    lc.pattern = sim::LidarPattern::uniform360;
-    lc.elevation_min_deg = -89.0;
-    lc.elevation_max_deg = 89.0;
-    lc.rings = static_cast<int>(std::lround(178.0 / args.lidar_resolution)) + 1;
-    lc.columns = static_cast<int>(std::lround(360.0 / args.lidar_resolution));
-    lc.min_range = 0.1;
-    lc.max_range = 70.0;
-    lc.downsample = 0.1;
-  }
-  return lc;
+  config::SensorSettings sensor;
+  config::from_string(args.lidar, sensor.lidar);  // the name is checked in run_sim
+  sensor.resolution_deg = args.lidar_resolution;
+  return config::lidar_config(sensor);
 }
 
 // Everything a controller needs that must outlive the campaign (solver, reference source).
@@ -92,6 +89,7 @@ struct ControllerSetup {
   std::unique_ptr<solver::MpccSolver> solver;
   std::unique_ptr<scenario::ReferenceSource> reference;
   std::unique_ptr<scenario::Controller> controller;
+  std::optional<scenario::FrontEndReferenceConfig> frontend;  // what the front end was built with
 };
 
 // "X,Y,Z;X,Y,Z;..." -> points (empty text: none).
@@ -149,17 +147,10 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   prc.corridor.robot_radius = args.robot_radius;
   prc.corridor.max_faces = std::max(1, c.solver->iface().ng - 1);  // one row: the tilt bound
   if (args.reference == "frontend") {
-    scenario::FrontEndReferenceConfig fc = scenario::frontend_reference_config(
-        c.solver->iface(), args.robot_radius, args.clearance_margin, args.window);
-    std::tie(fc.z_min, fc.z_max) = parse_band(args.flight_band);
-    // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
-    // the frames' ray pattern comes from the same LiDAR model as the runner's.
-    fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
-    if (fc.limit_to_observed) {
-      fc.lidar = lidar_config(args);
-      // A ray without a return saw free space up to the sensor's range: the plan reaches 45 m.
-      fc.no_return_range = fc.lidar->max_range;
-    }
+    // The same function builds `loong plan`'s front end (config/closed_loop_config.hpp).
+    c.frontend = config::frontend_config(settings_of(args), config::shape_of(c.solver->iface()),
+                                         timealloc_weights_path());
+    const scenario::FrontEndReferenceConfig& fc = *c.frontend;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
     c.reference =
@@ -198,6 +189,10 @@ int run_sim(const SimArgs& args) {
       args.lidar != "off")
     throw std::runtime_error("--lidar must be generic360, mid360, uniform or off, got '" +
                              args.lidar + "'");
+  if (args.lidar == "generic360" &&
+      !(args.lidar_resolution >= 0.1 && args.lidar_resolution <= 10.0))
+    throw std::runtime_error(
+        fmt::format("--lidar-resolution must be in [0.1, 10] deg, got {}", args.lidar_resolution));
   require_writable_parent(args.json, "--json");
   require_writable_parent(args.report, "--report");
 
@@ -276,11 +271,69 @@ int run_sim(const SimArgs& args) {
     ctx.bound_profile = scenario::min_time_level_flight(L, isotropic, af.limits.progress_speed_max);
   }
 
-  if (!args.json.empty())
-    plot::write_file_atomically(args.json, scenario::campaign_json(result, ctx).dump(2) + "\n");
+  if (!args.json.empty()) {
+    nlohmann::json j = scenario::campaign_json(result, ctx);
+    if (setup.frontend) j["frontend_config"] = config::frontend_config_json(*setup.frontend);
+    plot::write_file_atomically(args.json, j.dump(2) + "\n");
+  }
   if (!args.report.empty()) scenario::write_report_folder(args.report, result, ctx, *world);
   if (!args.quiet) fmt::print("{}", scenario::summary_markdown(result, ctx));
   return 0;
+}
+
+// A flag-backed setting: the flag's value when it was given (flags win), else the file's.
+template <class T>
+void fill(const CLI::App& sub, const char* flag, T& arg, const T& file_value) {
+  if (sub.count(flag) == 0) arg = file_value;
+}
+
+// An enum-valued flag takes the file's value by its name; a given flag's text is checked where
+// it always was (run_sim, make_controller).
+template <class Enum>
+void fill_name(const CLI::App& sub, const char* flag, std::string& arg, Enum file_value) {
+  if (sub.count(flag) == 0) arg = config::to_string(file_value);
+}
+
+void apply_config_file(SimArgs& args, const CLI::App& sub) {
+  if (!args.config.empty()) args.file = config::load_runtime_config(args.config);
+  const config::RuntimeConfig& f = args.file;
+  fill(sub, "--robot-radius", args.robot_radius, f.vehicle.robot_radius);
+  fill_name(sub, "--lidar", args.lidar, f.sensor.lidar);
+  fill(sub, "--lidar-resolution", args.lidar_resolution, f.sensor.resolution_deg);
+  fill(sub, "--window", args.window, f.frontend.window);
+  fill(sub, "--clearance-margin", args.clearance_margin, f.frontend.clearance_margin);
+  // fmt's shortest round-trip form: parse_band reads back the file's exact numbers.
+  if (sub.count("--flight-band") == 0)
+    args.flight_band = fmt::format("{},{}", f.frontend.z_min, f.frontend.z_max);
+  if (sub.count("--no-observed-limit") == 0) args.no_observed_limit = !f.frontend.observed_limit;
+  fill_name(sub, "--controller", args.controller, f.controller.kind);
+  fill_name(sub, "--reference", args.reference, f.controller.reference);
+  fill(sub, "--braking-eta", args.braking_eta, f.controller.braking_eta);
+  fill(sub, "--tilt-max", args.tilt_max_deg, f.controller.tilt_max_deg);
+  fill(sub, "--cruise-speed", args.cruise_speed, f.controller.cruise_speed);
+  fill(sub, "--time-limit", args.time_limit, f.trial.time_limit);
+  fill(sub, "--goal-radius", args.goal_radius, f.trial.goal_radius);
+  fill(sub, "--goal-speed", args.goal_speed, f.trial.goal_speed);
+}
+
+config::RuntimeConfig settings_of(const SimArgs& args) {
+  config::RuntimeConfig s = args.file;
+  s.vehicle.robot_radius = args.robot_radius;
+  if (!config::from_string(args.lidar, s.sensor.lidar))
+    throw std::runtime_error("--lidar must be generic360, mid360, uniform or off, got '" +
+                             args.lidar + "'");
+  s.sensor.resolution_deg = args.lidar_resolution;
+  s.frontend.window = args.window;
+  s.frontend.clearance_margin = args.clearance_margin;
+  std::tie(s.frontend.z_min, s.frontend.z_max) = parse_band(args.flight_band);
+  s.frontend.observed_limit = !args.no_observed_limit;
+  s.controller.braking_eta = args.braking_eta;
+  s.controller.tilt_max_deg = args.tilt_max_deg;
+  s.controller.cruise_speed = args.cruise_speed;
+  s.trial.time_limit = args.time_limit;
+  s.trial.goal_radius = args.goal_radius;
+  s.trial.goal_speed = args.goal_speed;
+  return s;
 }
 
 }  // namespace
@@ -380,7 +433,13 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_flag("--quiet", args->quiet, "no summary, no progress");
   sub->add_flag("--no-observed-limit", args->no_observed_limit,
                 "frontend reference: let the path run into space no LiDAR ray has crossed");
-  commands.emplace_back(sub, [args] { return run_sim(*args); });
+  sub->add_option("--config", args->config,
+                  "runtime configuration (YAML, configs/default.yaml lists every key); the "
+                  "flags given override it");
+  commands.emplace_back(sub, [args, sub] {
+    apply_config_file(*args, *sub);
+    return run_sim(*args);
+  });
 }
 
 }  // namespace loong::cli
