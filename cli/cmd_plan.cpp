@@ -172,7 +172,7 @@ int run_plan(const PlanArgs& args) {
                                            p.z(), fc.z_min, fc.z_max));
   const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(args.map);
 
-  mapping::SlidingVoxelMap map(config::frontend_map_window(fc),
+  mapping::SlidingVoxelMap map(scenario::frontend_map_window(fc),
                                config::frontend_map_centre(fc, from));
   const mapping::InsertStats ins = map.insert(cloud);
   frontend::FrontEnd fe(map, fc.front_end);

@@ -72,14 +72,6 @@ scenario::FrontEndReferenceConfig frontend_config(const RuntimeConfig& config,
   return fc;
 }
 
-mapping::LocalMapConfig frontend_map_window(const scenario::FrontEndReferenceConfig& config) {
-  mapping::LocalMapConfig m = config.map;
-  m.window_size.z() =
-      config.z_max - config.z_min +
-      2.0 * (config.band_margin + config.front_end.corridor.robot_radius + config.map.resolution);
-  return m;
-}
-
 Eigen::Vector3d frontend_map_centre(const scenario::FrontEndReferenceConfig& config,
                                     const Eigen::Vector3d& vehicle) {
   return {vehicle.x(), vehicle.y(), 0.5 * (config.z_min + config.z_max)};

@@ -42,11 +42,9 @@ scenario::FrontEndReferenceConfig frontend_config(const RuntimeConfig& config,
                                                   const SolverShape& solver,
                                                   const std::string& mlp_weights);
 
-// The map window FrontEndReference builds from `config` (its constructor; kept equal by hand, a
-// test pins the numbers): the band's height plus, on either side, the corridor rows' band margin,
-// one corridor radius and a voxel; centred on the vehicle's x, y at the band's middle height.
-// `loong plan` maps the cloud through it, so that A* sees the band `loong sim` flies in.
-mapping::LocalMapConfig frontend_map_window(const scenario::FrontEndReferenceConfig& config);
+// The map window of the front end is scenario::frontend_map_window (frontend_reference.hpp);
+// `loong plan` maps the cloud through it centred here (the vehicle's x, y at the band's middle
+// height), so that A* sees the band `loong sim` flies in.
 Eigen::Vector3d frontend_map_centre(const scenario::FrontEndReferenceConfig& config,
                                     const Eigen::Vector3d& vehicle);
 

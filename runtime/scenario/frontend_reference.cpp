@@ -13,6 +13,14 @@ namespace {
 constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
 }  // namespace
 
+mapping::LocalMapConfig frontend_map_window(const FrontEndReferenceConfig& config) {
+  mapping::LocalMapConfig m = config.map;
+  m.window_size.z() =
+      config.z_max - config.z_min +
+      2.0 * (config.band_margin + config.front_end.corridor.robot_radius + config.map.resolution);
+  return m;
+}
+
 FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(std::move(config)) {
   frontend::validate(config_.front_end);
   const double res = config_.map.resolution;
@@ -31,15 +39,9 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
     throw std::invalid_argument(
         "frontend reference: flight band z_min " + std::to_string(config_.z_min) + ", z_max " +
         std::to_string(config_.z_max) + " must be finite with z_max - z_min >= 4 map voxels");
-  // The window spans the band and, beyond it, the corridor rows' band_margin plus one corridor
-  // radius and a voxel: the corridor may let the robot centre band_margin outside the band, so
-  // its certificate must cover the obstacles there (a window of the band alone left the points
-  // between the floor row and the band out of every corridor: low obstacles at 0.8-1.0 m were
-  // hit, SUPER map, f_max 25).
-  config_.map.window_size.z() =
-      config_.z_max - config_.z_min +
-      2.0 *
-          (config_.band_margin + config_.front_end.corridor.robot_radius + config_.map.resolution);
+  // A window of the band alone left the points between the floor row and the band out of every
+  // corridor: low obstacles at 0.8-1.0 m were hit (SUPER map, f_max 25).
+  config_.map = frontend_map_window(config_);
   // ... but A* keeps to the band itself: in the wider window it found paths at 0.65 m through
   // low tangles of slanted poles that the corridors then had to squeeze along (SUPER map).
   config_.front_end.astar.z_min = config_.z_min;

@@ -80,6 +80,12 @@ struct FrontEndReferenceConfig {
   int observed_spread_cycles = 9;
 };
 
+// The map window the front end plans in for `config`: config.map with its height spanning the
+// band and, beyond it, the corridor rows' band_margin plus one corridor radius and a voxel (the
+// corridor may let the robot centre band_margin outside the band, so its certificate must cover
+// the obstacles there).
+mapping::LocalMapConfig frontend_map_window(const FrontEndReferenceConfig& config);
+
 class FrontEndReference final : public ReferenceSource {
  public:
   // Throws std::invalid_argument naming a bad field (front-end config, flight band).

@@ -126,7 +126,7 @@ TEST(ClosedLoopConfig, LidarPatterns) {
 TEST(ClosedLoopConfig, MapWindowSpansTheBandAndItsMargins) {
   const auto fc = loong::config::frontend_config(
       RuntimeConfig{}, loong::config::shape_of(*loong_default_interface()), "");
-  const auto m = loong::config::frontend_map_window(fc);
+  const auto m = loong::scenario::frontend_map_window(fc);
   // band 2.5 m + 2 x (band margin 0.2 + corridor radius 0.2866 + 0.1 + voxel 0.1)
   EXPECT_NEAR(m.window_size.z(), 2.5 + 2.0 * (0.2 + 0.3 + 0.05 * std::sqrt(3.0) + 0.1), 1e-12);
   EXPECT_DOUBLE_EQ(m.window_size.x(), 90.0);
