@@ -18,6 +18,7 @@
 #include "cli_io.hpp"
 #include "commands.hpp"
 #include "plot/atomic_file.hpp"
+#include "scenario/cycle_profile_csv.hpp"
 #include "scenario/flight_report.hpp"
 #include "scenario/frontend_reference.hpp"
 #include "scenario/level_flight_bound.hpp"
@@ -35,7 +36,7 @@ namespace loong::cli {
 namespace {
 
 struct SimArgs {
-  std::string world, start, goal, airframe, json, report, waypoints;
+  std::string world, start, goal, airframe, json, report, waypoints, profile;
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "generic360";
@@ -200,6 +201,7 @@ int run_sim(const SimArgs& args) {
                              args.lidar + "'");
   require_writable_parent(args.json, "--json");
   require_writable_parent(args.report, "--report");
+  require_writable_parent(args.profile, "--profile");
 
   const sim::WorldSpec spec = sim::parse_world_spec(args.world);
   const std::unique_ptr<sim::World> world = sim::make_world(spec);
@@ -278,6 +280,8 @@ int run_sim(const SimArgs& args) {
 
   if (!args.json.empty())
     plot::write_file_atomically(args.json, scenario::campaign_json(result, ctx).dump(2) + "\n");
+  if (!args.profile.empty())
+    plot::write_file_atomically(args.profile, scenario::cycle_profile_csv(result));
   if (!args.report.empty()) scenario::write_report_folder(args.report, result, ctx, *world);
   if (!args.quiet) fmt::print("{}", scenario::summary_markdown(result, ctx));
   return 0;
@@ -376,6 +380,8 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--cruise-speed", args->cruise_speed, "m/s, tracking controller")
       ->capture_default_str();
   sub->add_option("--json", args->json, "write metrics and per-trial records as JSON");
+  sub->add_option("--profile", args->profile,
+                  "write each cycle's compute breakdown (phases, QP iterations) as CSV");
   sub->add_option("--report", args->report, "folder for SVG pictures and a Markdown summary");
   sub->add_flag("--quiet", args->quiet, "no summary, no progress");
   sub->add_flag("--no-observed-limit", args->no_observed_limit,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "frontend/cpu_timer.hpp"
+#include "frontend/cycle_profile.hpp"
 #include "trajectory/heuristic_time_allocation.hpp"
 #include "trajectory/time_allocation_weights.hpp"
 
@@ -111,6 +112,16 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
   result.plan = &plans_[current_];
   const LapTimer::Totals totals = clock.finish();
   FrontEndTimings& t = result.timings;
+  if (CycleProfile* c = active_cycle_profile) {  // unscaled laps: the runner scales the cycle
+    c->ms[std::size_t(CyclePhase::kAstar)] += t.astar_ms;
+    c->ms[std::size_t(CyclePhase::kShorten)] += t.shorten_ms;
+    c->ms[std::size_t(CyclePhase::kCorridors)] += t.corridors_ms;
+    c->ms[std::size_t(CyclePhase::kWaypoints)] += t.waypoints_ms;
+    c->ms[std::size_t(CyclePhase::kAllocation)] += t.allocation_ms;
+    c->ms[std::size_t(CyclePhase::kMinco)] += t.minco_ms;
+    c->ms[std::size_t(CyclePhase::kReference)] += t.reference_ms;
+    c->astar_expansions += result.astar_expansions;
+  }
   for (double* module : {&t.astar_ms, &t.shorten_ms, &t.corridors_ms, &t.waypoints_ms,
                          &t.allocation_ms, &t.minco_ms, &t.reference_ms})
     *module *= totals.lap_to_cpu;
@@ -309,6 +320,7 @@ corridor::CorridorStatus FrontEnd::build_corridor(const Eigen::Vector3d& a,
     if (reused != nullptr) ++*reused;
     return out.status;
   }
+  if (CycleProfile* c = active_cycle_profile) ++c->corridors_built;
   const Eigen::Vector3d margin(config_.corridor_margin, config_.corridor_margin,
                                config_.corridor_margin_z);
   const Eigen::Vector3d lo = a.cwiseMin(b) - margin;

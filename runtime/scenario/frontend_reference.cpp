@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "frontend/cycle_profile.hpp"
+
 namespace loong::scenario {
 namespace {
 constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
@@ -84,9 +86,12 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   const Eigen::VectorXd& x = *in.state;
   // The window follows the vehicle every cycle, frame or not: without frames (no LiDAR) the A*
   // goal stayed clamped to the first window's edge and the vehicle stopped there.
-  map_->recenter(window_centre(x.segment<3>(0)));
+  {
+    const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
+    map_->recenter(window_centre(x.segment<3>(0)));
+    if (in.frame) map_->insert(in.frame->points);
+  }
   if (in.frame) {
-    map_->insert(in.frame->points);
     if (config_.limit_to_observed) {
       queue_rays(*in.frame);
       have_frame_ = true;
@@ -119,6 +124,7 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   if (!r.holding_previous) offset_ = theta_0;
   have_p_G_ = true;
   if (plan_ != nullptr) {
+    const frontend::PhaseScope timed(frontend::CyclePhase::kObservedLength);
     build_path();
     limit_to_band(fi.position);
     measure_observed_length();
@@ -128,6 +134,7 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
 
 void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
   trace_queued(kAll);  // the previous frame's rays first
+  const frontend::PhaseScope timed(frontend::CyclePhase::kRayQueue);
   ray_ends_.clear();
   rays_traced_ = 0;
   spread_left_ = config_.observed_spread_cycles;
@@ -191,6 +198,9 @@ void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
 void FrontEndReference::trace_queued(std::size_t count) {
   const std::size_t end =
       ray_ends_.size() - rays_traced_ <= count ? ray_ends_.size() : rays_traced_ + count;
+  const frontend::PhaseScope timed(frontend::CyclePhase::kRayTrace);
+  if (frontend::CycleProfile* c = frontend::active_cycle_profile)
+    c->rays_traced += static_cast<int>(end - rays_traced_);
   for (; rays_traced_ < end; ++rays_traced_)
     observed_.add_segment(ray_origin_, ray_ends_[rays_traced_]);
 }

@@ -1,6 +1,7 @@
 #include "scenario/scenario_runner.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -131,6 +132,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
   log.recent = SnapshotRing(config_.snapshot_cycles);
   bool collided = false;
   ControllerOutput out;
+  frontend::CycleProfile profile;  // the step's phases (frontend/cycle_profile.hpp)
   sim::LidarFrame frame;
   int fallback_run = 0;
   std::uint64_t frame_index = 0;
@@ -164,9 +166,15 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     out.diagnostics.solver_status.clear();
     out.diagnostics.frontend_status.clear();
     out.diagnostics.plan.clear();
-    const double c0 = frontend::thread_cpu_ms();
+    profile.clear();
+    frontend::active_cycle_profile = &profile;
+    const double w0 = frontend::monotonic_ms(), c0 = frontend::thread_cpu_ms();
     controller.step(in, out);
     const double compute_ms = frontend::thread_cpu_ms() - c0;
+    const double step_wall_ms = frontend::monotonic_ms() - w0;
+    frontend::active_cycle_profile = nullptr;
+    if (step_wall_ms > 0.0)
+      for (double& v : profile.ms) v *= std::min(1.0, compute_ms / step_wall_ms);
     log.last_solver_status = out.diagnostics.solver_status;
     log.last_frontend_status = out.diagnostics.frontend_status;
 
@@ -197,6 +205,8 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     TrialSample s = sample_of(step.true_state, n_rotors, mass, step.time, clear_new);
     s.compute_ms = compute_ms;
     s.fallback = out.status == ControllerStatus::kFallback;
+    s.lidar_frame = new_frame;
+    s.profile = profile;
     if (out.corridor.size() > 0) {
       s.has_corridor = true;
       s.corridor_excess = std::max(0.0, out.corridor.max_excess(p));

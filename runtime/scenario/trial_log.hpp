@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "corridor/polytope.hpp"
+#include "frontend/cycle_profile.hpp"
 
 namespace loong::scenario {
 
@@ -34,6 +35,9 @@ struct TrialSample {
   double corridor_excess = 0.0;  // m, max face excess of position w.r.t. the issued corridor
   bool has_corridor = false;     // the controller issued a corridor on this cycle
   bool fallback = false;         // the controller reported kFallback on this cycle
+  bool lidar_frame = false;      // a LiDAR frame arrived on this cycle
+  // Phases of compute_ms (thread CPU shares: the step's wall laps times its CPU/wall ratio).
+  frontend::CycleProfile profile;
 };
 
 // What the controller planned on one cycle (for the failure pictures): its predicted positions

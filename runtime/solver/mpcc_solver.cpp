@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "airframe/airframe.hpp"
+#include "frontend/cycle_profile.hpp"
 #include "jit/c_compiler.hpp"
 #include "jit/shared_library.hpp"
 #include "solver/solver_codegen.hpp"
@@ -178,10 +179,15 @@ void MpccSolver::clear_corridor() {
   iface_->clear_corridor(raw());
 }
 SolverStatus MpccSolver::preparation() {
+  const frontend::PhaseScope timed(frontend::CyclePhase::kPreparation);
   return as_status(iface_->preparation(raw()));
 }
 SolverStatus MpccSolver::feedback() {
-  return as_status(iface_->feedback(raw()));
+  const frontend::PhaseScope timed(frontend::CyclePhase::kFeedback);
+  const SolverStatus st = as_status(iface_->feedback(raw()));
+  if (frontend::CycleProfile* c = frontend::active_cycle_profile)
+    c->qp_iterations += stats().qp_iter;
+  return st;
 }
 SolverStatus MpccSolver::rti_step() {
   return as_status(iface_->rti_step(raw()));

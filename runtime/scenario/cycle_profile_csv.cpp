@@ -1,0 +1,30 @@
+#include "scenario/cycle_profile_csv.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace loong::scenario {
+
+std::string cycle_profile_csv(const CampaignResult& campaign) {
+  std::string out = "trial,cycle,time,speed,compute_ms,frame";
+  for (const char* name : frontend::kCyclePhaseNames) out += fmt::format(",{}", name);
+  out += ",other,qp_iterations,astar_expansions,rays_traced,corridors_built\n";
+  for (std::size_t t = 0; t < campaign.trials.size(); ++t) {
+    const std::vector<TrialSample>& samples = campaign.trials[t].log.samples;
+    for (std::size_t k = 1; k < samples.size(); ++k) {  // sample 0 has no cycle
+      const TrialSample& s = samples[k];
+      const frontend::CycleProfile& p = s.profile;
+      out += fmt::format("{},{},{:.3f},{:.2f},{:.4f},{:d}", t, k - 1, s.time, s.velocity.norm(),
+                         s.compute_ms, s.lidar_frame ? 1 : 0);
+      for (double v : p.ms) out += fmt::format(",{:.4f}", v);
+      const double phases = std::accumulate(p.ms.begin(), p.ms.end(), 0.0);
+      out += fmt::format(",{:.4f},{},{},{},{}\n", std::max(0.0, s.compute_ms - phases),
+                         p.qp_iterations, p.astar_expansions, p.rays_traced, p.corridors_built);
+    }
+  }
+  return out;
+}
+
+}  // namespace loong::scenario
