@@ -71,6 +71,7 @@ TEST(NoAllocation, HotPathsDoNotAllocateAfterConstruction) {
   std::mt19937 rng(1);
   LocalMapConfig cfg;
   cfg.window_size = Eigen::Vector3d(6.0, 6.0, 2.0);
+  cfg.staging_capacity = 500;  // below the scan's 800 points: the rest is inserted at once
   SlidingVoxelMap map(cfg);
   AStarConfig acfg;
   acfg.node_budget = 50000;
@@ -86,6 +87,8 @@ TEST(NoAllocation, HotPathsDoNotAllocateAfterConstruction) {
   for (int cycle = 0; cycle < 20; ++cycle) {
     map.recenter(Eigen::Vector3d(0.07 * cycle, -0.05 * cycle, 0.0));
     map.insert(scan);
+    map.stage(scan);
+    map.insertStaged(300);
     map.queryBox(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1), box_out);
     const AStarResult r = planner.search(ends[cycle], ends[cycle + 20]);
     if (!r.path.empty()) {

@@ -69,6 +69,8 @@ LocalMapConfig smallConfig(double radius) {
   cfg.resolution = 0.1;
   cfg.window_size = Eigen::Vector3d(2.4, 2.0, 0.8);
   cfg.inflation_radius = radius;
+  // The oracles below model the latest point of a voxel; keep_first_point has its own tests.
+  cfg.keep_first_point = false;
   return cfg;
 }
 
@@ -452,6 +454,100 @@ TEST(SlidingVoxelMap, BadConfigAndCentreThrowWithMessage) {
   SlidingVoxelMap map(smallConfig(0.2));
   EXPECT_THROW(map.recenter(Eigen::Vector3d(std::nan(""), 0, 0)), std::invalid_argument);
   EXPECT_THROW(map.recenter(Eigen::Vector3d(1e300, 0, 0)), std::invalid_argument);
+}
+
+// keep_first_point: the first return of a voxel stays its point, so a later return in the same
+// voxel neither moves it nor marks its block changed (the corridor certificates stay valid).
+TEST(SlidingVoxelMap, KeepFirstPointKeepsThePointAndChangesNothing) {
+  LocalMapConfig cfg = smallConfig(0.2);
+  cfg.keep_first_point = true;
+  SlidingVoxelMap map(cfg);
+  const std::vector<Eigen::Vector3d> first = {{0.05, 0.05, 0.05}, {-0.55, 0.35, 0.25}};
+  map.insert(first);
+  const std::uint32_t stamp = map.changeStamp();
+  const std::vector<Eigen::Vector3d> later = {{0.07, 0.02, 0.01}, {-0.51, 0.38, 0.22}};
+  const InsertStats st = map.insert(later);
+  EXPECT_EQ(st.inserted, 2u);
+  EXPECT_EQ(st.new_voxels, 0u);
+  EXPECT_LE((map.storedPoint(Voxel(0, 0, 0)) - first[0]).cwiseAbs().maxCoeff(),
+            0.1 / 512.0 + 1e-12);
+  EXPECT_LE((map.storedPoint(Voxel(-6, 3, 2)) - first[1]).cwiseAbs().maxCoeff(),
+            0.1 / 512.0 + 1e-12);
+  const Eigen::Vector3d lo = map.windowMinCorner(), hi = map.windowMaxCorner();
+  EXPECT_FALSE(map.changedSince(lo, hi, stamp));
+  std::vector<Eigen::Vector3d> changed;
+  changed.reserve(16);
+  EXPECT_EQ(map.queryChangedSince(lo, hi, stamp, changed), 0u);
+  // A new voxel still changes its block.
+  map.insert(std::vector<Eigen::Vector3d>{{0.35, 0.05, 0.05}});
+  EXPECT_TRUE(map.changedSince(lo, hi, stamp));
+}
+
+// A random cloud (several points per voxel, points outside the window, non-finite ones) inserted
+// at once, and staged then inserted in chunks of every size: the same map, stored points and
+// inflation included, for both stored-point rules and a staging capacity below the cloud's size.
+TEST(SlidingVoxelMap, StagedChunkedInsertionEqualsOneInsert) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  std::vector<Eigen::Vector3d> cloud;
+  for (int i = 0; i < 1500; ++i) cloud.emplace_back(u(rng), u(rng), 0.4 * u(rng));
+  for (int i = 0; i < 300; ++i)
+    cloud.push_back(cloud[static_cast<std::size_t>(i) * 3] + Eigen::Vector3d(0.01, -0.01, 0.005));
+  cloud.emplace_back(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+  cloud.emplace_back(0.0, std::numeric_limits<double>::infinity(), 0.0);
+  std::shuffle(cloud.begin(), cloud.end(), rng);
+  for (const bool keep_first : {true, false}) {
+    for (const std::size_t capacity : {std::size_t{4096}, std::size_t{500}}) {
+      for (const std::size_t chunk : {std::size_t{1}, std::size_t{7}, std::size_t{400}}) {
+        LocalMapConfig cfg = smallConfig(0.2);
+        cfg.keep_first_point = keep_first;
+        SlidingVoxelMap once(cfg, Eigen::Vector3d(0.1, -0.2, 0.0));
+        once.insert(cloud);
+        cfg.staging_capacity = capacity;
+        SlidingVoxelMap staged(cfg, Eigen::Vector3d(0.1, -0.2, 0.0));
+        staged.stage(cloud);
+        while (staged.stagedCount() > 0) staged.insertStaged(chunk);
+        SCOPED_TRACE(::testing::Message() << "keep_first " << keep_first << " capacity " << capacity
+                                          << " chunk " << chunk);
+        EXPECT_EQ(staged.occupiedCount(), once.occupiedCount());
+        EXPECT_EQ(staged.totals().inserted, once.totals().inserted);
+        EXPECT_EQ(staged.totals().new_voxels, once.totals().new_voxels);
+        EXPECT_EQ(staged.totals().non_finite, once.totals().non_finite);
+        EXPECT_EQ(staged.totals().outside_window, once.totals().outside_window);
+        std::size_t mismatches = 0;
+        Voxel v;
+        const Voxel lo = once.windowOrigin(), hi = once.windowMax();
+        for (v.z() = lo.z(); v.z() <= hi.z(); ++v.z())
+          for (v.y() = lo.y(); v.y() <= hi.y(); ++v.y())
+            for (v.x() = lo.x(); v.x() <= hi.x(); ++v.x())
+              mismatches += staged.occupied(v) != once.occupied(v) ||
+                            staged.inflated(v) != once.inflated(v) ||
+                            staged.storedPoint(v) != once.storedPoint(v);
+        EXPECT_EQ(mismatches, 0u);
+      }
+    }
+  }
+}
+
+// A new stage() first inserts what is left of the previous one; clear() drops staged points.
+TEST(SlidingVoxelMap, StageInsertsThePreviousRestFirstAndClearDropsIt) {
+  LocalMapConfig cfg = smallConfig(0.2);
+  cfg.staging_capacity = 8;
+  SlidingVoxelMap map(cfg);
+  const std::vector<Eigen::Vector3d> a = {{0.05, 0.05, 0.05}, {0.35, 0.05, 0.05}};
+  const std::vector<Eigen::Vector3d> b = {{-0.55, 0.3, 0.2}};
+  map.stage(a);
+  EXPECT_EQ(map.stagedCount(), 2u);
+  EXPECT_EQ(map.occupiedCount(), 0u);
+  map.insertStaged(1);
+  EXPECT_EQ(map.occupiedCount(), 1u);
+  map.stage(b);
+  EXPECT_EQ(map.occupiedCount(), 2u);  // a's rest went in first
+  EXPECT_EQ(map.stagedCount(), 1u);
+  map.clear();
+  EXPECT_EQ(map.stagedCount(), 0u);
+  map.insertStaged(10);
+  EXPECT_EQ(map.occupiedCount(), 0u);
 }
 
 }  // namespace

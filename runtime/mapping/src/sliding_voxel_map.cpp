@@ -24,6 +24,7 @@ bool allFinite(const Eigen::Vector3d& p) {
 SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vector3d& centre) {
   validate(config);
   resolution_ = config.resolution;
+  keep_first_point_ = config.keep_first_point;
   for (int a = 0; a < 3; ++a) {
     dims_[a] = static_cast<int>(std::round(config.window_size[a] / resolution_));
   }
@@ -37,6 +38,7 @@ SlidingVoxelMap::SlidingVoxelMap(const LocalMapConfig& config, const Eigen::Vect
   overwritten_bits_.assign((cells + 63) / 64, 0);
   overwritten_.reserve(std::min<std::size_t>(cells, std::size_t{1} << 18));
   point_offset_.assign(cells, {0, 0, 0});
+  staged_.reserve(config.staging_capacity);
 
   // Sphere of voxel offsets whose centres are within the inflation radius. The relative
   // tolerance makes a radius of exactly k voxels include the voxels at distance k.
@@ -256,6 +258,8 @@ void SlidingVoxelMap::clear() {
   std::fill(occupied_bits_.begin(), occupied_bits_.end(), 0);
   std::fill(inflated_bits_.begin(), inflated_bits_.end(), 0);
   occupied_count_ = 0;
+  staged_.clear();
+  staged_next_ = 0;
 }
 
 bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
@@ -270,6 +274,7 @@ bool SlidingVoxelMap::voxelOf(const Eigen::Vector3d& p, Voxel& v) const {
 }
 
 void SlidingVoxelMap::markOccupied(const Voxel& v, std::size_t s, const Eigen::Vector3d& p) {
+  if (keep_first_point_ && occupiedBit(s)) return;  // its point stays: nothing changes
   std::array<std::uint8_t, 3> q;
   for (int a = 0; a < 3; ++a) {
     // 256 bins per voxel edge, reconstructed at the bin centre: error <= res/512 per axis and
@@ -308,10 +313,7 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   // the window grown by a voxel, before voxelOf's divisions. A point rejected here is outside
   // whatever floor(p / res) rounds to; the ones near the window go through voxelOf as before.
   double lo_m[3], hi_m[3];
-  for (int a = 0; a < 3; ++a) {
-    lo_m[a] = (origin_[a] - 1.0) * resolution_;
-    hi_m[a] = (static_cast<double>(origin_[a]) + dims_[a] + 1.0) * resolution_;
-  }
+  coarseBounds(lo_m, hi_m);
   const auto far_outside = [&](const Eigen::Vector3d& p) {
     return p.z() < lo_m[2] || p.z() >= hi_m[2] || p.x() < lo_m[0] || p.x() >= hi_m[0] ||
            p.y() < lo_m[1] || p.y() >= hi_m[1];
@@ -331,7 +333,9 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
       }
       slots[n] = storageIndex(voxels[n]);
       __builtin_prefetch(&occupied_bits_[slots[n] >> 6], 1);
-      __builtin_prefetch(&point_offset_[slots[n]], 1);
+      // Keeping first points, only a new voxel writes its point (rare once the map has been
+      // seen): the occupancy line alone is prefetched.
+      if (!keep_first_point_) __builtin_prefetch(&point_offset_[slots[n]], 1);
       batch_points[n] = &p;
       ++n;
     }
@@ -351,6 +355,57 @@ InsertStats SlidingVoxelMap::insert(std::span<const Eigen::Vector3d> points) {
   totals_.new_voxels += st.new_voxels;
   totals_.outside_window += st.outside_window;
   totals_.non_finite += st.non_finite;
+  return st;
+}
+
+void SlidingVoxelMap::coarseBounds(double lo[3], double hi[3]) const {
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = (origin_[a] - 1.0) * resolution_;
+    hi[a] = (static_cast<double>(origin_[a]) + dims_[a] + 1.0) * resolution_;
+  }
+}
+
+InsertStats SlidingVoxelMap::stage(std::span<const Eigen::Vector3d> points) {
+  InsertStats st = insertStaged(stagedCount());  // the previous frame's rest first
+  staged_.clear();
+  staged_next_ = 0;
+  double lo[3], hi[3];
+  coarseBounds(lo, hi);
+  std::size_t i = 0;
+  for (; i < points.size() && staged_.size() < staged_.capacity(); ++i) {
+    const Eigen::Vector3d& p = points[i];
+    // The negated comparisons also reject NaN; insert() counts what remains outside.
+    if (!(p.z() >= lo[2] && p.z() < hi[2] && p.x() >= lo[0] && p.x() < hi[0] && p.y() >= lo[1] &&
+          p.y() < hi[1])) {
+      if (allFinite(p)) {
+        ++st.outside_window;
+      } else {
+        ++st.non_finite;
+      }
+      continue;
+    }
+    staged_.push_back(p);
+  }
+  totals_.outside_window += st.outside_window;
+  totals_.non_finite += st.non_finite;
+  if (i < points.size()) {  // beyond the capacity: all at once, in the frame's order
+    const InsertStats head = insertStaged(stagedCount());
+    const InsertStats rest = insert(points.subspan(i));
+    st.inserted += head.inserted;
+    st.new_voxels += head.new_voxels;
+    st.inserted += rest.inserted;
+    st.new_voxels += rest.new_voxels;
+    st.outside_window += rest.outside_window;
+    st.non_finite += rest.non_finite;
+  }
+  return st;
+}
+
+InsertStats SlidingVoxelMap::insertStaged(std::size_t max_points) {
+  const std::size_t n = std::min(max_points, stagedCount());
+  if (n == 0) return {};
+  const InsertStats st = insert(std::span<const Eigen::Vector3d>(staged_).subspan(staged_next_, n));
+  staged_next_ += n;
   return st;
 }
 

@@ -33,7 +33,8 @@ struct InsertStats {
 //   MB of per-voxel counters) keeps the dilation of a new voxel to ~50 word ORs and the A* /
 //   line-of-sight probes in cache; when voxels leave the window, the bits within reach of them
 //   are recomputed from the occupancy instead of being counted down;
-// - one raw point (the latest one that fell into the voxel), quantised to 1/256 of the voxel
+// - one raw point (the first or the latest one that fell into the voxel, see
+//   LocalMapConfig::keep_first_point), quantised to 1/256 of the voxel
 //   edge (error <= resolution/512 per axis, always inside its voxel), for the corridor
 //   generator: 3 bytes instead of 12 keeps a 9.6M-voxel window at ~31 MB (with both bitsets).
 // All memory is allocated in the constructor; insert/recenter/queries never allocate.
@@ -50,6 +51,17 @@ class SlidingVoxelMap {
 
   // Inserts world-frame points. Never throws; see InsertStats.
   InsertStats insert(std::span<const Eigen::Vector3d> points);
+
+  // Staged insertion, to spread a large frame over several cycles: stage() first inserts what
+  // is still staged from before, then keeps the frame's points near the current window (the
+  // ones insert() would not reject at once; a sequential copy, no map access) for
+  // insertStaged(), which inserts the next `max_points` of them in their order (the
+  // window as it is then). Inserting a frame in chunks gives the map, stored points included,
+  // that one insert() gives (for a window that does not move in between); each chunk advances
+  // changeStamp(). A frame beyond staging_capacity is inserted at once. Never allocates.
+  InsertStats stage(std::span<const Eigen::Vector3d> points);
+  InsertStats insertStaged(std::size_t max_points);
+  std::size_t stagedCount() const { return staged_.size() - staged_next_; }
 
   // Empties the window (keeps its position).
   void clear();
@@ -174,6 +186,7 @@ class SlidingVoxelMap {
   // Calls f(voxel) for every voxel of the window whose coordinate on `axis` is in [lo, hi).
 
   double resolution_;
+  bool keep_first_point_ = true;  // LocalMapConfig::keep_first_point
   Eigen::Vector3i dims_;
   std::size_t sx_, sy_;
   Voxel origin_;
@@ -204,6 +217,10 @@ class SlidingVoxelMap {
   std::vector<Overwritten> overwritten_;
   HugePageVector<std::uint64_t> overwritten_bits_;  // slots already in overwritten_
   void stampBlockOfSlot(std::size_t s);
+  // Metre bounds of the window grown by a voxel: a point outside them is outside the window.
+  void coarseBounds(double lo[3], double hi[3]) const;
+  std::vector<Eigen::Vector3d> staged_;  // capacity = staging_capacity, reserved
+  std::size_t staged_next_ = 0;          // first point of staged_ not inserted yet
   InsertStats totals_;
 };
 
