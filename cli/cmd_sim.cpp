@@ -52,6 +52,8 @@ struct SimArgs {
   double clearance_margin = 0.1;  // m, front-end corridor radius beyond robot + voxel
   bool quiet = false;
   bool no_observed_limit = false;  // frontend reference: fly into unobserved space (ablation)
+  int map_spread = 1;              // frontend reference: cycles a frame's map insertion spans
+  bool map_keep_first = false;     // frontend reference: a voxel keeps its first point
 };
 
 // An output path whose folder does not exist is an error before the (possibly long) run, not
@@ -156,6 +158,9 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
     // the frames' ray pattern comes from the same LiDAR model as the runner's.
     fc.limit_to_observed = args.lidar != "off" && !args.no_observed_limit;
+    if (args.map_spread < 1) throw std::runtime_error("--map-spread must be >= 1");
+    fc.map_spread_cycles = args.map_spread;
+    fc.map.keep_first_point = args.map_keep_first;
     if (fc.limit_to_observed) {
       fc.lidar = lidar_config(args);
       // A ray without a return saw free space up to the sensor's range: the plan reaches 45 m.
@@ -384,6 +389,11 @@ void register_sim(CLI::App& app, CommandList& commands) {
                   "write each cycle's compute breakdown (phases, QP iterations) as CSV");
   sub->add_option("--report", args->report, "folder for SVG pictures and a Markdown summary");
   sub->add_flag("--quiet", args->quiet, "no summary, no progress");
+  sub->add_option("--map-spread", args->map_spread,
+                  "frontend: insert each LiDAR frame into the map over N cycles (compute spread)")
+      ->capture_default_str();
+  sub->add_flag("--map-keep-first", args->map_keep_first,
+                "frontend: a map voxel keeps its first point (fewer corridor re-builds)");
   sub->add_flag("--no-observed-limit", args->no_observed_limit,
                 "frontend reference: let the path run into space no LiDAR ray has crossed");
   commands.emplace_back(sub, [args] { return run_sim(*args); });

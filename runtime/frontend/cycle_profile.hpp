@@ -17,10 +17,10 @@
 namespace loong::frontend {
 
 enum class CyclePhase : int {
-  kMapInsert,       // sliding voxel map: re-centre and insert the frame
-  kRayQueue,        // observed space: select the frame's rays
-  kRayTrace,        // observed space: trace queued rays
-  kAstar,           // front end modules (FrontEndTimings)
+  kMapInsert,  // sliding voxel map: re-centre and insert the frame
+  kRayQueue,   // observed space: select the frame's rays
+  kRayTrace,   // observed space: trace queued rays
+  kAstar,      // front end modules (FrontEndTimings)
   kShorten,
   kCorridors,
   kWaypoints,
@@ -34,8 +34,8 @@ enum class CyclePhase : int {
 };
 
 inline constexpr std::array<const char*, static_cast<std::size_t>(CyclePhase::kCount)>
-    kCyclePhaseNames{"map_insert", "ray_queue",  "ray_trace",  "astar",           "shorten",
-                     "corridors",  "waypoints",  "allocation", "minco",           "reference",
+    kCyclePhaseNames{"map_insert", "ray_queue",  "ray_trace",  "astar", "shorten",
+                     "corridors",  "waypoints",  "allocation", "minco", "reference",
                      "observed",   "qp_prepare", "qp_feedback"};
 
 struct CycleProfile {

@@ -42,6 +42,11 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
       config_.z_max - config_.z_min +
       2.0 *
           (config_.band_margin + config_.front_end.corridor.robot_radius + config_.map.resolution);
+  if (config_.map_spread_cycles < 1)
+    throw std::invalid_argument("frontend reference: map_spread_cycles must be >= 1");
+  // Room to stage a frame's points near the window (a generic 360 frame has ~100k returns after
+  // the 0.1 m downsampling; beyond the capacity they are inserted at once).
+  if (config_.map_spread_cycles > 1) config_.map.staging_capacity = std::size_t{1} << 18;
   if (config_.lidar) lidar_.emplace(*config_.lidar);  // throws naming a bad LiDAR field
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
   band_.faces.reserve(2);
@@ -66,6 +71,7 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
   ray_ends_.clear();
   rays_traced_ = 0;
   spread_left_ = 0;
+  map_spread_left_ = 0;
   frames_ = 0;
   if (config_.limit_to_observed) {
     const Eigen::Vector3d e(config_.observed_extent, config_.observed_extent, 0.0);
@@ -89,7 +95,14 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   {
     const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
     map_->recenter(window_centre(x.segment<3>(0)));
-    if (in.frame) map_->insert(in.frame->points);
+    if (in.frame) {
+      map_->stage(in.frame->points);
+      map_spread_left_ = std::max(config_.map_spread_cycles, 1);
+    }
+    if (map_spread_left_ > 0) {  // an equal share of what is left, over the cycles left
+      const std::size_t n = static_cast<std::size_t>(map_spread_left_--);
+      map_->insertStaged((map_->stagedCount() + n - 1) / n);
+    }
   }
   if (in.frame) {
     if (config_.limit_to_observed) {

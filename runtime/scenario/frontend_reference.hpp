@@ -78,6 +78,17 @@ struct FrontEndReferenceConfig {
   // traced ray rotates by the golden ratio of the stride): over a second the no-return rays
   // cover ~10x the directions of one frame.
   int observed_spread_cycles = 9;
+  // A frame's points go into the map over map_spread_cycles update() calls, starting with the
+  // frame's own (an equal share each, in the frame's order; SlidingVoxelMap::stage): inserting
+  // ~100k points of a generic 360 frame at once, with the corridor re-builds the new points
+  // cause, made the frame's cycle the slowest (SUPER map: 47 of the 48 cycles at or above p99
+  // were frame cycles). The last points of a frame reach the map (map_spread_cycles - 1)
+  // cycles after it (20 ms at 3); the map only ever holds returns, so until then it is a subset.
+  // 1 (default): the whole frame in its own cycle, as before. 3 with the map's keep_first_point:
+  // SUPER map p99 5.0 -> 3.7 ms, forest high-speed p99 10-18 -> 6-9 ms; successes SUPER 9 -> 10
+  // (seed 1) and 4 -> 5 (seed 2) of 10, forest high-speed 9 -> 7 of 10: not yet shown not to
+  // hurt, so off (docs/notes/2026-12-18-cycle-compute.md).
+  int map_spread_cycles = 1;
 };
 
 class FrontEndReference final : public ReferenceSource {
@@ -127,6 +138,7 @@ class FrontEndReference final : public ReferenceSource {
   std::vector<Eigen::Vector3d> ray_ends_;  // queued rays origin -> end (reserved: no allocation)
   std::size_t rays_traced_ = 0;            // of ray_ends_
   int spread_left_ = 0;                    // cycles left to trace ray_ends_ in
+  int map_spread_left_ = 0;                // cycles left to insert the staged frame in
   std::uint64_t frames_ = 0;               // frames since reset (the rotation of the ray subset)
   bool have_frame_ = false;
   double observed_length_ = std::numeric_limits<double>::infinity();
