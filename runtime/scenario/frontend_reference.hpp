@@ -110,6 +110,8 @@ class FrontEndReference final : public ReferenceSource {
   std::string status() const override { return frontend::to_string(status_); }
   // Cells some ray of the frames so far has crossed (empty grid when limit_to_observed is off).
   const ObservedSpace& observed_space() const { return observed_; }
+  // The front end's map (nullptr before the first reset).
+  const mapping::SlidingVoxelMap* map() const { return map_.get(); }
 
  private:
   FrontEndReferenceConfig config_;

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 #include "scenario/frontend_reference.hpp"
 #include "scenario/observed_space.hpp"
@@ -302,6 +303,62 @@ TEST(FrontEndReference, FrameRaysAreTracedOverTheCyclesAfterTheFrame) {
   in.frame = nullptr;
   for (int k = 0; k < c.observed_spread_cycles; ++k) ASSERT_TRUE(spread.update(in, 0.0, p));
   EXPECT_GT(spread.observed_space().marked(), all);
+}
+
+// map_spread_cycles: the frame's points reach the map over that many cycles, starting with the
+// frame's own; then the map holds exactly the points of the frame inserted at once.
+TEST(FrontEndReference, FramePointsReachTheMapOverTheSpreadCycles) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 15, 1.5);
+  const sim::CylinderWorld trees(
+      {sim::Cylinder{{3.0, 2.0}, 0.4, 0, 6}, sim::Cylinder{{-4.0, 6.0}, 0.3, 0, 6}}, false,
+      "trees");
+  const auto points_of = [](const mapping::SlidingVoxelMap& map) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(map.occupiedCount());
+    map.queryBox(map.windowMinCorner(), map.windowMaxCorner(), out);
+    std::sort(out.begin(), out.end(), [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    return out;
+  };
+  for (const bool keep_first : {false, true}) {
+    FrontEndReferenceConfig c = config(false);
+    c.map.keep_first_point = keep_first;
+    FrontEndReference at_once(c);
+    one_cycle(at_once, p, goal, trees);
+    const std::vector<Eigen::Vector3d> all = points_of(*at_once.map());
+    ASSERT_GT(all.size(), 100u);
+
+    c.map_spread_cycles = 3;
+    FrontEndReference spread(c);
+    Mission m;
+    m.start = p;
+    m.goal = goal;
+    const Eigen::VectorXd x = hover_at(p);
+    spread.reset(m, x);
+    const sim::Lidar lidar{sim::LidarConfig{}};
+    const sim::LidarFrame frame = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 0);
+    const SensedCloud sensed;
+    ControllerInput in;
+    in.state = &x;
+    in.sensed = &sensed;
+    in.frame = &frame;
+    std::size_t before = 0;
+    for (int k = 0; k < c.map_spread_cycles; ++k) {
+      ASSERT_TRUE(spread.update(in, 0.0, p));
+      in.frame = nullptr;
+      const std::size_t now = spread.map()->occupiedCount();
+      EXPECT_GT(now, before) << "cycle " << k << " inserted nothing";
+      if (k + 1 < c.map_spread_cycles) {
+        EXPECT_LT(now, all.size()) << "cycle " << k;
+      }
+      before = now;
+    }
+    EXPECT_EQ(points_of(*spread.map()), all) << "keep_first " << keep_first;
+  }
+  FrontEndReferenceConfig bad = config(false);
+  bad.map_spread_cycles = 0;
+  EXPECT_THROW(FrontEndReference{bad}, std::invalid_argument);
 }
 
 }  // namespace
