@@ -21,6 +21,7 @@
 #include "config/frontend_config_json.hpp"
 #include "config/runtime_config.hpp"
 #include "plot/atomic_file.hpp"
+#include "scenario/cycle_profile_csv.hpp"
 #include "scenario/flight_report.hpp"
 #include "scenario/frontend_reference.hpp"
 #include "scenario/level_flight_bound.hpp"
@@ -38,7 +39,7 @@ namespace loong::cli {
 namespace {
 
 struct SimArgs {
-  std::string world, start, goal, airframe, json, report, waypoints;
+  std::string world, start, goal, airframe, json, report, waypoints, profile;
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "generic360";
@@ -58,6 +59,8 @@ struct SimArgs {
   // flag defaults above). apply_config_file fills every flag not given from it.
   std::string config;
   config::RuntimeConfig file;
+  int map_spread = 1;           // frontend reference: cycles a frame's map insertion spans
+  bool map_keep_first = false;  // frontend reference: a voxel keeps its first point
 };
 
 // The settings this run flies: the file's, with the flag-backed ones as the flags now hold them.
@@ -150,6 +153,9 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     // The same function builds `loong plan`'s front end (config/closed_loop_config.hpp).
     c.frontend = config::frontend_config(settings_of(args), config::shape_of(c.solver->iface()),
                                          timealloc_weights_path());
+    if (args.map_spread < 1) throw std::runtime_error("--map-spread must be >= 1");
+    c.frontend->map_spread_cycles = args.map_spread;
+    c.frontend->map.keep_first_point = args.map_keep_first;
     const scenario::FrontEndReferenceConfig& fc = *c.frontend;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
@@ -195,6 +201,7 @@ int run_sim(const SimArgs& args) {
         fmt::format("--lidar-resolution must be in [0.1, 10] deg, got {}", args.lidar_resolution));
   require_writable_parent(args.json, "--json");
   require_writable_parent(args.report, "--report");
+  require_writable_parent(args.profile, "--profile");
 
   const sim::WorldSpec spec = sim::parse_world_spec(args.world);
   const std::unique_ptr<sim::World> world = sim::make_world(spec);
@@ -276,6 +283,8 @@ int run_sim(const SimArgs& args) {
     if (setup.frontend) j["frontend_config"] = config::frontend_config_json(*setup.frontend);
     plot::write_file_atomically(args.json, j.dump(2) + "\n");
   }
+  if (!args.profile.empty())
+    plot::write_file_atomically(args.profile, scenario::cycle_profile_csv(result));
   if (!args.report.empty()) scenario::write_report_folder(args.report, result, ctx, *world);
   if (!args.quiet) fmt::print("{}", scenario::summary_markdown(result, ctx));
   return 0;
@@ -429,8 +438,15 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--cruise-speed", args->cruise_speed, "m/s, tracking controller")
       ->capture_default_str();
   sub->add_option("--json", args->json, "write metrics and per-trial records as JSON");
+  sub->add_option("--profile", args->profile,
+                  "write each cycle's compute breakdown (phases, QP iterations) as CSV");
   sub->add_option("--report", args->report, "folder for SVG pictures and a Markdown summary");
   sub->add_flag("--quiet", args->quiet, "no summary, no progress");
+  sub->add_option("--map-spread", args->map_spread,
+                  "frontend: insert each LiDAR frame into the map over N cycles (compute spread)")
+      ->capture_default_str();
+  sub->add_flag("--map-keep-first", args->map_keep_first,
+                "frontend: a map voxel keeps its first point (fewer corridor re-builds)");
   sub->add_flag("--no-observed-limit", args->no_observed_limit,
                 "frontend reference: let the path run into space no LiDAR ray has crossed");
   sub->add_option("--config", args->config,

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "frontend/cycle_profile.hpp"
+
 namespace loong::scenario {
 namespace {
 constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
@@ -46,6 +48,11 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   // low tangles of slanted poles that the corridors then had to squeeze along (SUPER map).
   config_.front_end.astar.z_min = config_.z_min;
   config_.front_end.astar.z_max = config_.z_max;
+  if (config_.map_spread_cycles < 1)
+    throw std::invalid_argument("frontend reference: map_spread_cycles must be >= 1");
+  // Room to stage a frame's points near the window (a generic 360 frame has ~100k returns after
+  // the 0.1 m downsampling; beyond the capacity they are inserted at once).
+  if (config_.map_spread_cycles > 1) config_.map.staging_capacity = std::size_t{1} << 18;
   if (config_.lidar) lidar_.emplace(*config_.lidar);  // throws naming a bad LiDAR field
   corridor_.faces.reserve(static_cast<std::size_t>(config_.front_end.corridor.max_faces) + 2);
   band_.faces.reserve(2);
@@ -70,6 +77,7 @@ void FrontEndReference::reset(const Mission& mission, const Eigen::VectorXd& x0)
   ray_ends_.clear();
   rays_traced_ = 0;
   spread_left_ = 0;
+  map_spread_left_ = 0;
   frames_ = 0;
   if (config_.limit_to_observed) {
     const Eigen::Vector3d e(config_.observed_extent, config_.observed_extent, 0.0);
@@ -90,9 +98,19 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   const Eigen::VectorXd& x = *in.state;
   // The window follows the vehicle every cycle, frame or not: without frames (no LiDAR) the A*
   // goal stayed clamped to the first window's edge and the vehicle stopped there.
-  map_->recenter(window_centre(x.segment<3>(0)));
+  {
+    const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
+    map_->recenter(window_centre(x.segment<3>(0)));
+    if (in.frame) {
+      map_->stage(in.frame->points);
+      map_spread_left_ = std::max(config_.map_spread_cycles, 1);
+    }
+    if (map_spread_left_ > 0) {  // an equal share of what is left, over the cycles left
+      const std::size_t n = static_cast<std::size_t>(map_spread_left_--);
+      map_->insertStaged((map_->stagedCount() + n - 1) / n);
+    }
+  }
   if (in.frame) {
-    map_->insert(in.frame->points);
     if (config_.limit_to_observed) {
       queue_rays(*in.frame);
       have_frame_ = true;
@@ -125,6 +143,7 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   if (!r.holding_previous) offset_ = theta_0;
   have_p_G_ = true;
   if (plan_ != nullptr) {
+    const frontend::PhaseScope timed(frontend::CyclePhase::kObservedLength);
     build_path();
     limit_to_band(fi.position);
     measure_observed_length();
@@ -134,6 +153,7 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
 
 void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
   trace_queued(kAll);  // the previous frame's rays first
+  const frontend::PhaseScope timed(frontend::CyclePhase::kRayQueue);
   ray_ends_.clear();
   rays_traced_ = 0;
   spread_left_ = config_.observed_spread_cycles;
@@ -197,6 +217,9 @@ void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
 void FrontEndReference::trace_queued(std::size_t count) {
   const std::size_t end =
       ray_ends_.size() - rays_traced_ <= count ? ray_ends_.size() : rays_traced_ + count;
+  const frontend::PhaseScope timed(frontend::CyclePhase::kRayTrace);
+  if (frontend::CycleProfile* c = frontend::active_cycle_profile)
+    c->rays_traced += static_cast<int>(end - rays_traced_);
   for (; rays_traced_ < end; ++rays_traced_)
     observed_.add_segment(ray_origin_, ray_ends_[rays_traced_]);
 }
