@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <random>
@@ -16,9 +17,11 @@ namespace {
 
 // Plain reference Dijkstra over every free voxel of the window, 26-connected, Euclidean step
 // lengths. Returns +inf when the goal is unreachable.
+// scale(u): factor of the step cost into u (1: plain lengths).
 double referenceDijkstra(const SlidingVoxelMap& map, const Voxel& start, const Voxel& goal,
                          int z_lo = std::numeric_limits<int>::min(),
-                         int z_hi = std::numeric_limits<int>::max()) {
+                         int z_hi = std::numeric_limits<int>::max(),
+                         const std::function<double(const Voxel&)>& scale = nullptr) {
   const Voxel o = map.windowOrigin();
   const Eigen::Vector3i n = map.dims();
   auto index = [&](const Voxel& v) {
@@ -44,7 +47,8 @@ double referenceDijkstra(const SlidingVoxelMap& map, const Voxel& start, const V
           const Voxel u = v + Voxel(dx, dy, dz);
           if (u == v || !map.inWindow(u) || map.inflated(u) || u.z() < z_lo || u.z() > z_hi)
             continue;
-          const double nd = d + std::sqrt(dx * dx + dy * dy + dz * dz) * map.resolution();
+          const double nd = d + std::sqrt(dx * dx + dy * dy + dz * dz) * map.resolution() *
+                                    (scale ? scale(u) : 1.0);
           if (nd < dist[index(u)]) {
             dist[index(u)] = nd;
             open.push({nd, index(u)});
@@ -162,6 +166,61 @@ TEST(AStarPlanner, WeightedSearchStaysWithinItsSuboptimalityBound) {
   }
   EXPECT_GE(compared, 30);
   EXPECT_GE(fewer, compared / 2);
+}
+
+TEST(AStarPlanner, ClearancePenaltyCostEqualsWeightedDijkstraOn60RandomGrids) {
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> obstacles(20, 200);
+  AStarConfig acfg;
+  acfg.search_margin = 10.0;
+  acfg.node_budget = 5000;
+  acfg.clearance_voxels = 2;
+  acfg.clearance_penalty = 1.5;
+  AStarConfig plain = acfg;
+  plain.clearance_voxels = 0;
+  int found = 0, detours = 0;
+  for (int grid = 0; grid < 60; ++grid) {
+    SlidingVoxelMap map(gridConfig(grid % 2 == 0 ? 0.0 : 0.1));
+    map.insert(testing::randomPointsInWindow(map, obstacles(rng), rng));
+    // Independent oracle of the factor: an inflated voxel 2 voxels away along some axis.
+    const auto scale = [&](const Voxel& u) {
+      for (int a = 0; a < 3; ++a)
+        for (int sgn : {-1, 1}) {
+          Voxel w = u;
+          w[a] += 2 * sgn;
+          if (map.inWindow(w) && map.inflated(w)) return 2.5;
+        }
+      return 1.0;
+    };
+    Eigen::Vector3d s, g;
+    int tries = 0;
+    do {
+      const auto pts = testing::randomPointsInWindow(map, 2, rng);
+      s = pts[0];
+      g = pts[1];
+    } while ((map.inflatedAt(s) || map.inflatedAt(g)) && ++tries < 1000);
+    ASSERT_LT(tries, 1000);
+    AStarPlanner planner(map, acfg), shortest(map, plain);
+    const AStarResult r = planner.search(s, g);
+    const double ref =
+        referenceDijkstra(map, voxelOf(map, s), voxelOf(map, g), std::numeric_limits<int>::min(),
+                          std::numeric_limits<int>::max(), scale);
+    if (std::isinf(ref)) {
+      EXPECT_EQ(r.status, SearchStatus::kNoPath) << "grid " << grid;
+      continue;
+    }
+    ASSERT_EQ(r.status, SearchStatus::kFound) << "grid " << grid;
+    EXPECT_NEAR(r.cost, ref, 1e-9) << "grid " << grid;
+    expectValidGridPath(map, r);
+    const AStarResult p = shortest.search(s, g);
+    ASSERT_EQ(p.status, SearchStatus::kFound);
+    EXPECT_NEAR(p.cost, p.length, 1e-9);   // no penalty: cost = length
+    EXPECT_GE(r.length, p.length - 1e-9);  // the penalty never shortens the path
+    detours += r.length > p.length + 1e-9;
+    ++found;
+  }
+  EXPECT_GE(found, 40);
+  EXPECT_GE(detours, 5);  // the penalty does change paths
 }
 
 TEST(AStarPlanner, FlightBandKeepsThePathToItsHeights) {

@@ -57,6 +57,12 @@ AStarPlanner::AStarPlanner(const SlidingVoxelMap& map, const AStarConfig& config
   if (std::isnan(config.z_min) || std::isnan(config.z_max) || !(config.z_min < config.z_max)) {
     throw std::invalid_argument("AStarConfig: z_min < z_max required (infinite: no bound)");
   }
+  if (config.clearance_voxels < 0 || config.clearance_voxels > 50 ||
+      !std::isfinite(config.clearance_penalty) || config.clearance_penalty < 0.0 ||
+      config.clearance_penalty > 100.0) {
+    throw std::invalid_argument(
+        "AStarConfig: clearance_voxels in [0, 50] and clearance_penalty in [0, 100] required");
+  }
   const double rr = config.relocation_radius / map.resolution();
   if (!std::isfinite(rr) || rr < 0.0 || rr > 20.0) {
     throw std::invalid_argument(
@@ -243,6 +249,18 @@ void AStarPlanner::buildPath(std::int32_t last, AStarResult& result) {
   result.length = len;
 }
 
+double AStarPlanner::stepScale(const Voxel& v) const {
+  const int d = config_.clearance_voxels;
+  if (d == 0 || config_.clearance_penalty == 0.0) return 1.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    Voxel a = v, b = v;
+    a[axis] += d;
+    b[axis] -= d;
+    if (map_.inflated(a) || map_.inflated(b)) return 1.0 + config_.clearance_penalty;
+  }
+  return 1.0;
+}
+
 AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
   AStarResult result;
   path_.clear();
@@ -332,6 +350,7 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
     }
     if (node.v == g) {
       buildPath(cur, result);
+      result.cost = node.g;
       result.nodes_created = static_cast<std::size_t>(used);
       result.status = result.start_relocated  ? SearchStatus::kStartOccupied
                       : result.goal_relocated ? SearchStatus::kGoalOccupied
@@ -345,9 +364,11 @@ AStarResult AStarPlanner::search(const Eigen::Vector3d& start, const Eigen::Vect
         node_local.x() + key_stride_y_ * node_local.y() + key_stride_z_ * node_local.z();
     for (int k = 0; k < 26; ++k) {
       if ((blocked >> neighbour_bit_[k]) & 1u) continue;
-      const double ng = node.g + step_cost_[k];
       Slot* slot = findSlotLocal(node_local + neighbour_[k], node_key + neighbour_key_[k]);
       const Voxel u = node.v + neighbour_[k];
+      // The factor of u is computed once, when u is first seen (6 bit lookups), not per edge.
+      if (slot->node == kNone) slot->step_scale = stepScale(u);
+      const double ng = node.g + step_cost_[k] * slot->step_scale;
       if (slot->node == kNone) {
         if (used == budget) {
           exhausted = true;

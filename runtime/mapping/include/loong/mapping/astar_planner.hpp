@@ -42,6 +42,13 @@ struct AStarConfig {
   // Heights of the voxel centres the search may use [m] (a flight band narrower than the map
   // window: the window may hold obstacles below and above the band for the corridors to see;
   // the path must not use that room). The start's and goal's own heights are always allowed.
+  // Clearance preference: entering a voxel that has an inflated voxel clearance_voxels away
+  // along an axis (so lies within that distance of the inflated region) costs (1 +
+  // clearance_penalty) times its step. Paths then take open space over a tight passage when it
+  // costs less than clearance_penalty times the passage's length more; a path that must go
+  // through the passage still does. 0 voxels: off (pure shortest paths).
+  int clearance_voxels = 0;
+  double clearance_penalty = 0.0;
   double z_min = -std::numeric_limits<double>::infinity();
   double z_max = std::numeric_limits<double>::infinity();
 };
@@ -52,6 +59,7 @@ struct AStarResult {
   // valid until the next search().
   std::span<const Eigen::Vector3d> path;
   double length = 0.0;  // sum of the segment lengths of `path` [m]
+  double cost = 0.0;    // sum of the step costs (length with the clearance penalty) [m]
   std::size_t expansions = 0;
   std::size_t nodes_created = 0;
   bool start_relocated = false;
@@ -98,7 +106,10 @@ class AStarPlanner {
     std::uint32_t stamp;  // slot is live only when stamp == stamp_ (no clearing per search)
     std::uint32_t closed;
     double g;
+    double step_scale;  // 1, or 1 + clearance_penalty near the inflated region
   };
+  // Step-cost factor of entering v (clearance preference).
+  double stepScale(const Voxel& v) const;
 
   bool relocate(const Voxel& from, Voxel& to) const;
   bool projectGoal(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, Voxel& to) const;
