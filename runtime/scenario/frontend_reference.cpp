@@ -387,11 +387,11 @@ FrontEndReferenceConfig frontend_reference_config(const loong_solver_interface& 
   fc.front_end.corridor.robot_radius = corridor_radius;
   fc.front_end.fallback_robot_radius = robot_and_voxel;
   fc.map.inflation_radius = corridor_radius + fc.map.resolution * std::sqrt(3.0);
-  // A* prefers voxels farther than 0.3 m from the inflated region (twice the step cost near
-  // it): through a tight tangle the MPCC's tracking error at speed eats the clearance, and the
-  // open way round costs little more path.
+  // A* prefers voxels farther than 0.3 m from the inflated region (1.5 times the step cost
+  // near it): through a tight tangle the MPCC's tracking error at speed eats the clearance, and
+  // the open way round costs little more path. A larger penalty (2x) made forest paths worse.
   fc.front_end.astar.clearance_voxels = static_cast<int>(std::lround(0.3 / fc.map.resolution));
-  fc.front_end.astar.clearance_penalty = 1.0;
+  fc.front_end.astar.clearance_penalty = 0.5;
   fc.map.window_size.x() = fc.map.window_size.y() = window;
   // Durations for a fast vehicle: rest-to-rest segments at 5 m/s (the default) are far slower
   // than the vehicle flies. Only p_G of the first cycle comes from the MINCO timing; the MPCC's
