@@ -15,6 +15,9 @@ frontend:
   allocation:
     max_speed: 20.0          # m/s, (0, 100]: heuristic segment durations
     max_acceleration: 15.0   # m/s^2, (0, 100]: heuristic segment durations
+  path_clearance:            # A* prefers open space: step cost x (1 + penalty) near obstacles
+    distance: 0.3            # m, [0, 5]: beyond the map inflation (0: off)
+    penalty: 0.5             # [0, 100]: extra step cost there
 controller:
   kind: mpcc                 # mpcc | tracking (--controller)
   reference: straight        # straight | frontend (--reference)

@@ -58,8 +58,15 @@ scenario::FrontEndReferenceConfig frontend_config(const RuntimeConfig& config,
       shape, config.vehicle.robot_radius, f.clearance_margin, f.window);
   fc.z_min = f.z_min;
   fc.z_max = f.z_max;
+  // A* keeps to the band (as FrontEndReference sets it): `loong plan` builds its FrontEnd from
+  // fc.front_end directly.
+  fc.front_end.astar.z_min = f.z_min;
+  fc.front_end.astar.z_max = f.z_max;
   fc.front_end.allocation.max_speed = f.allocation_max_speed;
   fc.front_end.allocation.max_acceleration = f.allocation_max_acceleration;
+  fc.front_end.astar.clearance_voxels =
+      static_cast<int>(std::lround(f.path_clearance_distance / fc.map.resolution));
+  fc.front_end.astar.clearance_penalty = f.path_clearance_penalty;
   if (f.time_allocation == TimeAllocation::mlp) fc.front_end.time_allocation_weights = mlp_weights;
   // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
   // the frames' ray pattern comes from the same LiDAR model as the runner's.

@@ -72,6 +72,12 @@ void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
     al.number("max_speed", f.allocation_max_speed, 0.0, 100.0, kOpen);
     al.number("max_acceleration", f.allocation_max_acceleration, 0.0, 100.0, kOpen);
   }
+  if (const YAML::Node* pc = s.find("path_clearance")) {
+    const Section c{r, s.key("path_clearance"),
+                    r.entries(*pc, s.key("path_clearance"), {"distance", "penalty"})};
+    c.number("distance", f.path_clearance_distance, 0.0, 5.0, kClosed);
+    c.number("penalty", f.path_clearance_penalty, 0.0, 100.0, kClosed);
+  }
 }
 
 template <class Enum>
@@ -137,7 +143,7 @@ RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::stri
   read_frontend(r,
                 section(r, top, "frontend",
                         {"window", "clearance_margin", "flight_band", "observed_limit",
-                         "time_allocation", "allocation"}),
+                         "time_allocation", "allocation", "path_clearance"}),
                 c.frontend);
 
   const Section ctl = section(r, top, "controller",

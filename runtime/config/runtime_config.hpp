@@ -53,6 +53,9 @@ struct FrontEndSettings {
   double allocation_max_speed = 20.0;  // m/s, heuristic segment durations
   double allocation_max_acceleration = 15.0;  // m/s^2
   TimeAllocation time_allocation = TimeAllocation::heuristic;
+  // A* step cost x (1 + penalty) within `distance` of the inflated map (clearance preference).
+  double path_clearance_distance = 0.3;  // m
+  double path_clearance_penalty = 0.5;
   bool operator==(const FrontEndSettings&) const = default;
 };
 

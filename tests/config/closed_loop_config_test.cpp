@@ -44,6 +44,10 @@ TEST(ClosedLoopConfig, DefaultFrontEndIsWhatSimFlewBefore) {
   EXPECT_EQ(fc.front_end.corridor.max_faces, 15);  // one of 16 rows is the tilt bound's
   EXPECT_DOUBLE_EQ(fc.front_end.allocation.max_speed, 20.0);
   EXPECT_DOUBLE_EQ(fc.front_end.allocation.max_acceleration, 15.0);
+  EXPECT_EQ(fc.front_end.astar.clearance_voxels, 3);  // 0.3 m of 0.1 m voxels
+  EXPECT_DOUBLE_EQ(fc.front_end.astar.clearance_penalty, 0.5);
+  EXPECT_DOUBLE_EQ(fc.front_end.astar.z_min, 1.0);  // A* in the flight band, as sim flies
+  EXPECT_DOUBLE_EQ(fc.front_end.astar.z_max, 3.5);
   EXPECT_TRUE(fc.front_end.time_allocation_weights.empty());  // heuristic
   EXPECT_DOUBLE_EQ(fc.z_min, 1.0);
   EXPECT_DOUBLE_EQ(fc.z_max, 3.5);
@@ -63,6 +67,8 @@ TEST(ClosedLoopConfig, NonDefaultSettingsReachTheFrontEnd) {
   rc.frontend.z_max = 3.0;
   rc.frontend.allocation_max_speed = 12.0;
   rc.frontend.allocation_max_acceleration = 9.0;
+  rc.frontend.path_clearance_distance = 0.55;
+  rc.frontend.path_clearance_penalty = 3.0;
   rc.frontend.time_allocation = loong::config::TimeAllocation::mlp;
   rc.sensor.lidar = loong::config::LidarKind::uniform;
   const loong::config::SolverShape shape{.horizon = 30, .dt = 0.02, .corridor_last = 7, .rows = 9};
@@ -76,6 +82,8 @@ TEST(ClosedLoopConfig, NonDefaultSettingsReachTheFrontEnd) {
   EXPECT_EQ(fc.front_end.corridor.max_faces, 8);
   EXPECT_DOUBLE_EQ(fc.front_end.allocation.max_speed, 12.0);
   EXPECT_DOUBLE_EQ(fc.front_end.allocation.max_acceleration, 9.0);
+  EXPECT_EQ(fc.front_end.astar.clearance_voxels, 6);  // 0.55 m, rounded to 0.1 m voxels
+  EXPECT_DOUBLE_EQ(fc.front_end.astar.clearance_penalty, 3.0);
   EXPECT_EQ(fc.front_end.time_allocation_weights, "/w/mlp.bin");
   EXPECT_DOUBLE_EQ(fc.z_min, 0.5);
   EXPECT_DOUBLE_EQ(fc.z_max, 3.0);

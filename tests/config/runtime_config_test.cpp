@@ -125,6 +125,10 @@ std::vector<KeyCase> key_cases() {
        [](C c) { return c.frontend.allocation_max_speed; }, number_bads("0", "101")},
       {"frontend.allocation.max_acceleration", "8", 8.0,
        [](C c) { return c.frontend.allocation_max_acceleration; }, number_bads("-1", "150")},
+      {"frontend.path_clearance.distance", "0.5", 0.5,
+       [](C c) { return c.frontend.path_clearance_distance; }, number_bads("-0.1", "6")},
+      {"frontend.path_clearance.penalty", "2", 2.0,
+       [](C c) { return c.frontend.path_clearance_penalty; }, number_bads("-1", "101")},
       {"controller.kind", "tracking", 1.0, [](C c) { return double(int(c.controller.kind)); },
        choice_bads()},
       {"controller.reference", "frontend", 1.0,
@@ -171,6 +175,8 @@ TEST(RuntimeConfig, ShippedDefaultFileIsTheBuiltInDefaults) {
   EXPECT_EQ(c.frontend.time_allocation, loong::config::TimeAllocation::heuristic);
   EXPECT_DOUBLE_EQ(c.frontend.allocation_max_speed, 20.0);
   EXPECT_DOUBLE_EQ(c.frontend.allocation_max_acceleration, 15.0);
+  EXPECT_DOUBLE_EQ(c.frontend.path_clearance_distance, 0.3);
+  EXPECT_DOUBLE_EQ(c.frontend.path_clearance_penalty, 0.5);
   EXPECT_EQ(c.controller.kind, loong::config::ControllerKind::mpcc);
   EXPECT_EQ(c.controller.reference, loong::config::ReferenceKind::straight);
   EXPECT_DOUBLE_EQ(c.controller.braking_eta, 0.95);
@@ -187,7 +193,7 @@ TEST(RuntimeConfig, ShippedDefaultFileListsEveryKey) {
   std::set<std::string> known;
   for (const KeyCase& k : key_cases()) known.insert(k.path);
   EXPECT_EQ(in_file, known);
-  EXPECT_EQ(known.size(), 18u);
+  EXPECT_EQ(known.size(), 20u);
 }
 
 TEST(RuntimeConfig, EmptyFileIsTheDefaults) {
