@@ -16,27 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "../support/cli_run.hpp"
 #include "sim/pcd.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using loong::test::CliRun;
 
 CliRun run_loong(const std::string& args) {
-  const std::string cmd = std::string(LOONG_EXE) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return loong::test::run_command(std::string(LOONG_EXE) + " " + args);
 }
 
 class ConfigCli : public ::testing::Test {

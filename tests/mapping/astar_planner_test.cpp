@@ -60,6 +60,18 @@ double referenceDijkstra(const SlidingVoxelMap& map, const Voxel& start, const V
   return std::numeric_limits<double>::infinity();
 }
 
+// A random start and goal in free (not inflated) voxels of the window; false after 1000 draws.
+bool randomFreePair(const SlidingVoxelMap& map, std::mt19937& rng, Eigen::Vector3d& s,
+                    Eigen::Vector3d& g) {
+  for (int tries = 0; tries < 1000; ++tries) {
+    const auto pts = testing::randomPointsInWindow(map, 2, rng);
+    s = pts[0];
+    g = pts[1];
+    if (!map.inflatedAt(s) && !map.inflatedAt(g)) return true;
+  }
+  return false;
+}
+
 Voxel voxelOf(const SlidingVoxelMap& map, const Eigen::Vector3d& p) {
   Voxel v;
   EXPECT_TRUE(map.voxelOf(p, v));
@@ -116,13 +128,7 @@ TEST(AStarPlanner, PathLengthEqualsReferenceDijkstraOn240RandomGrids) {
     }
     AStarPlanner planner(map, acfg);
     Eigen::Vector3d s, g;
-    int tries = 0;
-    do {
-      const auto pts = testing::randomPointsInWindow(map, 2, rng);
-      s = pts[0];
-      g = pts[1];
-    } while ((map.inflatedAt(s) || map.inflatedAt(g)) && ++tries < 1000);
-    ASSERT_LT(tries, 1000);
+    ASSERT_TRUE(randomFreePair(map, rng, s, g));
     const AStarResult r = planner.search(s, g);
     const double ref = referenceDijkstra(map, voxelOf(map, s), voxelOf(map, g));
     if (std::isinf(ref)) {
@@ -193,13 +199,7 @@ TEST(AStarPlanner, ClearancePenaltyCostEqualsWeightedDijkstraOn60RandomGrids) {
       return 1.0;
     };
     Eigen::Vector3d s, g;
-    int tries = 0;
-    do {
-      const auto pts = testing::randomPointsInWindow(map, 2, rng);
-      s = pts[0];
-      g = pts[1];
-    } while ((map.inflatedAt(s) || map.inflatedAt(g)) && ++tries < 1000);
-    ASSERT_LT(tries, 1000);
+    ASSERT_TRUE(randomFreePair(map, rng, s, g));
     AStarPlanner planner(map, acfg), shortest(map, plain);
     const AStarResult r = planner.search(s, g);
     const double ref =

@@ -14,27 +14,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/cli_run.hpp"
 #include "sim/pcd.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using loong::test::CliRun;
 
 CliRun run_sim(const std::string& args) {
-  const std::string cmd = std::string(LOONG_EXE) + " sim " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return loong::test::run_command(std::string(LOONG_EXE) + " sim " + args);
 }
 
 class SimCli : public ::testing::Test {
