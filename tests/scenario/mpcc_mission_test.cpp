@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <numbers>
+#include <string>
 
 #include "airframe/airframe.hpp"
 #include "scenario/frontend_reference.hpp"
@@ -17,6 +20,7 @@
 #include "scenario/point_mass_bound.hpp"
 #include "scenario/polyline_reference.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "sim/world_spec.hpp"
 
 namespace loong::scenario {
 namespace {
@@ -135,6 +139,66 @@ TEST(MpccMission, TiltBoundHoldsTheFlownAttitude) {
   // rows on stages 1..G only the tail flipped (46-130 deg) and the flown tilt stayed at 29.6 deg.
   EXPECT_LT(bound_tilt, 41.0);
   EXPECT_GT(bound_tilt, 38.0);
+}
+
+}  // namespace
+}  // namespace loong::scenario
+
+namespace loong::scenario {
+namespace {
+
+// A short cluttered segment of the SUPER benchmark map, (0, 12, 1.5) -> (0, 45, 1.5), through
+// the tangle of slanted poles at y 29-33 that the shortest A* path threads: the closed loop
+// (front end on the sensed map, generic 360 deg LiDAR at 1 deg, CVODE plant) must arrive and
+// keep the robot centre at least 0.3 m from every obstacle (robot radius 0.2 m). Release,
+// measured: 2.57 s, min clearance 0.364 m with A*'s clearance preference; without it
+// (frontend.path_clearance.penalty 0) 3.42 s and 0.258 m.
+TEST(MpccMission, SuperMapPoleTangleIsFlownWithClearance) {
+  const std::string airframe = LOONG_SOURCE_DIR "/airframes/default.yaml";
+  const airframe::Airframe af = airframe::load_airframe(airframe);
+  solver::MpccSolver solver = solver::MpccSolver::from_airframe(airframe);
+  const std::unique_ptr<sim::World> world =
+      sim::make_world("map:" LOONG_SOURCE_DIR "/../shared/data/maps/super_random_map_24_6635.pcd");
+  RunnerConfig rc;
+  rc.plant.params = af.params;
+  rc.model = plant_model_of(solver.iface());
+  rc.body_rate_max = af.limits.body_rate_max;
+  rc.time_limit = 8.0;
+  rc.lidar.pattern = sim::LidarPattern::uniform360;  // generic 360 at 1 deg (loong sim's default
+  rc.lidar.elevation_min_deg = -89.0;                // is 0.3 deg: 10x the rays)
+  rc.lidar.elevation_max_deg = 89.0;
+  rc.lidar.rings = 179;
+  rc.lidar.columns = 360;
+  rc.lidar.min_range = 0.1;
+  rc.lidar.max_range = 70.0;
+  rc.lidar.downsample = 0.1;
+  FrontEndReferenceConfig fc = frontend_reference_config(solver.iface(), 0.2, 0.1, 90.0);
+  fc.limit_to_observed = true;
+  fc.lidar = rc.lidar;
+  fc.no_return_range = rc.lidar.max_range;
+  FrontEndReference ref(fc);
+  ScenarioRunner runner(*world, rc);
+  MpccControllerConfig mc;
+  mc.body_rate_max = af.limits.body_rate_max;
+  mc.tilt_max = 85.0 * std::numbers::pi / 180.0;
+  double f_max = 0.0;
+  for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
+  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
+                     af.params.drag.z()};
+  mc.braking.speed_max = af.limits.progress_speed_max;
+  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
+                                           af.limits.body_rate_max.head<2>().minCoeff());
+  MpccController ctl(solver, ref, mc);
+  Mission m;
+  m.start = {0.0, 12.0, 1.5};
+  m.goal = {0.0, 45.0, 1.5};
+  m.yaw = heading_to_goal(m.start, m.goal);
+  const TrialResult r = runner.run_trial(ctl, m);
+  std::printf("pole tangle: %.3f s (%s), min clearance %.3f m, peak %.2f m/s\n", r.log.end_time,
+              to_string(r.log.outcome), r.metrics.min_clearance, r.metrics.peak_speed);
+  ASSERT_EQ(r.log.outcome, TrialOutcome::kGoal) << r.log.message;
+  EXPECT_GE(r.metrics.min_clearance, 0.3);
+  EXPECT_GT(r.metrics.peak_speed, 15.0);  // through the clutter at speed, not creeping
 }
 
 }  // namespace
