@@ -5,14 +5,18 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "frontend/cycle_profile.hpp"
+#include "loong/mapping/voxel_traversal.hpp"
 
 namespace loong::scenario {
 namespace {
 constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
+// Path samples see_along_path checks per frame at most (the reserved room in ray_ends_).
+constexpr std::size_t kMaxPathSamples = 4096;
 }  // namespace
 
 mapping::LocalMapConfig frontend_map_window(const FrontEndReferenceConfig& config) {
@@ -58,7 +62,8 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   band_.faces.reserve(2);
   poly_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
   poly_arc_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
-  ray_ends_.reserve(2 * static_cast<std::size_t>(std::max(config_.observed_rays_per_frame, 1)));
+  ray_ends_.reserve(2 * static_cast<std::size_t>(std::max(config_.observed_rays_per_frame, 1)) +
+                    kMaxPathSamples);
 }
 
 Eigen::Vector3d FrontEndReference::window_centre(const Eigen::Vector3d& p) const {
@@ -211,6 +216,35 @@ void FrontEndReference::queue_rays(const sim::LidarFrame& f) {
       stopped = stopped || (it != v.end() && *it == r);
     }
     if (!stopped) ray_ends_.push_back(f.origin + range * (R * lidar_->ray(f.frame, r)));
+  }
+  see_along_path(f);
+}
+
+void FrontEndReference::see_along_path(const sim::LidarFrame& f) {
+  if (!config_.path_visibility || config_.map_spread_cycles != 1 || !lidar_ || plan_ == nullptr ||
+      plan_->braking || !f.origin.allFinite())
+    return;
+  const double range = std::min(config_.no_return_range, lidar_->config().max_range);
+  const double sin_lo = std::sin(lidar_->config().elevation_min_deg * std::numbers::pi / 180.0);
+  const double sin_hi = std::sin(lidar_->config().elevation_max_deg * std::numbers::pi / 180.0);
+  const Eigen::Matrix3d Rt = f.orientation.normalized().toRotationMatrix().transpose();
+  const double res = config_.map.resolution;
+  const double len = path_length();
+  Eigen::Vector3d q, t;
+  const double step = 0.5 * config_.observed_cell;
+  for (std::size_t i = 0; i < kMaxPathSamples && i * step <= len; ++i) {
+    if (!path_sample(static_cast<double>(i) * step, q, t)) return;
+    q.z() = std::clamp(q.z(), config_.z_min, config_.z_max);  // as measure_observed_length
+    if (observed_.observed(q)) continue;
+    const Eigen::Vector3d d = q - f.origin;
+    const double dist = d.norm();
+    if (!(dist > lidar_->config().min_range) || dist > range) continue;
+    const double s = (Rt * d).z() / dist;  // sine of the elevation in the sensor frame
+    if (s < sin_lo || s > sin_hi) continue;
+    const bool clear = mapping::traverseVoxels(f.origin, q, res, [&](const mapping::Voxel& v) {
+      return map_->inWindow(v) && !map_->occupied(v);
+    });
+    if (clear) ray_ends_.push_back(q);
   }
 }
 

@@ -78,6 +78,17 @@ struct FrontEndReferenceConfig {
   // traced ray rotates by the golden ratio of the stride): over a second the no-return rays
   // cover ~10x the directions of one frame.
   int observed_spread_cycles = 9;
+  // Visibility along the path: on each frame, every not yet observed sample of the current path
+  // (every observed_cell / 2) within the sensor's range and elevation limits whose segment from
+  // the sensor crosses no occupied map voxel is queued as a ray end too. The map holds the
+  // frame's returns by then, so a surface the LiDAR hit on the way would block the segment: the
+  // path is observed where the sensor saw through to it, whichever rays of the pattern the
+  // sampled subset picked (the subset alone left gaps at 40 m that the braking stopped for).
+  // Needs map_spread_cycles == 1 (a staged frame is not in the map yet). Off by default: it
+  // brings the empty-world flight to the straight reference's time (4.23 s against 4.24 s), but
+  // the faster forest flights collide more (high-speed forest 6/10 against 8/10; the subset's
+  // gaps have been acting as a speed limit there; docs/notes/2026-12-18-session7-closed-loop.md).
+  bool path_visibility = false;
   // A frame's points go into the map over map_spread_cycles update() calls, starting with the
   // frame's own (an equal share each, in the frame's order; SlidingVoxelMap::stage): inserting
   // ~100k points of a generic 360 frame at once, with the corridor re-builds the new points
@@ -142,6 +153,8 @@ class FrontEndReference final : public ReferenceSource {
   void queue_rays(const sim::LidarFrame& f);
   // Traces the next `count` queued rays (at most all that are left).
   void trace_queued(std::size_t count);
+  // Queues the path samples the frame f saw through to (path_visibility).
+  void see_along_path(const sim::LidarFrame& f);
   Eigen::Vector3d ray_origin_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> ray_ends_;  // queued rays origin -> end (reserved: no allocation)
   std::size_t rays_traced_ = 0;            // of ray_ends_

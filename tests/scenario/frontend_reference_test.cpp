@@ -222,6 +222,46 @@ TEST(FrontEndReference, PathEndsBeforeUnobservedSpace) {
   EXPECT_LT(left, c.no_return_range);
 }
 
+// Visibility along the path: with one traced ray of each kind per frame the sampled subset sees
+// almost nothing, so the usable path ends a few metres out; the path samples the sensor saw
+// through to (no occupied voxel on the way, within range) make the path observed up to the
+// window's edge (20 m), and not beyond the range.
+TEST(FrontEndReference, PathIsObservedWhereTheSensorSawThroughToIt) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 60, 1.5);
+  const auto remaining_after_two_frames = [&](bool visibility, double range) {
+    FrontEndReferenceConfig c = config(true);
+    c.observed_rays_per_frame = 1;
+    c.no_return_range = range;
+    c.path_visibility = visibility;
+    FrontEndReference ref(c);
+    Mission m;
+    m.start = p;
+    m.goal = goal;
+    const Eigen::VectorXd x = hover_at(p);
+    ref.reset(m, x);
+    const sim::Lidar lidar{sim::LidarConfig{}};
+    const SensedCloud sensed;
+    ControllerInput in;
+    in.state = &x;
+    in.sensed = &sensed;
+    // The first frame has no path yet to look along; the second looks along the first's plan.
+    for (std::uint64_t k = 0; k < 2; ++k) {
+      const sim::LidarFrame frame =
+          lidar.scan(sim::EmptyWorld(), p, Eigen::Quaterniond::Identity(), k);
+      in.frame = &frame;
+      EXPECT_TRUE(ref.update(in, 0.0, p));
+    }
+    return ref.remaining(ref.project(p));
+  };
+  const double subset_only = remaining_after_two_frames(false, 30.0);
+  const double along_path = remaining_after_two_frames(true, 30.0);
+  const double short_range = remaining_after_two_frames(true, 8.0);
+  EXPECT_LT(subset_only, 5.0);
+  EXPECT_NEAR(along_path, 20.0, 0.3);       // the window's edge: all of the path was seen
+  EXPECT_GT(short_range, 8.0 - 1.0 - 0.5);  // seen up to the range, less the 1 m margin
+  EXPECT_LT(short_range, 8.0);
+}
+
 // Observed cells at the centres of the 0.4 m cells of the box [lo, hi].
 int observed_cells(const ObservedSpace& o, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   int n = 0;
