@@ -165,19 +165,7 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
     throw std::runtime_error("--reference must be 'straight' or 'frontend', got '" +
                              args.reference + "'");
   }
-  scenario::MpccControllerConfig mc;
-  mc.body_rate_max = af.limits.body_rate_max;
-  double f_max = 0.0;
-  for (const auto& r : af.params.rotors) f_max += r.thrust_max;
-  if (f_max / af.params.mass > af.params.gravity)
-    mc.braking.body = {.collective_max = f_max / af.params.mass,
-                       .gravity = af.params.gravity,
-                       .drag_xy = af.params.drag.x(),
-                       .drag_z = af.params.drag.z()};
-  mc.braking.speed_max = af.limits.progress_speed_max;
-  if (mc.braking.enabled())
-    mc.braking.turn_time = scenario::braking_turn_time(
-        mc.braking.body, mc.braking.speed_max, af.limits.body_rate_max.head<2>().minCoeff());
+  scenario::MpccControllerConfig mc = scenario::mpcc_controller_config(af);
   // The braking plans with braking_eta of the level-flight deceleration (SUPER map, 10 trials
   // each: 0.95 8/10, 0.5 6/10; docs/notes/2026-12-18-closed-loop.md).
   mc.braking.eta = args.braking_eta;

@@ -312,4 +312,21 @@ plant::GeneratedModelFunctions plant_model_of(const loong_solver_interface& I) {
   return m;
 }
 
+MpccControllerConfig mpcc_controller_config(const airframe::Airframe& af) {
+  MpccControllerConfig mc;
+  mc.body_rate_max = af.limits.body_rate_max;
+  double f_max = 0.0;
+  for (const auto& r : af.params.rotors) f_max += r.thrust_max;
+  if (f_max / af.params.mass > af.params.gravity)
+    mc.braking.body = {.collective_max = f_max / af.params.mass,
+                       .gravity = af.params.gravity,
+                       .drag_xy = af.params.drag.x(),
+                       .drag_z = af.params.drag.z()};
+  mc.braking.speed_max = af.limits.progress_speed_max;
+  if (mc.braking.enabled())
+    mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
+                                             af.limits.body_rate_max.head<2>().minCoeff());
+  return mc;
+}
+
 }  // namespace loong::scenario

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "airframe/airframe.hpp"
 #include "scenario/controller.hpp"
 #include "scenario/reference_source.hpp"
 #include "scenario/terminal_braking.hpp"
@@ -98,5 +99,10 @@ namespace loong::scenario {
 // The plant model of the solver's airframe (the continuous model the generator emitted with
 // it), so that the CVODE plant and the MPCC describe the same vehicle for any airframe.
 plant::GeneratedModelFunctions plant_model_of(const loong_solver_interface& iface);
+
+// The configuration `loong sim` flies an airframe's MPCC with: its body-rate limit and the
+// terminal braking from its thrust, drag and progress-speed cap (none when the thrust cannot
+// lift it); braking eta, tilt bound and commands at their defaults.
+MpccControllerConfig mpcc_controller_config(const airframe::Airframe& af);
 
 }  // namespace loong::scenario

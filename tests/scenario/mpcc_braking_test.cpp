@@ -59,15 +59,7 @@ TEST(MpccBraking, PlanKeepsItsHeightBrakingFromFullForwardTiltForAnObservedEnd) 
   x.segment(I.idx_f, I.n_rotors).setConstant(17.86 * I.mass / I.n_rotors);
 
   StraightPath ref(origin);
-  MpccControllerConfig mc;
-  mc.body_rate_max = af.limits.body_rate_max;
-  double f_max = 0.0;
-  for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
-  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
-                     af.params.drag.z()};
-  mc.braking.speed_max = af.limits.progress_speed_max;
-  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
-                                           af.limits.body_rate_max.head<2>().minCoeff());
+  MpccControllerConfig mc = mpcc_controller_config(af);
   mc.braking.eta = 0.5;  // the front end's setting (cli/cmd_sim.cpp)
   MpccController ctl(solver, ref, mc);
 

@@ -44,17 +44,9 @@ Flight fly_mission(ReferenceSource& ref, solver::MpccSolver& solver, double time
   rc.lidar_enabled = false;
   sim::EmptyWorld world;
   ScenarioRunner runner(world, rc);
-  MpccControllerConfig mc;
-  mc.body_rate_max = af.limits.body_rate_max;
+  MpccControllerConfig mc = mpcc_controller_config(af);
   mc.tilt_max = tilt_max;
-  double f_max = 0.0;
-  for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
-  const double a_max = level_flight_accel_max(f_max / af.params.mass, af.params.gravity);
-  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
-                     af.params.drag.z()};
-  mc.braking.speed_max = af.limits.progress_speed_max;
-  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
-                                           af.limits.body_rate_max.head<2>().minCoeff());
+  const double a_max = level_flight_accel_max(mc.braking.body.collective_max, af.params.gravity);
   MpccController ctl(solver, ref, mc);
   Mission m;
   m.start = {0.0, -50.0, 1.5};
@@ -178,16 +170,8 @@ TEST(MpccMission, SuperMapPoleTangleIsFlownWithClearance) {
   fc.no_return_range = rc.lidar.max_range;
   FrontEndReference ref(fc);
   ScenarioRunner runner(*world, rc);
-  MpccControllerConfig mc;
-  mc.body_rate_max = af.limits.body_rate_max;
+  MpccControllerConfig mc = mpcc_controller_config(af);  // as `loong sim` flies it
   mc.tilt_max = 85.0 * std::numbers::pi / 180.0;
-  double f_max = 0.0;
-  for (const auto& rotor : af.params.rotors) f_max += rotor.thrust_max;
-  mc.braking.body = {f_max / af.params.mass, af.params.gravity, af.params.drag.x(),
-                     af.params.drag.z()};
-  mc.braking.speed_max = af.limits.progress_speed_max;
-  mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
-                                           af.limits.body_rate_max.head<2>().minCoeff());
   MpccController ctl(solver, ref, mc);
   Mission m;
   m.start = {0.0, 12.0, 1.5};
