@@ -1,6 +1,7 @@
 #include "frontend/front_end.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -92,15 +93,11 @@ bool reuse_failed(FrontEndStatus s) {
          s == FrontEndStatus::kStartOutsideWindow;
 }
 
-void add_timings(const FrontEndTimings& a, FrontEndTimings& b) {
-  b.astar_ms += a.astar_ms;
-  b.shorten_ms += a.shorten_ms;
-  b.corridors_ms += a.corridors_ms;
-  b.waypoints_ms += a.waypoints_ms;
-  b.allocation_ms += a.allocation_ms;
-  b.minco_ms += a.minco_ms;
-  b.reference_ms += a.reference_ms;
-}
+// The per-module lap times of FrontEndTimings (total_ms is the cycle's own clock).
+constexpr std::array<double FrontEndTimings::*, 7> kModuleLaps{
+    &FrontEndTimings::astar_ms,     &FrontEndTimings::shorten_ms,    &FrontEndTimings::corridors_ms,
+    &FrontEndTimings::waypoints_ms, &FrontEndTimings::allocation_ms, &FrontEndTimings::minco_ms,
+    &FrontEndTimings::reference_ms};
 
 }  // namespace
 
@@ -127,7 +124,7 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
     result.timings = FrontEndTimings{};
     result.status = plan_into(fresh, work, clock, result.timings, result);
     result.reuse_dropped = true;
-    add_timings(first, result.timings);
+    for (double FrontEndTimings::*lap : kModuleLaps) result.timings.*lap += first.*lap;
   }
 
   if (result.status == FrontEndStatus::kOk) {
@@ -157,9 +154,7 @@ FrontEndResult FrontEnd::cycle(const FrontEndInput& in) {
     c->ms[std::size_t(CyclePhase::kReference)] += t.reference_ms;
     c->astar_expansions += result.astar_expansions;
   }
-  for (double* module : {&t.astar_ms, &t.shorten_ms, &t.corridors_ms, &t.waypoints_ms,
-                         &t.allocation_ms, &t.minco_ms, &t.reference_ms})
-    *module *= totals.lap_to_cpu;
+  for (double FrontEndTimings::*lap : kModuleLaps) t.*lap *= totals.lap_to_cpu;
   t.total_ms = totals.cpu_ms;
   return result;
 }

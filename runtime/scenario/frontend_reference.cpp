@@ -230,11 +230,10 @@ void FrontEndReference::see_along_path(const sim::LidarFrame& f) {
   const Eigen::Matrix3d Rt = f.orientation.normalized().toRotationMatrix().transpose();
   const double res = config_.map.resolution;
   const double len = path_length();
-  Eigen::Vector3d q, t;
+  Eigen::Vector3d q;
   const double step = 0.5 * config_.observed_cell;
   for (std::size_t i = 0; i < kMaxPathSamples && i * step <= len; ++i) {
-    if (!path_sample(static_cast<double>(i) * step, q, t)) return;
-    q.z() = std::clamp(q.z(), config_.z_min, config_.z_max);  // as measure_observed_length
+    if (!observed_space_sample(static_cast<double>(i) * step, q)) return;
     if (observed_.observed(q)) continue;
     const Eigen::Vector3d d = q - f.origin;
     const double dist = d.norm();
@@ -300,20 +299,25 @@ bool FrontEndReference::path_sample(double a, Eigen::Vector3d& point,
   return true;
 }
 
+bool FrontEndReference::observed_space_sample(double a, Eigen::Vector3d& q) const {
+  Eigen::Vector3d tangent;
+  if (!path_sample(a, q, tangent)) return false;
+  // Heights are judged inside the band: the observed grid ends at band -+ margin, and a curve
+  // that starts or dips below it (the vehicle on the corridor floor, 0.8 m) was "unobserved"
+  // there: the usable length stayed 0 and the vehicle hovered for 15 s (SUPER map).
+  q.z() = std::clamp(q.z(), config_.z_min, config_.z_max);
+  return true;
+}
+
 void FrontEndReference::measure_observed_length() {
   observed_length_ = std::numeric_limits<double>::infinity();
   // Before the first frame nothing is known either way: the first cycle has a frame.
   if (!config_.limit_to_observed || !have_frame_ || plan_->braking) return;
   const double len = path_length();
   const double step = 0.5 * config_.observed_cell;
-  Eigen::Vector3d pos, tan;
+  Eigen::Vector3d q;
   for (double a = 0.0; a <= len; a += step) {
-    if (!path_sample(a, pos, tan)) return;
-    // Heights are judged inside the band: the observed grid ends at band -+ margin, and a curve
-    // that starts or dips below it (the vehicle on the corridor floor, 0.8 m) was "unobserved"
-    // there: the usable length stayed 0 and the vehicle hovered for 15 s (SUPER map).
-    Eigen::Vector3d q = pos;
-    q.z() = std::clamp(q.z(), config_.z_min, config_.z_max);
+    if (!observed_space_sample(a, q)) return;
     if (!observed_.observed(q)) {
       observed_length_ = std::max(0.0, a - config_.observed_margin);
       return;

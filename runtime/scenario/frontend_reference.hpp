@@ -170,6 +170,9 @@ class FrontEndReference final : public ReferenceSource {
   double path_length() const;
   // Point and unit tangent at local arc length a in [0, path_length()]; false if not sampled.
   bool path_sample(double a, Eigen::Vector3d& point, Eigen::Vector3d& tangent) const;
+  // The path point at local arc length a with its height clamped into the band, where the
+  // observed-space grid judges it; false if not sampled.
+  bool observed_space_sample(double a, Eigen::Vector3d& q) const;
   corridor::Polytope corridor_;
   corridor::Polytope band_;
   corridor::Polytope empty_;
