@@ -3,6 +3,10 @@
 # Release build; every line of the printed table comes from `loong sim --json` of its row.
 #   bash scripts/campaigns.sh [OUT_DIR] [TRIALS]        (default out/campaigns, 10)
 #   SENSORS="generic360 mid360" bash scripts/campaigns.sh   also the real vehicle's Mid-360
+#   CONFIG=FILE bash scripts/campaigns.sh                   every row with `--config FILE`
+#   ROWS="empty forest_high_speed" bash scripts/campaigns.sh only these rows (default: all)
+#   SEED=2 bash scripts/campaigns.sh                        SUPER-map and time-critical seed
+#   LOONG=path/to/loong bash scripts/campaigns.sh           that binary instead of building one
 # Rows: empty world (front end vs straight reference), SUPER map on the default (f_max 33) and
 # the f_max 25 airframe, a 60 x 60 m forest at v_theta,max 25 m/s ("high-speed") and 8 m/s
 # ("dense"), each forest trial with its own start and goal on opposite sides, and the
@@ -11,11 +15,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/campaigns}
 trials=${2:-10}
+seed=${SEED:-1}  # trial seed of the SUPER-map and time-critical rows (and the field's layout)
 sensors=${SENSORS:-generic360}
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build/release -j2 --target loong >/dev/null
-loong=build/release/cli/loong
+if [ -n "${LOONG:-}" ]; then
+  loong=$LOONG  # a given binary (side-by-side A/B runs of two builds)
+else
+  cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build/release -j2 --target loong >/dev/null
+  loong=build/release/cli/loong
+fi
 map=../shared/data/maps/super_random_map_24_6635.pcd
 mkdir -p "$out/airframes"
 # Speed-capped copies of the default airframe (v_theta,max is a bound compiled into the solver).
@@ -27,14 +36,15 @@ done
 run() {  # name, then loong sim arguments
   local name=$1; shift
   echo "campaign: $name" >&2
-  "$loong" sim --quiet --json "$out/$name.json" "$@"
+  "$loong" sim --quiet --json "$out/$name.json" ${CONFIG:+--config "$CONFIG"} "$@"
 }
+want() { [ -z "${ROWS:-}" ] || [[ " $ROWS " == *" $1 "* ]]; }
 
 forest() {  # name, airframe, trials: each trial its own seed, start and goal on opposite sides
   local name=$1 af=$2 n=$3
   for ((i = 0; i < n; i++)); do
     # Golden-angle headings: opposite points 32 m from the centre of the 60 x 60 m forest.
-    read -r sx sy < <(awk -v i="$i" 'BEGIN { a = i * 2.39996323; printf "%.2f %.2f", 32 * cos(a), 32 * sin(a) }')
+    read -r sx sy < <(awk -v i="$i" 'BEGIN { a = i * 2.39996323; printf "%.2f %.2f\n", 32 * cos(a), 32 * sin(a) }')
     run "$name/trial_$i" --world "forest:seed=$((i + 1)),size=60x60,height=4.5-5" \
       --start "$sx,$sy,1.5" --goal "$(awk -v x="$sx" 'BEGIN{printf "%.2f", -x}'),$(awk -v y="$sy" 'BEGIN{printf "%.2f", -y}'),1.5" \
       --reference frontend --airframe "$af" --lidar "$sensor" --time-limit 30 || true
@@ -44,16 +54,19 @@ forest() {  # name, airframe, trials: each trial its own seed, start and goal on
 for sensor in $sensors; do
   s="$out/$sensor"
   mkdir -p "$s"
-  run "$sensor/empty_frontend" --world empty --start 0,-50,1.5 --goal 0,50,1.5 --reference frontend --lidar "$sensor"
-  run "$sensor/empty_straight" --world empty --start 0,-50,1.5 --goal 0,50,1.5 --lidar "$sensor"
-  run "$sensor/super_fmax33" --world "map:$map" --start 0,-50,1.5 --goal 0,50,1.5 \
-    --reference frontend --trials "$trials" --time-limit 20 --lidar "$sensor"
-  run "$sensor/super_fmax25" --world "map:$map" --start 0,-50,1.5 --goal 0,50,1.5 \
-    --reference frontend --trials "$trials" --time-limit 20 --lidar "$sensor" --airframe airframes/fmax25.yaml
+  if want empty; then
+    run "$sensor/empty_frontend" --world empty --start 0,-50,1.5 --goal 0,50,1.5 --reference frontend --lidar "$sensor"
+    run "$sensor/empty_straight" --world empty --start 0,-50,1.5 --goal 0,50,1.5 --lidar "$sensor"
+  fi
+  want super_fmax33 && run "$sensor/super_fmax33" --world "map:$map" --start 0,-50,1.5 --goal 0,50,1.5 \
+    --reference frontend --trials "$trials" --seed "$seed" --time-limit 20 --lidar "$sensor"
+  want super_fmax25 && run "$sensor/super_fmax25" --world "map:$map" --start 0,-50,1.5 --goal 0,50,1.5 \
+    --reference frontend --trials "$trials" --seed "$seed" --time-limit 20 --lidar "$sensor" \
+    --airframe airframes/fmax25.yaml
   mkdir -p "$s/forest_high_speed" "$s/forest_dense"
-  forest "$sensor/forest_high_speed" "$out/airframes/v25.yaml" "$trials"
-  forest "$sensor/forest_dense" "$out/airframes/v8.yaml" "$trials"
-  run "$sensor/time_critical" --world time-critical:seed=1 --start 0,-58,1.5 --goal 0,58,1.5 \
-    --reference frontend --trials "$trials" --time-limit 20 --lidar "$sensor"
+  want forest_high_speed && forest "$sensor/forest_high_speed" "$out/airframes/v25.yaml" "$trials"
+  want forest_dense && forest "$sensor/forest_dense" "$out/airframes/v8.yaml" "$trials"
+  want time_critical && run "$sensor/time_critical" --world time-critical:seed="$seed" --start 0,-58,1.5 \
+    --goal 0,58,1.5 --reference frontend --trials "$trials" --seed "$seed" --time-limit 20 --lidar "$sensor"
 done
 python3 scripts/campaign_table.py "$out" $sensors | tee "$out/summary.md"

@@ -65,6 +65,7 @@ void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
     f.z_max = hi;
   }
   s.boolean("observed_limit", f.observed_limit);
+  s.boolean("path_visibility", f.path_visibility);
   s.choice("time_allocation", f.time_allocation, kAllocationNames);
   if (const YAML::Node* a = s.find("allocation")) {
     const Section al{r, s.key("allocation"),
@@ -143,7 +144,7 @@ RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::stri
   read_frontend(r,
                 section(r, top, "frontend",
                         {"window", "clearance_margin", "flight_band", "observed_limit",
-                         "time_allocation", "allocation", "path_clearance"}),
+                         "path_visibility", "time_allocation", "allocation", "path_clearance"}),
                 c.frontend);
 
   const Section ctl = section(r, top, "controller",

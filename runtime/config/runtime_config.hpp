@@ -46,11 +46,14 @@ struct SensorSettings {
 };
 
 struct FrontEndSettings {
-  double window = 90.0;                // m, horizontal edge of the sliding map window
-  double clearance_margin = 0.1;       // m, corridor radius beyond robot + half a voxel diagonal
-  double z_min = 1.0, z_max = 3.5;     // m, flight band of the robot centre
-  bool observed_limit = true;          // the path ends before space no LiDAR ray has crossed
-  double allocation_max_speed = 20.0;  // m/s, heuristic segment durations
+  double window = 90.0;             // m, horizontal edge of the sliding map window
+  double clearance_margin = 0.1;    // m, corridor radius beyond robot + half a voxel diagonal
+  double z_min = 1.0, z_max = 3.5;  // m, flight band of the robot centre
+  bool observed_limit = true;       // the path ends before space no LiDAR ray has crossed
+  // Path samples the sensor saw through to (no occupied voxel on the sight line) count as
+  // observed, beside the traced ray subset (FrontEndReferenceConfig::path_visibility).
+  bool path_visibility = false;
+  double allocation_max_speed = 20.0;         // m/s, heuristic segment durations
   double allocation_max_acceleration = 15.0;  // m/s^2
   TimeAllocation time_allocation = TimeAllocation::heuristic;
   // A* step cost x (1 + penalty) within `distance` of the inflated map (clearance preference).

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct ControllerDiagnostics {
   std::string solver_status;          // e.g. "solved", "softened"; "" when there is no solver
   std::string frontend_status;        // the front end's last status; "" when there is none
   std::vector<Eigen::Vector3d> plan;  // predicted positions of this cycle's plan (may be empty)
+  // Path left to the end the terminal braking stops at (goal, window edge, observed end) from
+  // the vehicle's projection [m]; +inf when there is none. braking: the braking profile holds.
+  double remaining = std::numeric_limits<double>::infinity();
+  bool braking = false;
 };
 
 struct ControllerOutput {

@@ -58,6 +58,7 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
   if (config_.braking.enabled()) {
     const double theta_p = reference_.project(est.segment<3>(0));
     const double left = reference_.remaining(theta_p);
+    remaining_ = left;
     reference_.sample(theta_p, p, t);
     const Eigen::Vector3d v = est.segment<3>(I_.idx_v);
     const double v0 = t.squaredNorm() > 0.0 ? v.dot(t) : v.norm();
@@ -289,6 +290,8 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
   // Diagnostics for the runner's failure analysis (assigned in place: capacity kept).
   out.diagnostics.solver_status = solver::to_string(last_status_);
   out.diagnostics.frontend_status = reference_.status();
+  out.diagnostics.remaining = remaining_;
+  out.diagnostics.braking = braking_;
   out.diagnostics.plan.resize(static_cast<std::size_t>(I_.n + 1));
   for (int k = 0; k <= I_.n; ++k) {
     const auto xk = solver_.x(k);

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "airframe/airframe.hpp"
@@ -86,6 +87,7 @@ class MpccController final : public Controller {
   BrakingProfile braking_profile_;
   std::vector<double> brake_s_;  // reference arc length per stage while braking
   bool braking_ = false;
+  double remaining_ = std::numeric_limits<double>::infinity();  // last cycle's braking distance
   double v_along_ = 0.0;      // m/s, the vehicle's speed along the path (>= 0)
   bool released_ = false;     // this cycle ends a braking
   bool soft_brake_ = false;   // the braking is for an end that is not the goal (along-track soft)

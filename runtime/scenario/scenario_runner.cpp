@@ -166,6 +166,8 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     out.diagnostics.solver_status.clear();
     out.diagnostics.frontend_status.clear();
     out.diagnostics.plan.clear();
+    out.diagnostics.remaining = std::numeric_limits<double>::infinity();
+    out.diagnostics.braking = false;
     profile.clear();
     frontend::active_cycle_profile = &profile;
     const double w0 = frontend::monotonic_ms(), c0 = frontend::thread_cpu_ms();
@@ -205,6 +207,8 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     TrialSample s = sample_of(step.true_state, n_rotors, mass, step.time, clear_new);
     s.compute_ms = compute_ms;
     s.fallback = out.status == ControllerStatus::kFallback;
+    s.remaining = out.diagnostics.remaining;
+    s.braking = out.diagnostics.braking;
     s.lidar_frame = new_frame;
     s.profile = profile;
     if (out.corridor.size() > 0) {

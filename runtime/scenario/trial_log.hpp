@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct TrialSample {
   bool has_corridor = false;     // the controller issued a corridor on this cycle
   bool fallback = false;         // the controller reported kFallback on this cycle
   bool lidar_frame = false;      // a LiDAR frame arrived on this cycle
+  double remaining = std::numeric_limits<double>::infinity();  // m, ControllerDiagnostics
+  bool braking = false;                                        // ControllerDiagnostics
   // Phases of compute_ms (thread CPU shares: the step's wall laps times its CPU/wall ratio).
   frontend::CycleProfile profile;
 };

@@ -3,7 +3,8 @@ loong_add_test(scenario_bound_test SOURCES point_mass_bound_test.cpp level_fligh
   terminal_braking_test.cpp
   LIBS loong_scenario
   LABELS scenario)
-loong_add_test(scenario_metrics_test SOURCES flight_metrics_test.cpp LIBS loong_scenario
+loong_add_test(scenario_metrics_test SOURCES flight_metrics_test.cpp cycle_profile_csv_test.cpp
+  LIBS loong_scenario
   LABELS scenario)
 loong_add_test(scenario_runner_test SOURCES scenario_runner_test.cpp sensed_cloud_test.cpp
   LIBS loong_scenario LABELS scenario)
