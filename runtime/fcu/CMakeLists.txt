@@ -1,0 +1,9 @@
+# The FCU link: MSP and MAVLink framing and messages, RC mapping, transports and the safety
+# layer (arming, watchdog, setpoint guard). No dependency on the solver or the simulator.
+# Headers are included as "fcu/<name>.hpp".
+add_library(loong_fcu
+  msp_frame.cpp
+  msp_messages.cpp
+)
+target_include_directories(loong_fcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+loong_warnings(loong_fcu)
