@@ -3,6 +3,8 @@
 # Headers are included as "fcu/<name>.hpp".
 add_library(loong_fcu
   msp_frame.cpp
+  mavlink_frame.cpp
+  mavlink_messages.cpp
   msp_messages.cpp
 )
 target_include_directories(loong_fcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
