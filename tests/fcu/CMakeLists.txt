@@ -5,3 +5,9 @@ loong_add_test(fcu_test
           mavlink_frame_test.cpp
   LIBS loong_fcu
   LABELS fcu)
+# The npm MAVLink oracle (node-mavlink, installed by tests/fcu/oracle/install.sh into the build
+# tree on first use); skipped when node is missing.
+loong_add_test(fcu_mavlink_oracle_test
+  SOURCES mavlink_oracle_test.cpp
+  LIBS loong_fcu nlohmann_json::nlohmann_json
+  LABELS fcu)
