@@ -4,8 +4,12 @@
 add_library(loong_fcu
   msp_frame.cpp
   mavlink_frame.cpp
+  betaflight_rates.cpp
   mavlink_messages.cpp
   msp_messages.cpp
+  rc_map.cpp
+  stick_mapping.cpp
+  thrust_curve.cpp
 )
 target_include_directories(loong_fcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 loong_warnings(loong_fcu)
