@@ -5,11 +5,16 @@ add_library(loong_fcu
   msp_frame.cpp
   mavlink_frame.cpp
   betaflight_rates.cpp
+  fd_stream.cpp
   mavlink_messages.cpp
   msp_messages.cpp
   rc_map.cpp
+  serial_transport.cpp
+  socket_util.cpp
   stick_mapping.cpp
+  tcp_transport.cpp
   thrust_curve.cpp
+  udp_transport.cpp
 )
 target_include_directories(loong_fcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 loong_warnings(loong_fcu)

@@ -11,3 +11,8 @@ loong_add_test(fcu_mavlink_oracle_test
   SOURCES mavlink_oracle_test.cpp
   LIBS loong_fcu nlohmann_json::nlohmann_json
   LABELS fcu)
+# Loopback sockets and a pseudo-terminal (real file descriptors, hang-guarded polls).
+loong_add_test(fcu_io_test
+  SOURCES transport_test.cpp
+  LIBS loong_fcu
+  LABELS fcu)
