@@ -2,14 +2,17 @@
 # layer (arming, watchdog, setpoint guard). No dependency on the solver or the simulator.
 # Headers are included as "fcu/<name>.hpp".
 add_library(loong_fcu
-  msp_frame.cpp
-  mavlink_frame.cpp
   betaflight_rates.cpp
+  command_watchdog.cpp
   fd_stream.cpp
+  mavlink_frame.cpp
   mavlink_messages.cpp
+  msp_frame.cpp
+  msp_link.cpp
   msp_messages.cpp
   rc_map.cpp
   serial_transport.cpp
+  setpoint_guard.cpp
   socket_util.cpp
   stick_mapping.cpp
   tcp_transport.cpp

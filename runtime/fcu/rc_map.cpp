@@ -34,6 +34,9 @@ std::optional<RcMap> RcMap::make(const RcMapConfig& config, std::string* error) 
   }
   if (config.map.size() > config.channel_count) return fail("longer than channel_count");
   if (config.aux_arm < 1 || config.aux_arm > 8) return fail("aux_arm must be 1..8");
+  if (config.aux_angle < 0 || config.aux_angle > 8 || config.aux_angle == config.aux_arm) {
+    return fail("aux_angle must be 0 (none) or 1..8 and differ from aux_arm");
+  }
   if (config.deadband_us < 0 || config.deadband_us > 100 || config.yaw_deadband_us < 0 ||
       config.yaw_deadband_us > 100) {
     return fail("deadbands must be 0..100 us");
@@ -63,12 +66,19 @@ std::optional<RcMap> RcMap::make(const RcMapConfig& config, std::string* error) 
         m.arm_index_ = i;
         arm_found = true;
       }
+      if (c - '0' == config.aux_angle) {
+        m.angle_index_ = i;
+        m.has_angle_ = true;
+      }
     } else {
       return fail(std::string("unknown letter '") + c + "' (AETR and 1..8)");
     }
   }
   for (int seen : stick_seen) {
     if (seen != 1) return fail("A, E, T and R must each appear once");
+  }
+  if (config.aux_angle != 0 && !m.has_angle_) {
+    return fail("the angle channel AUX" + std::to_string(config.aux_angle) + " is not mapped");
   }
   if (!arm_found)
     return fail("the arm channel AUX" + std::to_string(config.aux_arm) + " is not mapped");
@@ -88,6 +98,10 @@ MspRc RcMap::channels(const StickCommand& c) const {
   } else {
     const double u = std::clamp(c.throttle, 0.0, 1.0);
     rc.channels[index_[2]] = clamp_us(config_.min_check_us + u * (kHigh - config_.min_check_us));
+  }
+  if (has_angle_) {
+    rc.channels[angle_index_] = c.angle_mode ? static_cast<std::uint16_t>(config_.arm_high_us)
+                                             : static_cast<std::uint16_t>(kLow);
   }
   rc.channels[arm_index_] =
       c.arm ? static_cast<std::uint16_t>(config_.arm_high_us) : static_cast<std::uint16_t>(kLow);

@@ -6,8 +6,9 @@
 // A = roll (aileron), E = pitch (elevator), T = throttle, R = yaw (rudder), 1..8 = AUX1..8.
 // The default "AETR1234" is Betaflight's default; the FCU applies its own map to MSP frames,
 // so this string must equal the FCU's. Channels not named stay at mid (1500), except the arm
-// channel (AUX1 by default), which is high (1800..2000, Betaflight's usual ARM range) to arm
-// and low (1000) otherwise.
+// channel (AUX1 by default), which is high (arm_high_us, inside Betaflight's usual ARM range)
+// to arm and low (1000) otherwise, and the optional angle-mode channel (AUX2 by default), high
+// when the link wants the FCU to level itself (its failsafe) and low otherwise.
 //
 // Stick values: roll/pitch/yaw deflection d in [-1, 1] goes to 1500 + sign(d) (deadband +
 // |d| (500 - deadband)) us (Betaflight's rcCommand before the rate curve is |d| 500 after
@@ -32,11 +33,13 @@ struct StickCommand {
   double throttle = 0;                  // [0, 1] after min_check; ignored when throttle_low
   bool throttle_low = true;             // 1000 us: below min_check, as arming requires
   bool arm = false;                     // arm channel high
+  bool angle_mode = false;              // angle-mode channel high (the FCU levels itself)
 };
 
 struct RcMapConfig {
   std::string map = "AETR1234";
   int aux_arm = 1;                // AUX channel that carries ARM (1..8)
+  int aux_angle = 2;              // AUX channel of the FCU's ANGLE mode (1..8), 0: none
   std::size_t channel_count = 8;  // channels sent (<= 18, >= every mapped channel)
   int deadband_us = 0;            // Betaflight `deadband` (roll/pitch) and `yaw_deadband`
   int yaw_deadband_us = 0;
@@ -53,12 +56,16 @@ class RcMap {
   MspRc channels(const StickCommand& command) const;
   std::size_t channel_of(RcFunction f) const { return index_[static_cast<int>(f)]; }
   std::size_t arm_channel() const { return arm_index_; }
+  bool has_angle_channel() const { return has_angle_; }
+  std::size_t angle_channel() const { return angle_index_; }
   const RcMapConfig& config() const { return config_; }
 
  private:
   RcMapConfig config_;
   std::array<std::size_t, 4> index_{};
   std::size_t arm_index_ = 0;
+  bool has_angle_ = false;
+  std::size_t angle_index_ = 0;
 };
 
 }  // namespace loong::fcu

@@ -44,7 +44,7 @@ double ThrustCurve::thrust(double throttle) const {
 }
 
 double ThrustCurve::throttle(double thrust) const {
-  if (!std::isfinite(thrust)) return 0.0;
+  if (!std::isfinite(thrust) || !valid()) return 0.0;
   if (table_.empty()) {
     const double t = std::clamp(thrust / max_, 0.0, 1.0);
     if (t == 0.0) return 0.0;  // k = 1 would divide 0 by 0

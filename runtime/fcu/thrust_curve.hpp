@@ -19,6 +19,8 @@ namespace loong::fcu {
 
 class ThrustCurve {
  public:
+  // An empty curve (valid() false: thrust 0 everywhere); a link refuses to start with one.
+  ThrustCurve() = default;
   // nullopt for max_thrust <= 0, k outside [0, 1] or non-finite values.
   static std::optional<ThrustCurve> quadratic(double max_thrust, double k);
   // nullopt unless the points are finite, at least 2, strictly increasing in u and T, with
@@ -30,9 +32,9 @@ class ThrustCurve {
                                          // non-finite thrust gives 0
   double min_thrust() const { return thrust(0.0); }
   double max_thrust() const { return thrust(1.0); }
+  bool valid() const { return max_ > 0 || !table_.empty(); }
 
  private:
-  ThrustCurve() = default;
   double max_ = 0, k_ = 0;
   std::vector<std::pair<double, double>> table_;  // empty: quadratic
 };

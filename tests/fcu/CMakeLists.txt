@@ -16,3 +16,9 @@ loong_add_test(fcu_io_test
   SOURCES transport_test.cpp
   LIBS loong_fcu
   LABELS fcu)
+# The safety layer: watchdog and guard on an injected clock; MspFcuLink against a fake
+# Betaflight over loopback TCP and UDP.
+loong_add_test(fcu_link_test
+  SOURCES fcu_link_test.cpp
+  LIBS loong_fcu
+  LABELS fcu)

@@ -121,7 +121,10 @@ TEST(RcMap, DefaultAetrAndChannelValues) {
   EXPECT_EQ(rc.channels[2], 1525);  // T: 1050 + 0.5 * 950
   EXPECT_EQ(rc.channels[3], 1625);  // R
   EXPECT_EQ(rc.channels[4], 1900);  // AUX1 = ARM
-  EXPECT_EQ(rc.channels[5], 1500);
+  EXPECT_EQ(rc.channels[5], 1000);  // AUX2 = ANGLE, off
+  EXPECT_EQ(rc.channels[6], 1500);
+  c.angle_mode = true;
+  EXPECT_EQ(m->channels(c).channels[5], 1900);
   c.arm = false;
   c.throttle_low = true;
   const MspRc idle = m->channels(c);
@@ -158,6 +161,11 @@ TEST(RcMap, InvalidMapsAreRejectedWithAReason) {
   EXPECT_NE(why.find("unknown letter"), std::string::npos);
   EXPECT_FALSE(RcMap::make({"AETR2345"}, &why));
   EXPECT_NE(why.find("AUX1"), std::string::npos);
+  RcMapConfig no_angle;
+  no_angle.map = "AETR1";
+  EXPECT_FALSE(RcMap::make(no_angle, &why));  // AUX2 (angle) not mapped
+  no_angle.aux_angle = 0;
+  EXPECT_TRUE(RcMap::make(no_angle, &why));
 }
 
 TEST(StickMapping, BodyFrameSignsAndRoundTrip) {
