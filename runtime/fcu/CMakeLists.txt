@@ -6,6 +6,7 @@ add_library(loong_fcu
   command_watchdog.cpp
   fd_stream.cpp
   mavlink_frame.cpp
+  mavlink_link.cpp
   mavlink_messages.cpp
   msp_frame.cpp
   msp_link.cpp

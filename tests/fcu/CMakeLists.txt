@@ -19,6 +19,6 @@ loong_add_test(fcu_io_test
 # The safety layer: watchdog and guard on an injected clock; MspFcuLink against a fake
 # Betaflight over loopback TCP and UDP.
 loong_add_test(fcu_link_test
-  SOURCES fcu_link_test.cpp
+  SOURCES fcu_link_test.cpp mavlink_link_test.cpp
   LIBS loong_fcu
   LABELS fcu)
