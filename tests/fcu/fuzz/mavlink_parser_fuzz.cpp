@@ -29,12 +29,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const MavlinkMessageInfo* info = mavlink_message_info(f.header.msgid);
       if (!info || f.payload.size() < info->full_length) __builtin_trap();
       switch (f.header.msgid) {
-        case MavHeartbeat::kId: decode_as<MavHeartbeat>(f); break;
-        case MavAttitude::kId: decode_as<MavAttitude>(f); break;
-        case MavCommandLong::kId: decode_as<MavCommandLong>(f); break;
-        case MavCommandAck::kId: decode_as<MavCommandAck>(f); break;
-        case MavSetAttitudeTarget::kId: decode_as<MavSetAttitudeTarget>(f); break;
-        default: __builtin_trap();
+        case MavHeartbeat::kId:
+          decode_as<MavHeartbeat>(f);
+          break;
+        case MavAttitude::kId:
+          decode_as<MavAttitude>(f);
+          break;
+        case MavCommandLong::kId:
+          decode_as<MavCommandLong>(f);
+          break;
+        case MavCommandAck::kId:
+          decode_as<MavCommandAck>(f);
+          break;
+        case MavSetAttitudeTarget::kId:
+          decode_as<MavSetAttitudeTarget>(f);
+          break;
+        default:
+          __builtin_trap();
       }
       if (!f.is_signed) {
         std::uint8_t frame[kMavlinkMaxFrameSize];

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds one FCU parser fuzz target with clang's libFuzzer (+ ASan/UBSan) and runs it for a
 # bounded number of inputs from a seed corpus of valid frames. Exit 77 (ctest: skipped) when
-# clang++ or its fuzzer runtime is missing; any crash, leak, sanitizer report or timeout fails.
+# clang++ or its fuzzer runtime is missing; any crash, leak, sanitizer report or timeout fails
+# (exit 1: libFuzzer's own default error code is 77, the skip code).
 # Usage: run_fuzz.sh msp|mavlink SOURCE_DIR BUILD_DIR [RUNS]
 set -euo pipefail
 target=$1 src=$2 out=$3/fuzz runs=${4:-200000}
@@ -42,4 +43,4 @@ fi
 scratch="$out/${target}_scratch"
 rm -rf "$scratch" && mkdir -p "$scratch"
 "$bin" -runs="$runs" -max_total_time=20 -timeout=5 -max_len=2048 -seed=15 \
-  -print_final_stats=1 "$scratch" "$corpus" 2>&1 | tail -n 15
+  -error_exitcode=1 -artifact_prefix="$out/${target}_" -print_final_stats=1 "$scratch" "$corpus" 2>&1 | tail -n 15
