@@ -353,6 +353,47 @@ TEST_P(LinkOverSocket, RotorThrustsNeedSetMotorEnabled) {
   EXPECT_EQ(link_->send(r, now_), SetpointStatus::kRejectedUnsupported);
 }
 
+TEST_P(LinkOverSocket, RotorThrustsGoOutAsSetMotorWhenEnabled) {
+  MspLinkConfig c = test_config();
+  c.allow_set_motor = true;
+  c.rotor_thrust = *ThrustCurve::quadratic(8.5, 1.0);
+  c.limits.max_rotor_thrust = 8.5;
+  open(c);
+  arm();
+  RotorThrustSetpoint r;
+  r.thrust = {4.25, 0.0, 8.5, 20.0};  // the last is clamped to 8.5 N
+  EXPECT_EQ(link_->send(r, now_), SetpointStatus::kClamped);
+  tick();
+  ASSERT_GE(fake_->set_motor_frames(), 1u);
+  const MspMotors& m = fake_->motor_frames().back();
+  // 1000 + 1000 sqrt(T / 8.5): 4.25 N -> 1707.1 -> 1707, 0 -> 1000, 8.5 N -> 2000.
+  EXPECT_EQ(m.values[0], 1707);
+  EXPECT_EQ(m.values[1], 1000);
+  EXPECT_EQ(m.values[2], 2000);
+  EXPECT_EQ(m.values[3], 2000);
+  EXPECT_EQ(m.values[4], 1000);  // unused motor outputs stay at the minimum
+  EXPECT_EQ(fake_->rc_frames().back().channels[kArm], 1900);  // RC keeps the FCU armed
+  // The watchdog stops SET_MOTOR with the failsafe.
+  for (int i = 0; i < 12; ++i) tick();
+  EXPECT_EQ(link_->state().phase, LinkPhase::kFailsafe);
+  const std::size_t motors = fake_->set_motor_frames();
+  tick();
+  EXPECT_EQ(fake_->set_motor_frames(), motors);
+}
+
+TEST_P(LinkOverSocket, MspV2FramesWorkTheSame) {
+  MspLinkConfig c = test_config();
+  c.version = MspVersion::kV2;
+  open(c);
+  arm();
+  ASSERT_EQ(link_->send(hover_roll(), now_), SetpointStatus::kAccepted);
+  tick();
+  EXPECT_EQ(fake_->rc_frames().back().channels[kRoll], kRoll1RadS);
+  EXPECT_EQ(fake_->rc_frames().back().channels[kThrottle], kThrottle17N);
+  EXPECT_EQ(link_->parser_counters().checksum_errors, 0u);
+  EXPECT_GT(link_->parser_counters().frames, 10u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Transports, LinkOverSocket, ::testing::Values(true, false),
                          [](const auto& info) { return info.param ? "Tcp" : "Udp"; });
 
