@@ -18,6 +18,7 @@ add_library(loong_fcu
   stick_mapping.cpp
   tcp_transport.cpp
   thrust_curve.cpp
+  transport.cpp
   udp_transport.cpp
 )
 target_include_directories(loong_fcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -55,6 +55,10 @@ struct FcuState {
   bool have_body_rate = false;
   std::array<double, 3> body_rate{};  // [rad/s], loong body frame (x fwd, y left, z up)
   TimePoint last_rx{};                // last valid frame from the FCU
+  // A valid frame from the FCU within the link's fcu_timeout. A dead link cannot be made safe
+  // from this side (nothing reaches the FCU either; its own receiver failsafe takes over):
+  // this tells the runtime to stop flying on the FCU's stale state.
+  bool fcu_alive = false;
 };
 
 struct FcuLinkCounters {

@@ -1,6 +1,5 @@
 #include "fcu/fd_stream.hpp"
 
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -8,15 +7,6 @@
 #include <cstring>
 
 namespace loong::fcu {
-
-bool Transport::wait_readable(int timeout_ms) const {
-  pollfd p{fd(), POLLIN, 0};
-  for (;;) {
-    const int r = ::poll(&p, 1, timeout_ms);
-    if (r < 0 && errno == EINTR) continue;
-    return r > 0;
-  }
-}
 
 FdStream::~FdStream() {
   if (fd_ >= 0) ::close(fd_);

@@ -82,6 +82,7 @@ void MavlinkFcuLink::enter(LinkPhase p, TimePoint now) {
 void MavlinkFcuLink::update(TimePoint now) {
   if (state_.phase == LinkPhase::kShutdown) return;
   receive(now);
+  state_.fcu_alive = state_.last_rx != TimePoint{} && now - state_.last_rx < config_.fcu_timeout;
   advance(now);
   if (!heartbeat_sent_ || now - last_heartbeat_ >= config_.heartbeat_period) {
     MavHeartbeat hb;

@@ -48,6 +48,8 @@ struct MavlinkLinkConfig {
   std::chrono::nanoseconds command_retry = std::chrono::milliseconds(200);
   std::chrono::nanoseconds arm_confirm_timeout = std::chrono::seconds(2);
   std::chrono::nanoseconds rx_stale = std::chrono::milliseconds(20);
+  // FcuState::fcu_alive: PX4 heartbeats at 1 Hz, so more than one heartbeat period.
+  std::chrono::nanoseconds fcu_timeout = std::chrono::milliseconds(1500);
   double failsafe_collective = 0;  // N
   int disarm_burst_frames = 5;
 };

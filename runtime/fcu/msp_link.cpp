@@ -115,6 +115,7 @@ void MspFcuLink::enter(LinkPhase p, TimePoint now) {
 void MspFcuLink::update(TimePoint now) {
   if (state_.phase == LinkPhase::kShutdown) return;
   receive(now);
+  state_.fcu_alive = state_.last_rx != TimePoint{} && now - state_.last_rx < config_.fcu_timeout;
   advance(now);
   if (!rc_sent_ || now - last_rc_time_ >= config_.send_period) {
     send_rc(command_for_phase());

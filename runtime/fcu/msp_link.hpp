@@ -43,7 +43,8 @@ struct MspLinkConfig {
   std::chrono::nanoseconds poll_period = std::chrono::milliseconds(50);  // requests, 20 Hz
   std::chrono::nanoseconds throttle_low_time = std::chrono::milliseconds(500);
   std::chrono::nanoseconds arm_confirm_timeout = std::chrono::seconds(1);
-  std::chrono::nanoseconds rx_stale = std::chrono::milliseconds(20);  // quiet line: abandon
+  std::chrono::nanoseconds rx_stale = std::chrono::milliseconds(20);      // quiet line: abandon
+  std::chrono::nanoseconds fcu_timeout = std::chrono::milliseconds(500);  // FcuState::fcu_alive
   double failsafe_collective = 0;  // N: hover, or a little below it to descend
   int disarm_burst_frames = 10;
   bool allow_set_motor = false;

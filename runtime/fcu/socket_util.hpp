@@ -2,6 +2,7 @@
 // IPv4 address resolution shared by the socket transports.
 #include <netinet/in.h>
 
+#include <cstdint>
 #include <string>
 
 namespace loong::fcu::detail {

@@ -353,6 +353,23 @@ TEST_P(LinkOverSocket, RotorThrustsNeedSetMotorEnabled) {
   EXPECT_EQ(link_->send(r, now_), SetpointStatus::kRejectedUnsupported);
 }
 
+TEST_P(LinkOverSocket, FcuSilenceClearsFcuAlive) {
+  arm();
+  EXPECT_TRUE(link_->state().fcu_alive);
+  // The fake stops answering (its socket is not read): 500 ms after the last reply the link
+  // says so.
+  const TimePoint quiet = now_;
+  bool alive_at_490 = false;
+  for (int i = 1; i <= 60; ++i) {
+    now_ += 10ms;
+    link_->update(now_);
+    if (now_ - quiet == 490ms) alive_at_490 = link_->state().fcu_alive;
+  }
+  EXPECT_TRUE(alive_at_490);
+  EXPECT_FALSE(link_->state().fcu_alive);
+  EXPECT_LE(now_ - link_->state().last_rx, 600ms);
+}
+
 TEST_P(LinkOverSocket, RotorThrustsGoOutAsSetMotorWhenEnabled) {
   MspLinkConfig c = test_config();
   c.allow_set_motor = true;
