@@ -18,6 +18,7 @@ add_library(loong_fcu
   stick_mapping.cpp
   tcp_transport.cpp
   thrust_curve.cpp
+  thrust_table_file.cpp
   transport.cpp
   udp_transport.cpp
 )

@@ -2,7 +2,7 @@
 # the RC mapping, loopback transports and the safety layer over a real socket.
 loong_add_test(fcu_test
   SOURCES crc_test.cpp msp_frame_test.cpp msp_messages_test.cpp mavlink_definitions_test.cpp
-          mavlink_frame_test.cpp rc_mapping_test.cpp
+          mavlink_frame_test.cpp rc_mapping_test.cpp thrust_table_file_test.cpp
   LIBS loong_fcu
   LABELS fcu)
 # The npm MAVLink oracle (node-mavlink, installed by tests/fcu/oracle/install.sh into the build
