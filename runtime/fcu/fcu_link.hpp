@@ -71,7 +71,8 @@ struct FcuLinkCounters {
   std::uint64_t frames_sent = 0;
   std::uint64_t frames_dropped = 0;  // transport refused (full or no peer)
   std::uint64_t transport_errors = 0;
-  std::uint64_t error_replies = 0;  // the FCU answered "unknown command"
+  std::uint64_t error_replies = 0;     // the FCU answered "unknown command"
+  std::uint64_t invalid_messages = 0;  // well-framed but unusable (e.g. a NaN attitude)
 };
 
 class FcuLink {

@@ -144,6 +144,14 @@ void MavlinkFcuLink::handle(const MavlinkFrameView& f, TimePoint now) {
     case MavAttitude::kId: {
       MavAttitude a;
       if (!decode_payload(f.payload, a)) break;
+      bool finite = true;
+      for (float v : {a.roll, a.pitch, a.yaw, a.rollspeed, a.pitchspeed, a.yawspeed}) {
+        finite = finite && std::isfinite(v);
+      }
+      if (!finite) {  // a NaN from the wire must not reach the controller's state
+        ++counters_.invalid_messages;
+        break;
+      }
       state_.have_attitude = true;
       state_.attitude = {a.roll, a.pitch, a.yaw};
       state_.have_body_rate = true;

@@ -173,6 +173,7 @@ void MspFcuLink::handle(const MspFrameView& f, TimePoint now) {
     case msp::kStatus: {
       MspStatus s;
       if (!decode_status(f.payload, s)) break;
+      status_ = s;
       state_.have_status = true;
       state_.fcu_reports_armed = s.armed();
       status_since_phase_ = true;

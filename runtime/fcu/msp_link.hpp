@@ -71,6 +71,8 @@ class MspFcuLink : public FcuLink {
   // The channels of the last SET_RAW_RC frame sent.
   const MspRc& last_rc() const { return last_rc_; }
   const MspApiVersion& api_version() const { return api_; }
+  // The last STATUS: its arming_disable_flags say why an arm request was not confirmed.
+  const MspStatus& last_status() const { return status_; }
 
  private:
   MspFcuLink(const MspLinkConfig& config, const RcMap& map, Transport& transport);
@@ -92,6 +94,7 @@ class MspFcuLink : public FcuLink {
   FcuState state_;
   FcuLinkCounters counters_;
   MspApiVersion api_;
+  MspStatus status_;
   MspRc last_rc_;
   TimePoint phase_since_{};
   bool status_since_phase_ = false;  // a STATUS arrived after entering the current phase

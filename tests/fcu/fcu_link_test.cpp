@@ -308,6 +308,8 @@ TEST_P(LinkOverSocket, ArmNotConfirmedByTheFcuGivesUp) {
   EXPECT_EQ(link_->state().phase, LinkPhase::kDisarmed);
   EXPECT_EQ(link_->counters().arm_failures, 1u);
   EXPECT_EQ(fake_->rc_frames().back().channels[kArm], 1000);
+  EXPECT_TRUE(link_->last_status().has_extended);
+  EXPECT_EQ(link_->last_status().arming_disable_count, 26);
 }
 
 TEST_P(LinkOverSocket, FcuSideDisarmIsFollowed) {

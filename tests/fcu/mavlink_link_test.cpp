@@ -118,6 +118,13 @@ TEST_P(MavlinkLinkOverSocket, RatesGoOutInFrdAndThrustNormalised) {
   EXPECT_TRUE(link_->state().have_body_rate);
   EXPECT_FLOAT_EQ(static_cast<float>(link_->state().body_rate[1]), -0.2f);
   EXPECT_EQ(fake_->parser().counters().crc_errors, 0u);
+  // A NaN attitude from the FCU is counted and dropped; the last finite one stays.
+  fake_->yaw = std::nanf("");
+  link_->send(BodyRateSetpoint{{1.0, 0.5, 0.25}, 17.0}, now_);
+  tick();
+  tick();
+  EXPECT_GE(link_->counters().invalid_messages, 1u);
+  EXPECT_FLOAT_EQ(static_cast<float>(link_->state().attitude[2]), 0.5f);
 }
 
 TEST_P(MavlinkLinkOverSocket, WatchdogReachesLevelFailsafeWithin100msThenForcesDisarm) {
