@@ -16,6 +16,7 @@ add_library(loong_scenario
   polyline_reference.cpp
   mpcc_controller.cpp
   terminal_braking.cpp
+  attitude_agility.cpp
   frontend_reference.cpp
   observed_space.cpp
   cycle_profile_csv.cpp

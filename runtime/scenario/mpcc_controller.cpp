@@ -327,8 +327,8 @@ MpccControllerConfig mpcc_controller_config(const airframe::Airframe& af) {
                        .drag_z = af.params.drag.z()};
   mc.braking.speed_max = af.limits.progress_speed_max;
   if (mc.braking.enabled())
-    mc.braking.turn_time = braking_turn_time(mc.braking.body, mc.braking.speed_max,
-                                             af.limits.body_rate_max.head<2>().minCoeff());
+    mc.braking.turn_time =
+        braking_turn_time(mc.braking.body, mc.braking.speed_max, attitude_agility(af));
   return mc;
 }
 

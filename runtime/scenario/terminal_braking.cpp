@@ -146,9 +146,9 @@ bool BrakingProfile::plan(double s0, double v0, double a0, double length, double
   return binds;
 }
 
-double braking_turn_time(const LevelFlightBody& body, double v, double rate_max) {
-  if (!(rate_max > 0.0)) throw std::invalid_argument("terminal braking: rate_max must be > 0");
-  return (level_flight_tilt(body, v, false) + level_flight_tilt(body, v, true)) / rate_max;
+double braking_turn_time(const LevelFlightBody& body, double v, const AttitudeAgility& agility) {
+  return rotation_time(agility,
+                       level_flight_tilt(body, v, false) + level_flight_tilt(body, v, true));
 }
 
 double path_acceleration(const LevelFlightBody& b, const Eigen::Vector4d& q,

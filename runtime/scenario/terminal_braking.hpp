@@ -21,6 +21,7 @@
 #include <limits>
 #include <vector>
 
+#include "scenario/attitude_agility.hpp"
 #include "scenario/level_flight_bound.hpp"
 
 namespace loong::scenario {
@@ -42,8 +43,8 @@ struct BrakingModel {
 };
 
 // Thrust-axis turn from the forward tilt of full level acceleration to the backward tilt of full
-// level braking at speed v, at the body-rate limit: (phi_accel + phi_brake) / rate_max.
-double braking_turn_time(const LevelFlightBody& body, double v, double rate_max);
+// level braking at speed v: rotation_time(agility, phi_accel + phi_brake).
+double braking_turn_time(const LevelFlightBody& body, double v, const AttitudeAgility& agility);
 
 // Acceleration along unit tangent t of the airframe at attitude q = (w, x, y, z), velocity v and
 // collective thrust c (m/s^2): the model's c z_B - g e_z - R D R^T v with D = diag(d_xy, d_xy,

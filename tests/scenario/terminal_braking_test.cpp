@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "scenario/terminal_braking.hpp"
 
@@ -118,10 +119,14 @@ TEST(TerminalBraking, PathAccelerationIsTheModel) {
               1e-12);
   // Level, moving along x: the horizontal body drag only.
   EXPECT_NEAR(path_acceleration(b, {1, 0, 0, 0}, 10.0 * x, 9.81, x), -3.0, 1e-12);
-  // The turn time is the two tilts at the rate limit.
-  EXPECT_NEAR(braking_turn_time(b, 50.0, 10.0),
-              (level_flight_tilt(b, 50.0, false) + level_flight_tilt(b, 50.0, true)) / 10.0, 1e-15);
-  EXPECT_GT(braking_turn_time(b, 50.0, 10.0), 0.2);
+  // The turn time is the rotation through both tilts: at the rate limit alone when the angular
+  // acceleration is unbounded, longer with the rotors' authority and the torque slew.
+  const double tilts = level_flight_tilt(b, 50.0, false) + level_flight_tilt(b, 50.0, true);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(braking_turn_time(b, 50.0, {10.0, inf, 0.0}), tilts / 10.0, 1e-15);
+  EXPECT_GT(braking_turn_time(b, 50.0, {10.0, inf, 0.0}), 0.2);
+  EXPECT_NEAR(braking_turn_time(b, 50.0, {10.0, 30.0, 0.05}),
+              rotation_time({10.0, 30.0, 0.05}, tilts), 1e-15);
 }
 
 }  // namespace
