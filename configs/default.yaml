@@ -12,6 +12,7 @@ frontend:
   flight_band: [1.0, 3.5]    # m, [z_min, z_max], z_min < z_max: height band of the robot centre (--flight-band)
   observed_limit: true       # the path ends before unobserved space (false: --no-observed-limit)
   path_visibility: false     # path samples the sensor saw through to count as observed
+  mapping_thread: false      # map insertion off the control cycle, used from the next cycle
   time_allocation: heuristic # heuristic | mlp (the shipped network; plan: --weights FILE)
   allocation:
     max_speed: 20.0          # m/s, (0, 100]: heuristic segment durations

@@ -83,6 +83,7 @@ nlohmann::json frontend_config_json(const scenario::FrontEndReferenceConfig& c) 
           {"band_margin", c.band_margin},
           {"limit_to_observed", c.limit_to_observed},
           {"path_visibility", c.path_visibility},
+          {"mapping_thread", c.mapping_thread},
           {"observed_cell", c.observed_cell},
           {"observed_stride", c.observed_stride},
           {"observed_margin", c.observed_margin},

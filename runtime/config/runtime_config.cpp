@@ -66,6 +66,7 @@ void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
   }
   s.boolean("observed_limit", f.observed_limit);
   s.boolean("path_visibility", f.path_visibility);
+  s.boolean("mapping_thread", f.mapping_thread);
   s.choice("time_allocation", f.time_allocation, kAllocationNames);
   if (const YAML::Node* a = s.find("allocation")) {
     const Section al{r, s.key("allocation"),
@@ -141,11 +142,12 @@ RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::stri
   sensor.choice("lidar", c.sensor.lidar, kLidarNames);
   sensor.number("resolution_deg", c.sensor.resolution_deg, 0.1, 10.0, kClosed);
 
-  read_frontend(r,
-                section(r, top, "frontend",
-                        {"window", "clearance_margin", "flight_band", "observed_limit",
-                         "path_visibility", "time_allocation", "allocation", "path_clearance"}),
-                c.frontend);
+  read_frontend(
+      r,
+      section(r, top, "frontend",
+              {"window", "clearance_margin", "flight_band", "observed_limit", "path_visibility",
+               "mapping_thread", "time_allocation", "allocation", "path_clearance"}),
+      c.frontend);
 
   const Section ctl = section(r, top, "controller",
                               {"kind", "reference", "braking_eta", "tilt_max_deg", "cruise_speed"});

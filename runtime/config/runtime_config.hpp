@@ -53,6 +53,9 @@ struct FrontEndSettings {
   // Path samples the sensor saw through to (no occupied voxel on the sight line) count as
   // observed, beside the traced ray subset (FrontEndReferenceConfig::path_visibility).
   bool path_visibility = false;
+  // Map insertion and observed-space rays on the mapping thread, off the control cycle
+  // (FrontEndReferenceConfig::mapping_thread).
+  bool mapping_thread = false;
   double allocation_max_speed = 20.0;         // m/s, heuristic segment durations
   double allocation_max_acceleration = 15.0;  // m/s^2
   TimeAllocation time_allocation = TimeAllocation::heuristic;

@@ -67,6 +67,10 @@ class Controller {
   virtual void reset(const Mission& mission, const Eigen::VectorXd& initial_state) = 0;
   // One control cycle. `out` is reused between calls (its buffers keep their capacity).
   virtual void step(const ControllerInput& in, ControllerOutput& out) = 0;
+  // The vehicle's mapping thread, after the cycle's step: what it does with in.frame (map
+  // insertion, observed-space rays) is used from the next step on, and its time is the mapping
+  // thread's, not the control cycle's (the runner times the two apart). Default: nothing.
+  virtual void map(const ControllerInput& /*in*/) {}
 };
 
 }  // namespace loong::scenario

@@ -13,7 +13,7 @@ std::string cycle_profile_csv(const CampaignResult& campaign) {
   out += ",other,qp_iterations,astar_expansions,rays_traced,corridors_built";
   // The flight beside the compute: where a slow or failing cycle happened, and how close it was.
   out += ",x,y,z,tilt_deg,collective,clearance,corridor_excess,fallback";
-  out += ",remaining,braking\n";
+  out += ",remaining,braking,mapping_ms\n";
   for (std::size_t t = 0; t < campaign.trials.size(); ++t) {
     const std::vector<TrialSample>& samples = campaign.trials[t].log.samples;
     for (std::size_t k = 1; k < samples.size(); ++k) {  // sample 0 has no cycle
@@ -28,7 +28,8 @@ std::string cycle_profile_csv(const CampaignResult& campaign) {
       out += fmt::format(",{:.3f},{:.3f},{:.3f},{:.1f},{:.2f},{:.3f},{:.3f},{:d}", s.position.x(),
                          s.position.y(), s.position.z(), s.tilt_deg, s.collective,
                          std::min(s.clearance, 99.0), s.corridor_excess, s.fallback ? 1 : 0);
-      out += fmt::format(",{:.2f},{:d}\n", std::min(s.remaining, 999.0), s.braking ? 1 : 0);
+      out += fmt::format(",{:.2f},{:d},{:.4f}\n", std::min(s.remaining, 999.0), s.braking ? 1 : 0,
+                         s.mapping_ms);
     }
   }
   return out;

@@ -45,6 +45,7 @@ TrialMetrics compute_trial_metrics(const TrialLog& log, const MetricLimits& lim)
     if (k > 0) {
       m.path_length += (s[k].position - s[k - 1].position).norm();
       compute.push_back(s[k].compute_ms);
+      m.mapping_ms_max = std::max(m.mapping_ms_max, s[k].mapping_ms);
       if (s[k].fallback) ++m.fallback_cycles;
       if (s[k].has_corridor) {
         ++m.corridor_cycles;
@@ -97,6 +98,7 @@ CampaignMetrics aggregate(const std::vector<TrialLog>& logs,
     c.corridor_violations += m.corridor_violations;
     c.max_corridor_excess = std::max(c.max_corridor_excess, m.max_corridor_excess);
     c.compute_ms_max = std::max(c.compute_ms_max, m.compute_ms_max);
+    c.mapping_ms_max = std::max(c.mapping_ms_max, m.mapping_ms_max);
     c.simulated_time += logs[t].end_time;
   }
   if (c.successes > 0) {

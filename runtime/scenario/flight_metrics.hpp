@@ -38,6 +38,7 @@ struct TrialMetrics {
   bool success = false;
   double flight_time = 0.0, path_length = 0.0, avg_speed = 0.0, peak_speed = 0.0;
   double compute_ms_mean = 0.0, compute_ms_p99 = 0.0, compute_ms_max = 0.0;
+  double mapping_ms_max = 0.0;  // the mapping stage's longest frame (a frame period is its budget)
   int cycles = 0, fallback_cycles = 0;
   double min_clearance = 0.0;
   double max_thrust_ratio = 0.0, max_collective = 0.0;  // -, m/s^2
@@ -52,6 +53,7 @@ struct CampaignMetrics {
   // nullopt when no trial succeeded.
   std::optional<double> avg_speed, avg_peak_speed, avg_flight_time;
   double compute_ms_mean = 0.0, compute_ms_p99 = 0.0, compute_ms_max = 0.0;
+  double mapping_ms_max = 0.0;
   double min_clearance = 0.0;
   double max_thrust_ratio = 0.0, max_collective = 0.0, max_body_rate_ratio = 0.0;
   int corridor_violations = 0;

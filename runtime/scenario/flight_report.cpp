@@ -47,6 +47,7 @@ nlohmann::json trial_json(int index, const TrialResult& t) {
           {"compute_ms_mean", m.compute_ms_mean},
           {"compute_ms_p99", m.compute_ms_p99},
           {"compute_ms_max", m.compute_ms_max},
+          {"mapping_ms_max", m.mapping_ms_max},
           {"cycles", m.cycles},
           {"fallback_cycles", m.fallback_cycles},
           {"min_clearance", finite_or_null(m.min_clearance)},
@@ -155,6 +156,7 @@ nlohmann::json campaign_json(const CampaignResult& r, const ReportContext& ctx) 
   j["compute_ms_mean"] = m.compute_ms_mean;
   j["compute_ms_p99"] = m.compute_ms_p99;
   j["compute_ms_max"] = m.compute_ms_max;
+  j["mapping_ms_max"] = m.mapping_ms_max;
   j["min_clearance"] = finite_or_null(m.min_clearance);
   j["robot_radius"] = ctx.robot_radius;
   j["max_thrust_ratio"] = m.max_thrust_ratio;

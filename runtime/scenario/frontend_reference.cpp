@@ -106,7 +106,7 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   {
     const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
     map_->recenter(window_centre(x.segment<3>(0)));
-    if (in.frame) {
+    if (in.frame && !config_.mapping_thread) {
       map_->stage(in.frame->points);
       map_spread_left_ = std::max(config_.map_spread_cycles, 1);
     }
@@ -115,7 +115,9 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
       map_->insertStaged((map_->stagedCount() + n - 1) / n);
     }
   }
-  if (in.frame) {
+  if (config_.mapping_thread) {
+    // map() did this cycle's mapping after the previous step.
+  } else if (in.frame) {
     if (config_.limit_to_observed) {
       queue_rays(*in.frame);
       have_frame_ = true;
@@ -154,6 +156,19 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
     measure_observed_length();
   }
   return plan_ != nullptr;
+}
+
+void FrontEndReference::map(const ControllerInput& in) {
+  if (!config_.mapping_thread || !in.frame || !map_) return;
+  {
+    const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
+    map_->insert(in.frame->points);
+  }
+  if (config_.limit_to_observed) {
+    queue_rays(*in.frame);  // traces what is left of the previous frame first
+    trace_queued(kAll);     // a frame period is the budget here: no spreading over cycles
+    have_frame_ = true;
+  }
 }
 
 void FrontEndReference::queue_rays(const sim::LidarFrame& f) {

@@ -100,6 +100,11 @@ struct FrontEndReferenceConfig {
   // (seed 1) and 4 -> 5 (seed 2) of 10, forest high-speed 9 -> 7 of 10: not yet shown not to
   // hurt, so off (docs/notes/2026-12-18-cycle-compute.md).
   int map_spread_cycles = 1;
+  // The map as the vehicle runs it: on its own thread. A frame is inserted, and its rays traced
+  // (all of them, not spread), by map() after the cycle's control step, off the control cycle's
+  // time; the next cycle plans on it (10 ms after the frame at 100 Hz, where the frame's own
+  // cycle planned on it before). map_spread_cycles and observed_spread_cycles then do not apply.
+  bool mapping_thread = false;
 };
 
 // The map window the front end plans in for `config`: config.map with its height spanning the
@@ -125,6 +130,7 @@ class FrontEndReference final : public ReferenceSource {
 
   frontend::FrontEndStatus last_status() const { return status_; }
   std::string status() const override { return frontend::to_string(status_); }
+  void map(const ControllerInput& in) override;
   // Cells some ray of the frames so far has crossed (empty grid when limit_to_observed is off).
   const ObservedSpace& observed_space() const { return observed_; }
   // The front end's map (nullptr before the first reset).

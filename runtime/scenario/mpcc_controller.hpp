@@ -53,6 +53,7 @@ class MpccController final : public Controller {
   std::string name() const override { return "mpcc/" + reference_.name(); }
   void reset(const Mission& mission, const Eigen::VectorXd& initial_state) override;
   void step(const ControllerInput& in, ControllerOutput& out) override;
+  void map(const ControllerInput& in) override { reference_.map(in); }
 
   bool braking() const { return braking_; }
   // Statistics of the last cycle.

@@ -40,6 +40,8 @@ class ReferenceSource {
   virtual const corridor::Polytope& horizon_rows() const { return no_rows_; }
   // The planner's status of the last update, for diagnostics ("" for sources without one).
   virtual std::string status() const { return ""; }
+  // Mapping-thread work for a frame (Controller::map), used from the next update. Default: none.
+  virtual void map(const ControllerInput& /*in*/) {}
 
  private:
   corridor::Polytope no_rows_;

@@ -175,6 +175,10 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     const double compute_ms = frontend::thread_cpu_ms() - c0;
     const double step_wall_ms = frontend::monotonic_ms() - w0;
     frontend::active_cycle_profile = nullptr;
+    // The mapping thread's share (Controller::map), apart from the control cycle's.
+    const double m0 = frontend::thread_cpu_ms();
+    controller.map(in);
+    const double mapping_ms = frontend::thread_cpu_ms() - m0;
     if (step_wall_ms > 0.0)
       for (double& v : profile.ms) v *= std::min(1.0, compute_ms / step_wall_ms);
     log.last_solver_status = out.diagnostics.solver_status;
@@ -206,6 +210,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     const double clear_new = world_.distance(p);
     TrialSample s = sample_of(step.true_state, n_rotors, mass, step.time, clear_new);
     s.compute_ms = compute_ms;
+    s.mapping_ms = mapping_ms;
     s.fallback = out.status == ControllerStatus::kFallback;
     s.remaining = out.diagnostics.remaining;
     s.braking = out.diagnostics.braking;

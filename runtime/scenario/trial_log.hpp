@@ -33,6 +33,7 @@ struct TrialSample {
   double tilt_deg = 0.0;         // deg, angle between the body z axis and the world z axis (true)
   double clearance = 0.0;        // m, world distance of the position (+inf: no obstacle)
   double compute_ms = 0.0;       // thread CPU time of the controller step leading here
+  double mapping_ms = 0.0;       // thread CPU time of the controller's mapping stage after it
   double corridor_excess = 0.0;  // m, max face excess of position w.r.t. the issued corridor
   bool has_corridor = false;     // the controller issued a corridor on this cycle
   bool fallback = false;         // the controller reported kFallback on this cycle

@@ -121,6 +121,8 @@ std::vector<KeyCase> key_cases() {
        [](C c) { return double(c.frontend.observed_limit); }, bool_bads()},
       {"frontend.path_visibility", "true", 1.0,
        [](C c) { return double(c.frontend.path_visibility); }, bool_bads()},
+      {"frontend.mapping_thread", "true", 1.0,
+       [](C c) { return double(c.frontend.mapping_thread); }, bool_bads()},
       {"frontend.time_allocation", "mlp", 1.0,
        [](C c) { return double(int(c.frontend.time_allocation)); }, choice_bads()},
       {"frontend.allocation.max_speed", "12.5", 12.5,
@@ -195,7 +197,7 @@ TEST(RuntimeConfig, ShippedDefaultFileListsEveryKey) {
   std::set<std::string> known;
   for (const KeyCase& k : key_cases()) known.insert(k.path);
   EXPECT_EQ(in_file, known);
-  EXPECT_EQ(known.size(), 21u);
+  EXPECT_EQ(known.size(), 22u);
 }
 
 TEST(RuntimeConfig, EmptyFileIsTheDefaults) {

@@ -401,5 +401,55 @@ TEST(FrontEndReference, FramePointsReachTheMapOverTheSpreadCycles) {
   EXPECT_THROW(FrontEndReference{bad}, std::invalid_argument);
 }
 
+// mapping_thread: the frame's update() plans without it (map and observed space as before the
+// frame); map() after the step inserts it and traces all its rays, so the next update() sees
+// exactly the map and observed space of the frame handled at once in its own cycle.
+TEST(FrontEndReference, MappingThreadGivesTheNextCycleTheFrameHandledAtOnce) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 15, 1.5);
+  const sim::CylinderWorld trees(
+      {sim::Cylinder{{3.0, 2.0}, 0.4, 0, 6}, sim::Cylinder{{-4.0, 6.0}, 0.3, 0, 6}}, false,
+      "trees");
+  FrontEndReference at_once(config(true));
+  one_cycle(at_once, p, goal, trees);
+  ASSERT_GT(at_once.map()->occupiedCount(), 100u);
+  ASSERT_GT(at_once.observed_space().marked(), 100u);
+
+  FrontEndReferenceConfig c = config(true);
+  c.observed_spread_cycles = 9;  // does not apply on the mapping thread
+  c.mapping_thread = true;
+  FrontEndReference threaded(c);
+  Mission m;
+  m.start = p;
+  m.goal = goal;
+  const Eigen::VectorXd x = hover_at(p);
+  threaded.reset(m, x);
+  const sim::Lidar lidar{sim::LidarConfig{}};
+  const sim::LidarFrame frame = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 0);
+  const SensedCloud sensed;
+  ControllerInput in;
+  in.state = &x;
+  in.sensed = &sensed;
+  in.frame = &frame;
+  ASSERT_TRUE(threaded.update(in, 0.0, p));
+  EXPECT_EQ(threaded.map()->occupiedCount(), 0u);  // planned on the map before the frame
+  EXPECT_EQ(threaded.observed_space().marked(), 0u);
+  threaded.map(in);
+  EXPECT_EQ(threaded.map()->occupiedCount(), at_once.map()->occupiedCount());
+  EXPECT_EQ(threaded.observed_space().marked(), at_once.observed_space().marked());
+  for (double xx = -20; xx <= 20; xx += 0.4)
+    for (double yy = -20; yy <= 20; yy += 0.4)
+      for (double zz = 0.9; zz <= 3.6; zz += 0.4) {
+        const Eigen::Vector3d q(xx, yy, zz);
+        ASSERT_EQ(threaded.observed_space().observed(q), at_once.observed_space().observed(q))
+            << q.transpose();
+        ASSERT_EQ(threaded.map()->occupiedAt(q), at_once.map()->occupiedAt(q)) << q.transpose();
+      }
+  in.frame = nullptr;
+  threaded.map(in);  // no frame: nothing to do
+  ASSERT_TRUE(threaded.update(in, 0.0, p));
+  EXPECT_EQ(threaded.observed_space().marked(), at_once.observed_space().marked());
+  EXPECT_EQ(threaded.corridor().size() > 0, true);
+}
+
 }  // namespace
 }  // namespace loong::scenario
