@@ -13,6 +13,7 @@ frontend:
   observed_limit: true       # the path ends before unobserved space (false: --no-observed-limit)
   path_visibility: false     # path samples the sensor saw through to count as observed
   mapping_thread: false      # map insertion off the control cycle, used from the next cycle
+  search_nodes: 20000        # [100, 1e6] A* nodes per cycle (past it: the path to the voxel nearest the goal)
   time_allocation: heuristic # heuristic | mlp (the shipped network; plan: --weights FILE)
   allocation:
     max_speed: 20.0          # m/s, (0, 100]: heuristic segment durations

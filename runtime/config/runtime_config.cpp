@@ -67,6 +67,11 @@ void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
   s.boolean("observed_limit", f.observed_limit);
   s.boolean("path_visibility", f.path_visibility);
   s.boolean("mapping_thread", f.mapping_thread);
+  if (const YAML::Node* n = s.find("search_nodes")) {
+    const double v = r.number(*n, s.key("search_nodes"), 100.0, 1000000.0, kClosed);
+    if (v != std::floor(v)) r.fail(*n, s.key("search_nodes"), "expected a whole number of nodes");
+    f.search_nodes = static_cast<int>(v);
+  }
   s.choice("time_allocation", f.time_allocation, kAllocationNames);
   if (const YAML::Node* a = s.find("allocation")) {
     const Section al{r, s.key("allocation"),
@@ -146,7 +151,7 @@ RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::stri
       r,
       section(r, top, "frontend",
               {"window", "clearance_margin", "flight_band", "observed_limit", "path_visibility",
-               "mapping_thread", "time_allocation", "allocation", "path_clearance"}),
+               "mapping_thread", "search_nodes", "time_allocation", "allocation", "path_clearance"}),
       c.frontend);
 
   const Section ctl = section(r, top, "controller",

@@ -62,6 +62,8 @@ struct FrontEndSettings {
   // A* step cost x (1 + penalty) within `distance` of the inflated map (clearance preference).
   double path_clearance_distance = 0.3;  // m
   double path_clearance_penalty = 0.5;
+  // A* search nodes per cycle: past it the path leads to the expanded voxel closest to the goal.
+  int search_nodes = 20000;
   bool operator==(const FrontEndSettings&) const = default;
 };
 

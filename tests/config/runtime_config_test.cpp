@@ -123,6 +123,10 @@ std::vector<KeyCase> key_cases() {
        [](C c) { return double(c.frontend.path_visibility); }, bool_bads()},
       {"frontend.mapping_thread", "true", 1.0,
        [](C c) { return double(c.frontend.mapping_thread); }, bool_bads()},
+      {"frontend.search_nodes", "5000", 5000.0,
+       [](C c) { return double(c.frontend.search_nodes); },
+       {{"99", "must be in"}, {"2e6", "must be in"}, {"5000.5", "whole number"},
+        {"many", "expected a number"}}},
       {"frontend.time_allocation", "mlp", 1.0,
        [](C c) { return double(int(c.frontend.time_allocation)); }, choice_bads()},
       {"frontend.allocation.max_speed", "12.5", 12.5,
@@ -197,7 +201,7 @@ TEST(RuntimeConfig, ShippedDefaultFileListsEveryKey) {
   std::set<std::string> known;
   for (const KeyCase& k : key_cases()) known.insert(k.path);
   EXPECT_EQ(in_file, known);
-  EXPECT_EQ(known.size(), 22u);
+  EXPECT_EQ(known.size(), 23u);
 }
 
 TEST(RuntimeConfig, EmptyFileIsTheDefaults) {
