@@ -2,6 +2,7 @@
 
 #include "plot/atomic_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -17,9 +19,9 @@ namespace {
 
 struct Field {
   std::string name;
-  int size = 0;
+  std::size_t size = 0;
   char type = 0;
-  int count = 1;
+  std::size_t count = 1;
 };
 
 struct Header {
@@ -56,6 +58,9 @@ std::size_t parse_count(const std::string& path, std::size_t line, std::string_v
                         std::string_view tok) {
   std::size_t v = 0;
   auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+  if (ec == std::errc::result_out_of_range)
+    fail(path, line_tag(line),
+         "value '" + std::string(tok) + "' for " + std::string(key) + " is too large");
   if (ec != std::errc() || p != tok.data() + tok.size())
     fail(path, line_tag(line),
          "bad value '" + std::string(tok) + "' for " + std::string(key) +
@@ -76,12 +81,24 @@ std::string read_file(const std::string& path) {
   return buf;
 }
 
+// a * b and a + b, or nullopt when the result does not fit in size_t.
+std::optional<std::size_t> checked_mul(std::size_t a, std::size_t b) {
+  std::size_t r = 0;
+  if (__builtin_mul_overflow(a, b, &r)) return std::nullopt;
+  return r;
+}
+std::optional<std::size_t> checked_add(std::size_t a, std::size_t b) {
+  std::size_t r = 0;
+  if (__builtin_add_overflow(a, b, &r)) return std::nullopt;
+  return r;
+}
+
 // Parses header lines up to and including DATA; validates their consistency.
-Header parse_header(const std::string& path, const std::string& buf) {
+Header parse_header(const std::string& path, std::string_view buf) {
   Header h;
   std::vector<std::string_view> sizes, types, counts;
   std::size_t pos = 0, line = 0;
-  bool have_fields = false, have_size = false, have_type = false, have_count = false;
+  std::vector<std::string> seen;  // keywords already given (each may appear once)
   while (true) {
     if (pos >= buf.size())
       fail(path, line_tag(line), "header ended without a DATA line (truncated or not a PCD file)");
@@ -96,22 +113,26 @@ Header parse_header(const std::string& path, const std::string& buf) {
     if (tok.empty()) continue;
     const std::string_view key = tok[0];
     std::vector<std::string_view> args(tok.begin() + 1, tok.end());
+    static constexpr std::array<std::string_view, 10> kKeywords = {
+        "VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+        "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    if (std::find(kKeywords.begin(), kKeywords.end(), key) == kKeywords.end())
+      fail(path, line_tag(line), "unknown header keyword '" + std::string(key) + "'");
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      fail(path, line_tag(line), "header keyword " + std::string(key) + " given twice");
+    seen.emplace_back(key);
     if (key == "VERSION") {
       if (args.size() != 1 || (args[0] != "0.7" && args[0] != ".7"))
         fail(path, line_tag(line), "unsupported VERSION (only PCD v0.7 is supported)");
     } else if (key == "FIELDS") {
       if (args.empty()) fail(path, line_tag(line), "FIELDS lists no field");
       for (auto a : args) h.fields.push_back({std::string(a), 0, 0, 1});
-      have_fields = true;
     } else if (key == "SIZE") {
       sizes = args;
-      have_size = true;
     } else if (key == "TYPE") {
       types = args;
-      have_type = true;
     } else if (key == "COUNT") {
       counts = args;
-      have_count = true;
     } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
       if (args.size() != 1) fail(path, line_tag(line), std::string(key) + " needs one value");
       const std::size_t v = parse_count(path, line, key, args[0]);
@@ -120,7 +141,14 @@ Header parse_header(const std::string& path, const std::string& buf) {
       if (key == "POINTS") h.points = v, h.has_points = true;
     } else if (key == "VIEWPOINT") {
       if (args.size() != 7) fail(path, line_tag(line), "VIEWPOINT needs 7 values");
-    } else if (key == "DATA") {
+      for (auto a : args) {
+        double v = 0;
+        auto [p, ec] = std::from_chars(a.data(), a.data() + a.size(), v);
+        if (ec != std::errc() || p != a.data() + a.size() || !std::isfinite(v))
+          fail(path, line_tag(line),
+               "bad VIEWPOINT value '" + std::string(a) + "' (expected a finite number)");
+      }
+    } else {  // DATA
       if (args.size() != 1) fail(path, line_tag(line), "DATA needs one value");
       h.data = std::string(args[0]);
       if (h.data == "binary_compressed")
@@ -131,13 +159,15 @@ Header parse_header(const std::string& path, const std::string& buf) {
       h.data_offset = pos;
       h.data_line = line + 1;
       break;
-    } else {
-      fail(path, line_tag(line), "unknown header keyword '" + std::string(key) + "'");
     }
   }
   const std::string at = line_tag(line);
-  if (!have_fields) fail(path, at, "header has no FIELDS line");
-  if (!have_size || !have_type) fail(path, at, "header needs SIZE and TYPE lines");
+  const auto given = [&seen](std::string_view k) {
+    return std::find(seen.begin(), seen.end(), k) != seen.end();
+  };
+  if (!given("FIELDS")) fail(path, at, "header has no FIELDS line");
+  if (!given("SIZE") || !given("TYPE")) fail(path, at, "header needs SIZE and TYPE lines");
+  const bool have_count = given("COUNT");
   const std::size_t nf = h.fields.size();
   if (sizes.size() != nf || types.size() != nf || (have_count && counts.size() != nf))
     fail(path, at,
@@ -146,7 +176,7 @@ Header parse_header(const std::string& path, const std::string& buf) {
              std::to_string(have_count ? counts.size() : nf));
   for (std::size_t i = 0; i < nf; ++i) {
     Field& f = h.fields[i];
-    f.size = static_cast<int>(parse_count(path, line, "SIZE", sizes[i]));
+    f.size = parse_count(path, line, "SIZE", sizes[i]);
     if (f.size != 1 && f.size != 2 && f.size != 4 && f.size != 8)
       fail(path, at,
            "field '" + f.name + "' has SIZE " + std::string(sizes[i]) + " (expected 1, 2, 4 or 8)");
@@ -154,14 +184,23 @@ Header parse_header(const std::string& path, const std::string& buf) {
       fail(path, at,
            "field '" + f.name + "' has TYPE " + std::string(types[i]) + " (expected I, U or F)");
     f.type = types[i][0];
+    if (f.type == 'F' && f.size != 4 && f.size != 8)
+      fail(path, at,
+           "field '" + f.name + "' has TYPE F with SIZE " + std::to_string(f.size) +
+               " (a float is 4 or 8 bytes)");
     if (have_count) {
-      f.count = static_cast<int>(parse_count(path, line, "COUNT", counts[i]));
+      f.count = parse_count(path, line, "COUNT", counts[i]);
       if (f.count < 1) fail(path, at, "field '" + f.name + "' has COUNT 0");
     }
   }
   if (!h.has_width || !h.has_height) fail(path, at, "header needs WIDTH and HEIGHT");
-  if (!h.has_points) h.points = h.width * h.height;
-  if (h.points != h.width * h.height)
+  const std::optional<std::size_t> wh = checked_mul(h.width, h.height);
+  if (!wh)
+    fail(path, at,
+         "WIDTH*HEIGHT = " + std::to_string(h.width) + "*" + std::to_string(h.height) +
+             " overflows");
+  if (!h.has_points) h.points = *wh;
+  if (h.points != *wh)
     fail(path, at,
          "POINTS " + std::to_string(h.points) + " does not equal WIDTH*HEIGHT = " +
              std::to_string(h.width) + "*" + std::to_string(h.height));
@@ -172,7 +211,7 @@ Header parse_header(const std::string& path, const std::string& buf) {
 struct XyzLayout {
   std::array<std::size_t, 3> value_index{};
   std::array<std::size_t, 3> byte_offset{};
-  std::array<int, 3> size{};
+  std::array<std::size_t, 3> size{};
   std::size_t values_per_point = 0;
   std::size_t bytes_per_point = 0;
 };
@@ -195,8 +234,15 @@ XyzLayout locate_xyz(const std::string& path, const Header& h) {
       L.byte_offset[k] = L.bytes_per_point;
       L.size[k] = f.size;
     }
-    L.values_per_point += static_cast<std::size_t>(f.count);
-    L.bytes_per_point += static_cast<std::size_t>(f.count) * static_cast<std::size_t>(f.size);
+    const auto values = checked_add(L.values_per_point, f.count);
+    const auto field_bytes = checked_mul(f.count, f.size);
+    const auto bytes = field_bytes ? checked_add(L.bytes_per_point, *field_bytes) : std::nullopt;
+    if (!values || !bytes)
+      fail(path, "header",
+           "field '" + f.name + "': COUNT " + std::to_string(f.count) +
+               " makes the point size overflow");
+    L.values_per_point = *values;
+    L.bytes_per_point = *bytes;
   }
   for (int k = 0; k < 3; ++k)
     if (!found[k])
@@ -204,15 +250,26 @@ XyzLayout locate_xyz(const std::string& path, const Header& h) {
   return L;
 }
 
-void load_ascii(const std::string& path, const std::string& buf, const Header& h,
-                const XyzLayout& L, std::vector<Eigen::Vector3d>& out, PcdLoadReport& rep) {
+// The field a flattened value index belongs to.
+const Field& field_of_value(const Header& h, std::size_t value) {
+  for (const Field& f : h.fields) {
+    if (value < f.count) return f;
+    value -= f.count;
+  }
+  return h.fields.back();
+}
+
+void load_ascii(const std::string& path, std::string_view buf, const Header& h, const XyzLayout& L,
+                std::vector<Eigen::Vector3d>& out, PcdLoadReport& rep) {
   const char* p = buf.data() + h.data_offset;
   const char* const end = buf.data() + buf.size();
   std::size_t line = h.data_line, done = 0;
-  // Maps value index -> which coordinate (0..2) or -1 to skip.
-  std::vector<int> role(L.values_per_point, -1);
-  for (int k = 0; k < 3; ++k) role[L.value_index[k]] = k;
-  out.reserve(h.points);
+  // A point takes at least one character and one separator per value (the last value may end
+  // the file): reserve no more than the data bytes can hold, whatever POINTS claims. A POINTS
+  // larger than that ends below as "truncated", with the line.
+  const std::size_t data_bytes = buf.size() - h.data_offset;
+  const std::size_t fit = (data_bytes + 1) / 2 / L.values_per_point;
+  out.reserve(std::min(h.points, fit));
   for (; p < end; ++line) {
     const char* eol =
         static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
@@ -225,26 +282,29 @@ void load_ascii(const std::string& path, const std::string& buf, const Header& h
       if (q >= le) break;
       const char* tok_end = q;
       while (tok_end < le && *tok_end != ' ' && *tok_end != '\t' && *tok_end != '\r') ++tok_end;
-      if (nvals < L.values_per_point && role[nvals] >= 0) {
+      if (done == h.points)
+        fail(path, line_tag(line),
+             "more data lines than the " + std::to_string(h.points) + " POINTS in the header");
+      if (nvals < L.values_per_point) {
+        // Every value must be a number (skipped fields too: a stray token is corruption).
         double v = 0;
         auto [r, ec] = std::from_chars(q, tok_end, v);
-        if (ec == std::errc::result_out_of_range) {
-          v = std::numeric_limits<double>::infinity();  // dropped below as non-finite
-        } else if (ec != std::errc() || r != tok_end) {
+        if (ec == std::errc::result_out_of_range)
+          fail(path, line_tag(line),
+               "number '" + std::string(q, tok_end) + "' in field '" +
+                   field_of_value(h, nvals).name + "' is out of range");
+        if (ec != std::errc() || r != tok_end)
           fail(path, line_tag(line),
                "bad number '" + std::string(q, tok_end) + "' in field '" +
-                   std::string(1, "xyz"[role[nvals]]) + "'");
-        }
-        xyz[role[nvals]] = v;
+                   field_of_value(h, nvals).name + "'");
+        for (int k = 0; k < 3; ++k)
+          if (L.value_index[k] == nvals) xyz[k] = v;
       }
       ++nvals;
       q = tok_end;
     }
     p = eol ? eol + 1 : end;
     if (nvals == 0) continue;  // blank line
-    if (done == h.points)
-      fail(path, line_tag(line),
-           "more data lines than the " + std::to_string(h.points) + " POINTS in the header");
     if (nvals != L.values_per_point)
       fail(path, line_tag(line),
            "expected " + std::to_string(L.values_per_point) + " values, found " +
@@ -261,19 +321,25 @@ void load_ascii(const std::string& path, const std::string& buf, const Header& h
              std::to_string(done) + " data lines follow");
 }
 
-void load_binary(const std::string& path, const std::string& buf, const Header& h,
-                 const XyzLayout& L, std::vector<Eigen::Vector3d>& out, PcdLoadReport& rep) {
-  const std::size_t need = h.points * L.bytes_per_point;
+void load_binary(const std::string& path, std::string_view buf, const Header& h, const XyzLayout& L,
+                 std::vector<Eigen::Vector3d>& out, PcdLoadReport& rep) {
   const std::size_t have = buf.size() - h.data_offset;
-  if (have < need) {
+  const auto need = checked_mul(h.points, L.bytes_per_point);
+  if (!need || have < *need) {
     const std::size_t full = have / L.bytes_per_point;
     fail(path, "byte " + std::to_string(h.data_offset + full * L.bytes_per_point),
          "truncated binary data: point " + std::to_string(full) + " of " +
-             std::to_string(h.points) + " is incomplete (need " + std::to_string(need) +
+             std::to_string(h.points) + " is incomplete (need " +
+             (need ? std::to_string(*need) : std::string("more than 2^64")) +
              " data bytes from offset " + std::to_string(h.data_offset) + ", file has " +
              std::to_string(have) + ")");
   }
-  out.reserve(h.points);
+  if (have > *need)
+    fail(path, "byte " + std::to_string(h.data_offset + *need),
+         "trailing data: " + std::to_string(have - *need) + " bytes after the " +
+             std::to_string(h.points) + " POINTS of " + std::to_string(L.bytes_per_point) +
+             " bytes each");
+  out.reserve(h.points);  // bounded by the file size (checked above)
   const char* base = buf.data() + h.data_offset;
   for (std::size_t i = 0; i < h.points; ++i) {
     const char* rec = base + i * L.bytes_per_point;
@@ -296,21 +362,26 @@ void load_binary(const std::string& path, const std::string& buf, const Header& 
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> load_pcd(const std::string& path, PcdLoadReport& report) {
-  const std::string buf = read_file(path);
-  const Header h = parse_header(path, buf);
-  const XyzLayout L = locate_xyz(path, h);
+std::vector<Eigen::Vector3d> parse_pcd(std::string_view bytes, const std::string& origin,
+                                       PcdLoadReport& report) {
+  const Header h = parse_header(origin, bytes);
+  const XyzLayout L = locate_xyz(origin, h);
   report = PcdLoadReport{};
   report.declared_points = h.points;
   std::vector<Eigen::Vector3d> out;
   if (h.data == "ascii") {
     report.encoding = PcdEncoding::ascii;
-    load_ascii(path, buf, h, L, out, report);
+    load_ascii(origin, bytes, h, L, out, report);
   } else {
     report.encoding = PcdEncoding::binary;
-    load_binary(path, buf, h, L, out, report);
+    load_binary(origin, bytes, h, L, out, report);
   }
   return out;
+}
+
+std::vector<Eigen::Vector3d> load_pcd(const std::string& path, PcdLoadReport& report) {
+  const std::string buf = read_file(path);
+  return parse_pcd(buf, path, report);
 }
 
 std::vector<Eigen::Vector3d> load_pcd(const std::string& path) {

@@ -241,10 +241,100 @@ TEST(PcdErrors, BinaryCompressedIsUnsupported) {
   expect_error(path, {"line 11", "binary_compressed is unsupported"});
 }
 
+// --- Hardening (issue 16): counts, sizes and trailing bytes that once slipped through ---------
+
+// A header claiming 10^15 points over one data line: nothing is reserved for the claim (it used
+// to reserve 24 PB before reading a byte); the error is the truncation, at the last line.
+TEST(PcdLimits, HugeAsciiPointCountIsTruncationNotAllocation) {
+  const std::string path = temp_path("huge_ascii_points");
+  write(path, header("x y z", "4 4 4", "F F F", "1 1 1", 1000000000000000ull, "ascii") + "1 2 3\n");
+  expect_error(path, {"line 12", "truncated", "POINTS 1000000000000000", "only 1"});
+}
+
+// POINTS * 24 bytes wraps to 8 (mod 2^64): the size check must not pass on the wrapped value.
+TEST(PcdLimits, BinaryPointsTimesPointSizeOverflowIsTruncation) {
+  const std::string path = temp_path("binary_overflow");
+  const std::size_t n = 768614336404564651ull;  // 24 * n = 2^64 + 8
+  write(path, header("x y z", "8 8 8", "F F F", "1 1 1", n, "binary") + std::string(8, '\0'));
+  expect_error(path, {"truncated binary data", "point 0 of 768614336404564651"});
+}
+
+TEST(PcdLimits, WidthTimesHeightOverflowIsAnError) {
+  const std::string path = temp_path("wh_overflow");
+  // 2^32 * 2^32 wraps to 0 = POINTS.
+  write(path,
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4294967296\nHEIGHT "
+        "4294967296\nPOINTS 0\nDATA ascii\n");
+  expect_error(path, {"line 8", "WIDTH*HEIGHT = 4294967296*4294967296 overflows"});
+}
+
+TEST(PcdLimits, BinaryTrailingBytesAreAnError) {
+  const std::vector<Eigen::Vector3d> pts = {{1, 2, 3}, {4, 5, 6}};
+  const std::string path = temp_path("binary_trailing");
+  save_pcd(path, pts, PcdEncoding::binary);
+  const auto full = std::filesystem::file_size(path);
+  {
+    std::ofstream f(path, std::ios::binary | std::ios::app);
+    f.write("\x01\x02\x03\x04\x05", 5);
+  }
+  expect_error(path, {"byte " + std::to_string(full), "trailing data: 5 bytes"});
+}
+
+// SIZE and COUNT are read as integers and compared in full: 4294967300 is not SIZE 4, 2^32+1
+// is not COUNT 1 (an int cast once made them so).
+TEST(PcdLimits, SizeAndCountAreNotTruncated) {
+  const std::string p1 = temp_path("size_wrap");
+  write(p1, header("x y z", "4294967300 4 4", "F F F", "1 1 1", 1, "ascii") + "1 2 3\n");
+  expect_error(p1, {"line 11", "field 'x' has SIZE 4294967300"});
+  const std::string p2 = temp_path("count_wrap");
+  write(p2, header("x y z i", "4 4 4 4", "F F F F", "1 1 1 4294967297", 1, "ascii") + "1 2 3 4\n");
+  expect_error(p2, {"line 12", "expected 4294967300 values, found 4"});
+  const std::string p3 = temp_path("count_overflow");
+  write(p3, header("x y z i", "4 4 4 8", "F F F F", "1 1 1 2305843009213693952", 1, "binary"));
+  expect_error(p3, {"field 'i'", "COUNT 2305843009213693952 makes the point size overflow"});
+}
+
+TEST(PcdLimits, RepeatedHeaderKeywordIsAnError) {
+  const std::string path = temp_path("repeated_width");
+  write(path,
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nWIDTH 2\nHEIGHT 1\nPOINTS "
+        "1\nDATA ascii\n1 2 3\n");
+  expect_error(path, {"line 6", "header keyword WIDTH given twice"});
+}
+
+TEST(PcdLimits, EverySkippedValueMustBeANumber) {
+  const std::string path = temp_path("skipped_garbage");
+  write(path, header("x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1", 2, "ascii") +
+                  "1 2 3 0.5\n4 5 6 abc\n");
+  expect_error(path, {"line 13", "bad number 'abc' in field 'intensity'"});
+}
+
+// An overflowing coordinate is corruption, not a NaN placeholder: it is not silently dropped.
+TEST(PcdLimits, OutOfRangeCoordinateIsAnError) {
+  const std::string path = temp_path("coordinate_range");
+  write(path, header("x y z", "8 8 8", "F F F", "1 1 1", 2, "ascii") + "1 2 3\n1e400 5 6\n");
+  expect_error(path, {"line 13", "number '1e400' in field 'x' is out of range"});
+}
+
+TEST(PcdLimits, FloatFieldsAreFourOrEightBytes) {
+  const std::string path = temp_path("half_float");
+  write(path, header("x y z rgb", "4 4 4 2", "F F F F", "1 1 1 1", 1, "ascii") + "1 2 3 4\n");
+  expect_error(path, {"line 11", "field 'rgb' has TYPE F with SIZE 2"});
+}
+
+TEST(PcdLimits, ViewpointValuesAreNumbers) {
+  const std::string path = temp_path("viewpoint");
+  write(path,
+        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 "
+        "1 0 zero 0\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  expect_error(path, {"line 7", "bad VIEWPOINT value 'zero'"});
+}
+
 // The SUPER benchmark map (see ../shared/data/maps/README.md). The file holds 187,015 records of
 // which some are "nan nan nan" (a non-dense cloud); the loader must drop exactly those.
 TEST(PcdSuperMap, LoadsAllRecordsWithTheReadmeExtent) {
-  const std::string path = std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
+  const std::string path =
+      std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present: " << path;
   // Independent count of NaN records by plain line scanning.
   std::ifstream f(path);
