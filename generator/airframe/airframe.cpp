@@ -4,7 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -32,17 +34,23 @@ class Reader {
     return c;
   }
 
+  // Every key of mapping `m` is a plain scalar, allowed here and given once (yaml-cpp keeps both
+  // entries of a repeated key and lookups return the first: the second would be ignored).
   void only_keys(const YAML::Node& m, const std::set<std::string>& allowed,
                  const std::string& path) const {
-    if (!m.IsMap()) fail(m, path.empty() ? "<top level>" : path, "expected a mapping");
+    const std::string self = path.empty() ? "<top level>" : path;
+    if (!m.IsMap()) fail(m, self, "expected a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : m) {
-      auto k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, self, "keys must be plain names");
+      const std::string k = kv.first.Scalar();
+      const std::string full = path.empty() ? k : path + "." + k;
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, path.empty() ? k : path + "." + k,
-             fmt::format("unknown key (allowed here: {})", list));
+        fail(kv.first, full, fmt::format("unknown key (allowed here: {})", list));
       }
+      if (!seen.insert(k).second) fail(kv.first, full, "duplicate key");
     }
   }
 
@@ -52,9 +60,18 @@ class Reader {
     try {
       v = n.as<double>();
     } catch (const YAML::Exception&) {
-      fail(n, path, fmt::format("expected a number, got '{}'", n.Scalar()));
+      // A decimal number beyond the double range (1e400) fails the conversion: say so.
+      const std::string& t = n.Scalar();
+      char* end = nullptr;
+      errno = 0;
+      const double d = std::strtod(t.c_str(), &end);
+      if (errno == ERANGE && std::isinf(d) && !t.empty() && end == t.c_str() + t.size())
+        fail(n, path, fmt::format("number '{}' is out of range", t));
+      fail(n, path, fmt::format("expected a number, got '{}'", t));
     }
     if (!std::isfinite(v)) fail(n, path, "must be finite");
+    if (std::fabs(v) > kMaxMagnitude)
+      fail(n, path, fmt::format("magnitude {} exceeds the supported {:g}", v, kMaxMagnitude));
     return v;
   }
 
@@ -143,8 +160,13 @@ Airframe Airframe::paper_default() {
   return a;
 }
 
-Airframe parse_airframe(const std::string& yaml_text, const std::string& origin) {
+namespace {
+
+Airframe read_airframe(const std::string& yaml_text, const std::string& origin) {
   Reader r(origin);
+  if (yaml_text.size() > kMaxFileBytes)
+    throw AirframeError(fmt::format("{}: {} bytes, an airframe file is at most {} bytes", origin,
+                                    yaml_text.size(), kMaxFileBytes));
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -157,6 +179,10 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
   a.source = origin;
   auto& P = a.params;
   P.name = r.text(r.child(root, "name", "name"), "name");
+  if (P.name.size() > kMaxNameLength)
+    r.fail(root["name"], "name",
+           fmt::format("{} characters, at most {} (it prefixes every generated symbol)",
+                       P.name.size(), kMaxNameLength));
   if (!is_c_identifier(P.name))
     r.fail(root["name"], "name",
            fmt::format("'{}' is not a C identifier (it prefixes every generated symbol)", P.name));
@@ -171,6 +197,11 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
   YAML::Node rotors = r.child(root, "rotors", "rotors");
   if (!rotors.IsSequence() || rotors.size() == 0)
     r.fail(rotors, "rotors", "expected a non-empty list of rotors");
+  if (rotors.size() > static_cast<std::size_t>(kMaxRotors))
+    r.fail(rotors, "rotors",
+           fmt::format("{} rotors, at most {} are supported (each one is an input of the "
+                       "generated model)",
+                       rotors.size(), kMaxRotors));
   P.rotors.clear();
   for (std::size_t i = 0; i < rotors.size(); ++i)
     P.rotors.push_back(read_rotor(r, rotors[i], fmt::format("rotors[{}]", i)));
@@ -253,6 +284,18 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& origin)
     throw AirframeError(fmt::format("{}: {}", origin, e.what()));
   }
   return a;
+}
+
+}  // namespace
+
+Airframe parse_airframe(const std::string& yaml_text, const std::string& origin) {
+  // Whatever yaml-cpp throws past the reader's own checks (a conversion, a bad subscript)
+  // becomes an AirframeError with the file and line, never an exception of another type.
+  try {
+    return read_airframe(yaml_text, origin);
+  } catch (const YAML::Exception& e) {
+    throw AirframeError(fmt::format("{}:{}: {}", origin, e.mark.line + 1, e.msg));
+  }
 }
 
 void validate(const Airframe& a) {

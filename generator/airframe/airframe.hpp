@@ -7,6 +7,7 @@
 // mass, inertia not positive definite, rotors that cannot lift the vehicle or produce a torque
 // about every axis, G > N, ...) throws AirframeError naming the file, the key and the reason.
 #include <Eigen/Dense>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,14 @@ namespace loong::airframe {
 // Most sub-steps of the integration scheme per MPCC stage (mpcc.integrator_steps): the
 // airframe parser, the OCP, the discretisation and validate's suggestion all keep to it.
 inline constexpr int kMaxIntegratorSteps = 16;
+// Bounds on what drives the size of the generated code and of the reader's work: rotors (each
+// adds a state and an input to the generated model), the name (prefix of every symbol), the file
+// itself, and the magnitude of any number (no physical quantity of an airframe comes near it;
+// beyond, products in the model overflow).
+inline constexpr int kMaxRotors = 16;
+inline constexpr std::size_t kMaxNameLength = 64;
+inline constexpr std::size_t kMaxFileBytes = 1 << 20;
+inline constexpr double kMaxMagnitude = 1e12;
 
 struct AirframeError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -2,6 +2,7 @@
 // rejected with the file, the key and the reason.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -168,6 +169,78 @@ TEST(AirframeErrors, NotYamlOrEmptyOrMissingFile) {
   expect_rejected("mass: [1, 2", {"not valid YAML"});
   expect_rejected("", {"empty"});
   EXPECT_THROW(load_airframe("/nonexistent/x.yaml"), AirframeError);
+}
+
+// --- Hardening (issue 16) ----------------------------------------------------------------------
+
+// A mapping as a key made the reader throw yaml-cpp's own bad-conversion exception.
+TEST(AirframeErrors, NonScalarKeyIsAnAirframeError) {
+  expect_rejected(default_with("gravity: 9.81", "gravity: 9.81\n? [a, b]\n: 1"),
+                  {"bad.yaml:7", "'<top level>'", "keys must be plain names"});
+  expect_rejected(default_with("  dt: 0.03", "  dt: 0.03\n  {x: 1}: 2"),
+                  {"'mpcc'", "keys must be plain names"});
+}
+
+// yaml-cpp keeps both entries of a repeated key and lookups return the first one: the second
+// value was silently ignored.
+TEST(AirframeErrors, DuplicateKeyIsAnError) {
+  expect_rejected(default_with("gravity: 9.81", "gravity: 9.81\nmass: 9.0"),
+                  {"bad.yaml:7", "'mass'", "duplicate key"});
+  expect_rejected(default_with("contour: 30000", "contour: 30000\n    contour: 1"),
+                  {"'mpcc.weights.contour'", "duplicate key"});
+  expect_rejected(default_with("spin: cw,  thrust_min", "spin: cw, spin: ccw, thrust_min"),
+                  {"'rotors[0].spin'", "duplicate key"});
+}
+
+std::string rotor_ring(int n) {
+  std::string s = "rotors:\n";
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * (i + 0.5) / n;
+    s += "  - {position: [" + std::to_string(0.2 * std::cos(a)) + ", " +
+         std::to_string(0.2 * std::sin(a)) + ", 0.0], spin: " + (i % 2 ? "ccw" : "cw") +
+         ", thrust_min: 0.0, thrust_max: 10.0, torque_coeff: 0.02}\n";
+  }
+  return s;
+}
+
+std::string default_with_rotors(int n) {
+  std::string s = read(kDir / "default.yaml");
+  const auto a = s.find("rotors:");
+  const auto b = s.find("limits:");
+  return s.replace(a, b - a, rotor_ring(n));
+}
+
+// Each rotor is a state and an input of the generated model: the count is bounded.
+TEST(AirframeErrors, RotorCountIsBounded) {
+  EXPECT_EQ(parse_airframe(default_with_rotors(kMaxRotors), "ok.yaml").params.n_rotors(),
+            kMaxRotors);
+  expect_rejected(default_with_rotors(kMaxRotors + 1),
+                  {"'rotors'", "17 rotors, at most 16 are supported"});
+  expect_rejected(default_with_rotors(200), {"'rotors'", "200 rotors"});
+}
+
+TEST(AirframeErrors, NameLengthIsBounded) {
+  const std::string ok(kMaxNameLength, 'a');
+  EXPECT_EQ(
+      parse_airframe(default_with("name: loong_default", "name: " + ok), "ok.yaml").params.name,
+      ok);
+  expect_rejected(default_with("name: loong_default", "name: " + std::string(1000, 'a')),
+                  {"bad.yaml:2", "'name'", "1000 characters, at most 64"});
+}
+
+TEST(AirframeErrors, OverflowingAndHugeNumbers) {
+  expect_rejected(default_with("mass: 1.55", "mass: 1e400"),
+                  {"bad.yaml:3", "'mass'", "number '1e400' is out of range"});
+  expect_rejected(default_with("mass: 1.55", "mass: .inf"), {"'mass'", "must be finite"});
+  expect_rejected(default_with("mass: 1.55", "mass: .nan"), {"'mass'", "must be finite"});
+  // Finite but beyond any airframe: the model's products would overflow.
+  expect_rejected(default_with("drag: [0.3, 0.3, 0.5]", "drag: [0.3, 1e300, 0.5]"),
+                  {"'drag[1]'", "exceeds the supported 1e+12"});
+}
+
+TEST(AirframeErrors, FileSizeIsBounded) {
+  const std::string big = read(kDir / "default.yaml") + "# " + std::string(kMaxFileBytes, 'x');
+  expect_rejected(big, {"bytes, an airframe file is at most 1048576 bytes"});
 }
 
 }  // namespace
