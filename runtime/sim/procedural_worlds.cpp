@@ -15,6 +15,10 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
+double forest_tree_target(const ForestParams& p) {
+  return std::round(p.density * p.size_x * p.size_y);
+}
+
 std::vector<Cylinder> generate_forest(const ForestParams& p) {
   require(std::isfinite(p.density) && p.density >= 0.0 && p.density <= 10.0,
           "density must be in [0, 10] trees per m^2");
@@ -39,13 +43,21 @@ std::vector<Cylinder> generate_forest(const ForestParams& p) {
     return a + (b - a) * u;
   };
   const double area = p.size_x * p.size_y;
-  const std::size_t target = static_cast<std::size_t>(std::llround(p.density * area));
-  require(target <= 2000000, "density * area asks for more than 2 million trees");
+  const double asked = forest_tree_target(p);
+  require(asked <= static_cast<double>(kMaxForestTrees),
+          "density * area asks for " + std::to_string(static_cast<long long>(asked)) +
+              " trees, at most " + std::to_string(kMaxForestTrees));
+  const std::size_t target = static_cast<std::size_t>(asked);
   std::vector<Cylinder> trees;
   trees.reserve(target);
   // Dart throwing with a bounded number of failures: dense requests end at the packing limit
-  // instead of looping forever. A coarse hash grid makes the gap check local.
-  const double cell = 2.0 * p.radius_max + p.min_gap;
+  // instead of looping forever. A coarse hash grid makes the gap check local: its cells are at
+  // least a diameter plus the gap wide (neighbours are in the 3 x 3 block; the placement does not
+  // depend on the cell size), and at least sqrt(area / trees) so that they number about one per
+  // tree whatever the area (a 10 km square with thin trees must not allocate 10^8 cells).
+  const double cell =
+      std::max(2.0 * p.radius_max + p.min_gap,
+               std::sqrt(area / std::max<double>(1.0, static_cast<double>(target))));
   const int nx = static_cast<int>(std::ceil(p.size_x / cell)) + 1;
   const int ny = static_cast<int>(std::ceil(p.size_y / cell)) + 1;
   std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) *

@@ -10,6 +10,7 @@
 // for the start and goal, and a 0.8 m minimum gap keeps a 0.2 m-radius robot able to pass.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -28,7 +29,16 @@ struct ForestParams {
   bool ground_plane = true;
 };
 
-// Throws std::invalid_argument naming the bad parameter.
+// Most trees a forest may ask for (density * area): a spec's density and size multiply, so the
+// product, not each factor, is what is bounded. The paper's forests hold a few hundred.
+inline constexpr std::size_t kMaxForestTrees = 100000;
+
+// The number of trees `params` asks for, llround(density * size_x * size_y) (finite inputs).
+double forest_tree_target(const ForestParams& params);
+
+// Throws std::invalid_argument naming the bad parameter (also when the forest asks for more
+// than kMaxForestTrees trees). Memory is O(trees): the placement grid has at most about one
+// cell per requested tree, however large the area.
 std::vector<Cylinder> generate_forest(const ForestParams& params);
 std::unique_ptr<CylinderWorld> make_forest_world(const ForestParams& params);
 

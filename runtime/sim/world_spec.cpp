@@ -102,12 +102,12 @@ WorldSpec parse_world_spec(const std::string& spec) {
       if (fp.density < 0.0 || fp.density > 10.0) bad(spec, "density must be in [0, 10] per m^2");
     } else if (forest && key == "radius") {
       std::tie(fp.radius_min, fp.radius_max) = parse_pair(spec, key, value, '-');
-      if (!(fp.radius_min > 0.0) || fp.radius_max < fp.radius_min)
-        bad(spec, "radius range '" + std::string(value) + "' must satisfy 0 < A <= B");
+      if (!(fp.radius_min > 0.0) || fp.radius_max < fp.radius_min || fp.radius_max > 50.0)
+        bad(spec, "radius range '" + std::string(value) + "' must satisfy 0 < A <= B <= 50 m");
     } else if (forest && key == "height") {
       std::tie(fp.height_min, fp.height_max) = parse_pair(spec, key, value, '-');
-      if (!(fp.height_min > 0.0) || fp.height_max < fp.height_min)
-        bad(spec, "height range '" + std::string(value) + "' must satisfy 0 < A <= B");
+      if (!(fp.height_min > 0.0) || fp.height_max < fp.height_min || fp.height_max > 1000.0)
+        bad(spec, "height range '" + std::string(value) + "' must satisfy 0 < A <= B <= 1000 m");
     } else if (forest && key == "size") {
       std::tie(fp.size_x, fp.size_y) = parse_pair(spec, key, value, 'x');
       if (!(fp.size_x > 0.0) || !(fp.size_y > 0.0) || fp.size_x > 1e4 || fp.size_y > 1e4)
@@ -118,6 +118,11 @@ WorldSpec parse_world_spec(const std::string& spec) {
     }
   }
   if (!have_seed) bad(spec, "missing seed (e.g. " + std::string(kind) + ":seed=1)");
+  // Density and size multiply: bound the product here, before any world is built.
+  if (forest && forest_tree_target(fp) > static_cast<double>(kMaxForestTrees))
+    bad(spec, "the forest asks for " +
+                  std::to_string(static_cast<long long>(forest_tree_target(fp))) +
+                  " trees (density * size), at most " + std::to_string(kMaxForestTrees));
   if (forest) {
     fp.seed = seed;
     w.forest = fp;

@@ -4,6 +4,9 @@
 //   forest:seed=S[,density=D,radius=A-B,height=A-B,size=XxY]
 //   time-critical:seed=S
 // Parsing errors are std::invalid_argument naming the spec and the bad key or value.
+// Bounds (forest): density in [0, 10] per m^2, size at most 10000 m per side, radius at most
+// 50 m, height at most 1000 m, and density * size at most kMaxForestTrees (100,000) trees, so
+// the memory of the world is bounded by what the spec asks, checked before anything is built.
 #pragma once
 
 #include <memory>

@@ -84,4 +84,16 @@ TEST(WorldSpec, ErrorsNameTheProblem) {
   expect_error("map:", "needs a path");
 }
 
+// Density and size multiply: the product is bounded at parse time (it once passed the parser
+// and was only caught, at 2 million trees, while building the world).
+TEST(WorldSpec, TreeCountIsBoundedAtParseTime) {
+  expect_error("forest:seed=1,density=10,size=10000x10000",
+               "the forest asks for 1000000000 trees (density * size), at most 100000");
+  expect_error("forest:seed=1,density=0.5,size=500x500", "asks for 125000 trees");
+  EXPECT_EQ(parse_world_spec("forest:seed=1,density=0.1,size=1000x1000").forest.density, 0.1);
+  expect_error("forest:seed=1,radius=0.5-100",
+               "radius range '0.5-100' must satisfy 0 < A <= B <= 50 m");
+  expect_error("forest:seed=1,height=1-1e9", "height range '1-1e9'");
+}
+
 }  // namespace
