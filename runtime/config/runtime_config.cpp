@@ -118,8 +118,13 @@ const char* to_string(ReferenceKind k) {
   return kReferenceNames[static_cast<std::size_t>(k)];
 }
 
-RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::string& origin) {
+namespace {
+
+RuntimeConfig read_runtime_config(const std::string& yaml_text, const std::string& origin) {
   const YamlReader r(origin);
+  if (yaml_text.size() > kMaxRuntimeConfigBytes)
+    throw RuntimeConfigError(fmt::format("{}: {} bytes, a runtime config file is at most {} bytes",
+                                         origin, yaml_text.size(), kMaxRuntimeConfigBytes));
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -159,6 +164,18 @@ RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::stri
   trial.number("goal_radius", c.trial.goal_radius, 0.0, 100.0, kOpen);
   trial.number("goal_speed", c.trial.goal_speed, 0.0, 100.0, kOpen);
   return c;
+}
+
+}  // namespace
+
+RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::string& origin) {
+  // Whatever yaml-cpp throws past the reader's own checks becomes a RuntimeConfigError with
+  // the file and line, never an exception of another type.
+  try {
+    return read_runtime_config(yaml_text, origin);
+  } catch (const YAML::Exception& e) {
+    throw RuntimeConfigError(fmt::format("{}:{}: {}", origin, e.mark.line + 1, e.msg));
+  }
 }
 
 RuntimeConfig load_runtime_config(const std::string& path) {

@@ -7,11 +7,15 @@
 // changes. What is there is checked strictly, like an airframe file: an unknown or duplicate key,
 // a wrong type, NaN/Inf or a value out of its range throws RuntimeConfigError naming the file,
 // the line, the key and the reason.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace loong::config {
+
+// The largest runtime config file read (the shipped default is ~3 KB).
+inline constexpr std::size_t kMaxRuntimeConfigBytes = 1 << 20;
 
 struct RuntimeConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "config/runtime_config.hpp"
 
@@ -46,7 +48,14 @@ double YamlReader::number(const YAML::Node& n, const std::string& path, double l
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail(n, path, fmt::format("expected a number, got '{}'", n.Scalar()));
+    // A decimal number beyond the double range (1e400) fails the conversion: say so.
+    const std::string& t = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double d = std::strtod(t.c_str(), &end);
+    if (errno == ERANGE && std::isinf(d) && !t.empty() && end == t.c_str() + t.size())
+      fail(n, path, fmt::format("number '{}' is out of range", t));
+    fail(n, path, fmt::format("expected a number, got '{}'", t));
   }
   if (!std::isfinite(v)) fail(n, path, fmt::format("must be finite, got '{}'", n.Scalar()));
   if (v < lo || v > hi || (lo_open && v == lo))

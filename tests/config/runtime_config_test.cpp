@@ -260,6 +260,18 @@ TEST(RuntimeConfig, SectionsMustBeMappingsAndTheFileValidYaml) {
   EXPECT_NE(m3.find("not valid YAML"), std::string::npos) << m3;
 }
 
+// Hardening (issue 16): an overflowing literal is named as such; the file size is bounded.
+TEST(RuntimeConfig, OverflowingNumberAndHugeFile) {
+  const std::string m1 = error_of("frontend:\n  window: 1e400\n");
+  EXPECT_NE(m1.find("cfg.yaml:2: key 'frontend.window': number '1e400' is out of range"),
+            std::string::npos)
+      << m1;
+  const std::string m2 = error_of("# " + std::string(loong::config::kMaxRuntimeConfigBytes, 'x'));
+  EXPECT_NE(m2.find("cfg.yaml: 1048578 bytes, a runtime config file is at most 1048576 bytes"),
+            std::string::npos)
+      << m2;
+}
+
 TEST(RuntimeConfig, MissingFileIsNamed) {
   try {
     (void)loong::config::load_runtime_config("/nonexistent/run.yaml");
