@@ -34,6 +34,10 @@ std::vector<Cylinder> generate_forest(const ForestParams& p) {
   require(std::isfinite(p.min_gap) && p.min_gap >= 0.0, "min_gap must be >= 0");
   require(std::isfinite(p.end_margin_y) && p.end_margin_y >= 0.0 && 2.0 * p.end_margin_y < p.size_y,
           "end_margin_y must be >= 0 and leave part of the area");
+  // A trunk's centre is drawn at least its radius inside the area: an area narrower than the
+  // widest trunk would put trunks outside it (found by fuzzing: size=.1x25, radius=0.2-0.7).
+  require(p.size_x >= 2.0 * p.radius_max && p.size_y - 2.0 * p.end_margin_y >= 2.0 * p.radius_max,
+          "the area must be at least one trunk diameter (2 * radius max) wide on each side");
 
   // mt19937_64 with explicit uniform mapping: same forest for the same seed on every platform
   // (std::uniform_real_distribution's algorithm is implementation-defined).

@@ -118,6 +118,10 @@ WorldSpec parse_world_spec(const std::string& spec) {
     }
   }
   if (!have_seed) bad(spec, "missing seed (e.g. " + std::string(kind) + ":seed=1)");
+  if (forest && (fp.size_x < 2.0 * fp.radius_max || fp.size_y < 2.0 * fp.radius_max))
+    bad(spec, "size " + std::to_string(fp.size_x) + " x " + std::to_string(fp.size_y) +
+                  " m is narrower than a trunk (2 * radius max = " +
+                  std::to_string(2.0 * fp.radius_max) + " m)");
   // Density and size multiply: bound the product here, before any world is built.
   if (forest && forest_tree_target(fp) > static_cast<double>(kMaxForestTrees))
     bad(spec, "the forest asks for " +

@@ -96,4 +96,21 @@ TEST(WorldSpec, TreeCountIsBoundedAtParseTime) {
   expect_error("forest:seed=1,height=1-1e9", "height range '1-1e9'");
 }
 
+// Found by fuzzing: an area narrower than the widest trunk put trunks outside it.
+TEST(WorldSpec, AreaMustHoldATrunk) {
+  expect_error(
+      "forest:seed=3,density=8.10,radius=0.2-0.7,height=2-6,size=.1x25",
+      "size 0.100000 x 25.000000 m is narrower than a trunk (2 * radius max = 1.400000 m)");
+  ForestParams p;
+  p.size_x = 0.1;
+  try {
+    (void)generate_forest(p);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at least one trunk diameter"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(parse_world_spec("forest:seed=1,size=1x1").forest.size_x, 1.0);  // radius max 0.5
+}
+
 }  // namespace
