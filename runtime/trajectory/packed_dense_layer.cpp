@@ -5,6 +5,7 @@
 #include <cmath>
 
 #if defined(__x86_64__) && defined(__GNUC__)
+#include <cpuid.h>
 #include <immintrin.h>
 #define LOONG_DENSE_AVX2 1
 #endif
@@ -112,8 +113,15 @@ __attribute__((target("avx2,fma,f16c"))) void block_avx2_any(const std::uint16_t
   }
 }
 
-const bool kHaveAvx2Fma = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-                          __builtin_cpu_supports("f16c");
+// F16C from CPUID leaf 1 (clang 14's __builtin_cpu_supports does not know "f16c"); AVX2's check
+// already covers the OS saving the ymm registers.
+bool cpu_has_f16c() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(1, &a, &b, &c, &d) != 0 && (c & bit_F16C) != 0;
+}
+
+const bool kHaveAvx2Fma =
+    __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && cpu_has_f16c();
 #endif
 
 }  // namespace

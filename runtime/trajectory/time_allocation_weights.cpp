@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace loong::trajectory {
@@ -34,13 +36,13 @@ void put_floats(std::vector<char>& out, const Eigen::VectorXd& v) {
 }
 
 template <typename T>
-T get(const std::vector<char>& in, std::size_t offset) {
+T get(std::string_view in, std::size_t offset) {
   T value;
   std::memcpy(&value, in.data() + offset, sizeof(T));
   return value;
 }
 
-Eigen::VectorXd get_floats(const std::vector<char>& in, std::size_t* offset, Eigen::Index n) {
+Eigen::VectorXd get_floats(std::string_view in, std::size_t* offset, Eigen::Index n) {
   Eigen::VectorXd v(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     v[i] = get<float>(in, *offset);
@@ -70,8 +72,12 @@ void save_time_allocation_weights(const TimeAllocationMlp& net, const std::strin
 TimeAllocationMlp load_time_allocation_weights(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw error(path, "cannot open (missing file?)");
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw error(path, "read error");
+  return parse_time_allocation_weights(bytes, path);
+}
+
+TimeAllocationMlp parse_time_allocation_weights(std::string_view bytes, const std::string& path) {
   if (bytes.size() < kHeaderBytes) {
     throw error(path, "truncated header (" + std::to_string(bytes.size()) + " of " +
                           std::to_string(kHeaderBytes) + " bytes)");

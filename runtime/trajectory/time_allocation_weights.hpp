@@ -17,6 +17,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "trajectory/time_allocation_mlp.hpp"
 
@@ -25,5 +26,9 @@ namespace loong::trajectory {
 void save_time_allocation_weights(const TimeAllocationMlp& net, const std::string& path);
 
 TimeAllocationMlp load_time_allocation_weights(const std::string& path);
+// The same from the bytes of a file in memory; `origin` names it in error messages. Nothing is
+// allocated for the network before the header's sizes are bounded (max_segments <= 1000, hidden
+// <= 8192) and the byte count matches them exactly.
+TimeAllocationMlp parse_time_allocation_weights(std::string_view bytes, const std::string& origin);
 
 }  // namespace loong::trajectory
