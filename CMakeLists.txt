@@ -14,12 +14,20 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 option(LOONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LOONG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(LOONG_BUILD_BENCH "Build the benchmarks" ON)
+# A separate, small clang build of the input readers and their libFuzzer targets only
+# (tests/fuzz; scripts/test.sh configures it in build/fuzz, scripts/fuzz.sh runs long campaigns).
+option(LOONG_FUZZ "Build only the libFuzzer targets (clang)" OFF)
 
 include(LoongCompilerOptions)
 include(LoongDependencies)
 include(LoongAddSolver)
 
 enable_testing()
+
+if(LOONG_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(generator)
 add_subdirectory(generated)

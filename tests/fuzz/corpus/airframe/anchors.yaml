@@ -1,0 +1,3 @@
+name: a
+mass: &m 1.0
+inertia: [*m, *m, *m]
