@@ -34,3 +34,13 @@ function(loong_add_module_subdirectories)
     endif()
   endforeach()
 endfunction()
+
+# loong_add_output_test(NAME <name> MATCH <regex> COMMAND <command> [args...])
+# A test that passes only when the command exits 0 AND its output matches <regex>
+# (cmake/CheckOutput.cmake); never PASS_REGULAR_EXPRESSION, which ignores the exit code.
+function(loong_add_output_test)
+  cmake_parse_arguments(T "" "NAME;MATCH" "COMMAND" ${ARGN})
+  add_test(NAME ${T_NAME}
+           COMMAND ${CMAKE_COMMAND} "-DREGEX=${T_MATCH}" -P
+                   ${PROJECT_SOURCE_DIR}/cmake/CheckOutput.cmake -- ${T_COMMAND})
+endfunction()

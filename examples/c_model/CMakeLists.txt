@@ -7,5 +7,5 @@ target_compile_options(example_c_model PRIVATE -Wall -Wextra -pedantic -Werror)
 set_target_properties(example_c_model PROPERTIES LINKER_LANGUAGE C)
 
 # The example's yaw rate after 0.5 s equals the analytic tau_z t / J_zz = 0.02 * 0.1 N * 0.5 s / 0.062.
-add_test(NAME example_c_model COMMAND example_c_model)
-set_tests_properties(example_c_model PROPERTIES PASS_REGULAR_EXPRESSION "yaw rate = 0\\.0161 rad/s")
+loong_add_output_test(NAME example_c_model COMMAND $<TARGET_FILE:example_c_model>
+  MATCH "yaw rate = 0\\.0161 rad/s")

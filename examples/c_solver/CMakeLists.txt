@@ -7,6 +7,5 @@ add_executable(example_c_solver main.c)
 target_link_libraries(example_c_solver PRIVATE example_default_solver)
 target_compile_options(example_c_solver PRIVATE -Wall -Wextra -pedantic -Werror)
 set_target_properties(example_c_solver PROPERTIES LINKER_LANGUAGE C C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-add_test(NAME example_c_solver COMMAND example_c_solver)
-set_tests_properties(example_c_solver PROPERTIES
-  PASS_REGULAR_EXPRESSION "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")
+loong_add_output_test(NAME example_c_solver COMMAND $<TARGET_FILE:example_c_solver>
+  MATCH "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")

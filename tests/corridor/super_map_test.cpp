@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "corridor/ciri.hpp"
-#include "sim/pcd.hpp"
 #include "corridor/mission_seeds.hpp"
 #include "corridor/overlap_waypoint.hpp"
 #include "corridor/point_crop.hpp"
 #include "corridor_check.hpp"
+#include "sim/pcd.hpp"
 
 namespace loong::corridor {
 namespace {
@@ -21,7 +21,8 @@ const std::string kMap =
     std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
 
 TEST(SuperMap, MissionCorridorsAreCertified) {
-  if (!std::filesystem::exists(kMap)) GTEST_SKIP() << "map not found: " << kMap;
+  // The shared data is part of the checkout CI gets: a missing map is a failure, not a skip.
+  ASSERT_TRUE(std::filesystem::exists(kMap)) << "shared data file missing: " << kMap;
   const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(kMap);
   ASSERT_GT(cloud.size(), 180000u);  // the file has 187015 rows, 110 of them NaN
 

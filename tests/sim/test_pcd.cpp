@@ -335,7 +335,8 @@ TEST(PcdLimits, ViewpointValuesAreNumbers) {
 TEST(PcdSuperMap, LoadsAllRecordsWithTheReadmeExtent) {
   const std::string path =
       std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present: " << path;
+  // The shared data is part of the checkout CI gets: a missing map is a failure, not a skip.
+  ASSERT_TRUE(std::filesystem::exists(path)) << "shared data file missing: " << path;
   // Independent count of NaN records by plain line scanning.
   std::ifstream f(path);
   std::string line;

@@ -125,8 +125,10 @@ TEST(PointCloudWorld, DistanceEqualsBruteForce) {
 }
 
 TEST(PointCloudWorld, SuperMapQueriesEqualBruteForce) {
-  const std::string path = std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "map not present";
+  const std::string path =
+      std::string(LOONG_SOURCE_DIR) + "/../shared/data/maps/super_random_map_24_6635.pcd";
+  // The shared data is part of the checkout CI gets: a missing map is a failure, not a skip.
+  ASSERT_TRUE(std::filesystem::exists(path)) << "shared data file missing: " << path;
   const PointCloudWorld w(loong::sim::load_pcd(path), 0.1);
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-1, 1);

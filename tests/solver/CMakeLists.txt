@@ -14,12 +14,11 @@ set(_native_dir ${PROJECT_BINARY_DIR}/test-scratch/solver_native)
 set(_gen ${PROJECT_SOURCE_DIR}/generated/loong_default)
 # One program (main_c plus the three generated units) built with -march=native and run.
 function(loong_native_solver_test name main_c pass_regex)
-  add_test(NAME ${name}
+  loong_add_output_test(NAME ${name} MATCH "${pass_regex}"
     COMMAND sh -c "mkdir -p '${_native_dir}' && \
       cc -std=c99 -O3 -march=native -Wall -Wextra -pedantic -Werror -I'${_gen}' '${main_c}' \
          '${_gen}/loong_default_model.c' '${_gen}/loong_default_ocp.c' \
          '${_gen}/loong_default_solver.c' -lm -o '${_native_dir}/${name}' && '${_native_dir}/${name}'")
-  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass_regex}")
 endfunction()
 loong_native_solver_test(solver_native_isa_closed_loop ${PROJECT_SOURCE_DIR}/examples/c_solver/main.c
                          "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")
