@@ -9,6 +9,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 
 #include "commands.hpp"
 #include "trajectory/time_allocation_dataset.hpp"
+#include "trajectory/time_allocation_dataset_io.hpp"
 #include "trajectory/time_allocation_weights.hpp"
 
 namespace loong::cli {
@@ -43,50 +45,15 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Data set cache (text: a header line, then one sample per line: k, waypoints 3(k+1), v0, a0,
-// durations k). Written sample by sample while solving, so an interrupted run keeps its solves;
-// the first N samples of a seed are the same for every --samples >= N.
-void write_sample(std::ostream& out, const trajectory::TimeAllocationSample& s) {
-  const int k = s.problem.num_segments();
-  out << k;
-  for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
-    out << ' ' << s.problem.waypoints.data()[i];
-  for (int i = 0; i < 3; ++i) out << ' ' << s.problem.v0[i];
-  for (int i = 0; i < 3; ++i) out << ' ' << s.problem.a0[i];
-  for (int i = 0; i < k; ++i) out << ' ' << s.durations[i];
-  out << "\n";
-  out.flush();
-}
-
-constexpr const char* kDatasetHeader = "loong-timealloc-dataset-v1";
-
+// Data set cache: trajectory/time_allocation_dataset_io.hpp (written sample by sample while
+// solving, so an interrupted run keeps its solves; the first N samples of a seed are the same for
+// every --samples >= N).
 std::vector<trajectory::TimeAllocationSample> read_dataset(const std::string& path,
                                                            std::size_t limit) {
-  std::ifstream in(path);
-  std::string magic;
-  if (!(in >> magic) || magic != kDatasetHeader) {
-    throw std::runtime_error("--dataset '" + path + "': not a loong time-allocation data set");
-  }
-  std::vector<trajectory::TimeAllocationSample> d;
-  int k = 0;
-  while (d.size() < limit && in >> k) {
-    if (k < 1 || k > 1000)
-      throw std::runtime_error("--dataset '" + path + "': bad segment count in sample " +
-                               std::to_string(d.size()));
-    trajectory::TimeAllocationSample s;
-    s.problem.waypoints.resize(3, k + 1);
-    s.durations.resize(k);
-    for (Eigen::Index i = 0; i < s.problem.waypoints.size(); ++i)
-      in >> s.problem.waypoints.data()[i];
-    for (int i = 0; i < 3; ++i) in >> s.problem.v0[i];
-    for (int i = 0; i < 3; ++i) in >> s.problem.a0[i];
-    for (int i = 0; i < k; ++i) in >> s.durations[i];
-    if (!in)
-      throw std::runtime_error("--dataset '" + path + "': truncated at sample " +
-                               std::to_string(d.size()));
-    d.push_back(std::move(s));
-  }
-  return d;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("--dataset '" + path + "': cannot open");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return trajectory::parse_time_allocation_dataset(text, path, limit);
 }
 
 nlohmann::json summary_json(const trajectory::ComparisonSummary& s) {
@@ -130,14 +97,13 @@ int run_train(const TrainArgs& a) {
     if (!a.dataset.empty()) {
       cache.open(a.dataset);
       if (!cache) throw std::runtime_error("--dataset: cannot write '" + a.dataset + "'");
-      cache.precision(17);
-      cache << kDatasetHeader << "\n";
+      cache << trajectory::kDatasetHeader << "\n";
     }
     fmt::print("solving {} min-time problems with Ipopt (seed {})...\n", a.samples, a.seed);
     data = trajectory::make_time_allocation_dataset(
         dist, allocator, limits, a.samples, a.seed, &stats,
         [&](const trajectory::TimeAllocationSample& s, int i, int n) {
-          if (cache.is_open()) write_sample(cache, s);
+          if (cache.is_open()) trajectory::write_dataset_sample(cache, s);
           if (i % 50 == 0 || i == n) fmt::print("  {} / {}\n", i, n);
           std::fflush(stdout);
         });

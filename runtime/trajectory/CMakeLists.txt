@@ -15,6 +15,7 @@ add_library(loong_trajectory
   time_allocation_mlp.cpp
   time_allocation_weights.cpp
   time_allocation_dataset.cpp
+  time_allocation_dataset_io.cpp
 )
 target_include_directories(loong_trajectory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(loong_trajectory PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

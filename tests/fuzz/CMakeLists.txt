@@ -9,7 +9,7 @@
 #   -fsanitize=fuzzer-no-link,address,undefined and the libFuzzer binaries fuzz_<name>, with a
 #   bounded smoke run of each (test fuzz_smoke.<name>: LOONG_FUZZ_SMOKE_RUNS executions from
 #   the seed corpus, fixed seed). Long runs: scripts/fuzz.sh NAME [SECONDS].
-set(LOONG_FUZZ_TARGETS airframe pcd world_spec point weights runtime_config)
+set(LOONG_FUZZ_TARGETS airframe pcd world_spec point weights dataset runtime_config)
 set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(_gen ${PROJECT_SOURCE_DIR}/generator)
 set(_rt ${PROJECT_SOURCE_DIR}/runtime)
@@ -20,6 +20,7 @@ if(NOT LOONG_FUZZ)
   set(_libs_world_spec loong_sim)
   set(_libs_point loong_cli_io)
   set(_libs_weights loong_trajectory)
+  set(_libs_dataset loong_trajectory)
   set(_libs_runtime_config loong_runtime_config)
   add_library(fuzz_replay_main OBJECT replay_main.cpp)
   loong_warnings(fuzz_replay_main)
@@ -63,7 +64,8 @@ target_link_libraries(fuzz_lib_config PUBLIC yaml-cpp fmt::fmt)
 
 add_library(fuzz_lib_weights STATIC
   ${_rt}/trajectory/time_allocation_weights.cpp ${_rt}/trajectory/time_allocation_mlp.cpp
-  ${_rt}/trajectory/packed_dense_layer.cpp ${_rt}/trajectory/status.cpp)
+  ${_rt}/trajectory/packed_dense_layer.cpp ${_rt}/trajectory/status.cpp
+  ${_rt}/trajectory/time_allocation_dataset_io.cpp)
 target_include_directories(fuzz_lib_weights PUBLIC ${_rt})
 target_link_libraries(fuzz_lib_weights PUBLIC Eigen3::Eigen)
 
@@ -76,6 +78,7 @@ set(_libs_pcd fuzz_lib_sim)
 set(_libs_world_spec fuzz_lib_sim)
 set(_libs_point fuzz_lib_cli)
 set(_libs_weights fuzz_lib_weights)
+set(_libs_dataset fuzz_lib_weights)
 set(_libs_runtime_config fuzz_lib_config)
 foreach(_t IN LISTS LOONG_FUZZ_TARGETS)
   add_executable(fuzz_${_t} fuzz_${_t}.cpp)

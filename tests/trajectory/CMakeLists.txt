@@ -9,6 +9,7 @@ loong_add_test(trajectory_tests
     time_allocation_mlp_test.cpp
     packed_dense_layer_test.cpp
     time_allocation_weights_test.cpp
+    time_allocation_dataset_io_test.cpp
   LIBS loong_trajectory
   LABELS trajectory)
 
