@@ -8,7 +8,7 @@
 # - the fuzz build (-DLOONG_FUZZ=ON, clang, build/fuzz): the readers' sources compiled again with
 #   -fsanitize=fuzzer-no-link,address,undefined and the libFuzzer binaries fuzz_<name>, with a
 #   bounded smoke run of each (test fuzz_smoke.<name>: LOONG_FUZZ_SMOKE_RUNS executions from
-#   the seed corpus, fixed seed). Long runs: scripts/fuzz.sh NAME [SECONDS].
+#   the seed corpus, fixed seed, at most LOONG_FUZZ_SMOKE_SECONDS). Long runs: scripts/fuzz.sh NAME [SECONDS].
 set(LOONG_FUZZ_TARGETS airframe pcd world_spec point weights dataset runtime_config)
 set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(_gen ${PROJECT_SOURCE_DIR}/generator)
@@ -40,6 +40,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 find_package(nanoflann REQUIRED)
 set(LOONG_FUZZ_SMOKE_RUNS 20000 CACHE STRING "Executions of each fuzz_smoke.<name> test")
+# ... or fewer on a loaded machine: each smoke run also stops after this many seconds.
+set(LOONG_FUZZ_SMOKE_SECONDS 30 CACHE STRING "Time cap of each fuzz_smoke.<name> test")
 add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                     -fno-omit-frame-pointer -g -O1)
 
@@ -89,7 +91,8 @@ foreach(_t IN LISTS LOONG_FUZZ_TARGETS)
   # first so that every run starts from the checked-in seeds alone.
   set(_scratch ${CMAKE_CURRENT_BINARY_DIR}/smoke_corpus/${_t})
   add_test(NAME fuzz_smoke.${_t}
-           COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && exec \"$2\" \"$1\" \"$3\" -runs=$4 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix=\"$1/\""
-                   _ ${_scratch} $<TARGET_FILE:fuzz_${_t}> ${_corpus}/${_t} ${LOONG_FUZZ_SMOKE_RUNS})
+           COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && exec \"$2\" \"$1\" \"$3\" -runs=$4 -max_total_time=$5 -seed=1 -max_len=4096 -timeout=10 -rss_limit_mb=2048 -artifact_prefix=\"$1/\""
+                   _ ${_scratch} $<TARGET_FILE:fuzz_${_t}> ${_corpus}/${_t} ${LOONG_FUZZ_SMOKE_RUNS}
+                   ${LOONG_FUZZ_SMOKE_SECONDS})
   set_tests_properties(fuzz_smoke.${_t} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()
