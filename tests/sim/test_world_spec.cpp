@@ -84,4 +84,33 @@ TEST(WorldSpec, ErrorsNameTheProblem) {
   expect_error("map:", "needs a path");
 }
 
+// Density and size multiply: the product is bounded at parse time (it once passed the parser
+// and was only caught, at 2 million trees, while building the world).
+TEST(WorldSpec, TreeCountIsBoundedAtParseTime) {
+  expect_error("forest:seed=1,density=10,size=10000x10000",
+               "the forest asks for 1000000000 trees (density * size), at most 100000");
+  expect_error("forest:seed=1,density=0.5,size=500x500", "asks for 125000 trees");
+  EXPECT_EQ(parse_world_spec("forest:seed=1,density=0.1,size=1000x1000").forest.density, 0.1);
+  expect_error("forest:seed=1,radius=0.5-100",
+               "radius range '0.5-100' must satisfy 0 < A <= B <= 50 m");
+  expect_error("forest:seed=1,height=1-1e9", "height range '1-1e9'");
+}
+
+// Found by fuzzing: an area narrower than the widest trunk put trunks outside it.
+TEST(WorldSpec, AreaMustHoldATrunk) {
+  expect_error(
+      "forest:seed=3,density=8.10,radius=0.2-0.7,height=2-6,size=.1x25",
+      "size 0.100000 x 25.000000 m is narrower than a trunk (2 * radius max = 1.400000 m)");
+  ForestParams p;
+  p.size_x = 0.1;
+  try {
+    (void)generate_forest(p);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at least one trunk diameter"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(parse_world_spec("forest:seed=1,size=1x1").forest.size_x, 1.0);  // radius max 0.5
+}
+
 }  // namespace
