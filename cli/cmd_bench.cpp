@@ -33,6 +33,7 @@ struct BenchArgs {
   std::string weights = timealloc_weights_path();  // the shipped MLP
   bool heuristic = false;
   bool native = false;  // --airframe: compile the solver for this machine's ISA
+  std::string record;   // --airframe: write the QPs of the first closed-loop run to this folder
 };
 
 int run_frontend_bench(const BenchArgs& a) {
@@ -88,6 +89,9 @@ int run_solver_bench(const BenchArgs& a) {
   solver::MpccSolver s = solver::MpccSolver::from_airframe(a.airframe, {}, arch);
   const solver::MpccBoxes box = solver::mpcc_boxes(af);
   const solver::CircleScenario scenario;
+  // The untimed warm-up run is the first: its QPs are the recorded sequence (bench_qp_replay).
+  if (!a.record.empty())
+    s.record_qps(a.record, solver::QpRecordMode::kAll, static_cast<int>(scenario.steps));
   const solver::RtiBenchmark b =
       solver::benchmark_rti(s, scenario, a.repeats, box.x_lo, box.x_hi, box.u_lo, box.u_hi);
   nlohmann::json j = b.to_json();
@@ -135,6 +139,9 @@ void register_bench(CLI::App& app, CommandList& commands) {
       ->capture_default_str();
   sub->add_flag("--native", a->native,
                 "--airframe: compile the solver with -march=native (this machine's ISA)");
+  sub->add_option("--record", a->record,
+                  "--airframe: write the QPs of the first closed-loop run (the untimed warm-up) to "
+                  "this folder, one .lqp file each (runtime/solver/qp_record.hpp)");
   sub->add_option("--map", a->map, "point-cloud map (PCD) for --frontend");
   sub->add_option("--json", a->json, "write the medians / p99 as JSON");
   sub->add_option("--weights", a->weights, "time-allocation MLP weights")->capture_default_str();

@@ -1,6 +1,7 @@
 #include "solver/mpcc_solver.hpp"
 
 #include <unistd.h>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "frontend/cycle_profile.hpp"
 #include "jit/c_compiler.hpp"
 #include "jit/shared_library.hpp"
+#include "solver/qp_record.hpp"
 #include "solver/solver_codegen.hpp"
 
 namespace loong::solver {
@@ -32,6 +34,16 @@ const char* to_string(SolverStatus status) {
   }
   return "unknown";
 }
+
+// The QP recorder (record_qps): the warm-start point is copied before feedback() (the QP solver
+// overwrites it), the data after (feedback() sets x0 before the solve, which leaves the data as
+// it was).
+struct QpRecorder {
+  std::filesystem::path dir;
+  QpRecordMode mode = QpRecordMode::kAll;
+  int max_records = 0, written = 0, seen = 0;
+  RecordedQp warm_point;
+};
 
 void MpccSolver::FreeDeleter::operator()(void* p) const {
   std::free(p);
@@ -100,6 +112,26 @@ MpccSolver::MpccSolver(std::shared_ptr<jit::SharedLibrary> library,
   memory_.reset(std::aligned_alloc(64, size));
   if (!memory_) throw std::bad_alloc();
   init();
+  if (const char* dir = std::getenv("LOONG_QP_RECORD"); dir != nullptr && *dir != '\0') {
+    const char* failed = std::getenv("LOONG_QP_RECORD_FAILED");
+    const char* max = std::getenv("LOONG_QP_RECORD_MAX");
+    record_qps(dir,
+               failed != nullptr && std::string(failed) == "1" ? QpRecordMode::kFailed
+                                                               : QpRecordMode::kAll,
+               max != nullptr ? std::atoi(max) : 100000);
+  }
+}
+
+void MpccSolver::record_qps(const std::filesystem::path& dir, QpRecordMode mode, int max_records) {
+  std::filesystem::create_directories(dir);
+  recorder_ = std::make_unique<QpRecorder>();
+  recorder_->dir = dir;
+  recorder_->mode = mode;
+  recorder_->max_records = max_records;
+}
+
+void MpccSolver::stop_recording() {
+  recorder_.reset();
 }
 
 MpccSolver::~MpccSolver() = default;
@@ -183,13 +215,61 @@ SolverStatus MpccSolver::preparation() {
   return as_status(iface_->preparation(raw()));
 }
 SolverStatus MpccSolver::feedback() {
-  const frontend::PhaseScope timed(frontend::CyclePhase::kFeedback);
-  const SolverStatus st = as_status(iface_->feedback(raw()));
+  const bool record = recorder_ && recorder_->written < recorder_->max_records;
+  lrti_qp_view view{};
+  if (record) {
+    iface_->qp_view(raw(), &view);
+    recorder_->warm_point = record_from_views(view, view);
+  }
+  SolverStatus st;
+  {
+    const frontend::PhaseScope timed(frontend::CyclePhase::kFeedback);
+    st = as_status(iface_->feedback(raw()));
+  }
+  if (record) {
+    const lrti_stats& s = stats();
+    ++recorder_->seen;
+    if (recorder_->mode == QpRecordMode::kAll || s.qp_status != 0) {
+      iface_->qp_view(raw(), &view);
+      RecordedQp qp = record_from_views(view, view);
+      const RecordedQp& w = recorder_->warm_point;
+      qp.x = w.x;
+      qp.u = w.u;
+      qp.pi = w.pi;
+      qp.lam_lbu = w.lam_lbu;
+      qp.lam_ubu = w.lam_ubu;
+      qp.lam_lbx = w.lam_lbx;
+      qp.lam_ubx = w.lam_ubx;
+      qp.lam_g = w.lam_g;
+      qp.s = w.s;
+      qp.lam_s = w.lam_s;
+      // The loop warm-starts when it has multipliers (sqp_rti.c: cleared to zero otherwise).
+      bool have_multipliers = false;
+      for (const auto* v : {&w.lam_lbu, &w.lam_ubu, &w.lam_lbx, &w.lam_ubx, &w.lam_g, &w.lam_s})
+        for (double l : *v) have_multipliers = have_multipliers || l != 0.0;
+      const lrti_options& o = *iface_->options(raw());
+      qp.warm = o.qp_warm_start && have_multipliers ? 1 : 0;
+      qp.max_iter = o.qp_max_iter;
+      const double scale = o.qp_tol_absolute ? 1.0 : s.kkt_scale;
+      qp.tol_eq = qp.tol_ineq = o.qp_tol;
+      qp.tol_stat = qp.tol_comp = o.qp_tol * scale;
+      qp.recorded_status = s.qp_status;
+      qp.recorded_iter = s.qp_iter;
+      char name[32];
+      std::snprintf(name, sizeof(name), "qp_%06d.lqp", recorder_->seen - 1);
+      write_qp_record(recorder_->dir / name, qp);
+      ++recorder_->written;
+    }
+  }
   if (frontend::CycleProfile* c = frontend::active_cycle_profile)
     c->qp_iterations += stats().qp_iter;
   return st;
 }
 SolverStatus MpccSolver::rti_step() {
+  if (recorder_) {  // the same two phases, so that the QP is recorded
+    const SolverStatus st = as_status(iface_->preparation(raw()));
+    return st == SolverStatus::kSolved ? feedback() : st;
+  }
   return as_status(iface_->rti_step(raw()));
 }
 SolverStatus MpccSolver::solve(int max_iter) {

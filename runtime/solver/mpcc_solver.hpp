@@ -18,6 +18,11 @@ class SharedLibrary;
 
 namespace loong::solver {
 
+struct QpRecorder;
+
+// Which QPs MpccSolver::record_qps writes.
+enum class QpRecordMode { kAll, kFailed };
+
 // Status codes of the generated solver (sqp_rti.h LRTI_STATUS_*).
 enum class SolverStatus : int {
   kSolved = 0,
@@ -78,6 +83,16 @@ class MpccSolver {
   const lrti_stats& stats() const;
   void* raw() { return memory_.get(); }
 
+  // Writes the QP of every later feedback() (kAll) or of those whose QP was not solved
+  // (kFailed: any LQP status but SOLVED) to dir/qp_<NNNNNN>.lqp (solver/qp_record.hpp: the data,
+  // the warm-start point, the loop's tolerances and its status), at most max_records files.
+  // Recording allocates and writes files: a diagnostic, not for timed runs (the solver's own
+  // phase clock, which benchmarks read, does not include it). The constructor turns it on when
+  // the environment has LOONG_QP_RECORD=DIR (LOONG_QP_RECORD_FAILED=1: only failed QPs;
+  // LOONG_QP_RECORD_MAX=N: at most N files, default 100000).
+  void record_qps(const std::filesystem::path& dir, QpRecordMode mode, int max_records = 100000);
+  void stop_recording();
+
  private:
   MpccSolver(std::shared_ptr<jit::SharedLibrary> library, const loong_solver_interface* iface);
   std::shared_ptr<jit::SharedLibrary> library_;  // keeps a loaded solver's code alive
@@ -86,6 +101,7 @@ class MpccSolver {
     void operator()(void* p) const;
   };
   std::unique_ptr<void, FreeDeleter> memory_;
+  std::unique_ptr<QpRecorder> recorder_;
 };
 
 }  // namespace loong::solver
