@@ -30,3 +30,33 @@ foreach(_variant IN ITEMS baseline native)
                                               LOONG_BENCH_SOLVER_ISA="${_isa}")
   loong_warnings(${_name})
 endforeach()
+
+# Replay of recorded QPs (runtime/solver/qp_record.hpp) cold and as the loop solved them, with the
+# QP template at the default airframe's dimensions: bench_qp_replay DIR [--repeats R] [--json OUT].
+add_library(loong_replay_qp_c STATIC replay_qp_default.c)
+target_include_directories(loong_replay_qp_c PUBLIC ${PROJECT_SOURCE_DIR}/templates/qp ${_gen})
+set_target_properties(loong_replay_qp_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                   C_EXTENSIONS OFF)
+target_compile_options(loong_replay_qp_c PRIVATE -Wall -Wextra -pedantic -Werror)
+target_link_libraries(loong_replay_qp_c PUBLIC m)
+add_executable(bench_qp_replay bench_qp_replay.cpp)
+target_link_libraries(bench_qp_replay PRIVATE loong_qp_record loong_replay_qp_c fmt::fmt
+                                              nlohmann_json::nlohmann_json)
+# LOONG_REPLAY_BASELINE_QP_DIR=<another tree>/templates/qp: bench_qp_replay_baseline solves the same
+# records with that tree's QP template (e.g. main's, exported with git archive), for side-by-side
+# numbers in one session.
+set(LOONG_REPLAY_BASELINE_QP_DIR "" CACHE PATH "templates/qp of a baseline tree for bench_qp_replay_baseline")
+if(LOONG_REPLAY_BASELINE_QP_DIR)
+  add_library(loong_replay_qp_baseline_c STATIC replay_qp_default.c)
+  target_include_directories(loong_replay_qp_baseline_c PUBLIC ${LOONG_REPLAY_BASELINE_QP_DIR} ${_gen})
+  set_target_properties(loong_replay_qp_baseline_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                              C_EXTENSIONS OFF)
+  target_compile_options(loong_replay_qp_baseline_c PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(loong_replay_qp_baseline_c PUBLIC m)
+  add_executable(bench_qp_replay_baseline bench_qp_replay.cpp)
+  target_link_libraries(bench_qp_replay_baseline PRIVATE loong_qp_record loong_replay_qp_baseline_c
+                                                         fmt::fmt nlohmann_json::nlohmann_json)
+  target_compile_definitions(bench_qp_replay_baseline PRIVATE LOONG_REPLAY_NO_FIXED_BOUND)
+  loong_warnings(bench_qp_replay_baseline)
+endif()
+loong_warnings(bench_qp_replay)

@@ -317,6 +317,37 @@ static int lqp_check_data(const LQP_FN(data) * d) {
 }
 
 /* ---------------------------------------------------------------------------------------------
+ * State bounds of stage 1 on a component that u_0 does not enter (row of B_0 zero) bound a
+ * constant of the QP, x_1[i] = (A_0 x_0 + c_0)[i]: when such a bound holds it is redundant, when
+ * it does not no input can meet it, and the QP has no interior point. The interior-point
+ * iterates of such an infeasible QP diverge (multipliers of that bound to 1e200 and more, then
+ * a breakdown of the factorisation): measured on closed-loop forest flights, where the yaw rate
+ * of stage 1 sat 1e-4..3e-3 rad/s beyond its bound for 21 cycles in a row and every QP failed.
+ * These bounds are left out (disabled, their multipliers read 0); the largest violation among
+ * them is stats.fixed_bound_violation, for the caller to judge. */
+static void lqp_drop_constant_bounds(LQP_FN(solver) * qp) {
+  const LQP_FN(data)* d = &qp->data;
+  LQP_FN(workspace)* w = &qp->ws;
+  double viol = 0.0;
+  int b, j;
+  for (b = 0; b < NBX; ++b) {
+    const int ix = lqp_idxbx[b];
+    double v;
+    int actuated = 0;
+    if (w->m[1][OFF_LBX + b] == 0.0 && w->m[1][OFF_UBX + b] == 0.0) continue;
+    for (j = 0; j < NU; ++j) actuated |= d->B[0][ix][j] != 0.0;
+    if (actuated) continue;
+    v = d->c[0][ix];
+    for (j = 0; j < NX; ++j) v += d->A[0][ix][j] * d->x0[j];
+    if (w->m[1][OFF_LBX + b] > 0.0) viol = lqp_max(viol, d->lbx[1][b] - v);
+    if (w->m[1][OFF_UBX + b] > 0.0) viol = lqp_max(viol, v - d->ubx[1][b]);
+    w->m[1][OFF_LBX + b] = w->m[1][OFF_UBX + b] = 0.0;
+    w->cst[1][OFF_LBX + b] = w->cst[1][OFF_UBX + b] = 0.0;
+  }
+  qp->stats.fixed_bound_violation = viol;
+}
+
+/* ---------------------------------------------------------------------------------------------
  * Pack the data into the stage layout z = [u; x]: symmetric R, S, Q blocks from lower
  * triangles (x rows padded with zeros), [B A] by columns, the masks as 0.0/1.0 and the
  * constant part of each constraint value. Done once per solve. */
@@ -393,6 +424,7 @@ static void lqp_setup(LQP_FN(solver) * qp) {
       }
     }
   }
+  lqp_drop_constant_bounds(qp);
   w->n_active = 0.0;
   for (k = 0; k <= NN; ++k)
     for (i = 0; i < NI; ++i) w->n_active += w->m[k][i];
@@ -753,8 +785,43 @@ static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) 
   for (i = 0; i < NI; ++i) cv[i] *= w->m[k][i];
 }
 
-/* Starting point: cold (u at box midpoints, x by simulation, unit slacks/multipliers) or warm
- * (previous solution, slacks and multipliers pushed to >= warm_start_min). */
+/* Cold slacks and multipliers: every slack is the constraint's value at the cold primal point,
+ * at least 1, with a unit multiplier -- except a soft row's pair. Its slack s >= 0 starts at 1
+ * and the stationarity of s, zl + Zl s = lam_g + lam_s, ties the two multipliers to the slack
+ * weight (1e6 for the corridor's exact penalty): with unit multipliers (as before) that residual
+ * is ~2e6 at the start, the first 15..30 iterations build the multipliers up in short steps
+ * (alpha ~1e-2), and cold solves of the circle's 300 recorded QPs took 22 iterations median and
+ * hit the cap of 50 on 65. Here the two share the weight, lam_g = lam_s = (zl + Zl) / 2: the
+ * start is dual feasible in s and far above the central path of the other pairs, which the
+ * predictor brings down by a factor ~10 per iteration (20 median, 28 at p99, none at the cap). */
+static void lqp_cold_slacks(LQP_FN(solver) * qp) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  double cv[NI];
+  int k, i;
+  for (k = 0; k <= NN; ++k) {
+    for (i = 0; i < NI; ++i) {
+      w->t[k][i] = 1.0;
+      w->lam[k][i] = 0.0;
+    }
+    lqp_constraint_values(qp, k, cv); /* with s = 1 in the rows */
+    for (i = 0; i < OFF_S; ++i) {
+      if (w->m[k][i] == 0.0) continue;
+      w->t[k][i] = lqp_max(cv[i], 1.0);
+      w->lam[k][i] = 1.0;
+    }
+    if (lqp_in_g(k))
+      for (i = 0; i < NG; ++i) {
+        if (w->m[k][OFF_S + i] == 0.0) continue;
+        w->lam[k][OFF_G + i] = w->lam[k][OFF_S + i] =
+            lqp_max(0.5 * (d->zl[k - GF][i] + d->Zl[k - GF][i]), 1.0);
+      }
+  }
+}
+
+/* Starting point: cold (u at box midpoints, x by simulation, slacks and multipliers by
+ * lqp_cold_slacks) or warm (previous solution, slacks and multipliers pushed to >=
+ * warm_start_min). */
 static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
@@ -780,6 +847,10 @@ static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
       for (i = 0; i < NX; ++i) w->z[k + 1][NU + i] = d->c[k][i];
       lqp_ba_mv_add(w, k, w->z[k], w->z[k + 1] + NU);
     }
+  }
+  if (!warm) {
+    lqp_cold_slacks(qp);
+    return;
   }
   for (k = 0; k <= NN; ++k) {
     for (i = 0; i < NI; ++i) {
@@ -1499,6 +1570,7 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
   int iter = 0;
   lqp_residuals res = {0.0, 0.0, 0.0, 0.0, 0.0};
   st->iter = 0;
+  st->fixed_bound_violation = 0.0;
   if (status != LQP_STATUS_SOLVED) {
     st->status = status;
     return status;

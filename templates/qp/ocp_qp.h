@@ -54,6 +54,10 @@
  *   qp.sol.u[0][i], qp.sol.x[k][i], qp.sol.pi[k][i], qp.sol.lam_g[..][..], qp.stats.iter ...
  *
  * Disabled bounds/rows cost nothing numerically (their data, even Inf/NaN, is never used).
+ * Constant bounds: a state bound of stage 1 on a component that u_0 does not enter (row i of
+ * B_0 zero) bounds the constant (A_0 x_0 + c_0)[i]; it is left out (as if disabled: redundant
+ * when it holds, unsatisfiable by any input when not) and stats.fixed_bound_violation is the
+ * largest violation among such bounds (0 when they all hold).
  * Warm start: qp.sol of the previous solve is the starting point; slacks and multipliers are
  * pushed into the interior by the size of the new residuals (at most 0.1; the soft-row slack
  * s only as far as lam_s * s >= that squared), and if the warm run has not
@@ -174,6 +178,7 @@ typedef struct {
   int iter;
   double res_stat, res_eq, res_ineq, res_comp; /* inf-norms at the returned point */
   double mu;                                   /* average complementarity */
+  double fixed_bound_violation; /* largest violation of a left-out constant stage-1 bound */
 } LQP_FN(stats);
 
 /* Internal state; not for the caller. The x parts of the Riccati matrices are rows of LQP_NXP

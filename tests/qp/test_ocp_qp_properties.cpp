@@ -2,6 +2,8 @@
 // corridor (analytic 1-D solution), bad data, status codes and warm starts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -258,7 +260,8 @@ void check_warm_start(const qp_instance* inst, unsigned seed) {
     ASSERT_EQ(solver.solve(), kSolved);
     const Solution warm = solver.read();
     EXPECT_LE(warm.iter, 3);
-    EXPECT_LE(max_difference(cold, warm), 1e-8);
+    // Relative to the solution's magnitude, as the oracle comparisons (multipliers reach O(10)).
+    EXPECT_LE(max_difference(cold, warm), 1e-8 * std::max(1.0, max_abs(cold)));
     EXPECT_LE(kkt_residuals(p, warm).max(), 1e-8);
   }
 }
