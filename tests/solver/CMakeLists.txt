@@ -3,6 +3,8 @@
 loong_add_test(test_sqp_rti SOURCES test_sqp_rti.cpp LIBS loong_solver loong_airframe)
 loong_add_test(test_mpcc_solver_arch SOURCES test_mpcc_solver_arch.cpp
                LIBS loong_solver loong_default_solver_c)
+loong_add_test(test_qp_record_replay SOURCES test_qp_record_replay.cpp
+               LIBS loong_solver loong_default_solver_c)
 loong_add_test(test_solver_allocations SOURCES test_solver_allocations.cpp LIBS loong_jit)
 
 # The checked-in default solver compiled for this machine's own ISA (-march=native: AVX-512 where
