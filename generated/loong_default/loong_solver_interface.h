@@ -20,7 +20,7 @@ extern "C" {
 #endif
 
 typedef struct {
-  int qp_max_iter;   /* IPM iteration cap per QP (default 50; a warm start gets half) */
+  int qp_max_iter;   /* IPM iteration cap per QP (default 50; a warm start gets 2/5) */
   double qp_tol;     /* QP tolerance (default LQP_RTI_TOL): dynamics and inequalities in SI units,
                         and complementarity, stationarity relative to the largest gradient entry */
   int qp_tol_absolute; /* 1: qp_tol is absolute for all four residuals, not relative to the

@@ -1577,16 +1577,20 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
   }
   lqp_setup(qp);
   if (qp->opts.warm_start) {
-    /* Mehrotra's method can cycle from a warm point when the active set changes; after half
-     * the iteration budget without convergence, restart cold with the rest of it -- unless the
-     * warm run has come 1e3 times closer to convergence: then it is not cycling but slow (an
-     * active-set change with multipliers of 1e5 takes many short steps), and a cold start of
-     * such a QP takes longer still, so the warm run goes on. */
+    /* Mehrotra's method can cycle from a warm point when the active set changes; after two
+     * fifths of the iteration budget without convergence, restart cold with the rest of it --
+     * unless the warm run has come 1e3 times closer to convergence: then it is not cycling but
+     * slow (an active-set change with multipliers of 1e5 takes many short steps), and a cold
+     * start of such a QP takes longer still, so the warm run goes on. Two fifths, not half:
+     * cold solves of the recorded closed-loop QPs take up to 28 iterations (lqp_cold_slacks),
+     * which the 25 left of 50 after half did not always cover (one of the forest QPs hit the
+     * cap); the warm solves of the circle that converge take at most 20 either way. */
+    const int warm_budget = 2 * max_iter / 5 > 0 ? 2 * max_iter / 5 : 1;
     int warm_iter = 0, more = 0;
     double dist0 = 0.0, dist = 0.0;
     lqp_initial_point(qp, 1);
     lqp_shift_warm_point(qp);
-    status = lqp_iterate(qp, max_iter / 2 > 0 ? max_iter / 2 : 1, &warm_iter, &res, &dist0, &dist);
+    status = lqp_iterate(qp, warm_budget, &warm_iter, &res, &dist0, &dist);
     if (status == LQP_STATUS_SOLVED) {
       iter = warm_iter;
     } else if (status == LQP_STATUS_MAX_ITER && dist < 1e-3 * dist0) {

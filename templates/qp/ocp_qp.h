@@ -61,7 +61,7 @@
  * Warm start: qp.sol of the previous solve is the starting point; slacks and multipliers are
  * pushed into the interior by the size of the new residuals (at most 0.1; the soft-row slack
  * s only as far as lam_s * s >= that squared), and if the warm run has not
- * converged after max_iter/2 iterations the solver restarts cold (stats.iter counts both) --
+ * converged after 2*max_iter/5 iterations the solver restarts cold (stats.iter counts both) --
  * unless it has come 1e3 times closer to convergence by then (largest residual in units of its
  * tolerance), in which case it goes on with the rest of the budget.
  * Tolerances: inf-norms of stationarity, dynamics, inequality residual and max lam*t; the
