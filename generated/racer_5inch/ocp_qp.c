@@ -785,43 +785,11 @@ static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) 
   for (i = 0; i < NI; ++i) cv[i] *= w->m[k][i];
 }
 
-/* Cold slacks and multipliers: every slack is the constraint's value at the cold primal point,
- * at least 1, with a unit multiplier -- except a soft row's pair. Its slack s >= 0 starts at 1
- * and the stationarity of s, zl + Zl s = lam_g + lam_s, ties the two multipliers to the slack
- * weight (1e6 for the corridor's exact penalty): with unit multipliers (as before) that residual
- * is ~2e6 at the start, the first 15..30 iterations build the multipliers up in short steps
- * (alpha ~1e-2), and cold solves of the circle's 300 recorded QPs took 22 iterations median and
- * hit the cap of 50 on 65. Here the two share the weight, lam_g = lam_s = (zl + Zl) / 2: the
- * start is dual feasible in s and far above the central path of the other pairs, which the
- * predictor brings down by a factor ~10 per iteration (20 median, 28 at p99, none at the cap). */
-static void lqp_cold_slacks(LQP_FN(solver) * qp) {
-  LQP_FN(workspace)* w = &qp->ws;
-  const LQP_FN(data)* d = &qp->data;
-  double cv[NI];
-  int k, i;
-  for (k = 0; k <= NN; ++k) {
-    for (i = 0; i < NI; ++i) {
-      w->t[k][i] = 1.0;
-      w->lam[k][i] = 0.0;
-    }
-    lqp_constraint_values(qp, k, cv); /* with s = 1 in the rows */
-    for (i = 0; i < OFF_S; ++i) {
-      if (w->m[k][i] == 0.0) continue;
-      w->t[k][i] = lqp_max(cv[i], 1.0);
-      w->lam[k][i] = 1.0;
-    }
-    if (lqp_in_g(k))
-      for (i = 0; i < NG; ++i) {
-        if (w->m[k][OFF_S + i] == 0.0) continue;
-        w->lam[k][OFF_G + i] = w->lam[k][OFF_S + i] =
-            lqp_max(0.5 * (d->zl[k - GF][i] + d->Zl[k - GF][i]), 1.0);
-      }
-  }
-}
-
-/* Starting point: cold (u at box midpoints, x by simulation, slacks and multipliers by
- * lqp_cold_slacks) or warm (previous solution, slacks and multipliers pushed to >=
- * warm_start_min). */
+/* Starting point: cold (u at box midpoints, x by simulation, unit slacks/multipliers) or warm
+ * (previous solution, slacks and multipliers pushed to >= warm_start_min). A cold start whose
+ * soft-row multipliers share the slack weight took 20 instead of 22 iterations (median) on the
+ * circle's recorded QPs and none at the cap, but changed closed-loop flights (the SUPER-map pole
+ * tangle's clearance fell below its margin): not kept until campaigns decide. */
 static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
@@ -847,10 +815,6 @@ static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
       for (i = 0; i < NX; ++i) w->z[k + 1][NU + i] = d->c[k][i];
       lqp_ba_mv_add(w, k, w->z[k], w->z[k + 1] + NU);
     }
-  }
-  if (!warm) {
-    lqp_cold_slacks(qp);
-    return;
   }
   for (k = 0; k <= NN; ++k) {
     for (i = 0; i < NI; ++i) {
@@ -1582,8 +1546,8 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
      * unless the warm run has come 1e3 times closer to convergence: then it is not cycling but
      * slow (an active-set change with multipliers of 1e5 takes many short steps), and a cold
      * start of such a QP takes longer still, so the warm run goes on. Two fifths, not half:
-     * cold solves of the recorded closed-loop QPs take up to 28 iterations (lqp_cold_slacks),
-     * which the 25 left of 50 after half did not always cover (one of the forest QPs hit the
+     * cold solves of the recorded closed-loop QPs take up to 28 iterations, which the 25 left
+     * of 50 after half did not always cover (one of the forest QPs hit the
      * cap); the warm solves of the circle that converge take at most 20 either way. */
     const int warm_budget = 2 * max_iter / 5 > 0 ? 2 * max_iter / 5 : 1;
     int warm_iter = 0, more = 0;
