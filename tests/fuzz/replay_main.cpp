@@ -35,7 +35,13 @@ int main(int argc, char** argv) {
   for (const auto& f : files) {
     std::ifstream in(f, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    // libFuzzer's contract: a target returns 0 (or -1 to reject an input from the corpus).
+    const int rc =
+        LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    if (rc != 0 && rc != -1) {
+      std::fprintf(stderr, "replay: %s: target returned %d\n", f.string().c_str(), rc);
+      return 1;
+    }
   }
   std::printf("replay: %zu inputs ran\n", files.size());
   return 0;

@@ -157,6 +157,29 @@ void one_cycle(FrontEndReference& ref, const Eigen::Vector3d& p, const Eigen::Ve
   ASSERT_GT(ref.corridor().size(), 0);
 }
 
+// A reference reset at p (hovering, mission to goal) and the input of a cycle there carrying
+// LiDAR frame 0 of `world`; clear in.frame for the cycles after it.
+struct FrameCycle {
+  FrameCycle(FrontEndReference& ref, const Eigen::Vector3d& p, const Eigen::Vector3d& goal,
+             const sim::World& world)
+      : x(hover_at(p)),
+        frame(sim::Lidar{sim::LidarConfig{}}.scan(world, p, Eigen::Quaterniond::Identity(), 0)) {
+    Mission m;
+    m.start = p;
+    m.goal = goal;
+    ref.reset(m, x);
+    in.state = &x;
+    in.sensed = &sensed;
+    in.frame = &frame;
+  }
+  FrameCycle(const FrameCycle&) = delete;
+  FrameCycle& operator=(const FrameCycle&) = delete;
+  Eigen::VectorXd x;
+  sim::LidarFrame frame;
+  SensedCloud sensed;
+  ControllerInput in;
+};
+
 TEST(FrontEndReference, CorridorRowsKeepTheRobotInsideTheFlightBand) {
   FrontEndReferenceConfig c = config(false);
   FrontEndReference ref(c);
@@ -371,18 +394,8 @@ TEST(FrontEndReference, FramePointsReachTheMapOverTheSpreadCycles) {
 
     c.map_spread_cycles = 3;
     FrontEndReference spread(c);
-    Mission m;
-    m.start = p;
-    m.goal = goal;
-    const Eigen::VectorXd x = hover_at(p);
-    spread.reset(m, x);
-    const sim::Lidar lidar{sim::LidarConfig{}};
-    const sim::LidarFrame frame = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 0);
-    const SensedCloud sensed;
-    ControllerInput in;
-    in.state = &x;
-    in.sensed = &sensed;
-    in.frame = &frame;
+    FrameCycle cycle(spread, p, goal, trees);
+    ControllerInput& in = cycle.in;
     std::size_t before = 0;
     for (int k = 0; k < c.map_spread_cycles; ++k) {
       ASSERT_TRUE(spread.update(in, 0.0, p));
@@ -418,18 +431,8 @@ TEST(FrontEndReference, MappingThreadGivesTheNextCycleTheFrameHandledAtOnce) {
   c.observed_spread_cycles = 9;  // does not apply on the mapping thread
   c.mapping_thread = true;
   FrontEndReference threaded(c);
-  Mission m;
-  m.start = p;
-  m.goal = goal;
-  const Eigen::VectorXd x = hover_at(p);
-  threaded.reset(m, x);
-  const sim::Lidar lidar{sim::LidarConfig{}};
-  const sim::LidarFrame frame = lidar.scan(trees, p, Eigen::Quaterniond::Identity(), 0);
-  const SensedCloud sensed;
-  ControllerInput in;
-  in.state = &x;
-  in.sensed = &sensed;
-  in.frame = &frame;
+  FrameCycle cycle(threaded, p, goal, trees);
+  ControllerInput& in = cycle.in;
   ASSERT_TRUE(threaded.update(in, 0.0, p));
   EXPECT_EQ(threaded.map()->occupiedCount(), 0u);  // planned on the map before the frame
   EXPECT_EQ(threaded.observed_space().marked(), 0u);
