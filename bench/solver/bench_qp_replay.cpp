@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -131,39 +133,58 @@ struct ModeResult {
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: bench_qp_replay DIR [--repeats R] [--json OUT] [--verbose]\n";
+
 int main(int argc, char** argv) {
   std::string dir, json;
   int repeats = 3;
   bool verbose = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--verbose") {
+    if (a == "--help" || a == "-h") {
+      fmt::print("{}", kUsage);
+      return 0;
+    } else if (a == "--verbose") {
       verbose = true;
     } else if (a == "--repeats" && i + 1 < argc) {
-      repeats = std::atoi(argv[++i]);
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const long r = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || r < 1 || r > 1000) {
+        fmt::print(stderr, "--repeats: '{}' is not an integer in [1, 1000]\n", v);
+        return 1;
+      }
+      repeats = static_cast<int>(r);
     } else if (a == "--json" && i + 1 < argc) {
       json = argv[++i];
-    } else if (dir.empty()) {
+    } else if (dir.empty() && !a.starts_with("-")) {
       dir = a;
     } else {
-      fmt::print(stderr, "usage: bench_qp_replay DIR [--repeats R] [--json OUT]\n");
+      fmt::print(stderr, "unexpected argument '{}'\n{}", a, kUsage);
       return 1;
     }
   }
-  if (dir.empty() || repeats < 1) {
-    fmt::print(stderr, "usage: bench_qp_replay DIR [--repeats R] [--json OUT]\n");
+  if (dir.empty()) {
+    fmt::print(stderr, "{}", kUsage);
     return 1;
   }
-  const auto files = loong::solver::list_qp_records(dir);
   std::vector<RecordedQp> qps;
+  std::vector<std::filesystem::path> files;
   const loong::solver::QpDims dims = instance_dims();
-  for (const auto& f : files) {
-    qps.push_back(loong::solver::read_qp_record(f));
-    if (!(qps.back().dims == dims)) {
-      fmt::print(stderr, "{}: QP dimensions differ from the default airframe's instance\n",
-                 f.string());
-      return 1;
+  try {  // a missing folder or a malformed file: one message naming it, no crash
+    files = loong::solver::list_qp_records(dir);
+    for (const auto& f : files) {
+      qps.push_back(loong::solver::read_qp_record(f));
+      if (!(qps.back().dims == dims)) {
+        fmt::print(stderr, "{}: QP dimensions differ from the default airframe's instance\n",
+                   f.string());
+        return 1;
+      }
     }
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}: {}\n", dir, e.what());
+    return 1;
   }
   if (qps.empty()) {
     fmt::print(stderr, "{}: no .lqp files\n", dir);
