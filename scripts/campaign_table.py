@@ -64,5 +64,26 @@ def main():
                 PAPER.get(row, "-")))
 
 
+def empty_unseen(out, sensors):
+    """Front end vs straight reference on the empty_unseen missions: flight-time ratios."""
+    for sensor in sensors:
+        d = os.path.join(out, sensor, "empty_unseen")
+        if not os.path.isdir(d):
+            continue
+        print()
+        print("| empty-world mission ({}) | front end [s] | straight [s] | ratio |".format(sensor))
+        print("|---|---|---|---|")
+        i = 0
+        while os.path.exists(os.path.join(d, "frontend_{}.json".format(i))):
+            f = trials_of(os.path.join(d, "frontend_{}".format(i)))[0][0]
+            s = trials_of(os.path.join(d, "straight_{}".format(i)))[0][0]
+            ok = f["success"] and s["success"]
+            print("| {} | {:.2f}{} | {:.2f} | {} |".format(
+                i, f["flight_time"], "" if f["success"] else " ({})".format(f["outcome"]),
+                s["flight_time"], "{:.3f}".format(f["flight_time"] / s["flight_time"]) if ok else "-"))
+            i += 1
+
+
 if __name__ == "__main__":
     main()
+    empty_unseen(sys.argv[1], sys.argv[2:])

@@ -7,7 +7,8 @@
 #   ROWS="empty forest_high_speed" bash scripts/campaigns.sh only these rows (default: all)
 #   SEED=2 bash scripts/campaigns.sh                        SUPER-map and time-critical seed
 #   LOONG=path/to/loong bash scripts/campaigns.sh           that binary instead of building one
-# Rows: empty world (front end vs straight reference), SUPER map on the default (f_max 33) and
+# Rows: empty world (front end vs straight reference; empty_unseen: four other heights,
+# directions and a climb), SUPER map on the default (f_max 33) and
 # the f_max 25 airframe, a 60 x 60 m forest at v_theta,max 25 m/s ("high-speed") and 8 m/s
 # ("dense"), each forest trial with its own start and goal on opposite sides, and the
 # time-critical field.
@@ -57,6 +58,16 @@ for sensor in $sensors; do
   if want empty; then
     run "$sensor/empty_frontend" --world empty --start 0,-50,1.5 --goal 0,50,1.5 --reference frontend --lidar "$sensor"
     run "$sensor/empty_straight" --world empty --start 0,-50,1.5 --goal 0,50,1.5 --lidar "$sensor"
+  fi
+  if want empty_unseen; then  # other heights, directions and a climb: front end vs straight each
+    mkdir -p "$s/empty_unseen"
+    i=0
+    for m in "0,-50,2.0 0,50,2.0" "-35,-35,2.5 35,35,2.5" "50,0,1.3 -50,0,3.0" "20,45,1.8 -20,-45,1.2"; do
+      read -r a b <<<"$m"
+      run "$sensor/empty_unseen/frontend_$i" --world empty --start "$a" --goal "$b" --reference frontend --lidar "$sensor"
+      run "$sensor/empty_unseen/straight_$i" --world empty --start "$a" --goal "$b" --lidar "$sensor"
+      i=$((i + 1))
+    done
   fi
   want super_fmax33 && run "$sensor/super_fmax33" --world "map:$map" --start 0,-50,1.5 --goal 0,50,1.5 \
     --reference frontend --trials "$trials" --seed "$seed" --time-limit 20 --lidar "$sensor"
