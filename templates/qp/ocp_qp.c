@@ -785,16 +785,34 @@ static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) 
   for (i = 0; i < NI; ++i) cv[i] *= w->m[k][i];
 }
 
-/* Starting point: cold (u at box midpoints, x by simulation, unit slacks/multipliers) or warm
- * (previous solution, slacks and multipliers pushed to >= warm_start_min). A cold start whose
- * soft-row multipliers share the slack weight took 20 instead of 22 iterations (median) on the
- * circle's recorded QPs and none at the cap, but changed closed-loop flights (the SUPER-map pole
- * tangle's clearance fell below its margin): not kept until campaigns decide. */
+/* Complementarity of the cold start: a tenth of the scale of the problem's multipliers, which is
+ * the larger of the enabled soft rows' L1 slack weights (a soft row's multiplier lies in
+ * [0, zl] at a solution; an active corridor row's is near zl, 1e6 in the MPCC) and the linear
+ * cost's largest entry (what a bound's multiplier balances); 1 at the least. Started at
+ * t = lam = 1 the multipliers climbed six decades in short steps, and a fifth of the closed
+ * loop's cold solves hit the iteration cap; with lam t = mu0 they start on the scale they end
+ * on, and rows far from their bound (t large) start with small multipliers. */
+static double lqp_cold_mu0(const LQP_FN(solver) * qp) {
+  const LQP_FN(workspace)* w = &qp->ws;
+  double scale = 0.0;
+  int k, i;
+  for (k = GF; k <= GL; ++k)
+    for (i = 0; i < NG; ++i)
+      if (w->m[k][OFF_S + i] > 0.0) scale = lqp_max(scale, qp->data.zl[k - GF][i]);
+  for (k = 0; k <= NN; ++k)
+    for (i = 0; i < NZ; ++i) scale = lqp_max(scale, fabs(w->h[k][i]));
+  return lqp_max(1.0, 0.1 * scale);
+}
+
+/* Starting point: cold (u at box midpoints, x by simulation, slacks t = max(value, 1) and
+ * multipliers mu0 / t) or warm (previous solution, slacks and multipliers pushed to
+ * >= warm_start_min). */
 static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   const LQP_FN(solution)* sol = &qp->sol;
   const double floor_v = warm ? lqp_max(qp->opts.warm_start_min, 1e-14) : 1.0;
+  const double mu0 = warm ? 0.0 : lqp_cold_mu0(qp);
   double cv[NI];
   int k, i;
   memset(w->z, 0, sizeof(w->z));
@@ -832,7 +850,7 @@ static void lqp_initial_point(LQP_FN(solver) * qp, int warm) {
       w->t[k][i] = lqp_max(cv[i], floor_v);
     }
     for (i = 0; i < NI; ++i) {
-      double l = 1.0;
+      double l = mu0 / w->t[k][i]; /* cold: lam t = mu0, t >= 1 */
       if (w->m[k][i] == 0.0) continue;
       if (warm) {
         if (i < OFF_UBU)

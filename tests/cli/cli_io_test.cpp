@@ -72,8 +72,10 @@ TEST(CliPointList, AcceptsAndRejects) {
   expect_list_error("0,0,1;;1,1,1", "point 1 is empty");
   expect_list_error("0,0,1;1,x,1", "--waypoints point 1 must be X,Y,Z");
   std::string many;
-  for (std::size_t i = 0; i <= kMaxPointListSize; ++i)
-    many += (i ? ";" : "") + std::string("1,2,3");
+  for (std::size_t i = 0; i <= kMaxPointListSize; ++i) {
+    if (i > 0) many += ';';  // (appending "" + string made GCC 12 -O2 warn -Wrestrict)
+    many += "1,2,3";
+  }
   expect_list_error(many, "more than 10000 points");
 }
 
