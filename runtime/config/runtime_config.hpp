@@ -56,7 +56,7 @@ struct FrontEndSettings {
   bool observed_limit = true;       // the path ends before space no LiDAR ray has crossed
   // Path samples the sensor saw through to (no occupied voxel on the sight line) count as
   // observed, beside the traced ray subset (FrontEndReferenceConfig::path_visibility).
-  bool path_visibility = false;
+  bool path_visibility = true;
   // Map insertion and observed-space rays on the mapping thread, off the control cycle
   // (FrontEndReferenceConfig::mapping_thread).
   bool mapping_thread = false;

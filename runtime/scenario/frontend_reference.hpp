@@ -84,11 +84,12 @@ struct FrontEndReferenceConfig {
   // frame's returns by then, so a surface the LiDAR hit on the way would block the segment: the
   // path is observed where the sensor saw through to it, whichever rays of the pattern the
   // sampled subset picked (the subset alone left gaps at 40 m that the braking stopped for).
-  // Needs map_spread_cycles == 1 (a staged frame is not in the map yet). Off by default: it
-  // brings the empty-world flight to the straight reference's time (4.23 s against 4.24 s), but
-  // the faster forest flights collide more (high-speed forest 6/10 against 8/10; the subset's
-  // gaps have been acting as a speed limit there; docs/notes/2026-12-18-session7-closed-loop.md).
-  bool path_visibility = false;
+  // Needs map_spread_cycles == 1 (a staged frame is not in the map yet). On by default: without
+  // it the observed length depends on which rays the subset happened to pick, so the flight
+  // time does too (empty world, front end against the straight reference: 1.005 x at 1.5 m but
+  // 1.17-1.45 x at other heights and directions; with it 0.99-1.01 x everywhere,
+  // scripts/campaigns.sh row empty_unseen).
+  bool path_visibility = true;
   // A frame's points go into the map over map_spread_cycles update() calls, starting with the
   // frame's own (an equal share each, in the frame's order; SlidingVoxelMap::stage): inserting
   // ~100k points of a generic 360 frame at once, with the corridor re-builds the new points
@@ -104,6 +105,10 @@ struct FrontEndReferenceConfig {
   // (all of them, not spread), by map() after the cycle's control step, off the control cycle's
   // time; the next cycle plans on it (10 ms after the frame at 100 Hz, where the frame's own
   // cycle planned on it before). map_spread_cycles and observed_spread_cycles then do not apply.
+  // Off by default: with path_visibility it cuts the SUPER-map p99 cycle (the frame's map
+  // insertion leaves it) and flew the seed-1 campaigns as well or better, but the ctest pole
+  // tangle segment with a 1 deg LiDAR collided at 23 m/s (either option alone: 0.30-0.35 m
+  // clearance); docs/notes/2026-12-22-session9-closed-loop.md.
   bool mapping_thread = false;
 };
 

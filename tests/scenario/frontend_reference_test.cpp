@@ -127,6 +127,10 @@ FrontEndReferenceConfig config(bool observed) {
   c.limit_to_observed = observed;
   if (observed) c.lidar = sim::LidarConfig{};
   c.observed_spread_cycles = 0;  // one cycle traces its frame (the spread: its own test)
+  // These tests check the frame handled inside its own cycle and the traced ray subset; the
+  // defaults (the mapping thread, path visibility) have their own tests below.
+  c.mapping_thread = false;
+  c.path_visibility = false;
   return c;
 }
 

@@ -134,4 +134,26 @@ TEST_F(SimCli, TrackingRunWritesJsonAndReport) {
   }
 }
 
+// The front end with the paper's sensor (generic360) and the default runtime configuration, on
+// an empty-world mission at a height no other test flies: it must arrive within 15 % of the
+// straight reference's time (issue 13). The traced ray subset alone made the observed length,
+// and so the flight time, depend on which rays it picked: 1.005 x at 1.5 m, 1.45 x at 2.0 m.
+TEST_F(SimCli, EmptyWorldFrontEndAtAnotherHeightArrivesLikeTheStraightReference) {
+  const std::string mission = "--world empty --start 0,-50,2.0 --goal 0,50,2.0 --quiet --json ";
+  const auto flight_time = [&](const std::string& reference) {
+    const fs::path json = dir_ / (reference + ".json");
+    const CliRun r = run_sim(mission + json.string() + " --reference " + reference);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["successes"], 1) << reference;
+    return j["avg_flight_time"].get<double>();
+  };
+  const double straight = flight_time("straight"), frontend = flight_time("frontend");
+  std::printf("front end %.2f s, straight %.2f s, ratio %.3f\n", frontend, straight,
+              frontend / straight);
+  EXPECT_GT(straight, 3.0);  // a 100 m flight, not a stub
+  EXPECT_LE(frontend, 1.15 * straight);
+}
+
 }  // namespace
