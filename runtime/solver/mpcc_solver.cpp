@@ -1,6 +1,7 @@
 #include "solver/mpcc_solver.hpp"
 
 #include <unistd.h>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -53,6 +54,16 @@ namespace {
 
 SolverStatus as_status(int code) {
   return static_cast<SolverStatus>(code);
+}
+
+// Options that cannot mean anything: a NaN, infinite, zero or negative tolerance, an iteration
+// cap below one. The C solver would run with them (NaN comparisons are false: every QP at its
+// cap) without a NaN in the plan; here they are an invalid argument before any work.
+bool options_valid(const lrti_options& o) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  return o.qp_max_iter >= 1 && positive(o.qp_tol) && non_negative(o.accept_tol) &&
+         non_negative(o.slack_tol) && non_negative(o.kkt_tol);
 }
 
 std::filesystem::path default_cache_root() {
@@ -211,10 +222,12 @@ void MpccSolver::clear_corridor() {
   iface_->clear_corridor(raw());
 }
 SolverStatus MpccSolver::preparation() {
+  if (!options_valid(options())) return SolverStatus::kInvalidArgument;
   const frontend::PhaseScope timed(frontend::CyclePhase::kPreparation);
   return as_status(iface_->preparation(raw()));
 }
 SolverStatus MpccSolver::feedback() {
+  if (!options_valid(options())) return SolverStatus::kInvalidArgument;
   const bool record = recorder_ && recorder_->written < recorder_->max_records;
   lrti_qp_view view{};
   if (record) {
@@ -266,6 +279,7 @@ SolverStatus MpccSolver::feedback() {
   return st;
 }
 SolverStatus MpccSolver::rti_step() {
+  if (!options_valid(options())) return SolverStatus::kInvalidArgument;
   if (recorder_) {  // the same two phases, so that the QP is recorded
     const SolverStatus st = as_status(iface_->preparation(raw()));
     return st == SolverStatus::kSolved ? feedback() : st;
@@ -273,6 +287,7 @@ SolverStatus MpccSolver::rti_step() {
   return as_status(iface_->rti_step(raw()));
 }
 SolverStatus MpccSolver::solve(int max_iter) {
+  if (max_iter < 0 || !options_valid(options())) return SolverStatus::kInvalidArgument;
   return as_status(iface_->solve(raw(), max_iter));
 }
 void MpccSolver::shift() {

@@ -70,6 +70,9 @@ class MpccSolver {
   SolverStatus set_corridor(int k, const Eigen::Ref<const Eigen::MatrixXd>& D,
                             const Eigen::Ref<const Eigen::VectorXd>& d);
   void clear_corridor();
+  // preparation, feedback, rti_step and solve return kInvalidArgument (and change nothing)
+  // when an option cannot mean anything: qp_tol not finite > 0, accept_tol, slack_tol or
+  // kkt_tol not finite >= 0, qp_max_iter < 1 (solve: also max_iter < 0).
   SolverStatus preparation();
   SolverStatus feedback();
   SolverStatus rti_step();

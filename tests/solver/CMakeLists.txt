@@ -26,3 +26,15 @@ loong_native_solver_test(solver_native_isa_closed_loop ${PROJECT_SOURCE_DIR}/exa
                          "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")
 loong_native_solver_test(solver_native_isa_init_state
                          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/init_state_probe.c "init mismatches: 0")
+
+# Failure paths (forced QP failures, huge finite inputs, invalid options) and the randomized
+# campaign (issue 16, item 5). The campaign is a program (solver_campaign --rti-steps N --qps M:
+# 10^4 each is the full run); ctest runs a short bounded one, judged by its exit code (non-zero
+# on any NaN output, any failed step that changed the plan, or a perturbation kind not run).
+loong_add_test(test_sqp_failure_paths SOURCES test_sqp_failure_paths.cpp
+               LIBS loong_solver loong_default_solver_c)
+add_executable(solver_campaign solver_campaign.cpp)
+target_link_libraries(solver_campaign PRIVATE loong_solver loong_default_solver_c)
+loong_warnings(solver_campaign)
+add_test(NAME solver_campaign.bounded
+         COMMAND solver_campaign --rti-steps 600 --qps 600 --seed 3 --min-each 5)
