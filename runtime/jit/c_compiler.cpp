@@ -40,9 +40,15 @@ std::string run_command(const std::string& command) {
   return out;
 }
 
-void compile_shared_object(const std::vector<std::filesystem::path>& sources,
-                           const std::filesystem::path& output, const CompileOptions& options) {
-  if (sources.empty()) throw std::invalid_argument("compile_shared_object: no sources");
+const char* build_sanitizer_flags() {
+#ifdef LOONG_JIT_SANITIZE_FLAGS
+  return LOONG_JIT_SANITIZE_FLAGS;
+#else
+  return "";
+#endif
+}
+
+std::string compile_flags(const CompileOptions& options) {
   std::string compiler = options.compiler;
   if (const char* env = std::getenv("LOONG_CC"); env != nullptr && *env != '\0') compiler = env;
   std::string cmd = compiler;
@@ -51,6 +57,15 @@ void compile_shared_object(const std::vector<std::filesystem::path>& sources,
   for (const auto& dir : options.include_dirs) cmd.append(" -I").append(quoted(dir.string()));
   for (const auto& def : options.defines) cmd.append(" -D").append(quoted(def));
   if (!options.extra_flags.empty()) cmd.append(" ").append(options.extra_flags);
+  // A sanitizer build checks run-time compiled code like the code built ahead.
+  if (*build_sanitizer_flags() != '\0') cmd.append(" ").append(build_sanitizer_flags());
+  return cmd;
+}
+
+void compile_shared_object(const std::vector<std::filesystem::path>& sources,
+                           const std::filesystem::path& output, const CompileOptions& options) {
+  if (sources.empty()) throw std::invalid_argument("compile_shared_object: no sources");
+  std::string cmd = compile_flags(options);
   for (const auto& src : sources) cmd.append(" ").append(quoted(src.string()));
   cmd.append(" -o ").append(quoted(output.string())).append(" -lm");
   run_command(cmd);

@@ -20,6 +20,10 @@ struct CompileOptions {
 void compile_shared_object(const std::vector<std::filesystem::path>& sources,
                            const std::filesystem::path& output, const CompileOptions& options = {});
 
+// The sanitizer flags this program was built with (a LOONG_SANITIZE build: ASan + UBSan, as in
+// cmake/LoongCompilerOptions.cmake), appended to every run-time compile; "" otherwise.
+const char* build_sanitizer_flags();
+
 // Runs a shell command, returns its stdout+stderr; throws std::runtime_error (with the output)
 // on a non-zero exit status.
 std::string run_command(const std::string& command);

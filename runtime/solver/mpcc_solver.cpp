@@ -12,6 +12,7 @@
 #include "airframe/airframe.hpp"
 #include "frontend/cycle_profile.hpp"
 #include "jit/c_compiler.hpp"
+#include "jit/compile_cache.hpp"
 #include "jit/shared_library.hpp"
 #include "solver/qp_record.hpp"
 #include "solver/solver_codegen.hpp"
@@ -66,42 +67,47 @@ bool options_valid(const lrti_options& o) {
          non_negative(o.slack_tol) && non_negative(o.kkt_tol);
 }
 
-std::filesystem::path default_cache_root() {
-  return std::filesystem::temp_directory_path() / "loong-solvers";
-}
-
-// <build_dir>/<name>_solver[_<hash of the flags>].so: a build for other target flags must not
-// reuse (or replace) the baseline object.
-std::filesystem::path shared_object_path(const std::filesystem::path& build_dir,
-                                         const std::string& name, const std::string& arch_flags) {
-  std::string tag;
-  if (!arch_flags.empty()) {
-    std::ostringstream hex;
-    hex << "_" << std::hex << std::hash<std::string>{}(arch_flags);
-    tag = hex.str();
-  }
-  return build_dir / (name + "_solver" + tag + ".so");
-}
-
-// Compiles the folder's compile units into shared_object_path() unless it is there already;
-// the object is built under a unique name and renamed, so concurrent processes do not clash.
+// The compiled solver of a folder's compile units for these target flags, from the private
+// per-user cache of compiled objects (jit/compile_cache.hpp: loaded only when the recorded hash
+// of the folder's sources and the flags match; built under a unique name and renamed).
 std::filesystem::path build_shared_object(const std::filesystem::path& dir, const std::string& name,
                                           const std::vector<std::string>& units,
                                           const std::filesystem::path& build_dir,
                                           const std::string& arch_flags) {
-  std::filesystem::create_directories(build_dir);
-  const auto so = shared_object_path(build_dir, name, arch_flags);
-  if (std::filesystem::exists(so)) return so;
   std::vector<std::filesystem::path> sources;
   for (const auto& u : units) sources.push_back(dir / u);
-  const auto tmp = so.string() + "." + std::to_string(getpid()) + ".tmp";
   jit::CompileOptions opts;
   opts.optimisation = "-O3";
   opts.extra_flags = arch_flags;
   opts.include_dirs.push_back(dir);
-  jit::compile_shared_object(sources, tmp, opts);
-  std::filesystem::rename(tmp, so);
-  return so;
+  return jit::cached_shared_object(sources, dir, build_dir, name + "_solver", opts);
+}
+
+// Makes `dir` hold exactly the generated code: written into a unique staging folder, kept when
+// `dir` already has the same sources (hash of every .c/.h), else swapped in for it. No fixed
+// temporary name that two processes could share.
+void install_generated(const SolverCodegenResult& code, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir.parent_path());
+  const fs::path staging = jit::unique_temp_path(dir);
+  code.write(staging);
+  const std::uint64_t want = jit::hash_source_folder(staging);
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(dir, ec)) && jit::hash_source_folder(dir) == want) {
+    fs::remove_all(staging, ec);
+    return;
+  }
+  if (fs::exists(fs::symlink_status(dir, ec))) {
+    const fs::path old = jit::unique_temp_path(dir);
+    fs::rename(dir, old, ec);
+    fs::remove_all(old, ec);
+  }
+  fs::rename(staging, dir, ec);
+  if (ec) {  // another process installed it first: it must hold the same code
+    fs::remove_all(staging, ec);
+    if (!fs::is_directory(fs::symlink_status(dir, ec)) || jit::hash_source_folder(dir) != want)
+      throw std::runtime_error("cannot install generated solver " + dir.string());
+  }
 }
 
 }  // namespace
@@ -176,9 +182,9 @@ MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
   for (const auto& f : code.files) h ^= std::hash<std::string>{}(f.second) + 0x9e3779b9 + (h << 6);
   std::ostringstream key;
   key << code.name << '-' << std::hex << h;
-  const auto dir = (work_dir.empty() ? default_cache_root() : work_dir) / key.str();
-  // Written once per folder: the object for these flags exists only after its sources did.
-  if (!std::filesystem::exists(shared_object_path(dir, code.name, arch_flags))) code.write(dir);
+  // Default: the user's private cache (0700, checked), never a directory others can write.
+  const auto dir = (work_dir.empty() ? jit::private_cache_dir("solvers") : work_dir) / key.str();
+  install_generated(code, dir);
   return from_generated_dir(dir, code.name, {}, arch_flags);
 }
 
