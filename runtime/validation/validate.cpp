@@ -202,14 +202,19 @@ ValidationResult validate(const ValidateOptions& o) {
   }
   WorkDir work(o.work_dir, af.params.name, o.keep_work_dir);
 
-  const ReferenceCode ref = build_reference(af, work.path() / "reference");
   fs::path tested_dir = o.generated_dir;
   if (tested_dir.empty()) {
     tested_dir = work.path() / "generated";
     generate_folder(af, tested_dir);
+  } else {  // a user's folder: checked against the airframe before anything of it runs
+    generate_folder(af, work.path() / "expected");
+    check_generated_folder(tested_dir, work.path() / "expected", af.params.name);
   }
+  const ReferenceCode ref = build_reference(af, work.path() / "reference");
   const CompiledCode under = compile_generated_folder(
       tested_dir, af.params.name, work.path() / "under_test", o.under_test_optimisation);
+  if (!o.generated_dir.empty())
+    check_generated_symbols(under, tested_dir, work.path() / "expected", af.params.name);
   res.notes.push_back(fmt::format("code under test: `{}`{}", tested_dir.string(),
                                   o.generated_dir.empty() ? " (generated fresh)" : ""));
   res.notes.push_back(

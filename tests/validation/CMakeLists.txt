@@ -24,3 +24,7 @@ loong_add_test(validation_rk4_sub_steps_test
   SOURCES rk4_sub_steps_test.cpp
   LIBS loong_validation
   LABELS validation)
+loong_add_test(validation_generated_folder_check_test
+  SOURCES generated_folder_check_test.cpp
+  LIBS loong_validation
+  LABELS validation)
