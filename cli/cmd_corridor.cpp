@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,9 +15,11 @@
 #include "cli_io.hpp"
 #include "commands.hpp"
 #include "corridor/ciri.hpp"
-#include "sim/pcd.hpp"
+#include "corridor/cloud_corridor.hpp"
 #include "corridor/point_crop.hpp"
 #include "corridor/segment_clearance.hpp"
+#include "plot/atomic_file.hpp"
+#include "sim/pcd.hpp"
 
 namespace loong::cli {
 
@@ -29,25 +32,25 @@ struct CorridorArgs {
   int max_faces = 32;
 };
 
-
-
 int run_corridor(const CorridorArgs& args) {
   const Eigen::Vector3d from = parse_point(args.from, "--from");
   const Eigen::Vector3d to = parse_point(args.to, "--to");
   if (!(args.margin > 0.0)) throw std::runtime_error("--margin must be positive");
+  if (!(std::isfinite(args.radius) && args.radius >= 0.0))
+    throw std::runtime_error("--radius must be finite and >= 0");
   const std::vector<Eigen::Vector3d> cloud = sim::load_pcd(args.map);
 
   const Eigen::Vector3d lo = from.cwiseMin(to).array() - args.margin;
   const Eigen::Vector3d hi = from.cwiseMax(to).array() + args.margin;
   std::vector<Eigen::Vector3d> local;
-  corridor::crop_points(cloud, lo, hi, local);
-
   corridor::CorridorOptions opt;
   opt.robot_radius = args.radius;
   opt.max_faces = args.max_faces;
   corridor::CorridorBuilder builder;
   corridor::Corridor c;
-  const corridor::CorridorStatus st = builder.build(from, to, local, lo, hi, opt, c);
+  // Every map point, also those just outside the box, is at least --radius from the corridor.
+  const corridor::CorridorStatus st =
+      corridor::build_cloud_corridor(builder, cloud, from, to, args.margin, opt, c, local);
 
   fmt::print("map {}: {} points, {} in the box [{:.2f},{:.2f},{:.2f}]..[{:.2f},{:.2f},{:.2f}]\n",
              args.map, cloud.size(), local.size(), lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
@@ -68,9 +71,7 @@ int run_corridor(const CorridorArgs& args) {
     j["robot_radius"] = args.radius;
     j["box"] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}};
     j["points_in_box"] = local.size();
-    std::ofstream out(args.json);
-    if (!out) throw std::runtime_error("cannot write '" + args.json + "'");
-    out << j.dump(2) << "\n";
+    plot::write_file_atomically(args.json, j.dump(2) + "\n");
   }
   return corridor::usable(st) ? 0 : 2;
 }

@@ -2,6 +2,7 @@
 # from line seeds, MPCC face selection and overlap waypoints.
 add_library(loong_corridor
   polytope.cpp
+  cloud_corridor.cpp
   seidel_lp.cpp
   chebyshev_center.cpp
   mvie.cpp
