@@ -15,6 +15,7 @@
 #include "airframe/airframe.hpp"
 #include "commands.hpp"
 #include "frontend/mission_bench.hpp"
+#include "plot/atomic_file.hpp"
 #include "shipped_files.hpp"
 #include "sim/pcd.hpp"
 #include "solver/airframe_bounds.hpp"
@@ -71,9 +72,7 @@ int run_frontend_bench(const BenchArgs& a) {
     j[std::string(name) + "_p99_ms"] = percentile(*v, 0.99);
   }
   if (!a.json.empty()) {
-    std::ofstream out(a.json);
-    if (!out) throw std::runtime_error("cannot write '" + a.json + "'");
-    out << j.dump(2) << "\n";
+    plot::write_file_atomically(a.json, j.dump(2) + "\n");
   }
   return t.planned_ok > 0 ? 0 : 2;
 }
@@ -112,9 +111,7 @@ int run_solver_bench(const BenchArgs& a) {
       b.prep_median_ms, b.feedback_median_ms, b.qp_iterations_median, b.qp_iterations_p99,
       1e3 * b.qp_ms_per_iteration, b.failures);
   if (!a.json.empty()) {
-    std::ofstream out(a.json);
-    if (!out) throw std::runtime_error("cannot write '" + a.json + "'");
-    out << j.dump(2) << "\n";
+    plot::write_file_atomically(a.json, j.dump(2) + "\n");
   }
   return b.failures == 0 ? 0 : 2;
 }

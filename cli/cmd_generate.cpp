@@ -2,12 +2,16 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "airframe/airframe.hpp"
 #include "commands.hpp"
+#include "jit/compile_cache.hpp"
 #include "model_codegen.hpp"
+#include "plot/atomic_file.hpp"
 #include "solver/solver_codegen.hpp"
 
 namespace loong::cli {
@@ -37,6 +41,41 @@ void print_function_rows(const codegen::CModule& module, std::ostream& os) {
   }
 }
 
+// --out replaced as a whole: the folder is written beside it under a unique name and renamed
+// into place, so a reader (or a build) never sees a mix of old and new files, files of an older
+// generation never linger, and an error leaves the old folder as it was.
+void write_folder_as_a_whole(const SolverCodegenResult& r, const std::string& out_arg) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::absolute(fs::path(out_arg)).lexically_normal();
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw std::runtime_error("--out: '" + out_arg + "' exists and is not a folder");
+  const fs::path parent = out.parent_path();
+  if (!fs::is_directory(parent, ec)) {
+    throw std::runtime_error("--out: parent folder '" + parent.string() + "' does not exist");
+  }
+  const fs::path staging = jit::unique_temp_path(out);
+  try {
+    r.write(staging);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  fs::path old;
+  if (fs::exists(st)) {
+    old = jit::unique_temp_path(out);
+    fs::rename(out, old);
+  }
+  fs::rename(staging, out, ec);
+  if (ec) {
+    if (!old.empty()) fs::rename(old, out);
+    fs::remove_all(staging);
+    throw std::runtime_error("--out: cannot move the new folder into place: " + ec.message());
+  }
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
 }  // namespace
 
 void print_codegen_table(const ModelCodegenResult& r, std::ostream& os) {
@@ -47,8 +86,8 @@ void print_codegen_table(const ModelCodegenResult& r, std::ostream& os) {
 }
 
 void register_generate(CLI::App& app, CommandList& commands) {
-  auto* sub =
-      app.add_subcommand("generate", "emit the C solver of an airframe (model, stage functions, SQP-RTI, QP)");
+  auto* sub = app.add_subcommand(
+      "generate", "emit the C solver of an airframe (model, stage functions, SQP-RTI, QP)");
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<std::string>();
   auto airframe_file = std::make_shared<std::string>();
@@ -60,14 +99,14 @@ void register_generate(CLI::App& app, CommandList& commands) {
     airframe::Airframe a = airframe_file->empty() ? airframe::Airframe::paper_default()
                                                   : airframe::load_airframe(*airframe_file);
     SolverCodegenResult r = generate_solver_code(a);
-    r.write(*out);
+    write_folder_as_a_whole(r, *out);
     print_codegen_table(r.model, std::cout);
     print_function_rows(r.ocp, std::cout);
     std::cout << fmt::format("solver generation time: {:.3f} ms\n", r.seconds * 1e3);
     std::cout << fmt::format("wrote {}/ ({} files); compile {}\n", *out, r.files.size() + 6,
                              fmt::join(r.compile_units(), ", "));
     if (!json->empty()) {
-      std::ofstream(*json) << summary_json(r).dump(2) << "\n";
+      plot::write_file_atomically(*json, summary_json(r).dump(2) + "\n");
     }
     return 0;
   });

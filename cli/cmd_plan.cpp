@@ -22,6 +22,7 @@
 #include "frontend/front_end.hpp"
 #include "frontend/polytope_slice.hpp"
 #include "loong/mapping/path_shortening.hpp"
+#include "plot/atomic_file.hpp"
 #include "plot/top_view_plot.hpp"
 #include "shipped_files.hpp"
 #include "sim/pcd.hpp"
@@ -202,11 +203,9 @@ int run_plan(const PlanArgs& args) {
       t.reference_ms, t.total_ms);
 
   if (!args.json.empty()) {
-    std::ofstream out(args.json);
-    if (!out) throw std::runtime_error("cannot write '" + args.json + "'");
     nlohmann::json j = plan_json(r);
     j["frontend_config"] = config::frontend_config_json(fc);
-    out << j.dump(2) << "\n";
+    plot::write_file_atomically(args.json, j.dump(2) + "\n");
   }
   if (!args.report.empty()) write_report(args.report, cloud, r, from.z(), args.band);
   return r.status == frontend::FrontEndStatus::kOk ? 0 : 2;

@@ -97,14 +97,7 @@ struct ControllerSetup {
 
 // "X,Y,Z;X,Y,Z;..." -> points (empty text: none).
 std::vector<Eigen::Vector3d> parse_waypoints(const std::string& text) {
-  std::vector<Eigen::Vector3d> out;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t end = std::min(text.find(';', pos), text.size());
-    out.push_back(parse_point(text.substr(pos, end - pos), "--waypoints"));
-    pos = end + 1;
-  }
-  return out;
+  return parse_point_list(text, "--waypoints");
 }
 
 // "ZMIN,ZMAX" -> (z_min, z_max), z_min < z_max.

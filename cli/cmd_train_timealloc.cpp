@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "jit/compile_cache.hpp"
+#include "plot/atomic_file.hpp"
 #include "trajectory/time_allocation_dataset.hpp"
 #include "trajectory/time_allocation_dataset_io.hpp"
 #include "trajectory/time_allocation_weights.hpp"
@@ -93,9 +95,13 @@ int run_train(const TrainArgs& a) {
                                std::to_string(data.size()) + " samples, --samples asks for " +
                                std::to_string(a.samples));
   } else {
+    // Written as it is solved (under a unique temporary name, renamed when complete: a reader
+    // never sees a partial data set under the real name).
     std::ofstream cache;
+    const std::filesystem::path cache_tmp =
+        a.dataset.empty() ? std::filesystem::path() : jit::unique_temp_path(a.dataset);
     if (!a.dataset.empty()) {
-      cache.open(a.dataset);
+      cache.open(cache_tmp);
       if (!cache) throw std::runtime_error("--dataset: cannot write '" + a.dataset + "'");
       cache << trajectory::kDatasetHeader << "\n";
     }
@@ -107,6 +113,11 @@ int run_train(const TrainArgs& a) {
           if (i % 50 == 0 || i == n) fmt::print("  {} / {}\n", i, n);
           std::fflush(stdout);
         });
+    if (cache.is_open()) {
+      cache.close();
+      if (!cache) throw std::runtime_error("--dataset: write to '" + a.dataset + "' failed");
+      std::filesystem::rename(cache_tmp, a.dataset);
+    }
     fmt::print("{} solved of {} attempted, {:.1f} s CPU\n", stats.solved, stats.attempted,
                stats.cpu_seconds);
   }
@@ -168,7 +179,11 @@ int run_train(const TrainArgs& a) {
   const double train_cpu = cpu_seconds() - t0;
   train_loss = net.loss(x, y, mask);
   const double test_loss = net.loss(xt, yt, mt);
-  save_time_allocation_weights(net, a.out);
+  {
+    const std::filesystem::path tmp = jit::unique_temp_path(a.out);
+    save_time_allocation_weights(net, tmp.string());
+    std::filesystem::rename(tmp, a.out);
+  }
 
   // Evaluate the weights as shipped (float32), not the in-memory doubles.
   trajectory::TimeAllocationMlp shipped = trajectory::load_time_allocation_weights(a.out);
@@ -202,12 +217,8 @@ int run_train(const TrainArgs& a) {
                       {"test", summary_json(cmp)}};
   std::filesystem::path base(a.out);
   base.replace_extension();
-  {
-    std::ofstream out(base.string() + ".summary.json");
-    out << j.dump(2) << "\n";
-  }
-  std::ofstream md(base.string() + ".summary.md");
-  md << fmt::format(
+  plot::write_file_atomically(base.string() + ".summary.json", j.dump(2) + "\n");
+  plot::write_file_atomically(base.string() + ".summary.md", fmt::format(
       "# Time-allocation MLP training summary\n\n"
       "| quantity | value |\n|---|---|\n"
       "| samples (train incl. mirrored / validation / test) | {} / {} / {} |\n| network | {} "
@@ -222,7 +233,7 @@ int run_train(const TrainArgs& a) {
       best_epoch, a.batch, a.learning_rate, a.weight_decay, stats.cpu_seconds, stats.attempted,
       train_cpu, train_loss, test_loss, cmp.mean_time_ratio, cmp.median_time_ratio,
       cmp.mean_thrust_violation, cmp.median_thrust_violation, cmp.max_thrust_violation,
-      100.0 * cmp.fraction_thrust_over_5pct);
+      100.0 * cmp.fraction_thrust_over_5pct));
   return 0;
 }
 
