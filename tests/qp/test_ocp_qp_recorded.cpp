@@ -15,6 +15,11 @@
 #include "qp_problem.h"
 #include "solver/qp_record.hpp"
 
+// Scratch folders per build variant (the Release copy of this test runs beside it).
+#ifndef LOONG_TEST_VARIANT
+#define LOONG_TEST_VARIANT ""
+#endif
+
 namespace loong::qp_test {
 namespace {
 
@@ -207,7 +212,8 @@ TEST(OcpQpRecorded, WarmSolvesFromTheRecordedPointMatchTheOracle) {
 TEST(OcpQpRecorded, ReaderRejectsTruncatedAndForeignFiles) {
   const auto files = fixtures();
   ASSERT_FALSE(files.empty());
-  const auto dir = std::filesystem::path(LOONG_BINARY_DIR) / "test-scratch" / "qp_recorded";
+  const auto dir =
+      std::filesystem::path(LOONG_BINARY_DIR) / "test-scratch" / "qp_recorded" LOONG_TEST_VARIANT;
   std::filesystem::create_directories(dir);
   const auto cut = dir / "cut.lqp";
   std::filesystem::copy_file(files[0], cut, std::filesystem::copy_options::overwrite_existing);

@@ -38,3 +38,27 @@ target_link_libraries(solver_campaign PRIVATE loong_solver loong_default_solver_
 loong_warnings(solver_campaign)
 add_test(NAME solver_campaign.bounded
          COMMAND solver_campaign --rti-steps 600 --qps 600 --seed 3 --min-each 5)
+
+# Issue 16 item 9: the failure-path tests, the QP record replay and the campaign also run once on
+# a Release build of the checked-in generated code (-O3 -DNDEBUG, no sanitizer instrumentation:
+# what an embedder ships), so an optimiser-only defect cannot hide behind the Debug/ASan build.
+set(_gd ${PROJECT_SOURCE_DIR}/generated/loong_default)
+add_library(loong_default_solver_c_release STATIC ${_gd}/loong_default_model.c
+            ${_gd}/loong_default_ocp.c ${_gd}/loong_default_solver.c)
+target_include_directories(loong_default_solver_c_release PUBLIC ${_gd})
+set_target_properties(loong_default_solver_c_release PROPERTIES C_STANDARD 99
+                      C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+# Replaces the directory's options (a sanitizer build's -fsanitize ... -O1).
+set_property(TARGET loong_default_solver_c_release PROPERTY COMPILE_OPTIONS
+             -O3 -DNDEBUG -Wall -Wextra -pedantic -Werror)
+target_link_libraries(loong_default_solver_c_release PUBLIC m)
+loong_add_test(test_sqp_failure_paths_release SUFFIX .release SOURCES test_sqp_failure_paths.cpp
+               LIBS loong_solver loong_default_solver_c_release)
+loong_add_test(test_qp_record_replay_release SUFFIX .release SOURCES test_qp_record_replay.cpp
+               LIBS loong_solver loong_default_solver_c_release)
+add_executable(solver_campaign_release solver_campaign.cpp)
+target_link_libraries(solver_campaign_release PRIVATE loong_solver loong_default_solver_c_release)
+loong_warnings(solver_campaign_release)
+add_test(NAME solver_campaign.bounded_release
+         COMMAND solver_campaign_release --rti-steps 600 --qps 600 --seed 4 --min-each 5)
+target_compile_definitions(test_qp_record_replay_release PRIVATE LOONG_TEST_VARIANT="_release")

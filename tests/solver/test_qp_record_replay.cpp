@@ -16,6 +16,11 @@
 #include "solver/mpcc_solver.hpp"
 #include "solver/qp_record.hpp"
 
+// Scratch folders per build variant (the Release copy of this test runs beside it).
+#ifndef LOONG_TEST_VARIANT
+#define LOONG_TEST_VARIANT ""
+#endif
+
 namespace loong::solver {
 namespace {
 
@@ -71,7 +76,8 @@ void load(Qp& qp, const RecordedQp& r) {
 }
 
 TEST(QpRecordReplay, RecordedCircleQpsReplayToTheLoopsIterations) {
-  const auto dir = std::filesystem::path(LOONG_BINARY_DIR) / "test-scratch" / "qp_record_replay";
+  const auto dir = std::filesystem::path(LOONG_BINARY_DIR) / "test-scratch" /
+                   "qp_record_replay" LOONG_TEST_VARIANT;
   std::filesystem::remove_all(dir);
   MpccSolver s(loong_default_interface());
   CircleScenario sc;
