@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -59,14 +60,20 @@ TEST(MpccSolverArch, NativeBuildIsSeparateAndConvergesToTheBaselineKktPoint) {
   std::filesystem::remove_all(dir);
   MpccSolver base(loong_default_interface());
   MpccSolver native = MpccSolver::from_generated_dir(gen, "loong_default", dir, "-march=native");
-  int baseline_objects = 0, tagged_objects = 0;
+  // One object, named by the hash of the sources and the flags (jit/compile_cache.hpp), whose
+  // manifest records the native flags: a baseline object would have another name and manifest.
+  int objects = 0;
+  std::string manifest;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     const std::string f = e.path().filename().string();
-    if (f == "loong_default_solver.so") ++baseline_objects;
-    if (f.rfind("loong_default_solver_", 0) == 0 && e.path().extension() == ".so") ++tagged_objects;
+    if (f.rfind("loong_default_solver-", 0) == 0 && e.path().extension() == ".so") {
+      ++objects;
+      std::ifstream in(e.path().string() + ".manifest");
+      std::getline(in, manifest, '\0');
+    }
   }
-  EXPECT_EQ(baseline_objects, 0);  // the tagged name: a baseline object would be reused
-  EXPECT_EQ(tagged_objects, 1);
+  EXPECT_EQ(objects, 1);
+  EXPECT_NE(manifest.find("-march=native"), std::string::npos) << manifest;
 
   const Converged b = solve_straight(base);
   const Converged n = solve_straight(native);
