@@ -35,7 +35,8 @@ function(loong_add_solver target)
                "${A_OUT_DIR}/${_name}_solver.c")
   set(_outputs ${_sources} "${A_OUT_DIR}/${_name}_model.h" "${A_OUT_DIR}/${_name}_ocp.h"
                "${A_OUT_DIR}/${_name}_solver.h" "${A_OUT_DIR}/${_name}_config.h"
-               "${A_OUT_DIR}/ocp_qp.c" "${A_OUT_DIR}/sqp_rti.c")
+               "${A_OUT_DIR}/ocp_qp.c" "${A_OUT_DIR}/ocp_qp_checks.c" "${A_OUT_DIR}/ocp_qp_kernels.c"
+               "${A_OUT_DIR}/ocp_qp_riccati.c" "${A_OUT_DIR}/ocp_qp_ipm.c" "${A_OUT_DIR}/sqp_rti.c")
   add_custom_command(
     OUTPUT ${_outputs}
     COMMAND ${_exe} generate --airframe "${_airframe}" --out "${A_OUT_DIR}"
@@ -45,7 +46,7 @@ function(loong_add_solver target)
   add_library(${target} STATIC ${_sources})
   # The templates included by <name>_solver.c are outputs of the same command: rebuild on change.
   set_source_files_properties("${A_OUT_DIR}/${_name}_solver.c" PROPERTIES
-                              OBJECT_DEPENDS "${A_OUT_DIR}/ocp_qp.c;${A_OUT_DIR}/sqp_rti.c")
+                              OBJECT_DEPENDS "${A_OUT_DIR}/ocp_qp.c;${A_OUT_DIR}/ocp_qp_checks.c;${A_OUT_DIR}/ocp_qp_kernels.c;${A_OUT_DIR}/ocp_qp_riccati.c;${A_OUT_DIR}/ocp_qp_ipm.c;${A_OUT_DIR}/sqp_rti.c")
   set_target_properties(${target} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF LINKER_LANGUAGE C)
   target_include_directories(${target} PUBLIC "${A_OUT_DIR}")
   target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic -Werror)

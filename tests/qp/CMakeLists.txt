@@ -3,7 +3,8 @@
 set(_fx ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 add_library(loong_qp_test_instances STATIC
   ${_fx}/inst_real.c ${_fx}/inst_small.c ${_fx}/inst_fewer.c ${_fx}/inst_mid.c ${_fx}/inst_tiny.c
-  ${_fx}/inst_nog.c ${_fx}/inst_sparse.c ${_fx}/inst_sparse_portable.c ${_fx}/inst_default.c)
+  ${_fx}/inst_nog.c ${_fx}/inst_sparse.c ${_fx}/inst_sparse_portable.c ${_fx}/inst_default.c
+  ${_fx}/inst_gen.c)
 # templates/qp before generated/loong_default (which holds copies of ocp_qp.c/h): the tests
 # compile the template; the default airframe's config header comes from generated/.
 target_include_directories(loong_qp_test_instances
@@ -19,8 +20,10 @@ loong_warnings(loong_qp_test_support)
 
 loong_add_test(test_ocp_qp
   SOURCES test_ocp_qp_oracle.cpp test_ocp_qp_properties.cpp test_ocp_qp_compile.cpp
-          test_ocp_qp_recorded.cpp
+          test_ocp_qp_recorded.cpp test_ocp_qp_general_rows.cpp
   LIBS loong_qp_test_support loong_qp_record
   LABELS qp)
 target_compile_definitions(test_ocp_qp PRIVATE
   LOONG_QP_RECORDED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/recorded")
+# test_ocp_qp_general_rows.cpp reads the cfg_gen.h instance's struct through ocp_qp.h.
+target_include_directories(test_ocp_qp PRIVATE ${PROJECT_SOURCE_DIR}/templates/qp)

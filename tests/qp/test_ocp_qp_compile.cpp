@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -64,6 +66,31 @@ TEST(OcpQpCompile, C99AndCxxCleanWithoutHeapAllocation) {
   compile_and_check("cfg_nog.h", "-O0");              // LQP_NG = 0
   compile_and_check("cfg_sparse.h", "-O2");           // LQP_A_PATTERN / LQP_B_PATTERN
   compile_and_check("cfg_sparse_portable.h", "-O2");  // LQP_NO_SIMD: plain C row kernels
+}
+
+// IEEE arithmetic is part of the generated code's contract: every header that a compile unit
+// of a solver folder includes refuses -ffast-math with a reason. The control compile (same
+// command without the flag) must succeed, so the test fails if the guard is gone or if the
+// file does not compile at all.
+TEST(OcpQpCompile, RefusesFastMath) {
+  const std::string gen = std::string(LOONG_SOURCE_DIR) + "/generated/loong_default/";
+  const std::string cfg = "-DLQP_CONFIG_HEADER='\"" + std::string(LOONG_SOURCE_DIR) +
+                          "/tests/qp/fixtures/cfg_real.h\"'";
+  const std::vector<std::pair<std::string, std::string>> units = {
+      {kSrc, cfg},
+      {gen + "loong_default_solver.c", "-I" + gen},
+      {gen + "loong_default_model.c", "-I" + gen},
+      {gen + "loong_default_ocp.c", "-I" + gen}};
+  int n = 0;
+  for (const auto& [src, flags] : units) {
+    SCOPED_TRACE(src);
+    const std::string base = kOut + "_fastmath_" + std::to_string(n++);
+    const std::string cmd = "cc -std=c99 -O1 " + flags + " -c " + src + " -o " + base + ".o";
+    ASSERT_EQ(run(cmd + " 2> " + base + "_ok.log"), 0) << read_file(base + "_ok.log");
+    EXPECT_NE(run(cmd + " -ffast-math 2> " + base + ".log"), 0);
+    EXPECT_NE(read_file(base + ".log").find("do not compile with -ffast-math"), std::string::npos)
+        << read_file(base + ".log");
+  }
 }
 
 }  // namespace
