@@ -39,6 +39,7 @@ add_library(loong_ocp
   ocp/substep_composition.cpp
   ocp/quadrotor_mpcc.cpp
   ocp/nlp_functions.cpp
+  ocp/constraint_functions.cpp
 )
 target_link_libraries(loong_ocp PUBLIC loong_codegen loong_airframe PRIVATE fmt::fmt)
 loong_warnings(loong_ocp)
@@ -48,10 +49,15 @@ loong_warnings(loong_ocp)
 set(_loong_templates
   ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp.h
   ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp.c
+  ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp_checks.c
+  ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp_kernels.c
+  ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp_riccati.c
+  ${PROJECT_SOURCE_DIR}/templates/qp/ocp_qp_ipm.c
   ${PROJECT_SOURCE_DIR}/templates/sqp/sqp_rti.h
   ${PROJECT_SOURCE_DIR}/templates/sqp/sqp_rti.c
   ${PROJECT_SOURCE_DIR}/templates/sqp/loong_solver_interface.h)
-set(_loong_template_names ocp_qp.h ocp_qp.c sqp_rti.h sqp_rti.c loong_solver_interface.h)
+set(_loong_template_names ocp_qp.h ocp_qp.c ocp_qp_checks.c ocp_qp_kernels.c ocp_qp_riccati.c
+  ocp_qp_ipm.c sqp_rti.h sqp_rti.c loong_solver_interface.h)
 set(_loong_template_cpp ${CMAKE_CURRENT_BINARY_DIR}/template_files.cpp)
 add_custom_command(
   OUTPUT ${_loong_template_cpp}

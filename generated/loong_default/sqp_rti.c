@@ -39,6 +39,21 @@ static const double lrti_lbx[LQP_MAX1(LRTI_NBX)] = LRTI_LBX;
 static const double lrti_ubx[LQP_MAX1(LRTI_NBX)] = LRTI_UBX;
 static const double lrti_x_init[RNX] = LRTI_X_INIT;
 
+#define RNGEN LRTI_NGEN
+typedef char LRTI_FN(config_check_gen)[LQP_NGEN == RNGEN ? 1 : -1];
+#if RNGEN > 0
+static const int lrti_gen_first[RNGEN] = LRTI_GEN_FIRST;
+static const int lrti_gen_last[RNGEN] = LRTI_GEN_LAST;
+static const int lrti_gen_has_lo[RNGEN] = LRTI_GEN_HAS_LO;
+static const int lrti_gen_has_hi[RNGEN] = LRTI_GEN_HAS_HI;
+static const double lrti_gen_lo[RNGEN] = LRTI_GEN_LO;
+static const double lrti_gen_hi[RNGEN] = LRTI_GEN_HI;
+static const int lrti_gen_soft[RNGEN] = LRTI_GEN_SOFT;
+static const double lrti_gen_l1[RNGEN] = LRTI_GEN_L1;
+static const double lrti_gen_l2[RNGEN] = LRTI_GEN_L2;
+static const int lrti_gen_runtime[RNGEN] = LRTI_GEN_RUNTIME_BOUNDS;
+#endif
+
 static int lrti_finite(double v) { return v - v == 0.0; }
 static double lrti_fmax(double a, double b) { return a > b ? a : b; }
 static double lrti_now(const LRTI_FN(solver) * s) { return s->clock ? s->clock() : 0.0; }
@@ -95,6 +110,13 @@ void LRTI_FN(init)(LRTI_FN(solver) * s) {
   LQP_FN(init)(&s->qp);
   LQP_FN(rti_options)(&s->qp.opts);
   lrti_setup_qp_masks(s);
+#if RNGEN > 0
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      s->gen_lo[k][i] = lrti_gen_lo[i];
+      s->gen_hi[k][i] = lrti_gen_hi[i];
+    }
+#endif
   for (i = 0; i < RNX; ++i) s->x0[i] = src[i];
   for (k = 0; k <= RN; ++k) memcpy(s->x[k], s->x0, sizeof(s->x0));
 }
@@ -103,6 +125,8 @@ static void lrti_clear_multipliers(LRTI_FN(solver) * s) {
   LQP_FN(solution)* sol = &s->qp.sol;
   memset(sol, 0, sizeof(*sol));
   memset(s->slack, 0, sizeof(s->slack));
+  memset(s->gen_sl, 0, sizeof(s->gen_sl));
+  memset(s->gen_su, 0, sizeof(s->gen_su));
   s->have_multipliers = 0;
 }
 
@@ -146,6 +170,28 @@ int LRTI_FN(set_corridor)(LRTI_FN(solver) * s, int k, int rows, const double* D,
   return LRTI_STATUS_SOLVED;
 }
 
+int LRTI_FN(set_constraint_bounds)(LRTI_FN(solver) * s, int k, int row, double lo, double hi) {
+#if RNGEN > 0
+  if (row < 0 || row >= RNGEN || !lrti_gen_runtime[row] || k < lrti_gen_first[row] ||
+      k > lrti_gen_last[row])
+    return LRTI_STATUS_INVALID_ARGUMENT;
+  if ((lrti_gen_has_lo[row] && !lrti_finite(lo)) || (lrti_gen_has_hi[row] && !lrti_finite(hi)))
+    return LRTI_STATUS_NAN_INPUT;
+  if (lrti_gen_has_lo[row] && lrti_gen_has_hi[row] && lo > hi) return LRTI_STATUS_INVALID_ARGUMENT;
+  s->gen_lo[k][row] = lrti_gen_has_lo[row] ? lo : 0.0;
+  s->gen_hi[k][row] = lrti_gen_has_hi[row] ? hi : 0.0;
+  s->prepared = 0;
+  return LRTI_STATUS_SOLVED;
+#else
+  (void)s;
+  (void)k;
+  (void)row;
+  (void)lo;
+  (void)hi;
+  return LRTI_STATUS_INVALID_ARGUMENT;
+#endif
+}
+
 void LRTI_FN(clear_corridor)(LRTI_FN(solver) * s) {
   memset(s->rows, 0, sizeof(s->rows));
   s->prepared = 0;
@@ -172,17 +218,56 @@ static double lrti_gradient_scale(const LRTI_FN(solver) * s) {
   return scale;
 }
 
-/* The path tangent of every stage must be a unit vector (to 1e-3) or exactly zero. Zero means
- * "no direction": the stage's path point is a fixed point (past the end of a path, or a
- * zero-length path), the lag term vanishes and the contour term pulls to the point. Any other
- * scale distorts the lag/contour split: INVALID_ARGUMENT, and the caller keeps its plan. */
-static int lrti_tangents_unit(const LRTI_FN(solver) * s) {
+#if RNGEN > 0
+/* h (and, when C is not NULL, C = dh/dx and D = dh/du) of every general row at (x, u, p) of
+ * stage k; stage N has no input (u = 0: rows that reach stage N do not depend on u). */
+static int lrti_gen_eval(LRTI_FN(solver) * s, int k, const double* x, const double* u,
+                         double* h, double* C, double* D) {
+  static const double zero_u[RNU] = {0};
+  const double* in[3];
+  double* out[3];
+  in[0] = x;
+  in[1] = k < RN ? u : zero_u;
+  in[2] = s->p[k];
+  out[0] = h;
+  out[1] = C;
+  out[2] = D;
+  return LRTI_GEN_EVAL(in, out, s->gen_work);
+}
+
+static int lrti_gen_on(int k, int i) { return k >= lrti_gen_first[i] && k <= lrti_gen_last[i]; }
+
+/* The L1 + L2 slack cost of the soft rows at slacks (sl, su) of stage k, row i. */
+static double lrti_gen_penalty(int i, double sl, double su) {
+  return lrti_gen_soft[i]
+             ? lrti_gen_l1[i] * (sl + su) + 0.5 * lrti_gen_l2[i] * (sl * sl + su * su)
+             : 0.0;
+}
+
+/* Violation of general row i of stage k with value h and slacks sl, su (0 for a hard row). */
+static double lrti_gen_violation(const LRTI_FN(solver) * s, int k, int i, double h, double sl,
+                                 double su) {
+  double v = 0.0;
+  if (lrti_gen_has_lo[i]) v += lrti_fmax(0.0, s->gen_lo[k][i] - sl - h);
+  if (lrti_gen_has_hi[i]) v += lrti_fmax(0.0, h - s->gen_hi[k][i] - su);
+  return v;
+}
+#endif
+
+/* Every stage's parameters must be admissible for the model: the generated hook
+ * LRTI_PARAMS_VALID (<name>_config.h). For the MPCC the path tangent must be a unit vector (to
+ * 1e-3) or exactly zero. Zero means "no direction": the stage's path point is a fixed point
+ * (past the end of a path, or a zero-length path), the lag term vanishes and the contour term
+ * pulls to the point. Any other scale distorts the lag/contour split: INVALID_ARGUMENT, and the
+ * caller keeps its plan. */
+static int lrti_params_valid(const LRTI_FN(solver) * s) {
+#ifdef LRTI_PARAMS_VALID
   int k;
-  for (k = 0; k <= RN; ++k) {
-    const double* t = s->p[k] + LRTI_PAR_TANGENT;
-    const double n2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
-    if (!(fabs(n2 - 1.0) <= 2e-3) && n2 != 0.0) return 0;
-  }
+  for (k = 0; k <= RN; ++k)
+    if (!LRTI_PARAMS_VALID(s->p[k])) return 0;
+#else
+  (void)s;
+#endif
   return 1;
 }
 
@@ -210,6 +295,7 @@ static void lrti_kkt(LRTI_FN(solver) * s) {
         in = lrti_fmax(in, -d->ubu[k][j]);
         cp = lrti_fmax(cp, fabs(m->lam_ubu[k][j] * d->ubu[k][j]));
       }
+      for (i = 0; i < RNGEN; ++i) g += d->Dg[k][i][j] * (m->lam_ug[k][i] - m->lam_lg[k][i]);
       st = lrti_fmax(st, fabs(g));
     }
   }
@@ -241,8 +327,36 @@ static void lrti_kkt(LRTI_FN(solver) * s) {
         cp = lrti_fmax(cp, fabs(m->lam_s[kg][i] * sl));
       }
     }
+    for (i = 0; i < RNGEN; ++i)
+      for (j = 0; j < RNX; ++j) g[j] += d->Cg[k][i][j] * (m->lam_ug[k][i] - m->lam_lg[k][i]);
     for (i = 0; i < RNX; ++i) st = lrti_fmax(st, fabs(g[i]));
   }
+#if RNGEN > 0
+  /* General rows at dz = 0: lg - sl <= 0 <= ug + su (delta form), the iterate's slacks. */
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      const double sl = lrti_gen_soft[i] ? s->gen_sl[k][i] : 0.0;
+      const double su = lrti_gen_soft[i] ? s->gen_su[k][i] : 0.0;
+      if (d->mask_lg[k][i]) {
+        in = lrti_fmax(in, d->lg[k][i] - sl);
+        cp = lrti_fmax(cp, fabs(m->lam_lg[k][i] * (sl - d->lg[k][i])));
+        if (lrti_gen_soft[i]) {
+          st = lrti_fmax(st, fabs(lrti_gen_l1[i] + lrti_gen_l2[i] * sl - m->lam_lg[k][i] -
+                                  m->lam_sl[k][i]));
+          cp = lrti_fmax(cp, fabs(m->lam_sl[k][i] * sl));
+        }
+      }
+      if (d->mask_ug[k][i]) {
+        in = lrti_fmax(in, -d->ug[k][i] - su);
+        cp = lrti_fmax(cp, fabs(m->lam_ug[k][i] * (d->ug[k][i] + su)));
+        if (lrti_gen_soft[i]) {
+          st = lrti_fmax(st, fabs(lrti_gen_l1[i] + lrti_gen_l2[i] * su - m->lam_ug[k][i] -
+                                  m->lam_su[k][i]));
+          cp = lrti_fmax(cp, fabs(m->lam_su[k][i] * su));
+        }
+      }
+    }
+#endif
   /* Stationarity and complementarity relative to the gradient scale (as Ipopt scales its
    * optimality error); dynamics and inequality residuals absolute, in SI units. */
   s->stats.kkt_scale = lrti_gradient_scale(s);
@@ -263,7 +377,7 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
     s->input_bad = LRTI_STATUS_NAN_INPUT;
     return LRTI_STATUS_NAN_INPUT;
   }
-  if (!lrti_tangents_unit(s)) {
+  if (!lrti_params_valid(s)) {
     s->input_bad = LRTI_STATUS_INVALID_ARGUMENT;
     return LRTI_STATUS_INVALID_ARGUMENT;
   }
@@ -325,6 +439,32 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
       }
     }
   }
+#if RNGEN > 0
+  for (k = 0; k <= RN; ++k) {
+    double dscratch[RNGEN][RNU];
+    if (lrti_gen_eval(s, k, s->x[k], s->u[k], s->gen_h[k], &d->Cg[k][0][0],
+                      k < RN ? &d->Dg[k][0][0] : &dscratch[0][0]) != 0)
+      return LRTI_STATUS_QP_FAILED;
+    if (k == RN) memset(d->Dg[RN], 0, sizeof(d->Dg[RN]));
+    for (i = 0; i < RNGEN; ++i) {
+      const int on = lrti_gen_on(k, i);
+      d->mask_lg[k][i] = (unsigned char)(on && lrti_gen_has_lo[i]);
+      d->mask_ug[k][i] = (unsigned char)(on && lrti_gen_has_hi[i]);
+      d->lg[k][i] = s->gen_lo[k][i] - s->gen_h[k][i];
+      d->ug[k][i] = s->gen_hi[k][i] - s->gen_h[k][i];
+      d->soft_gen[k][i] = (unsigned char)lrti_gen_soft[i];
+      d->zl_gen[k][i] = lrti_gen_l1[i];
+      d->Zl_gen[k][i] = lrti_gen_l2[i];
+      if (on) cost += lrti_gen_penalty(i, s->gen_sl[k][i], s->gen_su[k][i]);
+      sol->sl[k][i] = s->gen_sl[k][i];
+      sol->su[k][i] = s->gen_su[k][i];
+    }
+  }
+  if (!lrti_all_finite(&d->Cg[0][0][0], (RN + 1) * RNGEN * RNX) ||
+      !lrti_all_finite(&d->Dg[0][0][0], (RN + 1) * RNGEN * RNU) ||
+      !lrti_all_finite(&s->gen_h[0][0], (RN + 1) * RNGEN))
+    return LRTI_STATUS_QP_FAILED;
+#endif
   s->stats.cost = cost;
   lrti_kkt(s);
   /* The new QP's steps are expected near zero; its multipliers near the last ones. Its slacks
@@ -362,6 +502,21 @@ static int lrti_apply_step(LRTI_FN(solver) * s, double alpha, int project) {
       step = lrti_fmax(step, fabs(alpha * sol->u[k][i]));
       s->u[k][i] += alpha * sol->u[k][i];
     }
+#if RNGEN > 0
+  if (!lrti_all_finite(&sol->sl[0][0], (RN + 1) * RNGEN) ||
+      !lrti_all_finite(&sol->su[0][0], (RN + 1) * RNGEN))
+    return 0;
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      const int on = lrti_gen_soft[i] && lrti_gen_on(k, i);
+      const double vl = on ? s->gen_sl[k][i] + alpha * (sol->sl[k][i] - s->gen_sl[k][i]) : 0.0;
+      const double vu = on ? s->gen_su[k][i] + alpha * (sol->su[k][i] - s->gen_su[k][i]) : 0.0;
+      s->gen_sl[k][i] = vl;
+      s->gen_su[k][i] = vu;
+      max_slack = lrti_fmax(max_slack, lrti_fmax(vl, vu));
+      if (vl > s->opts.slack_tol || vu > s->opts.slack_tol) ++active;
+    }
+#endif
   for (k = 0; k < LRTI_NGS; ++k)
     for (i = 0; i < LRTI_NG_A; ++i) {
       const double v =
@@ -370,17 +525,17 @@ static int lrti_apply_step(LRTI_FN(solver) * s, double alpha, int project) {
       max_slack = lrti_fmax(max_slack, v);
       if (v > s->opts.slack_tol) ++active;
     }
-  /* RTI only (project != 0): the attitude is a unit quaternion, a linearised step leaves the
-   * sphere by O(|dq|^2), and R(q) of a non-unit q scales the thrust by |q|^2; over many cycles
-   * of one step each, an agile airframe's plan drifts off the sphere. Project the plan back
-   * (x_0 is the measured state and stays). solve() does not: it converges to the NLP's own KKT
-   * point, whose discretised quaternions are not exactly unit. */
-  for (k = 1; project && k <= RN; ++k) {
-    double* q = s->x[k] + LRTI_IDX_Q;
-    const double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (n > 0.0)
-      for (i = 0; i < 4; ++i) q[i] /= n;
-  }
+  /* RTI only (project != 0): the generated hook LRTI_PROJECT_STATE maps every planned state
+   * back onto the model's manifold. For the MPCC the attitude is a unit quaternion, a
+   * linearised step leaves the sphere by O(|dq|^2), and R(q) of a non-unit q scales the thrust
+   * by |q|^2; over many cycles of one step each, an agile airframe's plan drifts off the sphere
+   * (x_0 is the measured state and stays). solve() does not project: it converges to the NLP's
+   * own KKT point, whose discretised quaternions are not exactly unit. */
+#ifdef LRTI_PROJECT_STATE
+  for (k = 1; project && k <= RN; ++k) LRTI_PROJECT_STATE(s->x[k]);
+#else
+  (void)project;
+#endif
   s->stats.step_inf = step;
   s->stats.max_slack = max_slack;
   s->stats.n_slack_active = active;
@@ -415,6 +570,22 @@ static int lrti_trial_point(LRTI_FN(solver) * s, double alpha, double* cost, dou
     phi += c;
   }
   for (i = 0; i < RNX; ++i) infeas += fabs(s->x0[i] - s->xt[0][i]);
+#if RNGEN > 0
+  for (k = 0; k <= RN; ++k) {
+    double h[RNGEN];
+    if (lrti_gen_eval(s, k, s->xt[k], k < RN ? s->ut[k] : s->ut[0], h, 0, 0) != 0) return 0;
+    for (i = 0; i < RNGEN; ++i) {
+      double sl = 0.0, su = 0.0;
+      if (!lrti_gen_on(k, i)) continue;
+      if (lrti_gen_soft[i]) {
+        sl = s->gen_sl[k][i] + alpha * (sol->sl[k][i] - s->gen_sl[k][i]);
+        su = s->gen_su[k][i] + alpha * (sol->su[k][i] - s->gen_su[k][i]);
+        phi += lrti_gen_penalty(i, sl, su);
+      }
+      infeas += lrti_gen_violation(s, k, i, h[i], sl, su);
+    }
+  }
+#endif
   for (k = 0; k < LRTI_NGS; ++k)
     for (i = 0; i < s->rows[k]; ++i) {
       const double v = s->slack[k][i] + alpha * (sol->s[k][i] - s->slack[k][i]);
@@ -440,6 +611,21 @@ static double lrti_line_search(LRTI_FN(solver) * s) {
       infeas += fabs(d->c[k][i]);
     }
   for (i = 0; i < RNX; ++i) infeas += fabs(s->x0[i] - s->x[0][i]);
+#if RNGEN > 0
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      const int soft = lrti_gen_soft[i];
+      if (!lrti_gen_on(k, i)) continue;
+      rho = lrti_fmax(rho, lrti_fmax(sol->lam_lg[k][i], sol->lam_ug[k][i]));
+      infeas += lrti_gen_violation(s, k, i, s->gen_h[k][i], soft ? s->gen_sl[k][i] : 0.0,
+                                   soft ? s->gen_su[k][i] : 0.0);
+      if (soft)
+        slope += (lrti_gen_l1[i] + lrti_gen_l2[i] * s->gen_sl[k][i]) *
+                     (sol->sl[k][i] - s->gen_sl[k][i]) +
+                 (lrti_gen_l1[i] + lrti_gen_l2[i] * s->gen_su[k][i]) *
+                     (sol->su[k][i] - s->gen_su[k][i]);
+    }
+#endif
   rho = 2.0 * rho + 1.0;
   /* Directional derivative of the objective along the step (the QP's gradients are the NLP's). */
   for (k = 0; k < RN; ++k) {
@@ -485,6 +671,37 @@ static int lrti_exact_hessian(LRTI_FN(solver) * s) {
     out[2] = &d->R[k][0][0];
     if (LRTI_STAGE_HESS_EVAL(in, out, s->hess_work) != 0) return 0;
   }
+#if RNGEN > 0
+  /* The general rows' curvature: + sum (lam_ug - lam_lg) d2h/dz2 (the QP's sign convention). */
+  for (k = 0; k <= RN; ++k) {
+    static const double zero_u[RNU] = {0};
+    const double* in[4];
+    double* out[3];
+    int i, j, any = 0;
+    for (i = 0; i < RNGEN; ++i) {
+      s->gen_mu[i] = lrti_gen_on(k, i) ? s->qp.sol.lam_ug[k][i] - s->qp.sol.lam_lg[k][i] : 0.0;
+      any |= s->gen_mu[i] != 0.0;
+    }
+    if (!any) continue;
+    in[0] = s->x[k];
+    in[1] = k < RN ? s->u[k] : zero_u;
+    in[2] = s->p[k];
+    in[3] = s->gen_mu;
+    out[0] = &s->gen_hq[0][0];
+    out[1] = &s->gen_hs[0][0];
+    out[2] = &s->gen_hr[0][0];
+    if (LRTI_GEN_HESS_EVAL(in, out, s->gen_work) != 0) return 0;
+    if (k > 0)
+      for (i = 0; i < RNX; ++i)
+        for (j = 0; j < RNX; ++j) d->Q[k][i][j] += s->gen_hq[i][j];
+    if (k < RN) {
+      for (i = 0; i < RNU; ++i)
+        for (j = 0; j < RNX; ++j) d->S[k][i][j] += s->gen_hs[i][j];
+      for (i = 0; i < RNU; ++i)
+        for (j = 0; j < RNU; ++j) d->R[k][i][j] += s->gen_hr[i][j];
+    }
+  }
+#endif
   {
     const double* in[2];
     double* out[1];
@@ -710,6 +927,13 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
   const LQP_FN(data)* o = &s->polish_data;
   double viol = 0.0, neg = 0.0, tol;
   int k, i, j, round, ok = 1;
+#if RNGEN > 0
+  /* The polish does not know the general rows yet: with any of them enabled, keep the IPM's
+   * solution (documented limitation). */
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i)
+      if (d->mask_lg[k][i] || d->mask_ug[k][i]) return 0;
+#endif
   memcpy(&s->polish_data, d, sizeof(*d));
   memcpy(&s->polish_sol, m, sizeof(*m));
   /* Active set and first multiplier estimates from the IPM solution. */
@@ -1004,6 +1228,20 @@ void LRTI_FN(shift)(LRTI_FN(solver) * s) {
     memmove(m->lam_lbu[0], m->lam_lbu[1], sizeof(double) * (RN - 1) * RNU);
     memmove(m->lam_ubu[0], m->lam_ubu[1], sizeof(double) * (RN - 1) * RNU);
   }
+#if RNGEN > 0
+  for (k = 0; k < RN; ++k) {
+    memcpy(s->gen_lo[k], s->gen_lo[k + 1], sizeof(s->gen_lo[k]));
+    memcpy(s->gen_hi[k], s->gen_hi[k + 1], sizeof(s->gen_hi[k]));
+    memcpy(s->gen_sl[k], s->gen_sl[k + 1], sizeof(s->gen_sl[k]));
+    memcpy(s->gen_su[k], s->gen_su[k + 1], sizeof(s->gen_su[k]));
+    memcpy(m->lam_lg[k], m->lam_lg[k + 1], sizeof(m->lam_lg[k]));
+    memcpy(m->lam_ug[k], m->lam_ug[k + 1], sizeof(m->lam_ug[k]));
+    memcpy(m->sl[k], m->sl[k + 1], sizeof(m->sl[k]));
+    memcpy(m->su[k], m->su[k + 1], sizeof(m->su[k]));
+    memcpy(m->lam_sl[k], m->lam_sl[k + 1], sizeof(m->lam_sl[k]));
+    memcpy(m->lam_su[k], m->lam_su[k + 1], sizeof(m->lam_su[k]));
+  }
+#endif
   memmove(m->lam_lbx[1], m->lam_lbx[2], sizeof(m->lam_lbx[0]) * (RN - 1));
   memmove(m->lam_ubx[1], m->lam_ubx[2], sizeof(m->lam_ubx[0]) * (RN - 1));
   s->prepared = 0;
@@ -1162,3 +1400,4 @@ const loong_solver_interface* LRTI_FN(interface)(void) { return &LRTI_FN(interfa
 #undef RNGC
 #undef RGF
 #undef RGL
+#undef RNGEN

@@ -62,6 +62,12 @@
 #ifndef LRTI_SQP_RTI_H_INCLUDED
 #define LRTI_SQP_RTI_H_INCLUDED
 
+/* IEEE semantics are part of the contract: the data checks test NaN/Inf (v == v, bit patterns)
+ * and the results are compared with oracles to 1e-10; -ffast-math breaks both. */
+#if defined(__FAST_MATH__)
+#error \
+    "sqp_rti.h: do not compile with -ffast-math (the solver relies on IEEE NaN/Inf checks and unreordered sums)"
+#endif
 
 #if !defined(LRTI_FN) || !defined(LRTI_NX) || !defined(LRTI_NU) || !defined(LRTI_N) || \
     !defined(LRTI_NP) || !defined(LRTI_STAGE_EVAL) || !defined(LRTI_TERMINAL_EVAL)
@@ -81,6 +87,26 @@
 #define LRTI_STATUS_INVALID_ARGUMENT 5
 #endif
 
+/* General constraints lo <= h(x, u, p) <= hi (generator/ocp/constraint_functions.hpp), optional:
+ *   LRTI_NGEN rows, LRTI_GEN_EVAL int f(in {x,u,p}, out {h, C, D}, work), LRTI_GEN_WORK,
+ *   LRTI_GEN_HESS_EVAL int f(in {x,u,p,mu}, out {Q,S,R}, work) (Hessian of mu'h),
+ *   LRTI_GEN_HESS_WORK, and per row (brace lists): LRTI_GEN_FIRST / _LAST (stage range),
+ *   LRTI_GEN_HAS_LO / _LO, LRTI_GEN_HAS_HI / _HI (bounds; a side without a bound does not
+ *   exist), LRTI_GEN_SOFT, LRTI_GEN_L1, LRTI_GEN_L2 (slack weights of a soft row),
+ *   LRTI_GEN_RUNTIME_BOUNDS (1: set_constraint_bounds may change the row's bounds).
+ * Model hooks, optional: LRTI_PROJECT_STATE(double* x) maps a stage's state back onto the
+ * model's manifold after an RTI step; LRTI_PARAMS_VALID(const double* p) returns 0 for stage
+ * parameters the model does not admit (preparation then returns INVALID_ARGUMENT). */
+#ifndef LRTI_NGEN
+#define LRTI_NGEN 0
+#endif
+#define LRTI_NGEN_A LQP_MAX1(LRTI_NGEN)
+#if LRTI_NGEN > 0
+#define LRTI_GEN_WORK_A \
+  LQP_MAX1(LRTI_GEN_WORK > LRTI_GEN_HESS_WORK ? LRTI_GEN_WORK : LRTI_GEN_HESS_WORK)
+#else
+#define LRTI_GEN_WORK_A 1
+#endif
 #define LRTI_NGS (LRTI_G_LAST - LRTI_G_FIRST + 1)
 #define LRTI_NG_A LQP_MAX1(LRTI_NG)
 #define LRTI_NGC_A LQP_MAX1(LRTI_NG_COLS)
@@ -96,25 +122,25 @@ typedef struct {
   /* The plan: linearisation point before feedback(), the updated solution after it. */
   double x[LRTI_N + 1][LRTI_NX];
   double u[LRTI_N][LRTI_NU];
-  double p[LRTI_N + 1][LRTI_NP]; /* stage parameters (set_params) */
-  double x0[LRTI_NX];            /* measured state (set_x0) */
+  double p[LRTI_N + 1][LRTI_NP];             /* stage parameters (set_params) */
+  double x0[LRTI_NX];                        /* measured state (set_x0) */
   double D[LRTI_NGS][LRTI_NG_A][LRTI_NGC_A]; /* corridor rows of stage G_FIRST + i */
   double d[LRTI_NGS][LRTI_NG_A];
-  int rows[LRTI_NGS];                        /* enabled rows per corridor stage */
-  double slack[LRTI_NGS][LRTI_NG_A];         /* corridor slacks of the last QP */
+  int rows[LRTI_NGS];                /* enabled rows per corridor stage */
+  double slack[LRTI_NGS][LRTI_NG_A]; /* corridor slacks of the last QP */
   LRTI_FN(options) opts;
   LRTI_FN(stats) stats;
   double (*clock)(void); /* optional, seconds */
   /* Internal. */
-  int prepared;          /* 1 after a successful preparation(), 0 after feedback() */
-  int input_bad;         /* status of the bad input preparation() found (0: none) */
-  int have_multipliers;  /* the QP solution holds multipliers worth warm-starting from */
+  int prepared;         /* 1 after a successful preparation(), 0 after feedback() */
+  int input_bad;        /* status of the bad input preparation() found (0: none) */
+  int have_multipliers; /* the QP solution holds multipliers worth warm-starting from */
   double stage_work[LQP_MAX1(LRTI_STAGE_WORK)];
   double terminal_work[LQP_MAX1(LRTI_TERMINAL_WORK)];
-  double hess_work[LQP_MAX1(LRTI_STAGE_HESS_WORK > LRTI_TERMINAL_HESS_WORK
-                                ? LRTI_STAGE_HESS_WORK
-                                : LRTI_TERMINAL_HESS_WORK)];
-  double hess_reg_last;  /* exact-Hessian mode: the last regularisation that worked (0: none) */
+  double
+      hess_work[LQP_MAX1(LRTI_STAGE_HESS_WORK > LRTI_TERMINAL_HESS_WORK ? LRTI_STAGE_HESS_WORK
+                                                                        : LRTI_TERMINAL_HESS_WORK)];
+  double hess_reg_last; /* exact-Hessian mode: the last regularisation that worked (0: none) */
   /* Active-set polish (opts.qp_polish): the QP as built, the IPM solution, the active set
    * (rows: 1 active with s > 0, 2 active at s = 0) and the multiplier estimates. */
   LQP_FN(data) polish_data;
@@ -125,7 +151,15 @@ typedef struct {
   double py_lbu[LRTI_N][LRTI_NU], py_ubu[LRTI_N][LRTI_NU];
   double py_lbx[LRTI_N + 1][LQP_NBX_A], py_ubx[LRTI_N + 1][LQP_NBX_A];
   double py_g[LRTI_NGS][LRTI_NG_A];
-  double fx[LRTI_NX];    /* F(x_k, u_k) of the last preparation (scratch) */
+  /* General constraints: bounds of each stage and row (set_constraint_bounds), the iterate's
+   * slacks of soft rows, h at the linearisation point, scratch of the Hessian term. */
+  double gen_lo[LRTI_N + 1][LRTI_NGEN_A], gen_hi[LRTI_N + 1][LRTI_NGEN_A];
+  double gen_sl[LRTI_N + 1][LRTI_NGEN_A], gen_su[LRTI_N + 1][LRTI_NGEN_A];
+  double gen_h[LRTI_N + 1][LRTI_NGEN_A];
+  double gen_mu[LRTI_NGEN_A];
+  double gen_hq[LRTI_NX][LRTI_NX], gen_hs[LRTI_NU][LRTI_NX], gen_hr[LRTI_NU][LRTI_NU];
+  double gen_work[LRTI_GEN_WORK_A];
+  double fx[LRTI_NX];             /* F(x_k, u_k) of the last preparation (scratch) */
   double xt[LRTI_N + 1][LRTI_NX]; /* line-search trial point of solve() */
   double ut[LRTI_N][LRTI_NU];
   LQP_FN(solver) qp;
@@ -142,6 +176,11 @@ int LRTI_FN(set_params)(LRTI_FN(solver) * s, int k, const double p[LRTI_NP]);
  * and d, meaning D x[0..NG_COLS) <= d. rows = 0 turns the stage's corridor off. */
 int LRTI_FN(set_corridor)(LRTI_FN(solver) * s, int k, int rows, const double* D, const double* d);
 void LRTI_FN(clear_corridor)(LRTI_FN(solver) * s);
+/* Bounds lo <= h_row <= hi of general constraint `row` on stage k (a row of
+ * LRTI_GEN_RUNTIME_BOUNDS, k in its stage range; the side a row does not have is ignored).
+ * INVALID_ARGUMENT for a constant row, a stage outside its range or lo > hi; NAN_INPUT for a
+ * non-finite bound of an existing side. */
+int LRTI_FN(set_constraint_bounds)(LRTI_FN(solver) * s, int k, int row, double lo, double hi);
 /* Linearise at (s.x, s.u, s.p) and build the QP; computes stats.kkt_* and stats.cost. */
 int LRTI_FN(preparation)(LRTI_FN(solver) * s);
 /* Solve the prepared QP for s.x0 and apply the step (status above). */

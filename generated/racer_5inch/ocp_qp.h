@@ -19,6 +19,14 @@
  * Optional: LQP_DEFAULT_TOL (default 1e-10), LQP_RTI_TOL (tolerance of rti_options, default
  * 1e-7), LQP_DEFAULT_MAX_ITER (default 50),
  * LQP_REFINE_STEPS (iterative-refinement steps of the corrector, default 2).
+ * Optional general rows (default none), on every stage k = 0..N (stage N: the D part unused):
+ *   #define LQP_NGEN 2             rows lg <= C_k x_k + D_k u_k <= ug per stage (each side and
+ *                                  each row enabled by its mask; per row hard or soft)
+ *   #define LQP_GEN_NZCOLS 4       optional: the columns of z = [u; x] any general row touches,
+ *   #define LQP_GEN_ZCOLS {13, ...}  so the rows cost O(cols^2) per stage (default: all NU + NX)
+ *   A soft row (soft_gen = 1) relaxes each side by its own slack, lg - sl <= C x + D u <= ug + su,
+ *   sl, su >= 0, cost zl_gen s + 1/2 Zl_gen s^2 per side. An entry of C or D outside the declared
+ *   columns makes solve return LQP_STATUS_INVALID_DATA.
  * Optional sparsity (what a code generator knows, e.g. A = I + dt*J for an Euler step):
  *   #define LQP_A_PATTERN { {0, 0}, {0, 3}, ... }   (row, col) of every nonzero of A_k
  *   #define LQP_B_PATTERN { {13, 0}, ... }          (row, col) of every nonzero of B_k
@@ -37,10 +45,12 @@
  *        lbu_k <= u_k <= ubu_k                            (k = 0..N-1)
  *        lbx_k <= x_k[IDXBX] <= ubx_k                     (k = 1..N)
  *        D_k x_k[0..NG_COLS) - s_k <= d_k, s_k >= 0       (k = G_FIRST..G_LAST)
+ *        lg_k - sl_k <= Cg_k x_k + Dg_k u_k <= ug_k + su_k   (k = 0..N; sl = su = 0 if hard)
  *
  * Sign convention of the multipliers (all inequality multipliers are >= 0):
  *   L = cost + sum pi_k'(A_k x_k + B_k u_k + c_k - x_{k+1}) - lam_lbu'(u - lbu) - lam_ubu'(ubu - u)
  *       - lam_lbx'(x[idx] - lbx) - lam_ubx'(ubx - x[idx]) - lam_g'(d - D x + s) - lam_s's
+ *       - lam_lg'(Cg x + Dg u - lg + sl) - lam_ug'(ug - Cg x - Dg u + su) - lam_sl'sl - lam_su'su
  *
  * Usage (one caller-owned struct, no heap, sizeof(LQP_FN(solver)) is a compile-time constant):
  *
@@ -79,6 +89,13 @@
 #ifndef LQP_OCP_QP_H_INCLUDED
 #define LQP_OCP_QP_H_INCLUDED
 
+/* IEEE semantics are part of the contract: the data checks test NaN/Inf (v == v, bit patterns)
+ * and the results are compared with oracles to 1e-10; -ffast-math breaks both. */
+#if defined(__FAST_MATH__)
+#error \
+    "ocp_qp.h: do not compile with -ffast-math (the solver relies on IEEE NaN/Inf checks and unreordered sums)"
+#endif
+
 #if !defined(LQP_NX) || !defined(LQP_NU) || !defined(LQP_N) || !defined(LQP_NBX) ||              \
     !defined(LQP_IDXBX) || !defined(LQP_NG) || !defined(LQP_NG_COLS) || !defined(LQP_G_FIRST) || \
     !defined(LQP_G_LAST) || !defined(LQP_FN)
@@ -115,8 +132,13 @@ LQP_G_FIRST, LQP_G_LAST and LQP_FN(name) before including this header"
 #define LQP_NG_A LQP_MAX1(LQP_NG)
 #define LQP_NGC_A LQP_MAX1(LQP_NG_COLS)
 #define LQP_NGS (LQP_G_LAST - LQP_G_FIRST + 1)
-/* Inequalities of one stage, stored flat: [lbu | ubu | lbx | ubx | g | s>=0]. */
-#define LQP_NI (2 * LQP_NU + 2 * LQP_NBX_A + 2 * LQP_NG_A)
+#ifndef LQP_NGEN
+#define LQP_NGEN 0
+#endif
+#define LQP_NGEN_A LQP_MAX1(LQP_NGEN)
+/* Inequalities of one stage, stored flat: [lbu | ubu | lbx | ubx | g | lg | ug | s>=0 | sl>=0 |
+ * su>=0]; the general-row blocks have LQP_NGEN entries (none without general rows). */
+#define LQP_NI (2 * LQP_NU + 2 * LQP_NBX_A + 2 * LQP_NG_A + 4 * LQP_NGEN)
 
 #ifdef __cplusplus
 extern "C" {
@@ -148,6 +170,16 @@ typedef struct {
   double zl[LQP_NGS][LQP_NG_A]; /* L1 slack weight, >= 0 */
   double Zl[LQP_NGS][LQP_NG_A]; /* L2 slack weight, >= 0 */
   unsigned char mask_g[LQP_NGS][LQP_NG_A];
+  /* General rows of stage k (k = 0..N; Dg of stage N unused). */
+  double Cg[LQP_N + 1][LQP_NGEN_A][LQP_NX];
+  double Dg[LQP_N + 1][LQP_NGEN_A][LQP_NU];
+  double lg[LQP_N + 1][LQP_NGEN_A];
+  double ug[LQP_N + 1][LQP_NGEN_A];
+  unsigned char mask_lg[LQP_N + 1][LQP_NGEN_A];
+  unsigned char mask_ug[LQP_N + 1][LQP_NGEN_A];
+  unsigned char soft_gen[LQP_N + 1][LQP_NGEN_A]; /* 1: soft (slacks), 0: hard */
+  double zl_gen[LQP_N + 1][LQP_NGEN_A];          /* L1 / L2 slack weights of a soft row, >= 0 */
+  double Zl_gen[LQP_N + 1][LQP_NGEN_A];
 } LQP_FN(data);
 
 typedef struct {
@@ -169,8 +201,11 @@ typedef struct {
   double lam_lbx[LQP_N + 1][LQP_NBX_A];
   double lam_ubx[LQP_N + 1][LQP_NBX_A];
   double lam_g[LQP_NGS][LQP_NG_A];
-  double s[LQP_NGS][LQP_NG_A];     /* slack of the soft rows */
-  double lam_s[LQP_NGS][LQP_NG_A]; /* multiplier of s >= 0 */
+  double s[LQP_NGS][LQP_NG_A];                                         /* slack of the soft rows */
+  double lam_s[LQP_NGS][LQP_NG_A];                                     /* multiplier of s >= 0 */
+  double lam_lg[LQP_N + 1][LQP_NGEN_A], lam_ug[LQP_N + 1][LQP_NGEN_A]; /* general rows */
+  double sl[LQP_N + 1][LQP_NGEN_A], su[LQP_N + 1][LQP_NGEN_A];         /* their slacks */
+  double lam_sl[LQP_N + 1][LQP_NGEN_A], lam_su[LQP_N + 1][LQP_NGEN_A];
 } LQP_FN(solution);
 
 typedef struct {
@@ -233,6 +268,12 @@ typedef struct {
   double ga[LQP_NGS][LQP_NG_A]; /* soft-row elimination: a = Zl + W_g + W_s */
   double gb[LQP_NGS][LQP_NG_A]; /*                       b (see ocp_qp.c) */
   double gw[LQP_NGS][LQP_NG_A]; /*                       effective weight on D'D */
+  /* General rows: the row [Dg Cg] over z = [u; x] (zero outside LQP_GEN_ZCOLS), the slack
+   * elimination of each side (a, b as for the soft rows) and the combined weight on g g'. */
+  double gz[LQP_N + 1][LQP_NGEN_A][LQP_NZ];
+  double gea[LQP_N + 1][2 * LQP_NGEN_A];
+  double geb[LQP_N + 1][2 * LQP_NGEN_A];
+  double gew[LQP_N + 1][LQP_NGEN_A];
   double rg[LQP_N + 1][LQP_NZ]; /* iterative refinement: residuals and corrections */
   double re[LQP_N][LQP_NX];
   double ddz[LQP_N + 1][LQP_NZ];

@@ -4,6 +4,12 @@
 #ifndef RACER_5INCH_CONFIG_H
 #define RACER_5INCH_CONFIG_H
 
+#if defined(__FAST_MATH__)
+#error "racer_5inch_config.h: do not compile with -ffast-math (the solver relies on IEEE NaN/Inf checks and unreordered sums)"
+#endif
+
+#include <math.h>
+
 #include "racer_5inch_model.h"
 #include "racer_5inch_ocp.h"
 
@@ -75,5 +81,25 @@
 #define LRTI_MODEL_JAC_X racer_5inch_jac_x
 #define LRTI_MODEL_JAC_X_SPARSITY racer_5inch_jac_x_sparsity_out
 #define LRTI_MODEL_WORK (RACER_5INCH_F_WORK_SIZE > RACER_5INCH_JAC_X_WORK_SIZE ? RACER_5INCH_F_WORK_SIZE : RACER_5INCH_JAC_X_WORK_SIZE)
+
+/* Model hooks of the SQP template (sqp_rti.c): what it must not know about the model.
+ * LRTI_PROJECT_STATE(x): after an RTI step, map a stage's state back onto the model's
+ * manifold (here: the unit quaternion at x[3..3+4)).
+ * LRTI_PARAMS_VALID(p): 1 if a stage's parameters are admissible (here: the path tangent
+ * at p[4..4+3) is a unit vector to 1e-3 in |t|^2, or exactly zero: a fixed point). */
+static inline void racer_5inch_project_state(double* x) {
+  double* q = x + 3;
+  const double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  int i;
+  if (n > 0.0)
+    for (i = 0; i < 4; ++i) q[i] /= n;
+}
+static inline int racer_5inch_params_valid(const double* p) {
+  const double* t = p + 4;
+  const double n2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+  return fabs(n2 - 1.0) <= 2e-3 || n2 == 0.0;
+}
+#define LRTI_PROJECT_STATE racer_5inch_project_state
+#define LRTI_PARAMS_VALID racer_5inch_params_valid
 
 #endif /* RACER_5INCH_CONFIG_H */

@@ -207,7 +207,9 @@ Airframe read_airframe(const std::string& yaml_text, const std::string& origin) 
     P.rotors.push_back(read_rotor(r, rotors[i], fmt::format("rotors[{}]", i)));
 
   YAML::Node lim = r.child(root, "limits", "limits");
-  r.only_keys(lim, {"body_rate_max", "thrust_rate_max", "progress_speed_max", "progress_accel_max"},
+  r.only_keys(lim,
+              {"body_rate_max", "thrust_rate_max", "progress_speed_max", "progress_accel_max",
+               "collective_thrust", "tilt_max_deg"},
               "limits");
   a.limits.body_rate_max =
       r.vec3(r.child(lim, "body_rate_max", "limits.body_rate_max"), "limits.body_rate_max");
@@ -220,6 +222,28 @@ Airframe read_airframe(const std::string& yaml_text, const std::string& origin) 
       r.child(lim, "progress_speed_max", "limits.progress_speed_max"), "limits.progress_speed_max");
   a.limits.progress_accel_max = r.positive(
       r.child(lim, "progress_accel_max", "limits.progress_accel_max"), "limits.progress_accel_max");
+  // Optional constraints (README "Airframe file"): read here, checked against the rotors below.
+  if (YAML::Node ct = lim["collective_thrust"]) {
+    if (!ct.IsSequence() || ct.size() != 2)
+      r.fail(ct, "limits.collective_thrust", "expected a list of 2 numbers [min, max] in m/s^2");
+    const double lo = r.number(ct[0], "limits.collective_thrust[0]");
+    const double hi = r.number(ct[1], "limits.collective_thrust[1]");
+    if (!(lo >= 0.0))
+      r.fail(ct, "limits.collective_thrust", fmt::format("min must be >= 0, got {}", lo));
+    if (!(hi > lo))
+      r.fail(ct, "limits.collective_thrust",
+             fmt::format("max must be > min, got [{}, {}]", lo, hi));
+    a.limits.has_collective_thrust = true;
+    a.limits.collective_thrust_min = lo;
+    a.limits.collective_thrust_max = hi;
+  }
+  if (YAML::Node tm = lim["tilt_max_deg"]) {
+    const double v = r.number(tm, "limits.tilt_max_deg");
+    if (!(v > 0.0 && v < 180.0))
+      r.fail(tm, "limits.tilt_max_deg", fmt::format("must be in (0, 180) degrees, got {}", v));
+    a.limits.has_tilt_max = true;
+    a.limits.tilt_max_deg = v;
+  }
 
   YAML::Node mp = r.child(root, "mpcc", "mpcc");
   r.only_keys(mp,
@@ -278,6 +302,26 @@ Airframe read_airframe(const std::string& yaml_text, const std::string& origin) 
   M.weights.progress_accel = r.positive(r.child(w, "progress_accel", "mpcc.weights.progress_accel"),
                                         "mpcc.weights.progress_accel");
 
+  // The collective-thrust range must hold at hover and be reachable by the rotors (else no
+  // stage could satisfy the hard constraint): reported at the key's line.
+  if (a.limits.has_collective_thrust) {
+    double tmin = 0.0, tmax = 0.0;
+    for (const auto& rot : P.rotors) {
+      tmin += rot.thrust_min;
+      tmax += rot.thrust_max;
+    }
+    tmin /= P.mass;
+    tmax /= P.mass;
+    const double lo = a.limits.collective_thrust_min, hi = a.limits.collective_thrust_max;
+    if (!(lo <= P.gravity && P.gravity <= hi))
+      r.fail(lim["collective_thrust"], "limits.collective_thrust",
+             fmt::format("[{}, {}] m/s^2 does not contain the hover value gravity = {}", lo, hi,
+                         P.gravity));
+    if (lo > tmax || hi < tmin)
+      r.fail(lim["collective_thrust"], "limits.collective_thrust",
+             fmt::format("[{}, {}] m/s^2 is outside what the rotors produce, [{:.6g}, {:.6g}]", lo,
+                         hi, tmin, tmax));
+  }
   try {
     validate(a);
   } catch (const AirframeError& e) {

@@ -38,6 +38,14 @@ struct Limits {
   double thrust_rate_max = 200.0;                  // N/s per rotor, symmetric
   double progress_speed_max = 50.0;                // m/s (v_theta upper bound; lower bound 0)
   double progress_accel_max = 60.0;                // m/s^2, symmetric
+  // Optional (absent: no such constraint, the generated solver is as without the key).
+  // Mass-normalised collective thrust sum(f) / m in [min, max] on every stage 1..N (a hard
+  // general constraint of the OCP).
+  bool has_collective_thrust = false;
+  double collective_thrust_min = 0.0, collective_thrust_max = 0.0;  // m/s^2
+  // Tilt (angle between body z and world z) at most tilt_max on stages 1..N (soft).
+  bool has_tilt_max = false;
+  double tilt_max_deg = 0.0;  // degrees, in (0, 180)
 };
 
 struct Weights {

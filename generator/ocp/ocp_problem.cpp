@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <unordered_set>
+#include <vector>
 
 #include "airframe/airframe.hpp"
 
@@ -46,7 +47,67 @@ void check_bounds(const OcpProblem& pb, const std::vector<BoxBound>& bounds, int
   }
 }
 
+// Every symbol in e (iterative walk over the DAG: expression graphs can be deep).
+std::unordered_set<std::uint32_t> symbols_of(const sym::Expr& e) {
+  std::unordered_set<std::uint32_t> seen, symbols;
+  std::vector<sym::Expr> stack{e};
+  while (!stack.empty()) {
+    const sym::Expr n = stack.back();
+    stack.pop_back();
+    if (!seen.insert(n.id()).second) continue;
+    if (n.is_symbol()) symbols.insert(n.id());
+    for (int i = 0; i < n.arity(); ++i) stack.push_back(n.arg(i));
+  }
+  return symbols;
+}
+
+void check_constraint(const OcpProblem& pb, const StageConstraint& c, std::size_t index,
+                      const std::unordered_set<std::uint32_t>& allowed) {
+  const std::string what = fmt::format("constraints[{}] '{}'", index, c.name);
+  if (c.name.empty()) fail(pb, fmt::format("constraints[{}] has no name", index));
+  for (std::uint32_t id : symbols_of(c.h)) {
+    if (!allowed.count(id)) {
+      fail(pb, fmt::format("{}: h uses symbol {} that is not in x, u or p", what,
+                           sym::Expr::from_id(id).name()));
+    }
+  }
+  if (std::isnan(c.lower) || std::isnan(c.upper) || c.lower > c.upper)
+    fail(pb, fmt::format("{}: bounds [{}, {}] are empty or NaN", what, c.lower, c.upper));
+  if (std::isinf(c.lower) && c.lower > 0) fail(pb, fmt::format("{}: lower bound is +inf", what));
+  if (std::isinf(c.upper) && c.upper < 0) fail(pb, fmt::format("{}: upper bound is -inf", what));
+  if (std::isinf(c.lower) && std::isinf(c.upper))
+    fail(pb, fmt::format("{}: both bounds are infinite (the row constrains nothing)", what));
+  if (c.first_stage < 0 || c.first_stage > c.last_stage || c.last_stage > pb.horizon) {
+    fail(pb, fmt::format("{}: stages {}..{} outside 0..{}", what, c.first_stage, c.last_stage,
+                         pb.horizon));
+  }
+  const bool uses_u = depends_on(c.h, pb.u);
+  if (uses_u && c.last_stage > pb.horizon - 1)
+    fail(pb, fmt::format("{}: h depends on u, so it cannot reach stage N = {}", what, pb.horizon));
+  if (!uses_u && c.first_stage == 0)
+    fail(pb, fmt::format("{}: on stage 0 h would be a constant (x_0 is fixed, h does not depend "
+                         "on u)",
+                         what));
+  if (c.soft) {
+    if (!(std::isfinite(c.l1_weight) && std::isfinite(c.l2_weight) && c.l1_weight >= 0.0 &&
+          c.l2_weight >= 0.0 && c.l1_weight + c.l2_weight > 0.0)) {
+      fail(pb, fmt::format("{}: soft slack weights (l1 {}, l2 {}) must be finite, >= 0 and not "
+                           "both 0",
+                           what, c.l1_weight, c.l2_weight));
+    }
+  } else if (c.l1_weight != 0.0 || c.l2_weight != 0.0) {
+    fail(pb, fmt::format("{}: a hard constraint has no slack weights", what));
+  }
+}
+
 }  // namespace
+
+bool depends_on(const sym::Expr& e, const sym::Mat& m) {
+  const std::unordered_set<std::uint32_t> symbols = symbols_of(e);
+  for (const sym::Expr& s : m.elements())
+    if (symbols.count(s.id())) return true;
+  return false;
+}
 
 sym::Mat OcpProblem::discrete_dynamics() const {
   return discretise(xdot, x, u, dt, integrator, integrator_steps);
@@ -83,6 +144,12 @@ void validate(const OcpProblem& pb) {
   check_weights(pb, pb.terminal_weight, "terminal_weight");
   check_bounds(pb, pb.state_bounds, pb.nx(), "state_bounds");
   check_bounds(pb, pb.input_bounds, pb.nu(), "input_bounds");
+  for (std::size_t i = 0; i < pb.constraints.size(); ++i) {
+    check_constraint(pb, pb.constraints[i], i, seen);
+    for (std::size_t j = 0; j < i; ++j)
+      if (pb.constraints[j].name == pb.constraints[i].name)
+        fail(pb, fmt::format("constraints[{}]: name '{}' used twice", i, pb.constraints[i].name));
+  }
   const SoftRows& s = pb.soft_rows;
   if (s.rows < 0) fail(pb, "soft_rows.rows is negative");
   if (s.rows > 0) {

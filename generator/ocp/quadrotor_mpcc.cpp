@@ -76,6 +76,40 @@ QuadrotorMpcc build_quadrotor_mpcc(const airframe::Airframe& af, const CorridorS
   // there broke the QP's agreement with the UMFPACK KKT oracle (loong validate).
   pb.soft_rows = {1,       std::max(1, pb.horizon - 1), af.mpcc.corridor_rows, L.q + 4, slack.l1,
                   slack.l2};
+
+  // General constraints from the airframe's optional keys (README "Airframe file"). Both act on
+  // stages 1..N: x_0 is the measured state.
+  if (lim.has_collective_thrust) {
+    // Mass-normalised collective thrust sum(f) / m in [min, max]: linear in the rotor thrusts,
+    // hard (f_1 = f_0 + dt df_0 is reached through the inputs from stage 1 on).
+    sym::Expr collective = 0.0;
+    for (int i = 0; i < nr; ++i) collective = collective + pb.x[L.f + i];
+    StageConstraint c;
+    c.name = "collective_thrust";
+    c.h = collective / par.mass;
+    c.lower = lim.collective_thrust_min;
+    c.upper = lim.collective_thrust_max;
+    c.first_stage = 1;
+    c.last_stage = pb.horizon;
+    pb.constraints.push_back(c);
+  }
+  if (lim.has_tilt_max) {
+    // Tilt: the body z axis' world z component is R(q)_33 = qw^2 - qx^2 - qy^2 + qz^2, which is
+    // 1 - 2 (qx^2 + qy^2) on the unit sphere; tilt <= tilt_max <=> qx^2 + qy^2 <=
+    // (1 - cos tilt_max) / 2. Soft with the corridor's slack weights: at stage 1 the attitude is
+    // decided by x_0 (Euler) or nearly so, and a hard row there could make the QP infeasible.
+    const double kPi = 3.14159265358979323846;
+    StageConstraint c;
+    c.name = "tilt";
+    c.h = pb.x[L.q + 1] * pb.x[L.q + 1] + pb.x[L.q + 2] * pb.x[L.q + 2];
+    c.upper = 0.5 * (1.0 - std::cos(lim.tilt_max_deg * kPi / 180.0));
+    c.soft = true;
+    c.l1_weight = slack.l1;
+    c.l2_weight = slack.l2;
+    c.first_stage = 1;
+    c.last_stage = pb.horizon;
+    pb.constraints.push_back(c);
+  }
   validate(pb);
   return m;
 }

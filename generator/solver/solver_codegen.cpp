@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
 #include "models/quadrotor.hpp"
+#include "ocp/constraint_functions.hpp"
 #include "ocp/quadrotor_mpcc.hpp"
 #include "ocp/stage_functions.hpp"
 #include "ocp/substep_composition.hpp"
@@ -100,7 +102,9 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
       " * Every dimension, bound, weight and sparsity pattern of this airframe's MPCC as a\n"
       " * compile-time constant for the QP (LQP_*) and SQP-RTI (LRTI_*) templates. */\n"
       "#ifndef {2}_CONFIG_H\n#define {2}_CONFIG_H\n\n"
-      "#include \"{0}_model.h\"\n#include \"{0}_ocp.h\"\n\n",
+      "#if defined(__FAST_MATH__)\n#error \"{0}_config.h: do not compile with -ffast-math (the "
+      "solver relies on IEEE NaN/Inf checks and unreordered sums)\"\n#endif\n\n"
+      "#include <math.h>\n\n#include \"{0}_model.h\"\n#include \"{0}_ocp.h\"\n\n",
       n, source_name(af), N);
   h += "/* QP solver instance (ocp_qp.h). */\n";
   h += fmt::format("#define LQP_FN(name) {}_qp_##name\n", n);
@@ -111,7 +115,25 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
   h += fmt::format("#define LQP_G_FIRST {}\n#define LQP_G_LAST {}\n", g.first_stage, g.last_stage);
   h += fmt::format("/* Structural nonzeros of A_k = dF/dx ({}) and B_k = dF/du ({}). */\n", a_nnz,
                    b_nnz);
-  h += fmt::format("#define LQP_A_PATTERN {}\n#define LQP_B_PATTERN {}\n\n", a_pattern, b_pattern);
+  h += fmt::format("#define LQP_A_PATTERN {}\n#define LQP_B_PATTERN {}\n", a_pattern, b_pattern);
+  const int nc = static_cast<int>(pb.constraints.size());
+  if (nc > 0) {
+    // Columns of z = [u; x] that any general row touches: the QP's rank-one updates and
+    // products loop over these only.
+    const auto zp = ocp::constraint_z_pattern(pb);
+    std::vector<int> zcols;
+    for (int j = 0; j < pb.nu() + pb.nx(); ++j) {
+      bool used = false;
+      for (const auto& row : zp) used = used || row[static_cast<std::size_t>(j)];
+      if (used) zcols.push_back(j);
+    }
+    h += fmt::format(
+        "/* General rows lg <= C x + D u <= ug (the problem's constraints, one row each). */\n"
+        "#define LQP_NGEN {}\n#define LQP_GEN_NZCOLS {}\n#define LQP_GEN_ZCOLS {} /* of z = [u; "
+        "x] */\n",
+        nc, zcols.size(), int_list(zcols));
+  }
+  h += "\n";
 
   h += "/* SQP-RTI instance (sqp_rti.h). */\n";
   h += fmt::format("#define LRTI_FN(name) {}_##name\n#define LRTI_NAME_STRING \"{}\"\n", n, n);
@@ -147,6 +169,40 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
   h += fmt::format("#define LRTI_SLACK_L1 {}\n#define LRTI_SLACK_L2 {}\n",
                    codegen::c_literal(g.l1_weight), codegen::c_literal(g.l2_weight));
   h += fmt::format("#define LRTI_X_INIT {} /* hover */\n\n", double_list(hover_state(af)));
+  if (nc > 0) {
+    std::vector<int> first, last, has_lo, has_hi, soft, runtime;
+    std::vector<double> lo, hi, l1, l2;
+    std::string names;
+    for (const auto& c : pb.constraints) {
+      first.push_back(c.first_stage);
+      last.push_back(c.last_stage);
+      has_lo.push_back(std::isfinite(c.lower) ? 1 : 0);
+      has_hi.push_back(std::isfinite(c.upper) ? 1 : 0);
+      lo.push_back(std::isfinite(c.lower) ? c.lower : 0.0);
+      hi.push_back(std::isfinite(c.upper) ? c.upper : 0.0);
+      soft.push_back(c.soft ? 1 : 0);
+      runtime.push_back(c.runtime_bounds ? 1 : 0);
+      l1.push_back(c.l1_weight);
+      l2.push_back(c.l2_weight);
+      names += (names.empty() ? "" : ", ") + c.name;
+    }
+    h += fmt::format("/* General constraints lo <= h(x, u, p) <= hi, rows: {}. */\n", names);
+    h += fmt::format(
+        "#define LRTI_NGEN {0}\n#define LRTI_GEN_EVAL {1}_constr\n#define LRTI_GEN_WORK "
+        "{2}_CONSTR_WORK_SIZE\n#define LRTI_GEN_HESS_EVAL {1}_constr_hess\n#define "
+        "LRTI_GEN_HESS_WORK {2}_CONSTR_HESS_WORK_SIZE\n",
+        nc, n, N);
+    h += fmt::format("#define LRTI_GEN_FIRST {}\n#define LRTI_GEN_LAST {}\n", int_list(first),
+                     int_list(last));
+    h += fmt::format(
+        "#define LRTI_GEN_HAS_LO {}\n#define LRTI_GEN_LO {}\n#define LRTI_GEN_HAS_HI "
+        "{}\n#define LRTI_GEN_HI {}\n",
+        int_list(has_lo), double_list(lo), int_list(has_hi), double_list(hi));
+    h += fmt::format(
+        "#define LRTI_GEN_SOFT {}\n#define LRTI_GEN_L1 {}\n#define LRTI_GEN_L2 {}\n#define "
+        "LRTI_GEN_RUNTIME_BOUNDS {}\n\n",
+        int_list(soft), double_list(l1), double_list(l2), int_list(runtime));
+  }
 
   h += "/* MPCC layout (x = [p q v w f theta v_theta], u = [df dv_theta]). */\n";
   h += fmt::format("#define LRTI_N_ROTORS {}\n", af.params.n_rotors());
@@ -169,6 +225,24 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
       "#define LRTI_MODEL_WORK ({1}_F_WORK_SIZE > {1}_JAC_X_WORK_SIZE ? {1}_F_WORK_SIZE : "
       "{1}_JAC_X_WORK_SIZE)\n\n",
       n, N);
+  h += fmt::format(
+      "/* Model hooks of the SQP template (sqp_rti.c): what it must not know about the model.\n"
+      " * LRTI_PROJECT_STATE(x): after an RTI step, map a stage's state back onto the model's\n"
+      " * manifold (here: the unit quaternion at x[{0}..{0}+4)).\n"
+      " * LRTI_PARAMS_VALID(p): 1 if a stage's parameters are admissible (here: the path tangent\n"
+      " * at p[{1}..{1}+3) is a unit vector to 1e-3 in |t|^2, or exactly zero: a fixed point). */\n"
+      "static inline void {2}_project_state(double* x) {{\n"
+      "  double* q = x + {0};\n"
+      "  const double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);\n"
+      "  int i;\n"
+      "  if (n > 0.0)\n    for (i = 0; i < 4; ++i) q[i] /= n;\n}}\n"
+      "static inline int {2}_params_valid(const double* p) {{\n"
+      "  const double* t = p + {1};\n"
+      "  const double n2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];\n"
+      "  return fabs(n2 - 1.0) <= 2e-3 || n2 == 0.0;\n}}\n"
+      "#define LRTI_PROJECT_STATE {2}_project_state\n#define LRTI_PARAMS_VALID "
+      "{2}_params_valid\n\n",
+      L.q, ocp::QuadrotorMpcc::kTangent, n);
   h += fmt::format("#endif /* {}_CONFIG_H */\n", N);
   return h;
 }
@@ -227,6 +301,7 @@ SolverCodegenResult generate_solver_code(const airframe::Airframe& af) {
   SolverCodegenResult r{n, generate_model_code(af.params), codegen::CModule(n + "_ocp"), {}, 0.0};
   ocp::emit_ocp_stage_functions(mpcc.problem, r.ocp);
   ocp::emit_ocp_hessian_functions(mpcc.problem, r.ocp);
+  ocp::emit_constraint_functions(mpcc.problem, r.ocp);
   r.files.emplace_back(n + "_config.h", config_header(af, mpcc));
   r.files.emplace_back(n + "_solver.h", solver_header(n));
   r.files.emplace_back(n + "_solver.c", solver_source(n));
