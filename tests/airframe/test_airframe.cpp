@@ -243,5 +243,47 @@ TEST(AirframeErrors, FileSizeIsBounded) {
   expect_rejected(big, {"bytes, an airframe file is at most 1048576 bytes"});
 }
 
+// Optional constraint keys: absent in the shipped files (no constraint), read when given.
+TEST(Airframe, ConstraintKeysAreOptionalAndRead) {
+  const Airframe d = load_airframe((kDir / "default.yaml").string());
+  EXPECT_FALSE(d.limits.has_collective_thrust);
+  EXPECT_FALSE(d.limits.has_tilt_max);
+  const Airframe a = parse_airframe(
+      default_with("limits:\n", "limits:\n  collective_thrust: [2.5, 30]\n  tilt_max_deg: 55\n"),
+      "c.yaml");
+  EXPECT_TRUE(a.limits.has_collective_thrust);
+  EXPECT_EQ(a.limits.collective_thrust_min, 2.5);
+  EXPECT_EQ(a.limits.collective_thrust_max, 30.0);
+  EXPECT_TRUE(a.limits.has_tilt_max);
+  EXPECT_EQ(a.limits.tilt_max_deg, 55.0);
+}
+
+TEST(AirframeErrors, ConstraintKeysAreChecked) {
+  auto with = [](const std::string& line) {
+    return default_with("limits:\n", "limits:\n  " + line + "\n");
+  };
+  // "limits:" is line 17 of default.yaml: the inserted key is on line 18.
+  expect_rejected(with("collective_thrust: 5"),
+                  {"bad.yaml:18", "'limits.collective_thrust'", "2 numbers"});
+  expect_rejected(with("collective_thrust: [1, 2, 3]"),
+                  {"'limits.collective_thrust'", "2 numbers"});
+  expect_rejected(with("collective_thrust: [-1, 30]"),
+                  {"bad.yaml:18", "'limits.collective_thrust'", "min must be >= 0"});
+  expect_rejected(with("collective_thrust: [20, 20]"),
+                  {"'limits.collective_thrust'", "max must be > min"});
+  expect_rejected(with("collective_thrust: [10, 30]"),
+                  {"bad.yaml:18", "'limits.collective_thrust'", "hover value gravity = 9.81"});
+  expect_rejected(with("collective_thrust: [1, .nan]"),
+                  {"'limits.collective_thrust[1]'", "finite"});
+  expect_rejected(with("collective_thrust: [34, 40]"),
+                  {"'limits.collective_thrust'", "hover value"});
+  expect_rejected(with("tilt_max_deg: 0"), {"bad.yaml:18", "'limits.tilt_max_deg'", "(0, 180)"});
+  expect_rejected(with("tilt_max_deg: 180"), {"'limits.tilt_max_deg'", "(0, 180)"});
+  expect_rejected(with("tilt_max_deg: forty"), {"'limits.tilt_max_deg'", "expected a number"});
+  expect_rejected(with("tilt_max: 40"), {"'limits.tilt_max'", "unknown key"});
+  expect_rejected(with("tilt_max_deg: 40\n  tilt_max_deg: 50"),
+                  {"'limits.tilt_max_deg'", "duplicate key"});
+}
+
 }  // namespace
 }  // namespace loong::airframe
