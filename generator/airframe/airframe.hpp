@@ -43,7 +43,8 @@ struct Limits {
   // general constraint of the OCP).
   bool has_collective_thrust = false;
   double collective_thrust_min = 0.0, collective_thrust_max = 0.0;  // m/s^2
-  // Tilt (angle between body z and world z) at most tilt_max on stages 1..N (soft).
+  // Tilt (angle between body z and world z) at most tilt_max on stages 1..N (soft rows: the
+  // octagon inscribed in the tilt disc of (q_x, q_y), generator/ocp/quadrotor_mpcc.cpp).
   bool has_tilt_max = false;
   double tilt_max_deg = 0.0;  // degrees, in (0, 180)
 };

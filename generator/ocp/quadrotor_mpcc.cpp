@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "models/quadrotor.hpp"
 
@@ -94,21 +95,31 @@ QuadrotorMpcc build_quadrotor_mpcc(const airframe::Airframe& af, const CorridorS
     pb.constraints.push_back(c);
   }
   if (lim.has_tilt_max) {
-    // Tilt: the body z axis' world z component is R(q)_33 = qw^2 - qx^2 - qy^2 + qz^2, which is
-    // 1 - 2 (qx^2 + qy^2) on the unit sphere; tilt <= tilt_max <=> qx^2 + qy^2 <=
-    // (1 - cos tilt_max) / 2. Soft with the corridor's slack weights: at stage 1 the attitude is
-    // decided by x_0 (Euler) or nearly so, and a hard row there could make the QP infeasible.
+    // Tilt (angle between body z and world z): for a unit quaternion, R(q)_33 = 1 - 2 (q_x^2 +
+    // q_y^2), so tilt <= tilt_max <=> |(q_x, q_y)| <= sin(tilt_max / 2). The disc is replaced by
+    // the regular octagon inscribed in it, eight rows linear in q: c_j q_x + s_j q_y <= cos(pi/8)
+    // sin(tilt_max / 2), phi_j = j pi / 4. Linear rows, because the quadratic form has a zero
+    // gradient at level attitude: a Gauss-Newton QP linearised there cannot see it, and the first
+    // SQP steps from hover rolled past 100 deg (measured: a 15 deg bound on a 6 m circle, solve()
+    // did not converge in 60 iterations). The octagon's vertices lie on the disc: the bound holds
+    // exactly, at worst (between vertices) it is 2 asin(cos(pi/8) sin(tilt_max / 2)) (45.96 deg
+    // for 50). Soft with the corridor's slack weights: at stage 1 the attitude is decided by x_0.
     const double kPi = 3.14159265358979323846;
-    StageConstraint c;
-    c.name = "tilt";
-    c.h = pb.x[L.q + 1] * pb.x[L.q + 1] + pb.x[L.q + 2] * pb.x[L.q + 2];
-    c.upper = 0.5 * (1.0 - std::cos(lim.tilt_max_deg * kPi / 180.0));
-    c.soft = true;
-    c.l1_weight = slack.l1;
-    c.l2_weight = slack.l2;
-    c.first_stage = 1;
-    c.last_stage = pb.horizon;
-    pb.constraints.push_back(c);
+    const double r = std::cos(kPi / 8.0) * std::sin(0.5 * lim.tilt_max_deg * kPi / 180.0);
+    for (int j = 0; j < 8; ++j) {
+      const double phi = j * kPi / 4.0;
+      StageConstraint c;
+      c.name = "tilt_" + std::to_string(j);
+      auto snap = [](double v) { return std::abs(v) < 1e-15 ? 0.0 : v; };  // cos(pi/2) = 6e-17
+      c.h = snap(std::cos(phi)) * pb.x[L.q + 1] + snap(std::sin(phi)) * pb.x[L.q + 2];
+      c.upper = r;
+      c.soft = true;
+      c.l1_weight = slack.l1;
+      c.l2_weight = slack.l2;
+      c.first_stage = 1;
+      c.last_stage = pb.horizon;
+      pb.constraints.push_back(c);
+    }
   }
   validate(pb);
   return m;

@@ -455,6 +455,15 @@ int LRTI_FN(preparation)(LRTI_FN(solver) * s) {
       d->soft_gen[k][i] = (unsigned char)lrti_gen_soft[i];
       d->zl_gen[k][i] = lrti_gen_l1[i];
       d->Zl_gen[k][i] = lrti_gen_l2[i];
+      /* A soft row's slacks are the smallest that hold it at this point: the slack is
+       * eliminated from the NLP (its exact penalty is a function of h), so a nonlinear row
+       * never makes the merit function see a violation that a larger slack would remove. */
+      s->gen_sl[k][i] = on && lrti_gen_soft[i] && lrti_gen_has_lo[i]
+                            ? lrti_fmax(0.0, s->gen_lo[k][i] - s->gen_h[k][i])
+                            : 0.0;
+      s->gen_su[k][i] = on && lrti_gen_soft[i] && lrti_gen_has_hi[i]
+                            ? lrti_fmax(0.0, s->gen_h[k][i] - s->gen_hi[k][i])
+                            : 0.0;
       if (on) cost += lrti_gen_penalty(i, s->gen_sl[k][i], s->gen_su[k][i]);
       sol->sl[k][i] = s->gen_sl[k][i];
       sol->su[k][i] = s->gen_su[k][i];
@@ -577,12 +586,13 @@ static int lrti_trial_point(LRTI_FN(solver) * s, double alpha, double* cost, dou
     for (i = 0; i < RNGEN; ++i) {
       double sl = 0.0, su = 0.0;
       if (!lrti_gen_on(k, i)) continue;
-      if (lrti_gen_soft[i]) {
-        sl = s->gen_sl[k][i] + alpha * (sol->sl[k][i] - s->gen_sl[k][i]);
-        su = s->gen_su[k][i] + alpha * (sol->su[k][i] - s->gen_su[k][i]);
+      if (lrti_gen_soft[i]) { /* slacks as functions of h (see preparation) */
+        sl = lrti_gen_has_lo[i] ? lrti_fmax(0.0, s->gen_lo[k][i] - h[i]) : 0.0;
+        su = lrti_gen_has_hi[i] ? lrti_fmax(0.0, h[i] - s->gen_hi[k][i]) : 0.0;
         phi += lrti_gen_penalty(i, sl, su);
+      } else {
+        infeas += lrti_gen_violation(s, k, i, h[i], 0.0, 0.0);
       }
-      infeas += lrti_gen_violation(s, k, i, h[i], sl, su);
     }
   }
 #endif

@@ -5,6 +5,7 @@
 // the constraint and the reason.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -40,39 +41,75 @@ TEST(OcpConstraints, AirframeKeysBecomeTheirClosedForms) {
   const airframe::Airframe af = constrained_airframe();
   const QuadrotorMpcc m = build_quadrotor_mpcc(af);
   const OcpProblem& pb = m.problem;
-  ASSERT_EQ(pb.constraints.size(), 2u);
+  ASSERT_EQ(pb.constraints.size(), 9u);  // collective thrust, 8 tilt rows
   EXPECT_EQ(pb.constraints[0].name, "collective_thrust");
   EXPECT_FALSE(pb.constraints[0].soft);
   EXPECT_EQ(pb.constraints[0].lower, 2.0);
   EXPECT_EQ(pb.constraints[0].upper, 30.0);
-  EXPECT_EQ(pb.constraints[1].name, "tilt");
-  EXPECT_TRUE(pb.constraints[1].soft);
-  EXPECT_TRUE(std::isinf(pb.constraints[1].lower));
+  for (int j = 1; j < 9; ++j) {
+    EXPECT_EQ(pb.constraints[j].name, "tilt_" + std::to_string(j - 1));
+    EXPECT_TRUE(pb.constraints[j].soft);
+    EXPECT_TRUE(std::isinf(pb.constraints[j].lower));
+  }
   for (const auto& c : pb.constraints) {
     EXPECT_EQ(c.first_stage, 1);
     EXPECT_EQ(c.last_stage, pb.horizon);
   }
-  // A unit quaternion tilted by exactly 55 deg about a horizontal axis sits on the tilt bound.
   const models::StateLayout L(af.params.n_rotors());
+  const sym::Interpreter f(constraint_function(pb));
   std::vector<double> x(static_cast<std::size_t>(pb.nx()), 0.0), u(pb.nu(), 0.0), p(pb.np(), 0.0);
-  const double half = 0.5 * 55.0 * kPi / 180.0, ax = std::cos(0.3), ay = std::sin(0.3);
-  x[L.q] = std::cos(half);
-  x[L.q + 1] = std::sin(half) * ax;
-  x[L.q + 2] = std::sin(half) * ay;
   for (int i = 0; i < 4; ++i) x[L.f + i] = 1.0 + i;  // 10 N in total
-  const auto out = sym::Interpreter(constraint_function(pb))({x, u, p});
-  EXPECT_NEAR(out[kConstrH][0], 10.0 / af.params.mass, 1e-14);
-  EXPECT_NEAR(out[kConstrH][1], pb.constraints[1].upper, 1e-15);
-  // R(q)_33 = cos(tilt) on the bound.
-  EXPECT_NEAR(1.0 - 2.0 * out[kConstrH][1], std::cos(55.0 * kPi / 180.0), 1e-15);
+  // A unit quaternion tilted by exactly 55 deg about the horizontal axis at angle psi.
+  auto tilted = [&](double tilt_deg, double psi) {
+    const double half = 0.5 * tilt_deg * kPi / 180.0;
+    x[L.q] = std::cos(half);
+    x[L.q + 1] = std::sin(half) * std::cos(psi);
+    x[L.q + 2] = std::sin(half) * std::sin(psi);
+    return f({x, u, p})[kConstrH];
+  };
+  const double bound = pb.constraints[1].upper;
+  // Between rows j and j + 1 (psi = (j + 1/2) pi / 4) the octagon's vertex lies on the tilt
+  // disc: exactly 55 deg meets both rows, every other row holds strictly.
+  for (int j = 0; j < 8; ++j) {
+    const auto h = tilted(55.0, (j + 0.5) * kPi / 4.0);
+    EXPECT_NEAR(h[0], 10.0 / af.params.mass, 1e-14);
+    for (int r = 0; r < 8; ++r) {
+      if (r == j || r == (j + 1) % 8)
+        EXPECT_NEAR(h[1 + r], bound, 1e-15) << j << " " << r;
+      else
+        EXPECT_LT(h[1 + r], bound - 1e-3) << j << " " << r;
+    }
+  }
+  // Any direction: 55 deg is at or beyond the bound (the octagon lies inside the disc), 55.5
+  // deg beyond it, and 50.4 deg (the
+  // octagon's inner radius for 55 deg is 2 asin(cos(pi/8) sin(27.5 deg)) = 50.5 deg) inside.
+  for (int a = 0; a < 36; ++a) {
+    const double psi = a * kPi / 18.0;
+    auto hmax = [](const std::vector<double>& h) {
+      return *std::max_element(h.begin() + 1, h.end());
+    };
+    EXPECT_GE(hmax(tilted(55.0, psi)), bound - 1e-15);  // inside the disc: never allowed beyond
+    EXPECT_GT(hmax(tilted(55.5, psi)) - bound, 0.0) << psi;
+    EXPECT_LT(hmax(tilted(50.4, psi)), bound);
+  }
   // Without the keys, no constraint.
   EXPECT_TRUE(
       build_quadrotor_mpcc(airframe::Airframe::paper_default()).problem.constraints.empty());
 }
 
 TEST(OcpConstraints, JacobiansAndHessianMatchFiniteDifferences) {
-  const QuadrotorMpcc m = build_quadrotor_mpcc(constrained_airframe());
-  const OcpProblem& pb = m.problem;
+  QuadrotorMpcc m = build_quadrotor_mpcc(constrained_airframe());
+  OcpProblem& pb = m.problem;
+  // A nonlinear row in x and u next to the linear ones, so the Hessian of mu'h is not zero.
+  {
+    StageConstraint c;
+    c.name = "speed_times_rate";
+    c.h = pb.x[7] * pb.x[7] + pb.x[8] * pb.u[0] + sym::sin(pb.x[4]) * pb.u[1];
+    c.upper = 100.0;
+    c.last_stage = pb.horizon - 1;
+    pb.constraints.push_back(c);
+    validate(pb);
+  }
   const int nx = pb.nx(), nu = pb.nu(), nc = static_cast<int>(pb.constraints.size());
   const sym::Interpreter f(constraint_function(pb)), hess(constraint_hessian_function(pb));
   std::mt19937 rng(3);
@@ -121,13 +158,17 @@ TEST(OcpConstraints, JacobiansAndHessianMatchFiniteDifferences) {
     EXPECT_LE(err_j, 1e-8);
     EXPECT_LE(err_h, 1e-8);
   }
-  // The pattern: collective thrust on the rotor thrusts only, tilt on q_x, q_y only.
+  // The pattern: collective thrust on the rotor thrusts only, the tilt rows on q_x and q_y (the
+  // rows at 90 and 270 deg on q_y only, at 0 and 180 on q_x only).
   const auto pat = constraint_z_pattern(pb);
   const models::StateLayout L(4);
   for (int j = 0; j < nu + nx; ++j) {
     const int xi = j - nu;
     EXPECT_EQ(pat[0][j], xi >= L.f && xi < L.f + 4) << j;
-    EXPECT_EQ(pat[1][j], xi == L.q + 1 || xi == L.q + 2) << j;
+    EXPECT_EQ(pat[1][j], xi == L.q + 1) << j;
+    EXPECT_EQ(pat[2][j], xi == L.q + 1 || xi == L.q + 2) << j;
+    EXPECT_EQ(pat[3][j], xi == L.q + 2) << j;
+    EXPECT_EQ(pat[9][j], j == 0 || j == 1 || xi == 4 || xi == 7 || xi == 8) << j;
   }
 }
 
@@ -149,7 +190,7 @@ TEST(OcpConstraints, BadDescriptionsAreRejected) {
     return pb;
   };
   expect_invalid(with([](StageConstraint& c) { c.h = c.h + sym::Expr::symbol("stray"); }),
-                 "'tilt': h uses symbol stray");
+                 "'tilt_0': h uses symbol stray");
   expect_invalid(with([](StageConstraint& c) { c.lower = 1.0, c.upper = 0.5; }), "empty or NaN");
   expect_invalid(with([](StageConstraint& c) { c.upper = std::nan(""); }), "empty or NaN");
   expect_invalid(with([](StageConstraint& c) { c.upper = INFINITY; }), "both bounds are infinite");

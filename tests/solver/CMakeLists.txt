@@ -26,3 +26,5 @@ loong_native_solver_test(solver_native_isa_closed_loop ${PROJECT_SOURCE_DIR}/exa
                          "progress [1-9][0-9][0-9]\\.[0-9]+ m.*not solved: 0")
 loong_native_solver_test(solver_native_isa_init_state
                          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/init_state_probe.c "init mismatches: 0")
+loong_add_test(test_general_constraints SOURCES test_general_constraints.cpp
+               LIBS loong_solver loong_airframe)
