@@ -3,6 +3,7 @@
 add_library(loong_validation
   check_report.cpp
   compiled_code.cpp
+  constraint_check.cpp
   reference_code.cpp
   flight_states.cpp
   integrator_check.cpp

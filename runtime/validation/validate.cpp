@@ -12,6 +12,7 @@
 #include "models/quadrotor.hpp"
 #include "plot/atomic_file.hpp"
 #include "plot/line_plot.hpp"
+#include "validation/constraint_check.hpp"
 #include "validation/flight_states.hpp"
 #include "validation/generated_folder.hpp"
 #include "validation/integrator_check.hpp"
@@ -145,6 +146,7 @@ void integrator_checks(const airframe::Airframe& af, const ReferenceCode& ref,
         fmt::format("{}_stage F vs {} ({} sub-step{}) on the reference model (relative)", name,
                     own_rk4 ? "RK4" : "Euler", pb.integrator_steps,
                     pb.integrator_steps > 1 ? "s" : ""));
+  res.notes.push_back(constraint_checks(pb, under, states, ConstraintCheckTolerances{}, r));
   if (under.has(name + "_f")) {
     r.add("model.f_max_err", model_max_err(under.function(name + "_f"), model, states), t.model,
           true, fmt::format("{}_f vs the reference continuous model (relative)", name));

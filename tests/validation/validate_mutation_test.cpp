@@ -164,5 +164,41 @@ TEST(ValidateFailures, MissingGeneratedFolderIsAClearError) {
   }
 }
 
+// A wrong entry in a constraint Jacobian of the generated folder (the collective-thrust row's
+// d/df_1, 1/m, scaled by 1.01) fails constraints.jacobian_max_err; h itself and the untouched
+// copy pass.
+TEST(ValidateMutation, SeededConstraintJacobianBugIsCaught) {
+  const fs::path dir = scratch("constraint_jacobian");
+  std::string yaml = read(fs::path(LOONG_SOURCE_DIR) / "airframes" / "default.yaml");
+  ASSERT_EQ(replace_all(yaml, "\nlimits:\n",
+                        "\nlimits:\n  collective_thrust: [2.0, 30.0]\n  tilt_max_deg: 50\n"),
+            1);
+  const fs::path af = dir / "constrained.yaml";
+  write(af, yaml);
+  const fs::path gen = dir / "generated";
+  generate_folder(airframe::load_airframe(af.string()), gen);
+  ValidateOptions o = quick(af, gen);
+  o.max_cases = 0;  // the constraint checks do not need the MPCC problems
+  const ValidationResult clean = validate(o);
+  EXPECT_TRUE(check(clean, "constraints.h_max_err").pass);
+  EXPECT_TRUE(check(clean, "constraints.jacobian_max_err").pass);
+  EXPECT_LE(check(clean, "constraints.jacobian_max_err").value, 1e-8);
+
+  std::string c = read(gen / "loong_default_ocp.c");
+  const std::size_t fn = c.find("int loong_default_constr(");
+  ASSERT_NE(fn, std::string::npos);
+  const std::string entry = "out[1][13] = 0.6451612903225806;";  // dh_0/dx_13 = 1 / 1.55
+  const std::size_t at = c.find(entry, fn);
+  ASSERT_NE(at, std::string::npos) << "the Jacobian entry was not found: the mutation did nothing";
+  c.replace(at, entry.size(), "out[1][13] = 0.6451612903225806 * 1.01;");
+  write(gen / "loong_default_ocp.c", c);
+  const ValidationResult bad = validate(o);
+  print(bad);
+  EXPECT_FALSE(bad.report.pass());
+  EXPECT_TRUE(check(bad, "constraints.h_max_err").pass);
+  EXPECT_FALSE(check(bad, "constraints.jacobian_max_err").pass);
+  EXPECT_NEAR(check(bad, "constraints.jacobian_max_err").value, 0.01 * 0.6451612903225806, 1e-6);
+}
+
 }  // namespace
 }  // namespace loong::validation
