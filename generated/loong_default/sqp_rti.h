@@ -43,8 +43,8 @@
  * my_solve(&s, max_iter) runs full SQP iterations to convergence instead (validation, warm-up).
  *
  * Status (LRTI_STATUS_*): SOLVED; MAX_ITER (QP iteration cap, plan still updated when the
- * iterate is finite and nearly feasible); SOFTENED (solved, but a corridor row needed its slack
- * above opts.slack_tol: the corridor was infeasible or contradictory for the dynamics);
+ * iterate is finite and nearly feasible); SOFTENED (solved, but a corridor row or a soft general
+ * row needed its slack above opts.slack_tol: the corridor was infeasible or contradictory for the dynamics);
  * NAN_INPUT (x0 or a parameter or corridor datum not finite: nothing is updated);
  * INVALID_ARGUMENT (also: a stage's path tangent LRTI_PAR_TANGENT is neither a unit vector nor
  * zero -- zero marks a fixed point, e.g. past the end of the path: nothing is updated);
