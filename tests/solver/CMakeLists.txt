@@ -62,3 +62,5 @@ loong_warnings(solver_campaign_release)
 add_test(NAME solver_campaign.bounded_release
          COMMAND solver_campaign_release --rti-steps 600 --qps 600 --seed 4 --min-each 5)
 target_compile_definitions(test_qp_record_replay_release PRIVATE LOONG_TEST_VARIANT="_release")
+loong_add_test(test_general_constraints SOURCES test_general_constraints.cpp
+               LIBS loong_solver loong_airframe)
