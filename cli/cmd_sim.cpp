@@ -43,7 +43,11 @@ struct SimArgs {
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "generic360";
-  double lidar_resolution = 0.3;        // deg, generic360 only
+  // The simulated FCU: rotor-thrust (the plant's rotors take the MPCC's thrusts) or rate-loop
+  // (body rates + collective through the rate-loop FCU model, plant/rate_controller.hpp).
+  std::string fcu = "rotor-thrust";
+  int fcu_delay_ticks = 0;        // rate-loop: control ticks from setpoint to the FCU's rate loop
+  double lidar_resolution = 0.3;  // deg, generic360 only
   std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
   std::uint64_t seed = 1;
@@ -127,6 +131,25 @@ std::pair<double, double> parse_band(const std::string& text) {
   return {lo, hi};
 }
 
+fcu::SetpointKind fcu_kind(const SimArgs& args) {
+  if (args.fcu == "rotor-thrust") return fcu::SetpointKind::kRotorThrust;
+  if (args.fcu == "rate-loop") return fcu::SetpointKind::kBodyRate;
+  throw std::runtime_error("--fcu must be 'rotor-thrust' or 'rate-loop', got '" + args.fcu + "'");
+}
+
+// What the MPCC's setpoint shaper knows of the simulated rate-loop FCU: its proportional gains
+// are the first-order bandwidths (rate_controller.hpp: w' = kp (w_sp - w) + ...), and the delay.
+scenario::RateLoopModel rate_loop_model(const SimArgs& args) {
+  if (args.fcu_delay_ticks < 0 || args.fcu_delay_ticks > 20)
+    throw std::runtime_error(
+        fmt::format("--fcu-delay-ticks must be in 0..20, got {}", args.fcu_delay_ticks));
+  scenario::RateLoopModel m;
+  const plant::RateLoopConfig plant_loop;
+  m.bandwidth = plant_loop.gains.kp;
+  m.delay = args.fcu_delay_ticks * 0.01;  // the control tick
+  return m;
+}
+
 ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af,
                                 const std::string& airframe_path) {
   ControllerSetup c;
@@ -166,6 +189,8 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
                              args.reference + "'");
   }
   scenario::MpccControllerConfig mc = scenario::mpcc_controller_config(af);
+  mc.setpoint = fcu_kind(args);
+  mc.rate_loop = rate_loop_model(args);
   // The braking plans with braking_eta of the level-flight deceleration (SUPER map, 10 trials
   // each: 0.95 8/10, 0.5 6/10; docs/notes/2026-12-18-closed-loop.md).
   mc.braking.eta = args.braking_eta;
@@ -187,6 +212,8 @@ int run_sim(const SimArgs& args) {
       !(args.lidar_resolution >= 0.1 && args.lidar_resolution <= 10.0))
     throw std::runtime_error(
         fmt::format("--lidar-resolution must be in [0.1, 10] deg, got {}", args.lidar_resolution));
+  fcu_kind(args);  // --fcu and --fcu-delay-ticks are checked before the run
+  rate_loop_model(args);
   require_writable_parent(args.json, "--json");
   require_writable_parent(args.report, "--report");
   require_writable_parent(args.profile, "--profile");
@@ -216,6 +243,7 @@ int run_sim(const SimArgs& args) {
   // The plant integrates the model generated with the solver: the same airframe either way.
   if (setup.solver) rc.model = scenario::plant_model_of(setup.solver->iface());
   rc.body_rate_max = af.limits.body_rate_max;
+  rc.plant.command_delay_ticks = args.fcu_delay_ticks;
   rc.time_limit = args.time_limit;
   rc.goal_radius = args.goal_radius;
   rc.goal_speed = args.goal_speed;
@@ -391,6 +419,13 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--reference", args->reference,
                   "straight (segment start -> goal, or --waypoints) | frontend (the planning "
                   "front end on the sensed map)")
+      ->capture_default_str();
+  sub->add_option("--fcu", args->fcu,
+                  "simulated FCU: rotor-thrust (rotors take the MPCC's thrusts) | rate-loop "
+                  "(body rates + collective through the rate-loop FCU model)")
+      ->capture_default_str();
+  sub->add_option("--fcu-delay-ticks", args->fcu_delay_ticks,
+                  "control ticks (10 ms) from setpoint to the FCU, 0..20")
       ->capture_default_str();
   sub->add_option("--waypoints", args->waypoints, "reference waypoints X,Y,Z;X,Y,Z;... (mpcc)");
   sub->add_option("--flight-band", args->flight_band,

@@ -42,6 +42,8 @@ enum class SetpointStatus : std::uint8_t {
   kRejectedUnsupported  // this link or firmware cannot send that setpoint type
 };
 
+const char* to_string(SetpointStatus s);
+
 inline bool accepted(SetpointStatus s) {
   return s == SetpointStatus::kAccepted || s == SetpointStatus::kClamped;
 }

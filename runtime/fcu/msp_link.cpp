@@ -29,6 +29,24 @@ const char* to_string(LinkPhase p) {
   return "?";
 }
 
+const char* to_string(SetpointStatus s) {
+  switch (s) {
+    case SetpointStatus::kAccepted:
+      return "accepted";
+    case SetpointStatus::kClamped:
+      return "clamped";
+    case SetpointStatus::kRejectedNonFinite:
+      return "not finite";
+    case SetpointStatus::kRejectedShape:
+      return "wrong rotor count";
+    case SetpointStatus::kRejectedNotArmed:
+      return "not armed";
+    case SetpointStatus::kRejectedUnsupported:
+      return "setpoint kind not supported by this FCU";
+  }
+  return "?";
+}
+
 std::unique_ptr<MspFcuLink> MspFcuLink::create(const MspLinkConfig& config, Transport& transport,
                                                std::string* error) {
   const auto fail = [&](const std::string& why) -> std::unique_ptr<MspFcuLink> {
@@ -43,6 +61,8 @@ std::unique_ptr<MspFcuLink> MspFcuLink::create(const MspLinkConfig& config, Tran
   }
   if (!config.sticks.thrust.valid()) return fail("no collective thrust curve");
   if (config.allow_set_motor && !config.limits.rotor_count) return fail("rotor_count is 0");
+  if (config.allow_set_motor && config.limits.rotor_count > msp::kMotorCount)
+    return fail("SET_MOTOR carries at most 8 motors");
   if (config.allow_set_motor && !config.rotor_thrust.valid()) return fail("no rotor thrust curve");
   if (!std::isfinite(config.failsafe_collective) || config.failsafe_collective < 0) {
     return fail("failsafe_collective must be finite and >= 0");

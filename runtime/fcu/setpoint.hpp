@@ -3,11 +3,12 @@
 // y left, z up; rates right-handed about those axes) and SI units.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <variant>
 
 namespace loong::fcu {
 
-constexpr std::size_t kMaxRotors = 8;
+constexpr std::size_t kMaxRotors = 16;  // as many as an airframe file may list
 
 // Per-rotor thrust [N], rotor i as in the airframe file.
 struct RotorThrustSetpoint {
@@ -22,5 +23,17 @@ struct BodyRateSetpoint {
 };
 
 using Setpoint = std::variant<RotorThrustSetpoint, BodyRateSetpoint>;
+
+// Which of the two an FCU takes (the variant's index): a property of the FCU behind a link,
+// so a controller is built to produce that kind, and the FCU rejects the other.
+enum class SetpointKind : std::uint8_t { kRotorThrust = 0, kBodyRate = 1 };
+
+inline SetpointKind kind_of(const Setpoint& s) {
+  return static_cast<SetpointKind>(s.index());
+}
+
+inline const char* to_string(SetpointKind k) {
+  return k == SetpointKind::kRotorThrust ? "rotor thrusts" : "body rates + collective";
+}
 
 }  // namespace loong::fcu

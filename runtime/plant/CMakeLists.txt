@@ -6,12 +6,13 @@ add_library(loong_plant
   gust_wind.cpp
   mixer.cpp
   plant.cpp
+  plant_fcu.cpp
   plant_model.cpp
   rate_controller.cpp
   state_noise.cpp
 )
 target_include_directories(loong_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(loong_plant
-  PUBLIC loong_reference loong_models Eigen3::Eigen
+  PUBLIC loong_reference loong_models loong_fcu Eigen3::Eigen
   PRIVATE loong_default_model_c)
 loong_warnings(loong_plant)

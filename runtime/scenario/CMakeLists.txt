@@ -20,6 +20,7 @@ add_library(loong_scenario
   frontend_reference.cpp
   observed_space.cpp
   cycle_profile_csv.cpp
+  setpoint_shaper.cpp
 )
 target_include_directories(loong_scenario PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(loong_scenario

@@ -1,9 +1,10 @@
 // The seam between the scenario runner and whatever flies the vehicle. The runner owns the
 // plant, the LiDAR and the collision truth; a Controller sees only what a flight computer would:
 // time, the estimated state, and the sensed points (all of them, and the frame that arrived on
-// this tick). It answers with a command for the plant (body rates + collective thrust for the
-// rate-loop FCU, or rotor thrusts) and optionally the corridor its plan is confined to, which
-// the runner checks against the true position (the corridor-violation metric).
+// this tick). It answers with a typed setpoint for the FCU (fcu/setpoint.hpp: rotor thrusts, or
+// body rates + collective thrust for a rate-loop FCU), which the runner sends through the FCU
+// seam (plant/plant_fcu.hpp), and optionally the corridor its plan is confined to, which the
+// runner checks against the true position (the corridor-violation metric).
 //
 // The runner measures the thread CPU time of step(): that is the "computation time per control
 // cycle" of the paper, so a controller should do all its per-cycle work inside step().
@@ -15,7 +16,7 @@
 #include <vector>
 
 #include "corridor/polytope.hpp"
-#include "plant/plant.hpp"
+#include "fcu/setpoint.hpp"
 #include "scenario/mission.hpp"
 #include "scenario/sensed_cloud.hpp"
 #include "sim/lidar.hpp"
@@ -53,7 +54,7 @@ struct ControllerDiagnostics {
 struct ControllerOutput {
   ControllerStatus status = ControllerStatus::kOk;
   std::string message;          // why, for kFallback / kFailed
-  plant::PlantCommand command;  // must be finite and sized for the plant's input mode
+  fcu::Setpoint setpoint;       // of the controller's setpoint_kind(), finite
   corridor::Polytope corridor;  // the plan's corridor (stages 1..G); empty = none
   ControllerDiagnostics diagnostics;
 };
@@ -61,7 +62,8 @@ struct ControllerOutput {
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual plant::InputMode input_mode() const = 0;
+  // What the controller sends: the runner puts the simulated FCU that takes it behind the seam.
+  virtual fcu::SetpointKind setpoint_kind() const = 0;
   virtual std::string name() const = 0;
   // Called once before each trial, with the trial's mission and initial true state.
   virtual void reset(const Mission& mission, const Eigen::VectorXd& initial_state) = 0;

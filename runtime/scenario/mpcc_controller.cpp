@@ -39,6 +39,8 @@ MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& refe
   if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
     throw std::invalid_argument("mpcc controller: the control period must divide the solver dt");
   ticks_per_stage_ = static_cast<int>(std::round(ratio));
+  shaper_ = make_setpoint_shaper(config_.setpoint, I_, config_.control_period, config_.rate_loop);
+  plan_at_ = [this](double t) { return plan_state(t); };
   mass_ = I_.mass;
   x0_.resize(I_.nx);
   plan_.resize(I_.nx, I_.n + 1);
@@ -200,18 +202,6 @@ Eigen::VectorXd MpccController::plan_state(double t) const {
   return x;
 }
 
-void MpccController::command_from_plan(double t, ControllerOutput& out) const {
-  const Eigen::VectorXd x = plan_state(t);
-  const auto f = x.segment(I_.idx_f, I_.n_rotors);
-  if (config_.command == plant::InputMode::kRotorThrust) {
-    out.command.rotor_thrusts = f;
-  } else {
-    out.command.body_rate =
-        x.segment<3>(I_.idx_w).cwiseMax(-config_.body_rate_max).cwiseMin(config_.body_rate_max);
-    out.command.collective = f.sum() / mass_;
-  }
-}
-
 void MpccController::reset(const Mission& mission, const Eigen::VectorXd& x_init) {
   if (x_init.size() != I_.nx)
     throw std::invalid_argument("mpcc controller: initial state has the wrong size");
@@ -279,13 +269,9 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
                          : std::string("no usable reference");
   }
   if (have_plan_ && in.time - plan_time_ < I_.n * I_.dt) {
-    command_from_plan(in.time + config_.control_period, out);
+    shaper_->shape(plan_at_, in.time, out.setpoint);
   } else {
-    // Hover: level rates, weight-carrying collective (the last resort of the fallback).
-    out.command.body_rate.setZero();
-    out.command.collective = I_.gravity;
-    out.command.rotor_thrusts =
-        Eigen::VectorXd::Constant(I_.n_rotors, mass_ * I_.gravity / I_.n_rotors);
+    shaper_->hover(out.setpoint);  // the last resort of the fallback
   }
   // Diagnostics for the runner's failure analysis (assigned in place: capacity kept).
   out.diagnostics.solver_status = solver::to_string(last_status_);

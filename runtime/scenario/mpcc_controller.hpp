@@ -11,30 +11,35 @@
 //      points at the goal; along-track soft (horizontal path tangent, progress pinned at the
 //      cap) for an end that is not the goal, e.g. the observed-space end mid-flight.
 //   4. corridor rows on stages G_FIRST..G_LAST; preparation, set_x0, feedback;
-//   5. command: body rates and collective thrust (or the rotor thrusts) of the plan interpolated
-//      one control period ahead. A NaN-input or failed QP (or an unusable reference) gives
-//      kFallback: the last good plan continued in time, then hover once it runs out.
+//   5. setpoint: the shaper's (setpoint_shaper.hpp) from the plan: the rotor thrusts one control
+//      period ahead, or body rates + collective with the rate-loop FCU's response inverted.
+//      A NaN-input or failed QP (or an unusable reference) gives kFallback: the last good plan
+//      continued in time, then hover once it runs out.
 #pragma once
 
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "airframe/airframe.hpp"
+#include "plant/default_model.hpp"
 #include "scenario/controller.hpp"
 #include "scenario/reference_source.hpp"
+#include "scenario/setpoint_shaper.hpp"
 #include "scenario/terminal_braking.hpp"
 #include "solver/mpcc_solver.hpp"
 
 namespace loong::scenario {
 
 struct MpccControllerConfig {
-  // Rotor thrusts are the MPCC's own actuation (its model has f as states): flown directly they
-  // match the plan. kBodyRate sends the plan's w and sum(f)/m to the plant's rate-loop FCU, whose
-  // 50 ms rate response the MPCC does not model: on the 100 m mission it tumbled (measured).
-  plant::InputMode command = plant::InputMode::kRotorThrust;
+  // What the FCU takes. Rotor thrusts are the MPCC's own actuation (its model has f as states):
+  // flown directly they match the plan. Body rates + collective go to a rate-loop FCU, whose
+  // response (rate_loop) the setpoint shaper inverts; sent as the plan's w, it tumbled.
+  fcu::SetpointKind setpoint = fcu::SetpointKind::kRotorThrust;
+  RateLoopModel rate_loop;
   double control_period = 0.01;                    // s, the runner's tick
-  Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, clamp of the rate command
+  Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, the airframe's (plan) limit
   int warmup_iterations = 20;  // full SQP iterations at reset (from hover at the start)
   BrakingModel braking;        // disabled by default: no terminal braking (open path end)
   // Bound on the tilt (body z axis vs world z) on every soft-row stage, rad; >= pi: none. One of
@@ -48,8 +53,10 @@ class MpccController final : public Controller {
   // control period that does not divide the solver's dt or is not positive.
   MpccController(solver::MpccSolver& solver, ReferenceSource& reference,
                  MpccControllerConfig config);
+  MpccController(const MpccController&) = delete;  // the shaper's plan sampler points here
+  MpccController& operator=(const MpccController&) = delete;
 
-  plant::InputMode input_mode() const override { return config_.command; }
+  fcu::SetpointKind setpoint_kind() const override { return shaper_->kind(); }
   std::string name() const override { return "mpcc/" + reference_.name(); }
   void reset(const Mission& mission, const Eigen::VectorXd& initial_state) override;
   void step(const ControllerInput& in, ControllerOutput& out) override;
@@ -67,12 +74,13 @@ class MpccController final : public Controller {
   void store_plan(double time);
   // The stored plan's state at time t (linear between stages, held after the horizon).
   Eigen::VectorXd plan_state(double t) const;
-  void command_from_plan(double t, ControllerOutput& out) const;
 
   solver::MpccSolver& solver_;
   ReferenceSource& reference_;
   MpccControllerConfig config_;
   const loong_solver_interface& I_;
+  std::unique_ptr<SetpointShaper> shaper_;
+  PlanSampler plan_at_;  // plan_state, for the shaper
   int ticks_per_stage_ = 3;
   long cycle_ = 0;
   double mass_ = 1.0;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "frontend/cpu_timer.hpp"
+#include "plant/plant_fcu.hpp"
 #include "scenario/swept_collision.hpp"
 
 namespace loong::scenario {
@@ -111,13 +112,13 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
   result.mission = mission;
   TrialLog& log = result.log;
 
-  plant::PlantConfig pc = config_.plant;
-  pc.input_mode = controller.input_mode();
-  plant::Plant plant(pc, config_.model);
-  const int n_rotors = pc.params.n_rotors();
-  const double mass = pc.params.mass;
-  const Eigen::VectorXd x0 = hover_state(pc.params, mission);
-  plant.reset(x0);
+  // The FCU seam: the simulated FCU that takes the controller's setpoint kind (plant_fcu.hpp).
+  plant::PlantFcu fcu(controller.setpoint_kind(), config_.plant, config_.model);
+  const plant::Plant& plant = fcu.plant();
+  const int n_rotors = config_.plant.params.n_rotors();
+  const double mass = config_.plant.params.mass;
+  const Eigen::VectorXd x0 = hover_state(config_.plant.params, mission);
+  fcu.reset(x0);
   const std::optional<sim::Lidar> lidar =
       config_.lidar_enabled ? std::optional<sim::Lidar>(sim::Lidar(config_.lidar)) : std::nullopt;
   SensedCloud sensed(config_.sensed_voxel, std::max(2.0, config_.sensed_voxel));
@@ -194,13 +195,14 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
              std::to_string(fallback_run) + " consecutive fallback cycles: " + out.message);
       break;
     }
-    plant::PlantStep step;
-    try {
-      step = plant.step(out.command);
-    } catch (const std::invalid_argument& e) {
-      finish(TrialOutcome::kSolverFailure, t, std::string("command rejected: ") + e.what());
+    const fcu::SetpointStatus sent = fcu.send(out.setpoint, plant::sim_time_point(t));
+    if (!fcu::accepted(sent)) {
+      finish(TrialOutcome::kSolverFailure, t,
+             std::string("setpoint rejected: ") + fcu::to_string(sent));
       break;
     }
+    fcu.update(plant::sim_time_point(double(k + 1) * dt));  // one tick
+    const plant::PlantStep& step = fcu.last_step();
     if (step.status != plant::PlantStatus::kOk) {
       finish(TrialOutcome::kPlantFailure, t, step.message);
       break;

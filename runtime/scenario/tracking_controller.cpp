@@ -72,9 +72,12 @@ void TrackingController::step(const ControllerInput& in, ControllerOutput& out) 
   const Eigen::Vector3d e_R(E(2, 1), E(0, 2), E(1, 0));
 
   out.status = ControllerStatus::kOk;
-  out.command.collective = std::clamp(T.dot(R.col(2)), 0.0, collective_max_);
-  out.command.body_rate =
+  fcu::BodyRateSetpoint sp;
+  sp.collective = params_.mass * std::clamp(T.dot(R.col(2)), 0.0, collective_max_);
+  const Eigen::Vector3d w =
       (-config_.k_att * e_R).cwiseMax(-config_.body_rate_max).cwiseMin(config_.body_rate_max);
+  sp.rate = {w.x(), w.y(), w.z()};
+  out.setpoint = sp;
 }
 
 }  // namespace loong::scenario

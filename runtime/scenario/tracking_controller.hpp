@@ -31,7 +31,7 @@ class TrackingController final : public Controller {
   // Throws std::invalid_argument for non-positive speeds, accelerations or gains.
   TrackingController(const models::QuadrotorParams& params, TrackingConfig config);
 
-  plant::InputMode input_mode() const override { return plant::InputMode::kBodyRate; }
+  fcu::SetpointKind setpoint_kind() const override { return fcu::SetpointKind::kBodyRate; }
   std::string name() const override { return "tracking"; }
   void reset(const Mission& mission, const Eigen::VectorXd& initial_state) override;
   void step(const ControllerInput& in, ControllerOutput& out) override;

@@ -7,7 +7,7 @@ loong_add_test(scenario_metrics_test SOURCES flight_metrics_test.cpp cycle_profi
   LIBS loong_scenario
   LABELS scenario)
 loong_add_test(scenario_runner_test SOURCES scenario_runner_test.cpp sensed_cloud_test.cpp
-  LIBS loong_scenario LABELS scenario)
+  setpoint_shaper_test.cpp LIBS loong_scenario LABELS scenario)
 # Front-end reference glue: flight band rows, observed-space limit.
 loong_add_test(scenario_frontend_reference_test SOURCES frontend_reference_test.cpp
   LIBS loong_scenario LABELS scenario)

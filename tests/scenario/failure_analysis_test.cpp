@@ -38,13 +38,13 @@ using fixtures::pillar_world;
 // scripted diagnostics and a corridor whose floor is at z = 1 m.
 class DropController final : public Controller {
  public:
-  plant::InputMode input_mode() const override { return plant::InputMode::kRotorThrust; }
+  fcu::SetpointKind setpoint_kind() const override { return fcu::SetpointKind::kRotorThrust; }
   std::string name() const override { return "drop"; }
   void reset(const Mission&, const Eigen::VectorXd&) override { cycles = 0; }
   void step(const ControllerInput& in, ControllerOutput& out) override {
     ++cycles;
     out.status = ControllerStatus::kOk;
-    out.command.rotor_thrusts = Eigen::VectorXd::Zero(kParams.n_rotors());
+    out.setpoint = fcu::RotorThrustSetpoint{};  // four rotors at zero thrust
     out.diagnostics.solver_status = "scripted-solver";
     const Eigen::Vector3d p = in.state->segment<3>(0);
     for (int k = 0; k <= 20; ++k)

@@ -87,7 +87,7 @@ class ScriptedController final : public Controller {
   std::vector<int> frame_cycles;
   std::vector<std::size_t> sensed_sizes;
 
-  plant::InputMode input_mode() const override { return plant::InputMode::kBodyRate; }
+  fcu::SetpointKind setpoint_kind() const override { return fcu::SetpointKind::kBodyRate; }
   std::string name() const override { return "scripted"; }
   void reset(const Mission&, const Eigen::VectorXd&) override { cycles = 0; }
   void step(const ControllerInput& in, ControllerOutput& out) override {
@@ -96,8 +96,9 @@ class ScriptedController final : public Controller {
     ++cycles;
     out.status = status;
     out.message = "scripted";
-    out.command.body_rate.setZero();
-    out.command.collective = nan_command ? std::nan("") : kParams.gravity;  // hover
+    fcu::BodyRateSetpoint sp;                                                     // zero rates
+    sp.collective = nan_command ? std::nan("") : kParams.mass * kParams.gravity;  // hover
+    out.setpoint = sp;
   }
 };
 
