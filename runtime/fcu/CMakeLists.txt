@@ -14,6 +14,7 @@ add_library(loong_fcu
   rc_map.cpp
   serial_transport.cpp
   setpoint_guard.cpp
+  sitl_server.cpp
   socket_util.cpp
   stick_mapping.cpp
   tcp_transport.cpp

@@ -7,6 +7,7 @@ add_library(loong_plant
   mixer.cpp
   plant.cpp
   plant_fcu.cpp
+  sitl_fcu.cpp
   plant_model.cpp
   rate_controller.cpp
   state_noise.cpp

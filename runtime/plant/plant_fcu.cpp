@@ -21,7 +21,7 @@ PlantConfig with_mode(PlantConfig c, fcu::SetpointKind kind) {
 
 fcu::TimePoint sim_time_point(double seconds) {
   return fcu::TimePoint{} +
-         std::chrono::duration_cast<fcu::Clock::duration>(std::chrono::duration<double>(seconds));
+         std::chrono::round<fcu::Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
 double sim_seconds(fcu::TimePoint t) {

@@ -22,14 +22,26 @@
 
 namespace loong::plant {
 
-// Seconds on a simulation clock as the links' time point (they take the caller's clock).
+// Seconds on a simulation clock as the links' time point (they take the caller's clock),
+// rounded to the clock's nanosecond: k ticks of 10 ms are exactly k * 10 ms.
 fcu::TimePoint sim_time_point(double seconds);
 double sim_seconds(fcu::TimePoint t);
 
 // The plant input mode of a simulated FCU that takes `kind`.
 InputMode input_mode_for(fcu::SetpointKind kind);
 
-class PlantFcu final : public fcu::FcuLink {
+// What the scenario runner flies through: an FCU link with the simulated plant behind it.
+// PlantFcu here; SitlFcu (sitl_fcu.hpp) puts a real socket and the runtime's wire link between.
+class SimulatedFcu : public fcu::FcuLink {
+ public:
+  // Resets the plant to `state` and brings the FCU to kArmed (the vehicle starts in hover).
+  virtual void reset(const Eigen::VectorXd& state) = 0;
+  // The last tick's result (status, true and measured state).
+  virtual const PlantStep& last_step() const = 0;
+  virtual const Plant& plant() const = 0;
+};
+
+class PlantFcu final : public SimulatedFcu {
  public:
   // config.input_mode is replaced by the one for `kind`. Throws like Plant's constructor.
   PlantFcu(fcu::SetpointKind kind, PlantConfig config,
@@ -37,7 +49,7 @@ class PlantFcu final : public fcu::FcuLink {
 
   // Resets the plant (Plant::reset), armed, no setpoint yet: until the first one the plant
   // holds the reset's hold command (the state's thrusts, or zero rates at their collective).
-  void reset(const Eigen::VectorXd& state);
+  void reset(const Eigen::VectorXd& state) override;
 
   fcu::SetpointStatus send(const fcu::Setpoint& setpoint, fcu::TimePoint now) override;
   void update(fcu::TimePoint now) override;
@@ -50,8 +62,8 @@ class PlantFcu final : public fcu::FcuLink {
   fcu::SetpointKind kind() const { return kind_; }
   // The last tick's result (status, true and measured state); before the first tick: the
   // reset state at time 0.
-  const PlantStep& last_step() const { return last_; }
-  const Plant& plant() const { return plant_; }
+  const PlantStep& last_step() const override { return last_; }
+  const Plant& plant() const override { return plant_; }
   // The plant command the setpoint in force maps to.
   const PlantCommand& command() const { return command_; }
 

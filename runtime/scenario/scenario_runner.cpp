@@ -113,7 +113,11 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
   TrialLog& log = result.log;
 
   // The FCU seam: the simulated FCU that takes the controller's setpoint kind (plant_fcu.hpp).
-  plant::PlantFcu fcu(controller.setpoint_kind(), config_.plant, config_.model);
+  const std::unique_ptr<plant::SimulatedFcu> sim_fcu =
+      config_.fcu ? config_.fcu(controller.setpoint_kind(), config_.plant, config_.model)
+                  : std::make_unique<plant::PlantFcu>(controller.setpoint_kind(), config_.plant,
+                                                      config_.model);
+  plant::SimulatedFcu& fcu = *sim_fcu;
   const plant::Plant& plant = fcu.plant();
   const int n_rotors = config_.plant.params.n_rotors();
   const double mass = config_.plant.params.mass;

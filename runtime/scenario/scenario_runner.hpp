@@ -9,11 +9,13 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "models/quadrotor.hpp"
 #include "plant/plant.hpp"
+#include "plant/plant_fcu.hpp"
 #include "scenario/controller.hpp"
 #include "scenario/failure_analysis.hpp"
 #include "scenario/flight_metrics.hpp"
@@ -29,6 +31,11 @@ struct RunnerConfig {
   // tick_rate_hz is the control rate; input_mode is taken from the controller.
   plant::PlantConfig plant;
   plant::GeneratedModelFunctions model = plant::defaultGeneratedModel();
+  // The simulated FCU a trial flies through, for the controller's setpoint kind; empty: the
+  // plant directly (plant::PlantFcu). plant::SitlFcu puts a real socket and wire link between.
+  std::function<std::unique_ptr<plant::SimulatedFcu>(fcu::SetpointKind, const plant::PlantConfig&,
+                                                     const plant::GeneratedModelFunctions&)>
+      fcu;
   Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, for the metrics (airframe limits)
   double time_limit = 30.0;                        // s
   double goal_radius = 1.0;                        // m
