@@ -1,8 +1,8 @@
 # The argument parsers (points, point lists) and JSON helpers, shared with their tests and the
 # point-parser fuzz target.
-add_library(loong_cli_io STATIC cli_io.cpp)
+add_library(loong_cli_io STATIC cli_io.cpp fcu_endpoint.cpp)
 target_include_directories(loong_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(loong_cli_io PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(loong_cli_io PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json loong_fcu)
 loong_warnings(loong_cli_io)
 
 # The one `loong` executable; each subcommand is one file cmd_<name>.cpp.
@@ -15,6 +15,7 @@ add_executable(loong main.cpp commands.cpp shipped_files.cpp
   cmd_bench.cpp
   cmd_sim.cpp
   cmd_validate.cpp
+  cmd_fcu_bridge.cpp
 )
 target_link_libraries(loong PRIVATE loong_cli_io loong_runtime_config loong_generator loong_solver_codegen loong_solver loong_corridor loong_frontend loong_trajectory loong_sim loong_scenario loong_validation loong_airframe CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -20,6 +21,7 @@
 #include "config/closed_loop_config.hpp"
 #include "config/frontend_config_json.hpp"
 #include "config/runtime_config.hpp"
+#include "plant/sitl_fcu.hpp"
 #include "plot/atomic_file.hpp"
 #include "scenario/cycle_profile_csv.hpp"
 #include "scenario/flight_report.hpp"
@@ -46,8 +48,11 @@ struct SimArgs {
   // The simulated FCU: rotor-thrust (the plant's rotors take the MPCC's thrusts) or rate-loop
   // (body rates + collective through the rate-loop FCU model, plant/rate_controller.hpp).
   std::string fcu = "rotor-thrust";
-  int fcu_delay_ticks = 0;        // rate-loop: control ticks from setpoint to the FCU's rate loop
-  double lidar_resolution = 0.3;  // deg, generic360 only
+  int fcu_delay_ticks = 0;  // rate-loop: control ticks from setpoint to the FCU's rate loop
+  // Software in the loop (`loong fcu-bridge --sitl`): the simulator plays the FCU behind a real
+  // socket and the runtime's wire link flies it; empty: in process.
+  std::optional<plant::SitlConfig> sitl;
+  double lidar_resolution = 0.3;        // deg, generic360 only
   std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
   std::uint64_t seed = 1;
@@ -244,6 +249,15 @@ int run_sim(const SimArgs& args) {
   if (setup.solver) rc.model = scenario::plant_model_of(setup.solver->iface());
   rc.body_rate_max = af.limits.body_rate_max;
   rc.plant.command_delay_ticks = args.fcu_delay_ticks;
+  if (args.sitl) {
+    if (controller.setpoint_kind() != fcu::SetpointKind::kBodyRate)
+      throw std::runtime_error("software in the loop flies body rates (--fcu rate-loop)");
+    rc.fcu = [sc = *args.sitl](
+                 fcu::SetpointKind, const plant::PlantConfig& pc,
+                 const plant::GeneratedModelFunctions& m) -> std::unique_ptr<plant::SimulatedFcu> {
+      return std::make_unique<plant::SitlFcu>(sc, pc, m);
+    };
+  }
   rc.time_limit = args.time_limit;
   rc.goal_radius = args.goal_radius;
   rc.goal_speed = args.goal_speed;
@@ -297,6 +311,16 @@ int run_sim(const SimArgs& args) {
   if (!args.json.empty()) {
     nlohmann::json j = scenario::campaign_json(result, ctx);
     if (setup.frontend) j["frontend_config"] = config::frontend_config_json(*setup.frontend);
+    if (args.fcu != "rotor-thrust" || args.sitl) {  // the default run's JSON stays as it was
+      j["fcu"] = {{"kind", args.fcu}, {"delay_ticks", args.fcu_delay_ticks}};
+      if (args.sitl) {
+        const bool msp = args.sitl->protocol == plant::SitlProtocol::kMsp;
+        j["fcu"]["sitl"] = {{"protocol", msp ? "msp" : "mavlink"},
+                            {"transport", msp ? "tcp" : "udp"},
+                            {"host", args.sitl->host},
+                            {"port", args.sitl->port}};
+      }
+    }
     plot::write_file_atomically(args.json, j.dump(2) + "\n");
   }
   if (!args.profile.empty())
@@ -362,6 +386,28 @@ config::RuntimeConfig settings_of(const SimArgs& args) {
 }
 
 }  // namespace
+
+int run_sitl_mission(const SitlMission& m) {
+  SimArgs a;
+  a.world = m.world;
+  a.start = m.start;
+  a.goal = m.goal;
+  a.reference = m.reference;
+  a.airframe = m.airframe;
+  a.lidar = m.lidar;
+  a.json = m.json;
+  a.trials = m.trials;
+  a.seed = m.seed;
+  a.time_limit = m.time_limit;
+  a.quiet = m.quiet;
+  a.fcu = "rate-loop";
+  plant::SitlConfig sc;
+  sc.protocol = m.mavlink ? plant::SitlProtocol::kMavlink : plant::SitlProtocol::kMsp;
+  sc.host = m.host;
+  sc.port = m.port;
+  a.sitl = sc;
+  return run_sim(a);
+}
 
 int run_demo_flight(const std::string& out_dir) {
   const auto dir = std::filesystem::path(out_dir);

@@ -14,6 +14,7 @@ void register_all(CLI::App& app, CommandList& commands) {
   register_bench(app, commands);
   register_sim(app, commands);
   register_validate(app, commands);
+  register_fcu_bridge(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {

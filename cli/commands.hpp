@@ -3,7 +3,9 @@
 // subcommand to the app and a runner that returns the process exit code.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,6 +28,22 @@ void register_sim(CLI::App& app, CommandList& commands);
 // (0,-50,1.5) -> (0,50,1.5) on the CVODE plant; JSON and pictures into out_dir (cmd_sim.cpp).
 int run_demo_flight(const std::string& out_dir);
 void register_validate(CLI::App& app, CommandList& commands);
+void register_fcu_bridge(CLI::App& app, CommandList& commands);
+// `loong fcu-bridge --sitl`: the mission of `loong sim` with the rate-loop FCU played by the
+// simulator behind a real socket (MSP over TCP or MAVLink over UDP at host:port; port 0: a free
+// one) and flown by the runtime's wire link (cmd_sim.cpp).
+struct SitlMission {
+  bool mavlink = false;
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 0;
+  std::string world = "empty", start = "0,-50,1.5", goal = "0,50,1.5", reference = "straight";
+  std::string airframe, lidar = "generic360", json;
+  int trials = 1;
+  std::uint64_t seed = 1;
+  double time_limit = 30.0;
+  bool quiet = false;
+};
+int run_sitl_mission(const SitlMission& mission);
 
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
 int run_selected(CLI::App& app, const CommandList& commands);

@@ -28,3 +28,8 @@ loong_add_test(scenario_failure_test SOURCES failure_analysis_test.cpp LIBS loon
 # Software in the loop: the MPCC over MSP/TCP and MAVLink/UDP into the simulator playing the FCU.
 loong_add_test(scenario_sitl_test SOURCES sitl_flight_test.cpp LIBS loong_scenario
   LABELS "scenario;long")
+# `loong fcu-bridge` end to end (runs the executable).
+loong_add_test(scenario_fcu_bridge_cli_test SOURCES fcu_bridge_cli_test.cpp LIBS loong_fcu
+  nlohmann_json::nlohmann_json LABELS scenario)
+target_compile_definitions(scenario_fcu_bridge_cli_test PRIVATE LOONG_EXE="$<TARGET_FILE:loong>")
+add_dependencies(scenario_fcu_bridge_cli_test loong)
