@@ -38,7 +38,10 @@ FcuEndpoint parse_fcu_endpoint(std::string_view text, bool allow_any_port) {
     e.kind = kind == "tcp" ? EndpointKind::kTcp : EndpointKind::kUdp;
     in_addr addr{};
     const std::string host(middle);
-    if (host.empty() || ::inet_pton(AF_INET, host.c_str(), &addr) != 1)
+    // Digits and dots only: inet_pton reads a C string, so "1.2.3.4\0junk" would pass it.
+    const bool dotted =
+        host.find_first_not_of("0123456789.") == std::string::npos && host.size() <= 15;
+    if (!dotted || ::inet_pton(AF_INET, host.c_str(), &addr) != 1)
       fail(text, "'" + host + "' is not a dotted IPv4 address");
     long port = 0;
     if (!parse_uint(number, allow_any_port ? 0 : 1, 65535, port))
@@ -49,6 +52,9 @@ FcuEndpoint parse_fcu_endpoint(std::string_view text, bool allow_any_port) {
   } else if (kind == "serial") {
     e.kind = EndpointKind::kSerial;
     if (middle.empty()) fail(text, "no serial device");
+    for (const char ch : middle)  // a path for open(): no NUL, no control characters
+      if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+        fail(text, "the serial device has a control character");
     long baud = 0;
     if (!parse_uint(number, 1, 100000000, baud) ||
         fcu::SerialTransport::speed_constant(static_cast<int>(baud)) == 0)

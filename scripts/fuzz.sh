@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Long libFuzzer run of one reader: scripts/fuzz.sh TARGET [SECONDS] [extra libFuzzer flags...]
-#   TARGET: airframe | pcd | world_spec | point | weights | runtime_config (tests/fuzz/)
+#   TARGET: airframe | pcd | world_spec | point | weights | dataset | runtime_config | msp |
+#           mavlink | fcu_endpoint (tests/fuzz/)
 #   SECONDS: time budget (default 600); RUNS=N stops after N executions instead (e.g. RUNS=1000000).
 # Builds the small clang fuzz tree in build/fuzz if needed. The growing corpus lives in
 # build/fuzz/corpus/TARGET (kept between runs; the checked-in seeds are read, never written);

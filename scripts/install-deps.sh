@@ -6,7 +6,7 @@ pkgs=(build-essential cmake pkg-config ccache
       libeigen3-dev libsundials-dev coinor-libipopt-dev libsuitesparse-dev
       libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libnanoflann-dev
       libgtest-dev libgmock-dev googletest libbenchmark-dev
-      clang libclang-rt-14-dev)  # clang + libFuzzer: the fuzz builds (tests/fuzz, tests/fcu/fuzz)
+      clang libclang-rt-14-dev)  # clang + libFuzzer: the fuzz build (tests/fuzz)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

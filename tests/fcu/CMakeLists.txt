@@ -22,12 +22,5 @@ loong_add_test(fcu_link_test
   SOURCES fcu_link_test.cpp mavlink_link_test.cpp
   LIBS loong_fcu
   LABELS fcu)
-# libFuzzer targets for both parsers (clang, built by the script), a bounded run each;
-# skipped (exit 77) where clang++ or its fuzzer runtime is missing.
-foreach(_target msp mavlink)
-  add_test(NAME fcu_fuzz_${_target}
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${_target} ${PROJECT_SOURCE_DIR}
-            ${PROJECT_BINARY_DIR} 100000)
-  set_tests_properties(fcu_fuzz_${_target} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
-                       LABELS "fcu;fuzz")
-endforeach()
+# The parsers' libFuzzer targets are tests/fuzz's `msp` and `mavlink` (fuzz_replay.* here,
+# fuzz_smoke.* in the clang fuzz build).

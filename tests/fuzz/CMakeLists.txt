@@ -9,7 +9,8 @@
 #   -fsanitize=fuzzer-no-link,address,undefined and the libFuzzer binaries fuzz_<name>, with a
 #   bounded smoke run of each (test fuzz_smoke.<name>: LOONG_FUZZ_SMOKE_RUNS executions from
 #   the seed corpus, fixed seed, at most LOONG_FUZZ_SMOKE_SECONDS). Long runs: scripts/fuzz.sh NAME [SECONDS].
-set(LOONG_FUZZ_TARGETS airframe pcd world_spec point weights dataset runtime_config)
+set(LOONG_FUZZ_TARGETS airframe pcd world_spec point weights dataset runtime_config msp mavlink
+    fcu_endpoint)
 set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(_gen ${PROJECT_SOURCE_DIR}/generator)
 set(_rt ${PROJECT_SOURCE_DIR}/runtime)
@@ -22,6 +23,9 @@ if(NOT LOONG_FUZZ)
   set(_libs_weights loong_trajectory)
   set(_libs_dataset loong_trajectory)
   set(_libs_runtime_config loong_runtime_config)
+  set(_libs_msp loong_fcu)
+  set(_libs_mavlink loong_fcu)
+  set(_libs_fcu_endpoint loong_cli_io)
   add_library(fuzz_replay_main OBJECT replay_main.cpp)
   loong_warnings(fuzz_replay_main)
   foreach(_t IN LISTS LOONG_FUZZ_TARGETS)
@@ -75,6 +79,15 @@ add_library(fuzz_lib_cli STATIC ${PROJECT_SOURCE_DIR}/cli/cli_io.cpp)
 target_include_directories(fuzz_lib_cli PUBLIC ${PROJECT_SOURCE_DIR}/cli ${_rt})
 target_link_libraries(fuzz_lib_cli PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
 
+# The FCU link's readers (MSP, MAVLink) and `fcu-bridge --endpoint` (with the serial
+# transport's baud table).
+set(_fcu ${_rt}/fcu)
+add_library(fuzz_lib_fcu STATIC
+  ${_fcu}/msp_frame.cpp ${_fcu}/msp_messages.cpp ${_fcu}/mavlink_frame.cpp
+  ${_fcu}/mavlink_messages.cpp ${_fcu}/serial_transport.cpp ${_fcu}/fd_stream.cpp
+  ${_fcu}/transport.cpp ${_fcu}/socket_util.cpp ${PROJECT_SOURCE_DIR}/cli/fcu_endpoint.cpp)
+target_include_directories(fuzz_lib_fcu PUBLIC ${_rt} ${PROJECT_SOURCE_DIR}/cli)
+
 set(_libs_airframe fuzz_lib_airframe)
 set(_libs_pcd fuzz_lib_sim)
 set(_libs_world_spec fuzz_lib_sim)
@@ -82,6 +95,9 @@ set(_libs_point fuzz_lib_cli)
 set(_libs_weights fuzz_lib_weights)
 set(_libs_dataset fuzz_lib_weights)
 set(_libs_runtime_config fuzz_lib_config)
+set(_libs_msp fuzz_lib_fcu)
+set(_libs_mavlink fuzz_lib_fcu)
+set(_libs_fcu_endpoint fuzz_lib_fcu)
 foreach(_t IN LISTS LOONG_FUZZ_TARGETS)
   add_executable(fuzz_${_t} fuzz_${_t}.cpp)
   target_link_libraries(fuzz_${_t} PRIVATE ${_libs_${_t}})

@@ -1,8 +1,11 @@
-// libFuzzer target: arbitrary bytes into MspParser and every MSP payload decoder. The first
-// input byte picks the parser's payload limit and where abandon() is called, so size limits
-// and resync are fuzzed too. A broken invariant traps (libFuzzer reports it as a crash).
+// libFuzzer target (the FCU link's MSP reader): arbitrary bytes into MspParser and every MSP
+// payload decoder. The first input byte picks the parser's payload limit and where abandon() is
+// called, so size limits and resync are fuzzed too. A broken invariant aborts (LOONG_FUZZ_CHECK;
+// libFuzzer keeps the input).
 #include <cstddef>
 #include <cstdint>
+
+#include "fuzz_check.hpp"
 
 #include "fcu/msp_frame.hpp"
 #include "fcu/msp_messages.hpp"
@@ -19,8 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     parser.push(data[i]);
     if (i == abandon_at) parser.abandon();
     while (parser.next(f)) {
-      if (f.payload.size() > parser.max_payload()) __builtin_trap();
-      if (f.version == MspVersion::kV1 && f.command > 0xFF) __builtin_trap();
+      LOONG_FUZZ_CHECK(f.payload.size() <= parser.max_payload());
+      LOONG_FUZZ_CHECK(f.version != MspVersion::kV1 || f.command <= 0xFF);
       MspApiVersion a;
       MspStatus s;
       MspRawImu imu;
@@ -30,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       decode_api_version(f.payload, a);
       decode_status(f.payload, s);
       decode_raw_imu(f.payload, imu);
-      if (decode_rc_channels(f.payload, rc) && rc.count > msp::kMaxRcChannels) __builtin_trap();
+      LOONG_FUZZ_CHECK(!decode_rc_channels(f.payload, rc) || rc.count <= msp::kMaxRcChannels);
       decode_attitude(f.payload, att);
       decode_set_motor(f.payload, m);
     }

@@ -1,7 +1,10 @@
-// libFuzzer target: arbitrary bytes into MavlinkParser and every MAVLink payload decoder;
-// also re-encodes each decoded frame, which must parse back to the same header.
+// libFuzzer target (the FCU link's MAVLink reader): arbitrary bytes into MavlinkParser and every
+// MAVLink payload decoder; also re-encodes each decoded frame, which must parse back to the same
+// header.
 #include <cstddef>
 #include <cstdint>
+
+#include "fuzz_check.hpp"
 
 #include "fcu/mavlink_frame.hpp"
 #include "fcu/mavlink_messages.hpp"
@@ -13,7 +16,7 @@ namespace {
 template <class M>
 void decode_as(const MavlinkFrameView& f) {
   M m;
-  if (!decode_payload(f.payload, m)) __builtin_trap();  // payloads are zero-extended
+  LOONG_FUZZ_CHECK(decode_payload(f.payload, m));  // payloads are zero-extended
 }
 
 }  // namespace
@@ -27,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (i == abandon_at) parser.abandon();
     while (parser.next(f)) {
       const MavlinkMessageInfo* info = mavlink_message_info(f.header.msgid);
-      if (!info || f.payload.size() < info->full_length) __builtin_trap();
+      LOONG_FUZZ_CHECK(info && f.payload.size() >= info->full_length);
       switch (f.header.msgid) {
         case MavHeartbeat::kId:
           decode_as<MavHeartbeat>(f);
@@ -45,13 +48,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           decode_as<MavSetAttitudeTarget>(f);
           break;
         default:
-          __builtin_trap();
+          LOONG_FUZZ_CHECK(false);  // the parser delivers known ids only
       }
       if (!f.is_signed) {
         std::uint8_t frame[kMavlinkMaxFrameSize];
         MavlinkHeader h = f.header;
         const std::size_t n = encode_mavlink_frame(h, f.payload, frame);
-        if (n == 0) __builtin_trap();
+        LOONG_FUZZ_CHECK(n > 0);
         MavlinkParser again;
         MavlinkFrameView g;
         bool found = false;
@@ -59,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           again.push(frame[k]);
           while (again.next(g)) found = found || g.header == h;
         }
-        if (!found) __builtin_trap();
+        LOONG_FUZZ_CHECK(found);
       }
     }
   }
