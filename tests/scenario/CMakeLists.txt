@@ -25,8 +25,10 @@ loong_add_test(scenario_mpcc_braking_test SOURCES mpcc_braking_test.cpp LIBS loo
 # Failure analysis: cause rule, tilt, per-trial failure record, failure pictures.
 loong_add_test(scenario_failure_test SOURCES failure_analysis_test.cpp LIBS loong_scenario
   fmt::fmt LABELS scenario)
-# Software in the loop: the MPCC over MSP/TCP and MAVLink/UDP into the simulator playing the FCU.
-loong_add_test(scenario_sitl_test SOURCES sitl_flight_test.cpp LIBS loong_scenario
+# Body-rate flight through the rate-loop FCU model, and software in the loop: the MPCC over
+# MSP/TCP and MAVLink/UDP into the simulator playing the FCU.
+loong_add_test(scenario_sitl_test SOURCES sitl_flight_test.cpp body_rate_flight_test.cpp
+  LIBS loong_scenario
   LABELS "scenario;long")
 # `loong fcu-bridge` end to end (runs the executable).
 loong_add_test(scenario_fcu_bridge_cli_test SOURCES fcu_bridge_cli_test.cpp LIBS loong_fcu
