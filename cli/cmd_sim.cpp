@@ -49,6 +49,9 @@ struct SimArgs {
   // (body rates + collective through the rate-loop FCU model, plant/rate_controller.hpp).
   std::string fcu = "rotor-thrust";
   int fcu_delay_ticks = 0;  // rate-loop: control ticks from setpoint to the FCU's rate loop
+  // rate-loop: how the body-rate setpoint inverts the rate loop (setpoint_shaper.hpp):
+  // feedforward (w + w'/k), deadbeat (on the measured w), none (the plan's w as it is).
+  std::string rate_shaper = "feedforward";
   // Software in the loop (`loong fcu-bridge --sitl`): the simulator plays the FCU behind a real
   // socket and the runtime's wire link flies it; empty: in process.
   std::optional<plant::SitlConfig> sitl;
@@ -152,6 +155,14 @@ scenario::RateLoopModel rate_loop_model(const SimArgs& args) {
   const plant::RateLoopConfig plant_loop;
   m.bandwidth = plant_loop.gains.kp;
   m.delay = args.fcu_delay_ticks * 0.01;  // the control tick
+  if (args.rate_shaper == "deadbeat") {
+    m.deadbeat = true;
+  } else if (args.rate_shaper == "none") {
+    m.bandwidth.setZero();
+  } else if (args.rate_shaper != "feedforward") {
+    throw std::runtime_error("--rate-shaper must be feedforward, deadbeat or none, got '" +
+                             args.rate_shaper + "'");
+  }
   return m;
 }
 
@@ -312,7 +323,9 @@ int run_sim(const SimArgs& args) {
     nlohmann::json j = scenario::campaign_json(result, ctx);
     if (setup.frontend) j["frontend_config"] = config::frontend_config_json(*setup.frontend);
     if (args.fcu != "rotor-thrust" || args.sitl) {  // the default run's JSON stays as it was
-      j["fcu"] = {{"kind", args.fcu}, {"delay_ticks", args.fcu_delay_ticks}};
+      j["fcu"] = {{"kind", args.fcu},
+                  {"delay_ticks", args.fcu_delay_ticks},
+                  {"rate_shaper", args.rate_shaper}};
       if (args.sitl) {
         const bool msp = args.sitl->protocol == plant::SitlProtocol::kMsp;
         j["fcu"]["sitl"] = {{"protocol", msp ? "msp" : "mavlink"},
@@ -469,6 +482,10 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--fcu", args->fcu,
                   "simulated FCU: rotor-thrust (rotors take the MPCC's thrusts) | rate-loop "
                   "(body rates + collective through the rate-loop FCU model)")
+      ->capture_default_str();
+  sub->add_option("--rate-shaper", args->rate_shaper,
+                  "rate-loop: feedforward (plan w + w'/k) | deadbeat (on the measured w) | none "
+                  "(the plan's w as it is)")
       ->capture_default_str();
   sub->add_option("--fcu-delay-ticks", args->fcu_delay_ticks,
                   "control ticks (10 ms) from setpoint to the FCU, 0..20")

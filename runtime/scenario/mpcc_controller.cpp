@@ -269,7 +269,7 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
                          : std::string("no usable reference");
   }
   if (have_plan_ && in.time - plan_time_ < I_.n * I_.dt) {
-    shaper_->shape(plan_at_, in.time, out.setpoint);
+    shaper_->shape(plan_at_, in.time, est, out.setpoint);
   } else {
     shaper_->hover(out.setpoint);  // the last resort of the fallback
   }

@@ -1,6 +1,7 @@
 #include "scenario/setpoint_shaper.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace loong::scenario {
@@ -8,7 +9,8 @@ namespace loong::scenario {
 RotorThrustShaper::RotorThrustShaper(const loong_solver_interface& iface, double control_period)
     : I_(iface), period_(control_period) {}
 
-void RotorThrustShaper::shape(const PlanSampler& plan, double t, fcu::Setpoint& out) const {
+void RotorThrustShaper::shape(const PlanSampler& plan, double t, const Eigen::VectorXd& /*est*/,
+                              fcu::Setpoint& out) const {
   const Eigen::VectorXd x = plan(t + period_);
   fcu::RotorThrustSetpoint sp;
   sp.count = static_cast<std::size_t>(I_.n_rotors);
@@ -32,9 +34,12 @@ BodyRateShaper::BodyRateShaper(const loong_solver_interface& iface, double contr
       !std::isfinite(model_.delay) || !(control_period > 0.0))
     throw std::invalid_argument(
         "body-rate shaper: bandwidth, rate limit and delay must be finite and >= 0");
+  if (model_.deadbeat && model_.delay > 0.0)
+    throw std::invalid_argument("body-rate shaper: deadbeat needs delay 0");
 }
 
-void BodyRateShaper::shape(const PlanSampler& plan, double t, fcu::Setpoint& out) const {
+void BodyRateShaper::shape(const PlanSampler& plan, double t, const Eigen::VectorXd& estimate,
+                           fcu::Setpoint& out) const {
   // The setpoint acts from t + delay on, over one control period: the plan at the end of that
   // period, like the rotor thrusts, and the plan's angular acceleration around it.
   const double t1 = t + model_.delay + period_;
@@ -42,10 +47,15 @@ void BodyRateShaper::shape(const PlanSampler& plan, double t, fcu::Setpoint& out
   const double h = 0.5 * period_;
   const Eigen::Vector3d w_dot =
       (plan(t1 + h).segment<3>(I_.idx_w) - plan(t1 - h).segment<3>(I_.idx_w)) / (2.0 * h);
+  const Eigen::Vector3d w0 = estimate.segment<3>(I_.idx_w);  // deadbeat: no delay
   fcu::BodyRateSetpoint sp;
   for (int i = 0; i < 3; ++i) {
     const double k = model_.bandwidth[i];
-    const double w = x[I_.idx_w + i] + (k > 0.0 ? w_dot[i] / k : 0.0);
+    double w = x[I_.idx_w + i] + (k > 0.0 ? w_dot[i] / k : 0.0);
+    if (model_.deadbeat && k > 0.0) {
+      const double e = std::exp(-k * period_);
+      w = (x[I_.idx_w + i] - e * w0[i]) / (1.0 - e);
+    }
     sp.rate[static_cast<std::size_t>(i)] =
         std::clamp(w, -model_.rate_limit[i], model_.rate_limit[i]);
   }

@@ -33,8 +33,10 @@ class SetpointShaper {
  public:
   virtual ~SetpointShaper() = default;
   virtual fcu::SetpointKind kind() const = 0;
-  // The setpoint for the control period that starts at t.
-  virtual void shape(const PlanSampler& plan, double t, fcu::Setpoint& out) const = 0;
+  // The setpoint for the control period that starts at t; `estimate` is the cycle's state
+  // estimate (solver layout).
+  virtual void shape(const PlanSampler& plan, double t, const Eigen::VectorXd& estimate,
+                     fcu::Setpoint& out) const = 0;
   // Level hover: zero rates and the weight, or the weight split evenly over the rotors.
   virtual void hover(fcu::Setpoint& out) const = 0;
 };
@@ -48,13 +50,20 @@ struct RateLoopModel {
   // rad/s: the setpoint is clamped here (the FCU's rate range, not the plan's w bounds: the
   // feed-forward may ask for more than the plan's rate while the rate builds up).
   Eigen::Vector3d rate_limit{20.0, 20.0, 5.0};
+  // Deadbeat on the measured rate instead of the feed-forward: the constant setpoint over the
+  // period that takes the first-order loop from the estimate's w to the plan's w at the
+  // period's end, w_sp = (w_plan(t + h) - e^{-k h} w) / (1 - e^{-k h}). Without delay only (the
+  // measured rate says nothing about setpoints still in flight). Empty world, front end:
+  // 4.86 s against the feed-forward's 4.47 s, so not the default.
+  bool deadbeat = false;
 };
 
 class RotorThrustShaper final : public SetpointShaper {
  public:
   RotorThrustShaper(const loong_solver_interface& iface, double control_period);
   fcu::SetpointKind kind() const override { return fcu::SetpointKind::kRotorThrust; }
-  void shape(const PlanSampler& plan, double t, fcu::Setpoint& out) const override;
+  void shape(const PlanSampler& plan, double t, const Eigen::VectorXd& estimate,
+             fcu::Setpoint& out) const override;
   void hover(fcu::Setpoint& out) const override;
 
  private:
@@ -64,10 +73,12 @@ class RotorThrustShaper final : public SetpointShaper {
 
 class BodyRateShaper final : public SetpointShaper {
  public:
-  // Throws std::invalid_argument for a negative or non-finite bandwidth, delay or rate limit.
+  // Throws std::invalid_argument for a negative or non-finite bandwidth, delay or rate limit,
+  // and for deadbeat with a delay.
   BodyRateShaper(const loong_solver_interface& iface, double control_period, RateLoopModel model);
   fcu::SetpointKind kind() const override { return fcu::SetpointKind::kBodyRate; }
-  void shape(const PlanSampler& plan, double t, fcu::Setpoint& out) const override;
+  void shape(const PlanSampler& plan, double t, const Eigen::VectorXd& estimate,
+             fcu::Setpoint& out) const override;
   void hover(fcu::Setpoint& out) const override;
   const RateLoopModel& model() const { return model_; }
 

@@ -46,7 +46,7 @@ TEST(SetpointShaper, RotorThrustsAreThePlanOneControlPeriodAhead) {
   RotorThrustShaper shaper(I, 0.01);
   const PlanSampler plan = [](double t) { return ramp_plan(t, 10.0); };
   fcu::Setpoint sp;
-  shaper.shape(plan, 0.25, sp);
+  shaper.shape(plan, 0.25, plan(0.25), sp);
   ASSERT_EQ(fcu::kind_of(sp), fcu::SetpointKind::kRotorThrust);
   const auto& r = std::get<fcu::RotorThrustSetpoint>(sp);
   EXPECT_EQ(r.count, 4u);
@@ -73,7 +73,7 @@ double ramp_tracking_error(const RateLoopModel& model, int delay_ticks) {
   double worst = 0.0;
   for (int k = 0; k < 30; ++k) {
     fcu::Setpoint sp;
-    shaper.shape(plan, k * 0.01, sp);
+    shaper.shape(plan, k * 0.01, fcu.last_step().true_state, sp);
     EXPECT_TRUE(fcu::accepted(fcu.send(sp, plant::sim_time_point(k * 0.01))));
     fcu.update(plant::sim_time_point((k + 1) * 0.01));
     EXPECT_EQ(fcu.last_step().status, plant::PlantStatus::kOk);
@@ -96,6 +96,17 @@ TEST(SetpointShaper, BodyRatesFollowThePlanThroughTheRateLoop) {
   EXPECT_LT(ramp_tracking_error(model, 0), 0.1);
 }
 
+TEST(SetpointShaper, DeadbeatOnTheMeasuredRateReachesThePlanEachTick) {
+  RateLoopModel model;
+  model.deadbeat = true;
+  // The first-order loop reaches the plan's rate at each tick's end; the PID's integral and the
+  // 500 Hz inner loop leave a little.
+  EXPECT_LT(ramp_tracking_error(model, 0), 0.05);
+  // Over a delay the measured rate says nothing about the setpoints still in flight: refused.
+  model.delay = 0.03;
+  EXPECT_THROW(BodyRateShaper(layout(), 0.01, model), std::invalid_argument);
+}
+
 TEST(SetpointShaper, ForwardPredictionOverTheDelayKeepsTheTracking) {
   RateLoopModel model;
   model.delay = 0.03;
@@ -112,7 +123,7 @@ TEST(SetpointShaper, BodyRateSetpointsAreClampedAndCarryThePlannedCollective) {
   BodyRateShaper shaper(I, 0.01, model);
   const PlanSampler plan = [](double t) { return ramp_plan(t, 10.0); };
   fcu::Setpoint sp;
-  shaper.shape(plan, 0.5, sp);
+  shaper.shape(plan, 0.5, plan(0.5), sp);
   const auto& b = std::get<fcu::BodyRateSetpoint>(sp);
   EXPECT_DOUBLE_EQ(b.rate[0], 1.0);  // 5.1 + 0.5 rad/s asked, clamped
   EXPECT_DOUBLE_EQ(b.collective, 4 * ramp_plan(0.51, 10.0)[13]);
