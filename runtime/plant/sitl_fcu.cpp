@@ -30,8 +30,8 @@ SitlConfig completed(SitlConfig c, const PlantConfig& plant) {
   return c;
 }
 
-fcu::SitlVehicleState vehicle_of(const Eigen::VectorXd& x, const fcu::FcuState& s) {
-  (void)s;
+// The vehicle as the FCU's estimator reports it: Z-Y-X Euler angles and the gyro.
+fcu::SitlVehicleState vehicle_of(const Eigen::VectorXd& x) {
   fcu::SitlVehicleState v;
   const double w = x[kQuat], qx = x[kQuat + 1], qy = x[kQuat + 2], qz = x[kQuat + 3];
   v.attitude = {std::atan2(2 * (w * qx + qy * qz), 1 - 2 * (qx * qx + qy * qy)),
@@ -127,7 +127,7 @@ void SitlFcu::reset(const Eigen::VectorXd& state) {
     link_->update(link_now());
     if (!server_->pump(config_.hang_guard_ms))
       throw std::runtime_error("sitl: no frame from the link while arming");
-    server_->set_vehicle(vehicle_of(inner_.plant().state(), link_->state()));
+    server_->set_vehicle(vehicle_of(inner_.plant().state()));
     ++link_ticks_;
     if (link_->state().phase == fcu::LinkPhase::kArmed) break;
   }
@@ -137,13 +137,14 @@ void SitlFcu::reset(const Eigen::VectorXd& state) {
 }
 
 fcu::SetpointStatus SitlFcu::send(const fcu::Setpoint& setpoint, fcu::TimePoint /*now*/) {
+  if (!link_) return fcu::SetpointStatus::kRejectedNotArmed;  // reset() connects
   return link_->send(setpoint, link_now());
 }
 
 void SitlFcu::update(fcu::TimePoint now) {
   const double tick = inner_.plant().tick();
   const long target = std::lround(sim_seconds(now) / tick);
-  while (ticks_ < target && last_.status == PlantStatus::kOk) wire_tick();
+  while (link_ && ticks_ < target && last_.status == PlantStatus::kOk) wire_tick();
 }
 
 void SitlFcu::wire_tick() {
@@ -157,7 +158,7 @@ void SitlFcu::wire_tick() {
   const fcu::SitlCommand& c = server_->command();
   fcu::BodyRateSetpoint sp = c.setpoint;
   if (c.armed && c.level) {
-    const fcu::SitlVehicleState v = vehicle_of(inner_.plant().state(), link_->state());
+    const fcu::SitlVehicleState v = vehicle_of(inner_.plant().state());
     sp.rate = {-config_.level_gain * v.attitude[0], -config_.level_gain * v.attitude[1], 0.0};
   }
   inner_.send(sp, {});
@@ -165,14 +166,14 @@ void SitlFcu::wire_tick() {
   ++link_ticks_;
   inner_.update(sim_time_point(ticks_ * inner_.plant().tick()));
   last_ = inner_.last_step();
-  server_->set_vehicle(vehicle_of(inner_.plant().state(), link_->state()));
+  server_->set_vehicle(vehicle_of(inner_.plant().state()));
 }
 
 void SitlFcu::request_arm(fcu::TimePoint /*now*/) {
-  link_->request_arm(link_now());
+  if (link_) link_->request_arm(link_now());
 }
 void SitlFcu::request_disarm(fcu::TimePoint /*now*/) {
-  link_->request_disarm(link_now());
+  if (link_) link_->request_disarm(link_now());
 }
 void SitlFcu::shutdown() {
   if (link_) link_->shutdown();

@@ -117,5 +117,49 @@ TEST_F(SitlFlight, MavlinkOverUdpArrivesLikeTheInProcessRateLoop) {
   EXPECT_LT(rms_position_gap(ref.log, r.log), 1e-3);
 }
 
+// The wire's safety rules in lock step, judged at the simulated FCU (what arrived over the
+// socket): a NaN setpoint never reaches it, and when setpoints stop the link's watchdog trips
+// after 100 ms of simulated time and the FCU is told to level at the failsafe collective.
+TEST(SitlFcu, NanNeverReachesTheFcuAndStaleSetpointsEndInItsAngleModeFailsafe) {
+  for (const auto protocol : {plant::SitlProtocol::kMsp, plant::SitlProtocol::kMavlink}) {
+    plant::SitlConfig sc;
+    sc.protocol = protocol;
+    plant::SitlFcu fcu(sc, plant::PlantConfig{});
+    const models::QuadrotorParams p = models::QuadrotorParams::paper_default();
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(p.nx());
+    x0[3] = 1.0;
+    x0[2] = 10.0;
+    x0.segment(13, 4).setConstant(p.mass * p.gravity / 4);
+    fcu.reset(x0);
+    ASSERT_EQ(fcu.state().phase, fcu::LinkPhase::kArmed);
+    ASSERT_TRUE(fcu.server().command().armed);
+    const double hover = p.mass * p.gravity;
+    fcu::BodyRateSetpoint sp;
+    sp.rate = {0.5, 0.0, 0.0};
+    sp.collective = hover;
+    int k = 0;
+    for (; k < 5; ++k) {
+      ASSERT_TRUE(fcu::accepted(fcu.send(sp, plant::sim_time_point(k * 0.01))));
+      fcu.update(plant::sim_time_point((k + 1) * 0.01));
+    }
+    const double roll_rate = fcu.applied_command().body_rate.x();
+    EXPECT_NEAR(roll_rate, 0.5, 0.01);  // the stick or float32 resolution
+    EXPECT_NEAR(fcu.applied_command().collective * p.mass, hover, 0.05);
+    fcu::BodyRateSetpoint bad = sp;
+    bad.rate[1] = std::nan("");
+    EXPECT_EQ(fcu.send(bad, plant::sim_time_point(k * 0.01)),
+              fcu::SetpointStatus::kRejectedNonFinite);
+    fcu.update(plant::sim_time_point(++k * 0.01));
+    EXPECT_EQ(fcu.applied_command().body_rate.x(), roll_rate);  // the last good one stays
+    EXPECT_TRUE(fcu.applied_command().body_rate.allFinite());
+    // No setpoint since tick 4 (t = 0.04 s): failsafe once 100 ms have passed.
+    for (; k < 20; ++k) fcu.update(plant::sim_time_point((k + 1) * 0.01));
+    EXPECT_EQ(fcu.state().phase, fcu::LinkPhase::kFailsafe);
+    EXPECT_TRUE(fcu.server().command().level);
+    EXPECT_NEAR(fcu.server().command().setpoint.collective, 0.9 * hover, 0.05);
+    EXPECT_EQ(fcu.last_step().status, plant::PlantStatus::kOk);
+  }
+}
+
 }  // namespace
 }  // namespace loong::scenario
