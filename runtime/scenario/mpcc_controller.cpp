@@ -39,7 +39,12 @@ MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& refe
   if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 1.0 - 1e-9)
     throw std::invalid_argument("mpcc controller: the control period must divide the solver dt");
   ticks_per_stage_ = static_cast<int>(std::round(ratio));
-  shaper_ = make_setpoint_shaper(config_.setpoint, I_, config_.control_period, config_.rate_loop);
+  // Body-rate setpoints stay inside the plan's w box: beyond it (the feed-forward near the
+  // bound) the vehicle's w overshot the box and x0 outside it failed the QP (SUPER map, seeds
+  // 1 / 3: 9/10 and 8/10 without, 10/10 and 9/10 with).
+  RateLoopModel rate_loop = config_.rate_loop;
+  rate_loop.rate_limit = rate_loop.rate_limit.cwiseMin(config_.body_rate_max);
+  shaper_ = make_setpoint_shaper(config_.setpoint, I_, config_.control_period, rate_loop);
   plan_at_ = [this](double t) { return plan_state(t); };
   mass_ = I_.mass;
   x0_.resize(I_.nx);

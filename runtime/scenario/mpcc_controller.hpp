@@ -39,7 +39,7 @@ struct MpccControllerConfig {
   fcu::SetpointKind setpoint = fcu::SetpointKind::kRotorThrust;
   RateLoopModel rate_loop;
   double control_period = 0.01;                    // s, the runner's tick
-  Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, the airframe's (plan) limit
+  Eigen::Vector3d body_rate_max{10.0, 10.0, 0.3};  // rad/s, plan limit; caps rate setpoints
   int warmup_iterations = 20;  // full SQP iterations at reset (from hover at the start)
   BrakingModel braking;        // disabled by default: no terminal braking (open path end)
   // Bound on the tilt (body z axis vs world z) on every soft-row stage, rad; >= pi: none. One of

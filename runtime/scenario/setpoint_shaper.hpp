@@ -47,8 +47,8 @@ struct RateLoopModel {
   // 0 on an axis: no feed-forward there.
   Eigen::Vector3d bandwidth{20.0, 20.0, 8.0};
   double delay = 0.0;  // s from setpoint to the FCU's rate loop (link + FCU), >= 0
-  // rad/s: the setpoint is clamped here (the FCU's rate range, not the plan's w bounds: the
-  // feed-forward may ask for more than the plan's rate while the rate builds up).
+  // rad/s: the setpoint is clamped here (the FCU's rate range; MpccController caps it at the
+  // plan's w bounds, body_rate_max: a setpoint beyond them drove w out of the box).
   Eigen::Vector3d rate_limit{20.0, 20.0, 5.0};
   // Deadbeat on the measured rate instead of the feed-forward: the constant setpoint over the
   // period that takes the first-order loop from the estimate's w to the plan's w at the
