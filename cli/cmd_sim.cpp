@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -20,6 +21,7 @@
 #include "config/closed_loop_config.hpp"
 #include "config/frontend_config_json.hpp"
 #include "config/runtime_config.hpp"
+#include "plant/sitl_fcu.hpp"
 #include "plot/atomic_file.hpp"
 #include "scenario/cycle_profile_csv.hpp"
 #include "scenario/flight_report.hpp"
@@ -43,6 +45,16 @@ struct SimArgs {
   std::string controller = "mpcc";
   std::string reference = "straight";
   std::string lidar = "generic360";
+  // The simulated FCU: rotor-thrust (the plant's rotors take the MPCC's thrusts) or rate-loop
+  // (body rates + collective through the rate-loop FCU model, plant/rate_controller.hpp).
+  std::string fcu = "rotor-thrust";
+  int fcu_delay_ticks = 0;  // rate-loop: control ticks from setpoint to the FCU's rate loop
+  // rate-loop: how the body-rate setpoint inverts the rate loop (setpoint_shaper.hpp):
+  // feedforward (w + w'/k), deadbeat (on the measured w), none (the plan's w as it is).
+  std::string rate_shaper = "feedforward";
+  // Software in the loop (`loong fcu-bridge --sitl`): the simulator plays the FCU behind a real
+  // socket and the runtime's wire link flies it; empty: in process.
+  std::optional<plant::SitlConfig> sitl;
   double lidar_resolution = 0.3;        // deg, generic360 only
   std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
@@ -120,6 +132,33 @@ std::pair<double, double> parse_band(const std::string& text) {
   return {lo, hi};
 }
 
+fcu::SetpointKind fcu_kind(const SimArgs& args) {
+  if (args.fcu == "rotor-thrust") return fcu::SetpointKind::kRotorThrust;
+  if (args.fcu == "rate-loop") return fcu::SetpointKind::kBodyRate;
+  throw std::runtime_error("--fcu must be 'rotor-thrust' or 'rate-loop', got '" + args.fcu + "'");
+}
+
+// What the MPCC's setpoint shaper knows of the simulated rate-loop FCU: its proportional gains
+// are the first-order bandwidths (rate_controller.hpp: w' = kp (w_sp - w) + ...), and the delay.
+scenario::RateLoopModel rate_loop_model(const SimArgs& args) {
+  if (args.fcu_delay_ticks < 0 || args.fcu_delay_ticks > 20)
+    throw std::runtime_error(
+        fmt::format("--fcu-delay-ticks must be in 0..20, got {}", args.fcu_delay_ticks));
+  scenario::RateLoopModel m;
+  const plant::RateLoopConfig plant_loop;
+  m.bandwidth = plant_loop.gains.kp;
+  m.delay = args.fcu_delay_ticks * 0.01;  // the control tick
+  if (args.rate_shaper == "deadbeat") {
+    m.deadbeat = true;
+  } else if (args.rate_shaper == "none") {
+    m.bandwidth.setZero();
+  } else if (args.rate_shaper != "feedforward") {
+    throw std::runtime_error("--rate-shaper must be feedforward, deadbeat or none, got '" +
+                             args.rate_shaper + "'");
+  }
+  return m;
+}
+
 ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af,
                                 const std::string& airframe_path) {
   ControllerSetup c;
@@ -159,6 +198,8 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
                              args.reference + "'");
   }
   scenario::MpccControllerConfig mc = scenario::mpcc_controller_config(af);
+  mc.setpoint = fcu_kind(args);
+  mc.rate_loop = rate_loop_model(args);
   // The braking plans with braking_eta of the level-flight deceleration (SUPER map, 10 trials
   // each: 0.95 8/10, 0.5 6/10; docs/notes/2026-12-18-closed-loop.md).
   mc.braking.eta = args.braking_eta;
@@ -180,6 +221,8 @@ int run_sim(const SimArgs& args) {
       !(args.lidar_resolution >= 0.1 && args.lidar_resolution <= 10.0))
     throw std::runtime_error(
         fmt::format("--lidar-resolution must be in [0.1, 10] deg, got {}", args.lidar_resolution));
+  fcu_kind(args);  // --fcu and --fcu-delay-ticks are checked before the run
+  rate_loop_model(args);
   require_writable_parent(args.json, "--json");
   require_writable_parent(args.report, "--report");
   require_writable_parent(args.profile, "--profile");
@@ -209,6 +252,16 @@ int run_sim(const SimArgs& args) {
   // The plant integrates the model generated with the solver: the same airframe either way.
   if (setup.solver) rc.model = scenario::plant_model_of(setup.solver->iface());
   rc.body_rate_max = af.limits.body_rate_max;
+  rc.plant.command_delay_ticks = args.fcu_delay_ticks;
+  if (args.sitl) {
+    if (controller.setpoint_kind() != fcu::SetpointKind::kBodyRate)
+      throw std::runtime_error("software in the loop flies body rates (--fcu rate-loop)");
+    rc.fcu = [sc = *args.sitl](
+                 fcu::SetpointKind, const plant::PlantConfig& pc,
+                 const plant::GeneratedModelFunctions& m) -> std::unique_ptr<plant::SimulatedFcu> {
+      return std::make_unique<plant::SitlFcu>(sc, pc, m);
+    };
+  }
   rc.time_limit = args.time_limit;
   rc.goal_radius = args.goal_radius;
   rc.goal_speed = args.goal_speed;
@@ -262,6 +315,18 @@ int run_sim(const SimArgs& args) {
   if (!args.json.empty()) {
     nlohmann::json j = scenario::campaign_json(result, ctx);
     if (setup.frontend) j["frontend_config"] = config::frontend_config_json(*setup.frontend);
+    if (args.fcu != "rotor-thrust" || args.sitl) {  // the default run's JSON stays as it was
+      j["fcu"] = {{"kind", args.fcu},
+                  {"delay_ticks", args.fcu_delay_ticks},
+                  {"rate_shaper", args.rate_shaper}};
+      if (args.sitl) {
+        const bool msp = args.sitl->protocol == plant::SitlProtocol::kMsp;
+        j["fcu"]["sitl"] = {{"protocol", msp ? "msp" : "mavlink"},
+                            {"transport", msp ? "tcp" : "udp"},
+                            {"host", args.sitl->host},
+                            {"port", args.sitl->port}};
+      }
+    }
     plot::write_file_atomically(args.json, j.dump(2) + "\n");
   }
   if (!args.profile.empty())
@@ -328,6 +393,28 @@ config::RuntimeConfig settings_of(const SimArgs& args) {
 
 }  // namespace
 
+int run_sitl_mission(const SitlMission& m) {
+  SimArgs a;
+  a.world = m.world;
+  a.start = m.start;
+  a.goal = m.goal;
+  a.reference = m.reference;
+  a.airframe = m.airframe;
+  a.lidar = m.lidar;
+  a.json = m.json;
+  a.trials = m.trials;
+  a.seed = m.seed;
+  a.time_limit = m.time_limit;
+  a.quiet = m.quiet;
+  a.fcu = "rate-loop";
+  plant::SitlConfig sc;
+  sc.protocol = m.mavlink ? plant::SitlProtocol::kMavlink : plant::SitlProtocol::kMsp;
+  sc.host = m.host;
+  sc.port = m.port;
+  a.sitl = sc;
+  return run_sim(a);
+}
+
 int run_demo_flight(const std::string& out_dir) {
   const auto dir = std::filesystem::path(out_dir);
   std::filesystem::create_directories(out_dir);
@@ -384,6 +471,17 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--reference", args->reference,
                   "straight (segment start -> goal, or --waypoints) | frontend (the planning "
                   "front end on the sensed map)")
+      ->capture_default_str();
+  sub->add_option("--fcu", args->fcu,
+                  "simulated FCU: rotor-thrust (rotors take the MPCC's thrusts) | rate-loop "
+                  "(body rates + collective through the rate-loop FCU model)")
+      ->capture_default_str();
+  sub->add_option("--rate-shaper", args->rate_shaper,
+                  "rate-loop: feedforward (plan w + w'/k) | deadbeat (on the measured w) | none "
+                  "(the plan's w as it is)")
+      ->capture_default_str();
+  sub->add_option("--fcu-delay-ticks", args->fcu_delay_ticks,
+                  "control ticks (10 ms) from setpoint to the FCU, 0..20")
       ->capture_default_str();
   sub->add_option("--waypoints", args->waypoints, "reference waypoints X,Y,Z;X,Y,Z;... (mpcc)");
   sub->add_option("--flight-band", args->flight_band,
