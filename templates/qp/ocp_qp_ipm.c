@@ -148,13 +148,15 @@ static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) 
   for (i = 0; i < NI; ++i) cv[i] *= w->m[k][i];
 }
 
-/* Complementarity of the cold start: a tenth of the scale of the problem's multipliers, which is
- * the larger of the enabled soft rows' L1 slack weights (a soft row's multiplier lies in
- * [0, zl] at a solution; an active corridor row's is near zl, 1e6 in the MPCC) and the linear
- * cost's largest entry (what a bound's multiplier balances); 1 at the least. Started at
+/* Complementarity of the cold start: a tenth of the scale of the problem's multipliers. With
+ * enabled soft rows that is their largest L1 slack weight (a soft row's multiplier lies in
+ * [0, zl] at a solution; an active corridor row's is near zl, 1e6 in the MPCC); without, the
+ * linear cost's largest entry (what a bound's multiplier balances); 1 at the least. Started at
  * t = lam = 1 the multipliers climbed six decades in short steps, and a fifth of the closed
  * loop's cold solves hit the iteration cap; with lam t = mu0 they start on the scale they end
- * on, and rows far from their bound (t large) start with small multipliers. */
+ * on, and rows far from their bound (t large) start with small multipliers. The cost enters
+ * only without soft rows: a huge finite cost (a path point at 1e300) would otherwise set
+ * multipliers of 1e299 that the next warm starts inherit. */
 static double lqp_cold_mu0(const LQP_FN(solver) * qp) {
   const LQP_FN(workspace)* w = &qp->ws;
   double scale = 0.0;
@@ -166,8 +168,9 @@ static double lqp_cold_mu0(const LQP_FN(solver) * qp) {
     for (i = 0; i < NGEN; ++i)
       if (w->m[k][OFF_SL + i] > 0.0 || w->m[k][OFF_SU + i] > 0.0)
         scale = lqp_max(scale, qp->data.zl_gen[k][i]);
-  for (k = 0; k <= NN; ++k)
-    for (i = 0; i < NZ; ++i) scale = lqp_max(scale, fabs(w->h[k][i]));
+  if (scale == 0.0)
+    for (k = 0; k <= NN; ++k)
+      for (i = 0; i < NZ; ++i) scale = lqp_max(scale, fabs(w->h[k][i]));
   return lqp_max(1.0, 0.1 * scale);
 }
 

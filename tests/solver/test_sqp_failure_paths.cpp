@@ -76,10 +76,13 @@ struct Loop {
     loong_default_set_x0(s.get(), x0.data());
     return loong_default_feedback(s.get());
   }
-  // After a failure the next clean cycle solves again (the solver did not stay poisoned).
+  // After a failure the next clean cycles solve again (the solver did not stay poisoned). Up to
+  // five: a 1e300 path point is a finite target the QP solves (it is scaled for its cost), and
+  // the plan that flew towards it is far from the clean one, so the first clean cycles may end
+  // at the QP's iteration cap (measured: three of them at most).
   void expect_recovers() {
     int st = -1;
-    for (int i = 0; i < 3 && st != LRTI_STATUS_SOLVED; ++i) st = cycle();
+    for (int i = 0; i < 5 && st != LRTI_STATUS_SOLVED; ++i) st = cycle();
     EXPECT_EQ(st, LRTI_STATUS_SOLVED);
     EXPECT_TRUE(finite(plan(*s)));
   }
