@@ -45,6 +45,8 @@ struct ControllerDiagnostics {
   std::string solver_status;          // e.g. "solved", "softened"; "" when there is no solver
   std::string frontend_status;        // the front end's last status; "" when there is none
   std::vector<Eigen::Vector3d> plan;  // predicted positions of this cycle's plan (may be empty)
+  // The reference point of each stage the plan was solved for (may be empty).
+  std::vector<Eigen::Vector3d> reference;
   // Path left to the end the terminal braking stops at (goal, window edge, observed end) from
   // the vehicle's projection [m]; +inf when there is none. braking: the braking profile holds.
   double remaining = std::numeric_limits<double>::infinity();

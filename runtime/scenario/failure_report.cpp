@@ -82,6 +82,7 @@ struct MapView {
   std::vector<std::vector<Point2>> world_polygons;
   std::vector<std::vector<Point2>> corridors;  // oldest first
   std::vector<std::vector<Point2>> plans;      // oldest first
+  std::vector<Point2> reference;               // the last cycle's stage reference points
   std::vector<Point2> path;
   std::vector<double> speed;
   std::optional<double> ground;  // y of a ground line
@@ -97,7 +98,7 @@ bool inside(const plot::Range2& r, Point2 p, double m = 0.0) {
 
 plot::SvgDocument render(const MapView& v) {
   plot::SvgDocument doc(v.width, v.height);
-  const plot::Axes axes(doc, v.range, v.equal_aspect, 70, 110, 40, 95);
+  const plot::Axes axes(doc, v.range, v.equal_aspect, 70, 110, 40, 110);
   axes.draw(doc, v.title, v.x_label, v.y_label);
   const auto px = [&](Point2 p) { return axes.to_pixel(p.x, p.y); };
   const auto pixels = [&](const std::vector<Point2>& pts) {
@@ -139,6 +140,10 @@ plot::SvgDocument render(const MapView& v) {
                              "stroke-opacity=\"{:.2f}\"",
                              newest ? 1.8 : 0.8, newest ? 1.0 : 0.25 + 0.55 * age));
   }
+  if (v.reference.size() >= 2)
+    doc.polyline(pixels(v.reference),
+                 "fill=\"none\" stroke=\"#222222\" stroke-width=\"1.4\" "
+                 "stroke-dasharray=\"6 4\"");
   double v_hi = 0.0;
   for (double s : v.speed) v_hi = std::max(v_hi, s);
   const plot::Ticks vt = plot::nice_ticks(0.0, std::max(1.0, v_hi), 5);
@@ -189,20 +194,29 @@ plot::SvgDocument render(const MapView& v) {
   }
   // Legend below the plot area.
   {
-    const double y = v.height - 22;
+    // Two rows when one would run past the frame's right edge (label widths estimated at 7 px
+    // per character of the 12 px font).
+    double y = v.height - 40;
     double x = axes.left();
     const auto item = [&](const std::string& swatch_style, bool dot, const std::string& label) {
+      const double w = 30 + 7.0 * static_cast<double>(label.size());
+      if (x + w > v.width - 10 && x > axes.left()) {
+        x = axes.left();
+        y += 20;
+      }
       if (dot)
         doc.circle({x + 8, y - 4}, 3.5, swatch_style);
       else
         doc.line({x, y - 4}, {x + 18, y - 4}, swatch_style);
       doc.text({x + 24, y}, label, "font-size=\"12\"");
-      x += 30 + 7.0 * static_cast<double>(label.size());
+      x += w;
     };
     item("fill=\"#b0b0b0\"", true, "world obstacles");
     item("fill=\"#e8710a\"", true, "sensed points");
     item("stroke=\"#2b5d99\" stroke-width=\"3\"", false, "corridor (last; older dashed)");
     item("stroke=\"#c2187a\" stroke-width=\"2\"", false, "MPCC plans (last cycles)");
+    item("stroke=\"#222222\" stroke-width=\"1.4\" stroke-dasharray=\"6 4\"", false,
+         "MPCC reference (last)");
     item("stroke=\"#d62728\" stroke-width=\"3\"", false, "failure");
   }
   return doc;
@@ -334,6 +348,9 @@ void write_top(const std::filesystem::path& file, int index, const TrialResult& 
       if (p.allFinite()) line.push_back(xy(p));
     v.plans.push_back(std::move(line));
   }
+  if (log.recent.size() > 0)
+    for (const Eigen::Vector3d& p : log.recent[log.recent.size() - 1].reference)
+      if (p.allFinite()) v.reference.push_back(xy(p));
   for (const TrialSample& s : log.samples)
     if (inside(v.range, xy(s.position), 5.0)) {
       v.path.push_back(xy(s.position));
@@ -418,6 +435,9 @@ void write_side(const std::filesystem::path& file, int index, const TrialResult&
       if (p.allFinite()) line.push_back(sz(p));
     v.plans.push_back(std::move(line));
   }
+  if (log.recent.size() > 0)
+    for (const Eigen::Vector3d& p : log.recent[log.recent.size() - 1].reference)
+      if (p.allFinite()) v.reference.push_back(sz(p));
   for (const TrialSample& s : log.samples)
     if (std::abs(sz(s.position).x) <= kHalfView + 5.0) {
       v.path.push_back(sz(s.position));

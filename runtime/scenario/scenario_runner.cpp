@@ -171,6 +171,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     out.diagnostics.solver_status.clear();
     out.diagnostics.frontend_status.clear();
     out.diagnostics.plan.clear();
+    out.diagnostics.reference.clear();
     out.diagnostics.remaining = std::numeric_limits<double>::infinity();
     out.diagnostics.braking = false;
     profile.clear();
@@ -234,6 +235,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     snap.time = t;
     snap.position = p;
     snap.plan = out.diagnostics.plan;
+    snap.reference = out.diagnostics.reference;
     snap.corridor.faces = out.corridor.faces;
     clearance = clear_new;
     estimate = step.measured_state;

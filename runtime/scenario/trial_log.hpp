@@ -50,6 +50,7 @@ struct CycleSnapshot {
   double time = 0.0;                                   // s, of the cycle
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // true position after the plant step
   std::vector<Eigen::Vector3d> plan;                   // predicted positions (may be empty)
+  std::vector<Eigen::Vector3d> reference;              // stage reference points (may be empty)
   corridor::Polytope corridor;                         // empty = none issued
 };
 
