@@ -59,7 +59,7 @@ struct FrontEndSettings {
   bool path_visibility = true;
   // Map insertion and observed-space rays on the mapping thread, off the control cycle
   // (FrontEndReferenceConfig::mapping_thread).
-  bool mapping_thread = false;
+  bool mapping_thread = true;
   double allocation_max_speed = 20.0;         // m/s, heuristic segment durations
   double allocation_max_acceleration = 15.0;  // m/s^2
   TimeAllocation time_allocation = TimeAllocation::heuristic;

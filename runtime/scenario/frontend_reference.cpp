@@ -62,6 +62,11 @@ FrontEndReference::FrontEndReference(FrontEndReferenceConfig config) : config_(s
   band_.faces.reserve(2);
   poly_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
   poly_arc_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
+  corners_.reserve(static_cast<std::size_t>(config_.front_end.max_segments) + 1);
+  {
+    const double cells = std::ceil(2.0 * corner_reach() / config_.map.resolution) + 2.0;
+    corner_points_.reserve(static_cast<std::size_t>(cells * cells * cells));
+  }
   ray_ends_.reserve(2 * static_cast<std::size_t>(std::max(config_.observed_rays_per_frame, 1)) +
                     kMaxPathSamples);
 }
@@ -152,6 +157,7 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
   if (plan_ != nullptr) {
     const frontend::PhaseScope timed(frontend::CyclePhase::kObservedLength);
     build_path();
+    find_corners();
     limit_to_band(fi.position);
     measure_observed_length();
   }
@@ -256,7 +262,7 @@ void FrontEndReference::see_along_path(const sim::LidarFrame& f) {
     const double s = (Rt * d).z() / dist;  // sine of the elevation in the sensor frame
     if (s < sin_lo || s > sin_hi) continue;
     const bool clear = mapping::traverseVoxels(f.origin, q, res, [&](const mapping::Voxel& v) {
-      return map_->inWindow(v) && !map_->occupied(v);
+      return map_->inWindow(v) && !map_->inflated(v);
     });
     if (clear) ray_ends_.push_back(q);
   }
@@ -286,6 +292,32 @@ void FrontEndReference::build_path() {
     if (!poly_.empty() && (w - poly_.back()).norm() < (i + 1 < n ? merge : 1e-6)) continue;
     poly_arc_.push_back(poly_.empty() ? 0.0 : poly_arc_.back() + (w - poly_.back()).norm());
     poly_.push_back(w);
+  }
+}
+
+double FrontEndReference::corner_reach() const {
+  // The free distance around a vertex is measured up to 1 m beyond the robot: past it the arc's
+  // speed limit is far above the vehicle's (a 30 deg turn with 1 m: 29 m/s at 30 m/s^2), and the
+  // box query stays small (26^3 voxels at 0.1 m).
+  return 1.0 + config_.front_end.fallback_robot_radius;
+}
+
+void FrontEndReference::find_corners() {
+  corners_.clear();
+  if (config_.minco_path || poly_.size() < 3) return;
+  constexpr double kMinAngle = 5.0 * std::numbers::pi / 180.0;
+  const double robot = config_.front_end.fallback_robot_radius;  // robot + half a voxel diagonal
+  const double reach = corner_reach();
+  for (std::size_t i = 1; i + 1 < poly_.size(); ++i) {
+    const Eigen::Vector3d in = (poly_[i] - poly_[i - 1]).normalized();
+    const Eigen::Vector3d out = (poly_[i + 1] - poly_[i]).normalized();
+    const double angle = std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+    if (!(angle >= kMinAngle)) continue;
+    double nearest = reach;
+    map_->queryBox(poly_[i].array() - reach, poly_[i].array() + reach, corner_points_);
+    for (const Eigen::Vector3d& o : corner_points_)
+      nearest = std::min(nearest, (o - poly_[i]).norm());
+    corners_.push_back({offset_ + poly_arc_[i], angle, std::max(0.0, nearest - robot)});
   }
 }
 

@@ -80,10 +80,13 @@ struct FrontEndReferenceConfig {
   int observed_spread_cycles = 9;
   // Visibility along the path: on each frame, every not yet observed sample of the current path
   // (every observed_cell / 2) within the sensor's range and elevation limits whose segment from
-  // the sensor crosses no occupied map voxel is queued as a ray end too. The map holds the
-  // frame's returns by then, so a surface the LiDAR hit on the way would block the segment: the
-  // path is observed where the sensor saw through to it, whichever rays of the pattern the
-  // sampled subset picked (the subset alone left gaps at 40 m that the braking stopped for).
+  // the sensor crosses no inflated map voxel is queued as a ray end too. The map holds the
+  // frame's returns by then, so a surface the LiDAR hit on the way blocks the segment: the path
+  // is observed where the sensor saw through to it, whichever rays of the pattern the sampled
+  // subset picked (the subset alone left gaps at 40 m that the braking stopped for). Inflated,
+  // not occupied: a sparse sensor leaves gaps between the returns on a thin pole wider than a
+  // voxel, and a sight line through such a gap is no evidence of free space; the inflation (the
+  // corridor radius and more) closes gaps up to twice its radius.
   // Needs map_spread_cycles == 1 (a staged frame is not in the map yet). On by default: without
   // it the observed length depends on which rays the subset happened to pick, so the flight
   // time does too (empty world, front end against the straight reference: 1.005 x at 1.5 m but
@@ -105,11 +108,9 @@ struct FrontEndReferenceConfig {
   // (all of them, not spread), by map() after the cycle's control step, off the control cycle's
   // time; the next cycle plans on it (10 ms after the frame at 100 Hz, where the frame's own
   // cycle planned on it before). map_spread_cycles and observed_spread_cycles then do not apply.
-  // Off by default: with path_visibility it cuts the SUPER-map p99 cycle (the frame's map
-  // insertion leaves it) and flew the seed-1 campaigns as well or better, but the ctest pole
-  // tangle segment with a 1 deg LiDAR collided at 23 m/s (either option alone: 0.30-0.35 m
-  // clearance); docs/notes/2026-12-22-session9-closed-loop.md.
-  bool mapping_thread = false;
+  // On by default: the frame's map insertion leaves the control cycle (its p99), and the
+  // observed space is up to date one cycle after the frame instead of 90 ms after it.
+  bool mapping_thread = true;
 };
 
 // The map window the front end plans in for `config`: config.map with its height spanning the
@@ -132,6 +133,7 @@ class FrontEndReference final : public ReferenceSource {
   const corridor::Polytope& horizon_rows() const override { return band_; }
   double project(const Eigen::Vector3d& p) const override;
   double remaining(double theta) const override;
+  std::span<const PathCorner> corners() const override { return corners_; }
 
   frontend::FrontEndStatus last_status() const { return status_; }
   std::string status() const override { return frontend::to_string(status_); }
@@ -177,7 +179,12 @@ class FrontEndReference final : public ReferenceSource {
   // The MPCC path (polyline through the waypoints, or the MINCO when minco_path).
   std::vector<Eigen::Vector3d> poly_;
   std::vector<double> poly_arc_;
+  // The turning vertices of poly_ with their clearance (find_corners; reserved, no allocation).
+  std::vector<PathCorner> corners_;
+  std::vector<Eigen::Vector3d> corner_points_;  // map points around a vertex (reserved)
   void build_path();
+  void find_corners();
+  double corner_reach() const;
   double path_length() const;
   // Point and unit tangent at local arc length a in [0, path_length()]; false if not sampled.
   bool path_sample(double a, Eigen::Vector3d& point, Eigen::Vector3d& tangent) const;

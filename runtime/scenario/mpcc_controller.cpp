@@ -50,13 +50,17 @@ MpccController::MpccController(solver::MpccSolver& solver, ReferenceSource& refe
   x0_.resize(I_.nx);
   plan_.resize(I_.nx, I_.n + 1);
   params_.resize(static_cast<std::size_t>(I_.np));
+  reference_points_.assign(static_cast<std::size_t>(I_.n + 1), Eigen::Vector3d::Zero());
   D_.resize(I_.ng, I_.ng_cols);
   d_.resize(I_.ng);
   Dt_.setZero(I_.ng, I_.ng_cols);
   dt_.resize(I_.ng);
-  if (config_.braking.enabled())
+  if (config_.braking.enabled()) {
     relax_accel_ =
         level_flight_accel_max(config_.braking.body.collective_max, config_.braking.body.gravity);
+    corner_accel_ =
+        config_.braking.eta * relax_accel_;  // as the braking plans: eta of the level bound
+  }
 }
 
 void MpccController::set_stage_data(Eigen::VectorXd& est) {
@@ -64,7 +68,17 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
   // Terminal braking: distance left from the true position's projection, speed along the path.
   if (config_.braking.enabled()) {
     const double theta_p = reference_.project(est.segment<3>(0));
-    const double left = reference_.remaining(theta_p);
+    double left = reference_.remaining(theta_p);
+    // A turning vertex ahead is a point to be able to slow to its arc speed at: stopping from
+    // that speed takes stopping_distance(v_c) more, so braking for a stop that far beyond the
+    // vertex reaches it at v_c (the envelope is a function of the speed alone).
+    for (const PathCorner& c : reference_.corners()) {
+      const double ahead = c.theta - theta_p;
+      if (!(ahead > 0.0)) continue;
+      const double v_c = corner_speed(c.angle, c.clearance, corner_accel_);
+      if (v_c < config_.braking.speed_max)
+        left = std::min(left, ahead + braking_profile_.stopping_distance(v_c));
+    }
     remaining_ = left;
     reference_.sample(theta_p, p, t);
     const Eigen::Vector3d v = est.segment<3>(I_.idx_v);
@@ -129,6 +143,7 @@ void MpccController::set_stage_data(Eigen::VectorXd& est) {
       reference_.sample(th, p, t);
     }
     params_[I_.par_theta_hat] = th;
+    reference_points_[static_cast<std::size_t>(k)] = p;
     for (int i = 0; i < 3; ++i) {
       params_[I_.par_path_point + i] = p[i];
       params_[I_.par_tangent + i] = t[i];
@@ -283,6 +298,7 @@ void MpccController::step(const ControllerInput& in, ControllerOutput& out) {
   out.diagnostics.frontend_status = reference_.status();
   out.diagnostics.remaining = remaining_;
   out.diagnostics.braking = braking_;
+  out.diagnostics.reference = reference_points_;
   out.diagnostics.plan.resize(static_cast<std::size_t>(I_.n + 1));
   for (int k = 0; k <= I_.n; ++k) {
     const auto xk = solver_.x(k);

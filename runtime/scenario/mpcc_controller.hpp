@@ -90,6 +90,7 @@ class MpccController final : public Controller {
   bool have_plan_ = false;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   std::vector<double> params_;
+  std::vector<Eigen::Vector3d> reference_points_;  // per stage, as last set (diagnostics)
   Eigen::MatrixXd D_, Dt_;  // rows of the corridor stages 1..G, of the stages after G
   Eigen::VectorXd d_, dt_;
   solver::SolverStatus last_status_ = solver::SolverStatus::kSolved;
@@ -97,10 +98,11 @@ class MpccController final : public Controller {
   std::vector<double> brake_s_;  // reference arc length per stage while braking
   bool braking_ = false;
   double remaining_ = std::numeric_limits<double>::infinity();  // last cycle's braking distance
-  double v_along_ = 0.0;      // m/s, the vehicle's speed along the path (>= 0)
-  bool released_ = false;     // this cycle ends a braking
-  bool soft_brake_ = false;   // the braking is for an end that is not the goal (along-track soft)
-  double relax_accel_ = 0.0;  // m/s^2, deceleration the corridor relaxation allows (0: none)
+  double v_along_ = 0.0;       // m/s, the vehicle's speed along the path (>= 0)
+  bool released_ = false;      // this cycle ends a braking
+  bool soft_brake_ = false;    // the braking is for an end that is not the goal (along-track soft)
+  double relax_accel_ = 0.0;   // m/s^2, deceleration the corridor relaxation allows (0: none)
+  double corner_accel_ = 0.0;  // m/s^2, lateral acceleration a path corner's arc is flown at
 };
 
 }  // namespace loong::scenario

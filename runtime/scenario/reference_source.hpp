@@ -10,12 +10,23 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 
 #include "corridor/polytope.hpp"
 #include "scenario/controller.hpp"
 
 namespace loong::scenario {
+
+// A vertex of the reference path where its direction turns: the vehicle flies it on an arc and
+// may leave the path there by at most `clearance` (the free distance around the vertex beyond
+// the robot). The controller's terminal braking keeps the speed there within what the arc
+// allows (corner_speed in terminal_braking.hpp).
+struct PathCorner {
+  double theta = 0.0;      // progress of the vertex
+  double angle = 0.0;      // rad, turn between the incoming and outgoing directions, in [0, pi]
+  double clearance = 0.0;  // m, how far the vehicle may cut (or overshoot) the vertex
+};
 
 class ReferenceSource {
  public:
@@ -38,6 +49,8 @@ class ReferenceSource {
   // Rows for the stages after the corridor (G+1..N), e.g. a flight band's floor and ceiling
   // (empty: none). They hold for the whole horizon, unlike the local corridor.
   virtual const corridor::Polytope& horizon_rows() const { return no_rows_; }
+  // The turning vertices of the current path, in order of progress (empty: none known).
+  virtual std::span<const PathCorner> corners() const { return {}; }
   // The planner's status of the last update, for diagnostics ("" for sources without one).
   virtual std::string status() const { return ""; }
   // Mapping-thread work for a frame (Controller::map), used from the next update. Default: none.

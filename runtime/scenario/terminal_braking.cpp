@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace loong::scenario {
@@ -144,6 +145,14 @@ bool BrakingProfile::plan(double s0, double v0, double a0, double length, double
     s[static_cast<std::size_t>(k)] = x;
   }
   return binds;
+}
+
+double corner_speed(double angle, double clearance, double lateral_accel) {
+  if (!(angle >= 0.0)) return 0.0;  // NaN: no known way through, slow down
+  if (angle <= 1e-9) return std::numeric_limits<double>::infinity();
+  if (!(clearance > 0.0) || !(lateral_accel > 0.0) || !(angle < std::numbers::pi)) return 0.0;
+  const double c = std::cos(0.5 * angle);
+  return std::sqrt(lateral_accel * clearance * c / (1.0 - c));
 }
 
 double braking_turn_time(const LevelFlightBody& body, double v, const AttitudeAgility& agility) {

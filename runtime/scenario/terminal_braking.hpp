@@ -42,6 +42,12 @@ struct BrakingModel {
   bool enabled() const { return body.collective_max > 0.0; }
 };
 
+// Highest speed at which a path vertex turning by `angle` (rad, 0..pi) is flown on a circular
+// arc tangent to both segments that leaves the vertex by at most `clearance` (m) with lateral
+// acceleration `lateral_accel` (m/s^2): the arc's radius is R = e cos(a/2) / (1 - cos(a/2)), its
+// speed sqrt(a_lat R). +infinity for a straight vertex, 0 for a U-turn, no clearance or NaN.
+double corner_speed(double angle, double clearance, double lateral_accel);
+
 // Thrust-axis turn from the forward tilt of full level acceleration to the backward tilt of full
 // level braking at speed v: rotation_time(agility, phi_accel + phi_brake).
 double braking_turn_time(const LevelFlightBody& body, double v, const AttitudeAgility& agility);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -296,6 +297,39 @@ int observed_cells(const ObservedSpace& o, const Eigen::Vector3d& lo, const Eige
     for (double y = lo.y(); y <= hi.y(); y += o.cell())
       for (double z = lo.z(); z <= hi.z(); z += o.cell()) n += o.observed({x, y, z}) ? 1 : 0;
   return n;
+}
+
+// A trunk on the straight line to the goal: the path bends round it. Each corner is a vertex of
+// the sampled path (the tangents before and after it turn by its angle), and its clearance is
+// the vertex's distance to the trunk's surface less the robot, to the LiDAR's sampling of the
+// surface (the map keeps returns, one per 0.1 m voxel). A straight path has no corner.
+TEST(FrontEndReference, CornersAreThePathsTurnsWithTheirDistanceToTheObstacle) {
+  const Eigen::Vector3d p(0, 0, 1.5), goal(0, 12, 1.5);
+  const Eigen::Vector2d centre(0.0, 6.0);
+  const double radius = 0.5;
+  const sim::CylinderWorld trunk({sim::Cylinder{centre, radius, 0, 6}}, false, "trunk");
+  const FrontEndReferenceConfig c = config(true);
+  FrontEndReference ref(c);
+  one_cycle(ref, p, goal, trunk);
+  ASSERT_GE(ref.corners().size(), 1u);
+  const double robot = c.front_end.fallback_robot_radius;
+  double nearest = 1.0;
+  for (const PathCorner& k : ref.corners()) {
+    Eigen::Vector3d a, b, ta, tb, v, tv;
+    ref.sample(k.theta - 0.05, a, ta);
+    ref.sample(k.theta + 0.05, b, tb);
+    ref.sample(k.theta, v, tv);
+    EXPECT_NEAR(k.angle, std::acos(std::clamp(ta.dot(tb), -1.0, 1.0)), 1e-9);
+    EXPECT_GT(k.angle, 5.0 * std::numbers::pi / 180.0);
+    const double surface = (v.head<2>() - centre).norm() - radius;
+    const double expected = std::clamp(surface - robot, 0.0, 1.0);
+    // The Mid-360 pattern's returns lie up to ~0.15 m apart on the trunk at this range.
+    EXPECT_NEAR(k.clearance, expected, 0.15) << "vertex " << v.transpose();
+    nearest = std::min(nearest, k.clearance);
+  }
+  EXPECT_LT(nearest, 0.9);  // a vertex beside the trunk, not only ones the 1 m cap hides
+  one_cycle(ref, p, goal);  // the empty world: the straight line
+  EXPECT_EQ(ref.corners().size(), 0u);
 }
 
 TEST(FrontEndReference, BlindZoneRaysDoNotSeeBehindTheSurfaceThatStoppedThem) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "scenario/terminal_braking.hpp"
 
@@ -127,6 +128,35 @@ TEST(TerminalBraking, PathAccelerationIsTheModel) {
   EXPECT_GT(braking_turn_time(b, 50.0, {10.0, inf, 0.0}), 0.2);
   EXPECT_NEAR(braking_turn_time(b, 50.0, {10.0, 30.0, 0.05}),
               rotation_time({10.0, 30.0, 0.05}, tilts), 1e-15);
+}
+
+// corner_speed against the geometry of its arc: for turns of 10..170 deg, the circle tangent to
+// both segments of a vertex at the origin, with radius v^2 / a_lat, comes closest to the vertex
+// at exactly the clearance (the nearest of 20,001 points along the arc, brute force).
+TEST(CornerSpeed, ItsArcLeavesTheVertexByTheClearance) {
+  const double a_lat = 28.0, e = 0.45;
+  for (double deg = 10.0; deg <= 170.0; deg += 20.0) {
+    const double turn = deg * std::numbers::pi / 180.0;
+    const double v = corner_speed(turn, e, a_lat);
+    const double R = v * v / a_lat;
+    // Incoming along +x to the vertex, outgoing at `turn` to the left: the centre lies on the
+    // inner bisector, R / cos(turn / 2) from the vertex.
+    const double bis = 0.5 * (std::numbers::pi + turn);  // direction of the inner bisector
+    const double dc = R / std::cos(0.5 * turn);
+    const double cx = dc * std::cos(bis), cy = dc * std::sin(bis);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 20000; ++i) {
+      const double phi = 2.0 * std::numbers::pi * i / 20000.0;
+      nearest = std::min(nearest, std::hypot(cx + R * std::cos(phi), cy + R * std::sin(phi)));
+    }
+    EXPECT_NEAR(nearest, e, 1e-6 + R * 1e-6) << deg << " deg";
+    // Tangent to the incoming line y = 0: the centre is R above it.
+    EXPECT_NEAR(cy, R, 1e-9 * R) << deg << " deg";
+  }
+  EXPECT_TRUE(std::isinf(corner_speed(0.0, e, a_lat)));
+  EXPECT_EQ(corner_speed(std::numbers::pi, e, a_lat), 0.0);
+  EXPECT_EQ(corner_speed(1.0, 0.0, a_lat), 0.0);
+  EXPECT_EQ(corner_speed(std::nan(""), e, a_lat), 0.0);
 }
 
 }  // namespace
