@@ -151,6 +151,10 @@ typedef struct {
   double py_lbu[LRTI_N][LRTI_NU], py_ubu[LRTI_N][LRTI_NU];
   double py_lbx[LRTI_N + 1][LQP_NBX_A], py_ubx[LRTI_N + 1][LQP_NBX_A];
   double py_g[LRTI_NGS][LRTI_NG_A];
+  /* General rows, per stage, row and side (0 lower, 1 upper): 0 inactive, 1 active with its
+   * slack > 0 (soft), 2 active at slack 0 (or hard); and the multiplier estimates. */
+  unsigned char pa_gen[LRTI_N + 1][LRTI_NGEN_A][2];
+  double py_gen[LRTI_N + 1][LRTI_NGEN_A][2];
   /* General constraints: bounds of each stage and row (set_constraint_bounds), the iterate's
    * slacks of soft rows, h at the linearisation point, scratch of the Hessian term. */
   double gen_lo[LRTI_N + 1][LRTI_NGEN_A], gen_hi[LRTI_N + 1][LRTI_NGEN_A];

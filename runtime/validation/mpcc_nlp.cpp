@@ -10,6 +10,26 @@ namespace {
 
 using Eigen::VectorXd;
 
+// One NLP row of a general constraint (ocp::StageConstraint) on one stage: a hard row is one
+// two-sided row lo <= h <= hi; each side of a soft row is its own row with its own slack,
+// h + sl >= lo and h - su <= hi (sl, su >= 0, cost l1 s + l2/2 s^2).
+struct GenRow {
+  int k = 0, i = 0;
+  int side = 0;    // 0 hard (both sides), -1 soft lower, +1 soft upper
+  int slack = -1;  // index among the general-row slacks, -1 for a hard row
+};
+
+// Union of two structural patterns of the same shape, as a lower triangle when `lower`.
+sym::Sparsity pattern_union(const sym::Sparsity& a, const sym::Sparsity& b, int rows, int cols,
+                            bool lower) {
+  sym::Mat m(rows, cols);
+  for (int j = 0; j < cols; ++j)
+    for (int i = 0; i < rows; ++i)
+      if ((a.rows > 0 && a.has(i, j)) || (b.rows > 0 && i < b.rows && j < b.cols && b.has(i, j)))
+        m(i, j) = 1.0;
+  return lower ? sym::Sparsity::of_lower(m) : sym::Sparsity::of(m);
+}
+
 // Index bookkeeping of the NLP variables and constraints.
 struct Layout {
   int nx, nu, np, n, nz;
@@ -17,7 +37,17 @@ struct Layout {
   std::vector<int> rows;         // enabled corridor rows per corridor stage
   std::vector<int> slack_start;  // first slack variable of each corridor stage
   int n_slack = 0;
+  std::vector<GenRow> gen;  // general rows, stage by stage, in the description's order
+  int n_gen_slack = 0;
+  int nc = 0;  // constraints in the description
+  // Lower-triangle Hessian patterns of a stage block (nz x nz) and of the terminal block
+  // (nx x nx): the NLP stage's and the general rows' (d2(mu'h)/dz2) together.
+  sym::Sparsity stage_hess, terminal_hess;
 
+  Layout(const ReferenceCode& ref, const MpccCase& c) : Layout(ref.mpcc.problem, c) {
+    stage_hess = pattern_union(ref.nlp_hess, ref.constr_hess_pattern, nz, nz, true);
+    terminal_hess = pattern_union(ref.nlp_terminal_hess, ref.constr_hess_pattern, nx, nx, true);
+  }
   Layout(const ocp::OcpProblem& pb, const MpccCase& c)
       : nx(pb.nx()), nu(pb.nu()), np(pb.np()), n(pb.horizon), nz(pb.nx() + pb.nu()) {
     const ocp::SoftRows& sr = pb.soft_rows;
@@ -43,15 +73,73 @@ struct Layout {
       rows.push_back(r);
       n_slack += r;
     }
+    nc = static_cast<int>(pb.constraints.size());
+    for (int k = 0; k <= n; ++k)
+      for (int i = 0; i < nc; ++i) {
+        const ocp::StageConstraint& sc = pb.constraints[static_cast<std::size_t>(i)];
+        if (k < sc.first_stage || k > sc.last_stage) continue;
+        if (!sc.soft) {
+          gen.push_back({k, i, 0, -1});
+          continue;
+        }
+        if (std::isfinite(sc.lower)) gen.push_back({k, i, -1, n_gen_slack++});
+        if (std::isfinite(sc.upper)) gen.push_back({k, i, +1, n_gen_slack++});
+      }
   }
   int slack_vars() const { return n_slack; }
   int var_x(int k) const { return k * nz; }
   int var_u(int k) const { return k * nz + nx; }
   int var_s0() const { return n * nz + nx; }
-  int n_vars() const { return var_s0() + n_slack; }
+  int var_gs0() const { return var_s0() + n_slack; }
+  int n_vars() const { return var_gs0() + n_gen_slack; }
   int n_dyn() const { return n * nx; }
-  int n_cons() const { return n_dyn() + n_slack; }
+  int row_gen0() const { return n_dyn() + n_slack; }
+  int n_cons() const { return row_gen0() + static_cast<int>(gen.size()); }
 };
+
+// h, C = dh/dx (nc x nx), D = dh/du (nc x nu) of every general row at stage k of w (stage N:
+// u = 0, its rows do not depend on u).
+struct GenValues {
+  VectorXd h;
+  Eigen::MatrixXd C, D;
+};
+
+GenValues gen_call(const ReferenceCode& ref, const Layout& L, const VectorXd& w, const MpccCase& c,
+                   int k, bool jacobians) {
+  GenValues g;
+  g.h = VectorXd::Zero(L.nc);
+  // Row-major outputs: map as the transposes of column-major nx x nc / nu x nc.
+  Eigen::MatrixXd ct = Eigen::MatrixXd::Zero(L.nx, L.nc), dt = Eigen::MatrixXd::Zero(L.nu, L.nc);
+  const VectorXd p = c.params.col(k);
+  const VectorXd zero_u = VectorXd::Zero(L.nu);
+  const double* in[3] = {w.data() + L.var_x(k), k < L.n ? w.data() + L.var_u(k) : zero_u.data(),
+                         p.data()};
+  double* out[3] = {g.h.data(), jacobians ? ct.data() : nullptr, jacobians ? dt.data() : nullptr};
+  ref.constr(in, out);
+  if (jacobians) {
+    g.C = ct.transpose();
+    g.D = dt.transpose();
+  }
+  return g;
+}
+
+// The slacks of the soft general rows that hold them at (x, u): max(0, lo - h), max(0, h - hi)
+// (the smallest, what the generated SQP uses too).
+void set_gen_slacks(const ReferenceCode& ref, const Layout& L, const MpccCase& c, VectorXd& w) {
+  const ocp::OcpProblem& pb = ref.mpcc.problem;
+  int last_k = -1;
+  GenValues g;
+  for (const GenRow& r : L.gen) {
+    if (r.slack < 0) continue;
+    if (r.k != last_k) {
+      g = gen_call(ref, L, w, c, r.k, false);
+      last_k = r.k;
+    }
+    const ocp::StageConstraint& sc = pb.constraints[static_cast<std::size_t>(r.i)];
+    w[L.var_gs0() + r.slack] =
+        r.side < 0 ? std::max(0.0, sc.lower - g.h[r.i]) : std::max(0.0, g.h[r.i] - sc.upper);
+  }
+}
 
 struct StageCall {
   double cost = 0.0;
@@ -59,9 +147,28 @@ struct StageCall {
 };
 
 // Evaluates the NLP stage function; `need` selects outputs (cost, grad, F, J, H).
+// d2(mu'h)/dz2 of the general rows at stage k (nz x nz, z = [x; u]; full symmetric).
+Eigen::MatrixXd gen_hessian(const ReferenceCode& ref, const Layout& L, const VectorXd& w,
+                            const MpccCase& c, int k, const VectorXd& mu) {
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(L.nz, L.nz);
+  if (L.nc == 0 || mu.cwiseAbs().maxCoeff() == 0.0) return H;
+  const VectorXd p = c.params.col(k);
+  const VectorXd zero_u = VectorXd::Zero(L.nu);
+  Eigen::MatrixXd Q(L.nx, L.nx), S(L.nx, L.nu), R(L.nu, L.nu);  // S here is the transpose
+  const double* in[4] = {w.data() + L.var_x(k), k < L.n ? w.data() + L.var_u(k) : zero_u.data(),
+                         p.data(), mu.data()};
+  double* out[3] = {Q.data(), S.data(), R.data()};
+  ref.constr_hess(in, out);
+  H.topLeftCorner(L.nx, L.nx) = Q.transpose();
+  H.block(L.nx, 0, L.nu, L.nx) = S.transpose();
+  H.block(0, L.nx, L.nx, L.nu) = S;
+  H.bottomRightCorner(L.nu, L.nu) = R.transpose();
+  return H;
+}
+
 StageCall stage_call(const ReferenceCode& ref, const Layout& L, const VectorXd& w,
                      const MpccCase& c, int k, double sigma, const double* lambda,
-                     std::array<bool, 5> need) {
+                     std::array<bool, 5> need, const VectorXd* gen_mu = nullptr) {
   StageCall r;
   const VectorXd p = c.params.col(k);
   const VectorXd zero = VectorXd::Zero(L.nx);
@@ -78,20 +185,35 @@ StageCall stage_call(const ReferenceCode& ref, const Layout& L, const VectorXd& 
       for (int e = s.colptr[col]; e < s.colptr[col + 1]; ++e) to[e] = m(s.rowind[e], col);
   };
   if (need[3]) gather(ref.nlp_jac, v.J, r.jac);
-  if (need[4]) gather(ref.nlp_hess, v.H, r.hess);
+  if (need[4]) {
+    if (gen_mu != nullptr) v.H += gen_hessian(ref, L, w, c, k, *gen_mu);
+    gather(L.stage_hess, v.H, r.hess);
+  }
   return r;
 }
 
 StageCall terminal_call(const ReferenceCode& ref, const Layout& L, const VectorXd& w,
-                        const MpccCase& c, double sigma, std::array<bool, 3> need) {
+                        const MpccCase& c, double sigma, std::array<bool, 3> need,
+                        const VectorXd* gen_mu = nullptr) {
   StageCall r;
   r.grad.resize(L.nx);
-  r.hess.resize(ref.nlp_terminal_hess.nnz());
+  VectorXd own(ref.nlp_terminal_hess.nnz());
   const VectorXd p = c.params.col(L.n);
   const double* in[3] = {w.data() + L.var_x(L.n), p.data(), &sigma};
   double* out[3] = {need[0] ? &r.cost : nullptr, need[1] ? r.grad.data() : nullptr,
-                    need[2] ? r.hess.data() : nullptr};
+                    need[2] ? own.data() : nullptr};
   ref.nlp_terminal(in, out);
+  if (need[2]) {  // the terminal cost's lower triangle, plus the general rows' on stage N
+    const sym::Sparsity& s = ref.nlp_terminal_hess;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(L.nx, L.nx);
+    for (int col = 0; col < s.cols; ++col)
+      for (int e = s.colptr[col]; e < s.colptr[col + 1]; ++e) H(s.rowind[e], col) = own[e];
+    if (gen_mu != nullptr) H += gen_hessian(ref, L, w, c, L.n, *gen_mu).topLeftCorner(L.nx, L.nx);
+    const sym::Sparsity& t = L.terminal_hess;
+    r.hess.resize(t.nnz());
+    for (int col = 0; col < t.cols; ++col)
+      for (int e = t.colptr[col]; e < t.colptr[col + 1]; ++e) r.hess[e] = H(t.rowind[e], col);
+  }
   return r;
 }
 
@@ -104,16 +226,30 @@ double slack_cost(const ocp::SoftRows& sr, const VectorXd& w, const Layout& L) {
   return s;
 }
 
+double gen_slack_cost(const ocp::OcpProblem& pb, const VectorXd& w, const Layout& L) {
+  double s = 0.0;
+  for (const GenRow& r : L.gen) {
+    if (r.slack < 0) continue;
+    const ocp::StageConstraint& sc = pb.constraints[static_cast<std::size_t>(r.i)];
+    const double v = w[L.var_gs0() + r.slack];
+    s += sc.l1_weight * v + 0.5 * sc.l2_weight * v * v;
+  }
+  return s;
+}
+
 double objective(const ReferenceCode& ref, const Layout& L, const MpccCase& c, const VectorXd& w) {
   double f = 0.0;
   for (int k = 0; k < L.n; ++k) {
     f += stage_call(ref, L, w, c, k, 1.0, nullptr, {true, false, false, false, false}).cost;
   }
   f += terminal_call(ref, L, w, c, 1.0, {true, false, false}).cost;
-  return f + slack_cost(ref.mpcc.problem.soft_rows, w, L);
+  return f + slack_cost(ref.mpcc.problem.soft_rows, w, L) + gen_slack_cost(ref.mpcc.problem, w, L);
 }
 
-VectorXd pack(const Layout& L, const Eigen::MatrixXd& x, const Eigen::MatrixXd& u,
+// The NLP point of a trajectory with its corridor slacks; the general rows' slacks are the
+// smallest that hold them (set_gen_slacks).
+VectorXd pack(const ReferenceCode& ref, const MpccCase& c, const Layout& L,
+              const Eigen::MatrixXd& x, const Eigen::MatrixXd& u,
               const std::vector<VectorXd>& slack) {
   VectorXd w = VectorXd::Zero(L.n_vars());
   for (int k = 0; k <= L.n; ++k) w.segment(L.var_x(k), L.nx) = x.col(k);
@@ -122,6 +258,7 @@ VectorXd pack(const Layout& L, const Eigen::MatrixXd& x, const Eigen::MatrixXd& 
     const int r = std::min<int>(L.rows[i], static_cast<int>(slack[i].size()));
     w.segment(L.var_s0() + L.slack_start[i], r) = slack[i].head(r);
   }
+  set_gen_slacks(ref, L, c, w);
   return w;
 }
 
@@ -142,8 +279,8 @@ reference::IpoptOptions reference_ipopt_options() {
 
 double mpcc_objective(const ReferenceCode& ref, const MpccCase& c, const Eigen::MatrixXd& x,
                       const Eigen::MatrixXd& u, const std::vector<VectorXd>& slack) {
-  const Layout L(ref.mpcc.problem, c);
-  return objective(ref, L, c, pack(L, x, u, slack));
+  const Layout L(ref, c);
+  return objective(ref, L, c, pack(ref, c, L, x, u, slack));
 }
 
 namespace {
@@ -204,7 +341,7 @@ reference::IpoptResult refine_on_active_set(const reference::NlpProblem& nlp,
 MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
                                const reference::IpoptOptions& options) {
   const ocp::OcpProblem& pb = ref.mpcc.problem;
-  const Layout L(pb, c);
+  const Layout L(ref, c);
   const ocp::SoftRows& sr = pb.soft_rows;
   const double inf = reference::kNlpInfinity;
 
@@ -228,6 +365,7 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
     }
   }
   for (int i = 0; i < L.n_slack; ++i) nlp.x_lower[L.var_s0() + i] = 0.0;
+  for (int i = 0; i < L.n_gen_slack; ++i) nlp.x_lower[L.var_gs0() + i] = 0.0;
   nlp.g_lower = VectorXd::Zero(nlp.m);
   nlp.g_upper = VectorXd::Zero(nlp.m);
   for (std::size_t i = 0; i < L.rows.size(); ++i) {
@@ -236,6 +374,13 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
       nlp.g_lower[row] = -inf;
       nlp.g_upper[row] = c.d[i][r];
     }
+  }
+  for (std::size_t e = 0; e < L.gen.size(); ++e) {
+    const GenRow& g = L.gen[e];
+    const ocp::StageConstraint& sc = pb.constraints[static_cast<std::size_t>(g.i)];
+    const int row = L.row_gen0() + static_cast<int>(e);
+    nlp.g_lower[row] = g.side <= 0 && std::isfinite(sc.lower) ? sc.lower : -inf;
+    nlp.g_upper[row] = g.side >= 0 && std::isfinite(sc.upper) ? sc.upper : inf;
   }
 
   // Start: the rollout of u = 0 (thrusts held) from x0, slacks 0.
@@ -248,7 +393,7 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
       x.col(k + 1) =
           stage_call(ref, L, w, c, k, 0.0, nullptr, {false, false, true, false, false}).F;
     }
-    nlp.x0 = pack(L, x, u, {});
+    nlp.x0 = pack(ref, c, L, x, u, {});
   }
 
   // Jacobian structure: stage blocks dF/dz and -I, then the corridor rows.
@@ -277,6 +422,24 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
       nlp.jacobian_structure.cols.push_back(L.var_s0() + L.slack_start[i] + r);
     }
   }
+  // General rows: the structural columns of h_i in x_k and u_k, and the row's slack.
+  for (std::size_t e = 0; e < L.gen.size(); ++e) {
+    const GenRow& g = L.gen[e];
+    const int row = L.row_gen0() + static_cast<int>(e);
+    for (int j : ref.constr_x_cols[static_cast<std::size_t>(g.i)]) {
+      nlp.jacobian_structure.rows.push_back(row);
+      nlp.jacobian_structure.cols.push_back(L.var_x(g.k) + j);
+    }
+    if (g.k < L.n)
+      for (int j : ref.constr_u_cols[static_cast<std::size_t>(g.i)]) {
+        nlp.jacobian_structure.rows.push_back(row);
+        nlp.jacobian_structure.cols.push_back(L.var_u(g.k) + j);
+      }
+    if (g.slack >= 0) {
+      nlp.jacobian_structure.rows.push_back(row);
+      nlp.jacobian_structure.cols.push_back(L.var_gs0() + g.slack);
+    }
+  }
   // Hessian structure (lower triangle): stage blocks, terminal block, slack diagonal.
   auto add_block = [&](const sym::Sparsity& s, int offset) {
     for (int col = 0; col < s.cols; ++col) {
@@ -286,9 +449,9 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
       }
     }
   };
-  for (int k = 0; k < L.n; ++k) add_block(ref.nlp_hess, L.var_x(k));
-  add_block(ref.nlp_terminal_hess, L.var_x(L.n));
-  for (int i = 0; i < L.n_slack; ++i) {
+  for (int k = 0; k < L.n; ++k) add_block(L.stage_hess, L.var_x(k));
+  add_block(L.terminal_hess, L.var_x(L.n));
+  for (int i = 0; i < L.n_slack + L.n_gen_slack; ++i) {
     nlp.hessian_structure.rows.push_back(L.var_s0() + i);
     nlp.hessian_structure.cols.push_back(L.var_s0() + i);
   }
@@ -303,6 +466,11 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
     g.segment(L.var_x(L.n), L.nx) += terminal_call(ref, L, w, c, 1.0, {false, true, false}).grad;
     for (int i = 0; i < L.n_slack; ++i) {
       g[L.var_s0() + i] = sr.l1_weight + sr.l2_weight * w[L.var_s0() + i];
+    }
+    for (const GenRow& r : L.gen) {
+      if (r.slack < 0) continue;
+      const ocp::StageConstraint& sc = pb.constraints[static_cast<std::size_t>(r.i)];
+      g[L.var_gs0() + r.slack] = sc.l1_weight + sc.l2_weight * w[L.var_gs0() + r.slack];
     }
   };
   nlp.constraints = [&](const VectorXd& w, Eigen::Ref<VectorXd> g) {
@@ -319,6 +487,18 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
             c.D[i].row(r).dot(w.segment(L.var_x(k), L.cols)) - w[sv];
       }
     }
+    int last_k = -1;
+    GenValues gv;
+    for (std::size_t e = 0; e < L.gen.size(); ++e) {
+      const GenRow& r = L.gen[e];
+      if (r.k != last_k) {
+        gv = gen_call(ref, L, w, c, r.k, false);
+        last_k = r.k;
+      }
+      double v = gv.h[r.i];
+      if (r.slack >= 0) v += r.side < 0 ? w[L.var_gs0() + r.slack] : -w[L.var_gs0() + r.slack];
+      g[L.row_gen0() + static_cast<int>(e)] = v;
+    }
   };
   nlp.jacobian_values = [&](const VectorXd& w, double* values) {
     int at = 0;
@@ -334,18 +514,41 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
         values[at++] = -1.0;
       }
     }
+    int last_k = -1;
+    GenValues gv;
+    for (const GenRow& r : L.gen) {
+      if (r.k != last_k) {
+        gv = gen_call(ref, L, w, c, r.k, true);
+        last_k = r.k;
+      }
+      for (int j : ref.constr_x_cols[static_cast<std::size_t>(r.i)]) values[at++] = gv.C(r.i, j);
+      if (r.k < L.n)
+        for (int j : ref.constr_u_cols[static_cast<std::size_t>(r.i)]) values[at++] = gv.D(r.i, j);
+      if (r.slack >= 0) values[at++] = r.side < 0 ? 1.0 : -1.0;
+    }
   };
   nlp.hessian_values = [&](const VectorXd& w, double sigma, const VectorXd& lambda,
                            double* values) {
     int at = 0;
+    // The general rows' multipliers per stage and row (both sides of a soft row add up: each
+    // NLP row is h plus a slack, so its curvature is h's).
+    std::vector<VectorXd> mu(static_cast<std::size_t>(L.n + 1), VectorXd::Zero(L.nc));
+    for (std::size_t e = 0; e < L.gen.size(); ++e)
+      mu[static_cast<std::size_t>(L.gen[e].k)][L.gen[e].i] +=
+          lambda[L.row_gen0() + static_cast<int>(e)];
     for (int k = 0; k < L.n; ++k) {
-      const StageCall s = stage_call(ref, L, w, c, k, sigma, lambda.data() + k * L.nx,
-                                     {false, false, false, false, true});
+      const StageCall s =
+          stage_call(ref, L, w, c, k, sigma, lambda.data() + k * L.nx,
+                     {false, false, false, false, true}, &mu[static_cast<std::size_t>(k)]);
       for (Eigen::Index e = 0; e < s.hess.size(); ++e) values[at++] = s.hess[e];
     }
-    const StageCall t = terminal_call(ref, L, w, c, sigma, {false, false, true});
+    const StageCall t = terminal_call(ref, L, w, c, sigma, {false, false, true},
+                                      &mu[static_cast<std::size_t>(L.n)]);
     for (Eigen::Index e = 0; e < t.hess.size(); ++e) values[at++] = t.hess[e];
     for (int i = 0; i < L.n_slack; ++i) values[at++] = sigma * sr.l2_weight;
+    for (const GenRow& r : L.gen)
+      if (r.slack >= 0)
+        values[at++] = sigma * pb.constraints[static_cast<std::size_t>(r.i)].l2_weight;
   };
 
   const reference::IpoptResult first = reference::solveWithIpopt(nlp, options);
@@ -363,6 +566,28 @@ MpccNlpSolution solve_mpcc_nlp(const ReferenceCode& ref, const MpccCase& c,
   for (std::size_t i = 0; i < L.rows.size(); ++i) {
     out.slack.push_back(r.x.segment(L.var_s0() + L.slack_start[i], L.rows[i]));
     if (L.rows[i] > 0) out.max_slack = std::max(out.max_slack, out.slack.back().maxCoeff());
+  }
+  for (std::size_t e = 0; e < L.gen.size(); ++e) {
+    const GenRow& g = L.gen[e];
+    const int row = L.row_gen0() + static_cast<int>(e);
+    GeneralRowState st;
+    st.stage = g.k;
+    st.row = g.i;
+    st.side = g.side;
+    st.multiplier = r.constraint_multipliers.size() > row ? r.constraint_multipliers[row] : 0.0;
+    st.slack = g.slack >= 0 ? r.x[L.var_gs0() + g.slack] : 0.0;
+    st.h = (r.constraint_values.size() > row ? r.constraint_values[row] : 0.0) +
+           (g.side < 0 ? -st.slack : st.slack);
+    // Distance of the NLP row (h plus its slack) to the nearer of its finite bounds.
+    const double v = st.h + (g.side < 0 ? st.slack : -st.slack);
+    double dist = inf;
+    if (nlp.g_lower[row] > -inf) dist = std::min(dist, std::abs(v - nlp.g_lower[row]));
+    if (nlp.g_upper[row] < inf) dist = std::min(dist, std::abs(nlp.g_upper[row] - v));
+    st.active = std::abs(st.multiplier) > 1e-6 && dist <= 1e-6;
+    if (st.active) ++out.general_active;
+    out.general_max_multiplier = std::max(out.general_max_multiplier, std::abs(st.multiplier));
+    out.general_max_slack = std::max(out.general_max_slack, st.slack);
+    out.general.push_back(st);
   }
   out.cost = r.objective;
   return out;

@@ -3,10 +3,13 @@
 // ocp/ocp_problem.hpp states it, through Ipopt's TNLP with the exact derivatives of
 // ocp/nlp_functions.hpp (compiled generated C, structure declared once):
 //
-//   variables  w = [x_0 u_0 | x_1 u_1 | ... | x_{N-1} u_{N-1} | x_N | s]   (x_0 fixed by bounds)
+//   variables  w = [x_0 u_0 | ... | x_{N-1} u_{N-1} | x_N | s | s_gen]   (x_0 fixed by bounds)
 //   min        sum_k l(x_k, u_k, p_k) + l_N(x_N, p_N) + sum_rows (l1 s + l2/2 s^2)
 //   s.t.       F(x_k, u_k) - x_{k+1} = 0                       k = 0..N-1
 //              D_k p_k - s_k <= d_k,  s_k >= 0                  corridor stages, enabled rows
+//              lo <= h_i(x_k, u_k, p_k) <= hi                  hard general rows (the
+//                                                              description's constraints)
+//              h_i + sl >= lo, h_i - su <= hi, sl, su >= 0      soft ones, cost l1 s + l2/2 s^2
 //              state boxes on k = 1..N, input boxes on k = 0..N-1
 #include <Eigen/Core>
 #include <string>
@@ -18,6 +21,16 @@
 
 namespace loong::validation {
 
+// One row of a general constraint (ocp::StageConstraint) on one stage at Ipopt's solution.
+struct GeneralRowState {
+  int stage = 0, row = 0;   // row: index in OcpProblem::constraints
+  int side = 0;             // 0 hard (one two-sided NLP row), -1 / +1 a soft row's lower / upper
+  double h = 0.0;           // h(x_k, u_k, p_k)
+  double multiplier = 0.0;  // Ipopt's (sign convention: Lagrangian f + lambda'g)
+  double slack = 0.0;       // soft: the side's slack
+  bool active = false;      // |multiplier| > 1e-6 and the row at its bound (slack included) to 1e-6
+};
+
 struct MpccNlpSolution {
   bool ok = false;          // Ipopt reported Solve_Succeeded
   std::string status_text;  // Ipopt's own EXIT text (and a callback error, if any)
@@ -27,7 +40,10 @@ struct MpccNlpSolution {
   std::vector<Eigen::VectorXd> slack;  // per corridor stage (its enabled rows)
   double cost = 0.0;                   // objective incl. slack penalties
   double max_slack = 0.0;
-  bool refined = false;  // the active-set refinement (mpcc_nlp.cpp) was kept
+  bool refined = false;                  // the active-set refinement (mpcc_nlp.cpp) was kept
+  std::vector<GeneralRowState> general;  // every general row on every stage of its range
+  int general_active = 0;
+  double general_max_multiplier = 0.0, general_max_slack = 0.0;
 };
 
 // Validation defaults: tol 1e-12, exact Hessian, MUMPS.

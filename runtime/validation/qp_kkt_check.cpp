@@ -11,7 +11,9 @@
 namespace loong::validation {
 namespace {
 
-enum class Kind { kLbu, kUbu, kLbx, kUbx, kG, kS };
+// Box bounds, corridor rows and their slacks, general rows (lower and upper side) and the
+// slacks of soft general rows.
+enum class Kind { kLbu, kUbu, kLbx, kUbx, kG, kS, kLg, kUg, kSl, kSu };
 
 // Index helpers over the view's flat row-major arrays.
 struct View {
@@ -34,6 +36,19 @@ struct View {
   double x(int k, int i) const { return v.x[k * v.nx + i]; }
   double u(int k, int i) const { return v.u[k * v.nu + i]; }
   double pi(int k, int i) const { return v.pi[k * v.nx + i]; }
+  // General rows of stage k = 0..n (row-major [n+1][ngen_a][nx], [n+1][ngen_a][nu]).
+  int e(int k, int i) const { return k * v.ngen_a + i; }
+  double Cg(int k, int i, int j) const { return v.Cg[e(k, i) * v.nx + j]; }
+  double Dg(int k, int i, int j) const { return k < v.n ? v.Dg[e(k, i) * v.nu + j] : 0.0; }
+  bool soft(int k, int i) const { return v.soft_gen[e(k, i)] != 0; }
+  // Cg x_k + Dg u_k at the view's solution.
+  double gen_row(int k, int i) const {
+    double r = 0.0;
+    for (int j = 0; j < v.nx; ++j) r += Cg(k, i, j) * x(k, j);
+    if (k < v.n)
+      for (int j = 0; j < v.nu; ++j) r += Dg(k, i, j) * u(k, j);
+    return r;
+  }
 };
 
 void for_each_inequality(const View& w, const std::function<void(Kind, int, int)>& f) {
@@ -55,6 +70,17 @@ void for_each_inequality(const View& w, const std::function<void(Kind, int, int)
           f(Kind::kG, k, i);
           f(Kind::kS, k, i);
         }
+  for (int k = 0; k <= v.n; ++k)
+    for (int i = 0; i < v.ngen; ++i) {
+      if (v.mask_lg[w.e(k, i)]) {
+        f(Kind::kLg, k, i);
+        if (w.soft(k, i)) f(Kind::kSl, k, i);
+      }
+      if (v.mask_ug[w.e(k, i)]) {
+        f(Kind::kUg, k, i);
+        if (w.soft(k, i)) f(Kind::kSu, k, i);
+      }
+    }
 }
 
 // Value c >= 0 of an inequality at the view's solution, and its multiplier.
@@ -76,6 +102,14 @@ double constraint_value(const View& w, Kind kind, int k, int i) {
     }
     case Kind::kS:
       return v.s[w.g(k, i)];
+    case Kind::kLg:
+      return w.gen_row(k, i) - v.lg[w.e(k, i)] + (w.soft(k, i) ? v.sl[w.e(k, i)] : 0.0);
+    case Kind::kUg:
+      return v.ug[w.e(k, i)] - w.gen_row(k, i) + (w.soft(k, i) ? v.su[w.e(k, i)] : 0.0);
+    case Kind::kSl:
+      return v.sl[w.e(k, i)];
+    case Kind::kSu:
+      return v.su[w.e(k, i)];
   }
   return 0.0;
 }
@@ -95,6 +129,14 @@ double multiplier(const View& w, Kind kind, int k, int i) {
       return v.lam_g[w.g(k, i)];
     case Kind::kS:
       return v.lam_s[w.g(k, i)];
+    case Kind::kLg:
+      return v.lam_lg[w.e(k, i)];
+    case Kind::kUg:
+      return v.lam_ug[w.e(k, i)];
+    case Kind::kSl:
+      return v.lam_sl[w.e(k, i)];
+    case Kind::kSu:
+      return v.lam_su[w.e(k, i)];
   }
   return 0.0;
 }
@@ -105,6 +147,8 @@ void residuals(const View& w, QpKktCheck& out) {
   std::vector<double> ru(static_cast<std::size_t>(n * nu)),
       rx(static_cast<std::size_t>((n + 1) * nx));
   std::vector<double> rs(static_cast<std::size_t>(std::max(1, w.gs() * v.ng_a)), 0.0);
+  // Stationarity of the general rows' slacks, per stage, row and side (lower, upper).
+  std::vector<double> rgs(static_cast<std::size_t>(2 * (n + 1) * std::max(1, v.ngen_a)), 0.0);
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < nu; ++i) {
       double r = v.r[k * nu + i];
@@ -146,13 +190,35 @@ void residuals(const View& w, QpKktCheck& out) {
       case Kind::kS:
         rs[static_cast<std::size_t>(w.g(k, i))] -= l;
         break;
+      case Kind::kLg:
+      case Kind::kUg: {
+        // -lam_lg (Cg x + Dg u - lg + sl) - lam_ug (ug - Cg x - Dg u + su): gradient -+ lam.
+        const double sign = kind == Kind::kLg ? -1.0 : 1.0;
+        if (k > 0)  // x_0 is fixed: its row of the gradient is no condition
+          for (int j = 0; j < nx; ++j)
+            rx[static_cast<std::size_t>(k * nx + j)] += sign * w.Cg(k, i, j) * l;
+        if (k < n)
+          for (int j = 0; j < nu; ++j)
+            ru[static_cast<std::size_t>(k * nu + j)] += sign * w.Dg(k, i, j) * l;
+        if (w.soft(k, i)) {
+          const int at = w.e(k, i);
+          const double sv = kind == Kind::kLg ? v.sl[at] : v.su[at];
+          rgs[static_cast<std::size_t>(2 * at + (kind == Kind::kLg ? 0 : 1))] +=
+              v.zl_gen[at] + v.Zl_gen[at] * sv - l;
+        }
+        break;
+      }
+      case Kind::kSl:
+      case Kind::kSu:
+        rgs[static_cast<std::size_t>(2 * w.e(k, i) + (kind == Kind::kSl ? 0 : 1))] -= l;
+        break;
     }
     const double c = constraint_value(w, kind, k, i);
     out.primal = std::max(out.primal, -c);
     out.dual = std::max(out.dual, -l);
     out.comp = std::max(out.comp, std::abs(l * c));
   });
-  for (const auto* r : {&ru, &rx, &rs})
+  for (const auto* r : {&ru, &rx, &rs, &rgs})
     for (double e : *r) out.stat = std::max(out.stat, std::abs(e));
   for (int i = 0; i < nx; ++i) out.dyn = std::max(out.dyn, std::abs(w.x(0, i) - v.x0[i]));
   for (int k = 0; k < n; ++k)
@@ -192,6 +258,14 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
     if (w.has_g(k))
       for (int i = 0; i < v.ng; ++i)
         if (v.mask_g[w.g(k, i)]) is[static_cast<std::size_t>(w.g(k, i))] = nvar++;
+  // Slacks of the soft general rows' enabled sides: isg[2 e + side] (side 0 lower, 1 upper).
+  std::vector<int> isg(static_cast<std::size_t>(2 * (n + 1) * std::max(1, v.ngen_a)), -1);
+  for (int k = 0; k <= n; ++k)
+    for (int i = 0; i < v.ngen; ++i) {
+      if (!w.soft(k, i)) continue;
+      if (v.mask_lg[w.e(k, i)]) isg[static_cast<std::size_t>(2 * w.e(k, i))] = nvar++;
+      if (v.mask_ug[w.e(k, i)]) isg[static_cast<std::size_t>(2 * w.e(k, i) + 1)] = nvar++;
+    }
   std::vector<int> ti, tj;
   std::vector<double> tv, rhs(static_cast<std::size_t>(nvar), 0.0);
   auto add = [&](int i, int j, double val) {
@@ -226,6 +300,11 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
     if (is[a] >= 0) {
       add(is[a], is[a], v.Zl[a]);
       rhs[static_cast<std::size_t>(is[a])] = -v.zl[a];
+    }
+  for (std::size_t a = 0; a < isg.size(); ++a)
+    if (isg[a] >= 0) {
+      add(isg[a], isg[a], v.Zl_gen[a / 2]);
+      rhs[static_cast<std::size_t>(isg[a])] = -v.zl_gen[a / 2];
     }
   int row = nvar;
   std::vector<double> b;
@@ -290,6 +369,30 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
         case Kind::kS:
           add_sym(row, is[static_cast<std::size_t>(w.g(a.k, a.i))], 1.0);
           break;
+        case Kind::kLg:
+        case Kind::kUg: {  // Cg x + Dg u (+ sl | - su) = lg | ug
+          const int side = a.kind == Kind::kLg ? 0 : 1;
+          const int at = w.e(a.k, a.i);
+          bi = side == 0 ? v.lg[at] : v.ug[at];
+          for (int j = 0; j < nx; ++j) {
+            if (a.k == 0) {
+              bi -= w.Cg(0, a.i, j) * v.x0[j];
+            } else {
+              add_sym(row, ix(a.k, j), w.Cg(a.k, a.i, j));
+            }
+          }
+          if (a.k < n)
+            for (int j = 0; j < nu; ++j) add_sym(row, iu(a.k, j), w.Dg(a.k, a.i, j));
+          const int sv = isg[static_cast<std::size_t>(2 * at + side)];
+          if (sv >= 0) add_sym(row, sv, side == 0 ? 1.0 : -1.0);
+          break;
+        }
+        case Kind::kSl:
+        case Kind::kSu:
+          add_sym(row,
+                  isg[static_cast<std::size_t>(2 * w.e(a.k, a.i) + (a.kind == Kind::kSl ? 0 : 1))],
+                  1.0);
+          break;
       }
       full.push_back(bi);
       ++row;
@@ -342,6 +445,8 @@ QpKktCheck check_qp(const lrti_qp_view& view) {
     for (int i = 0; i < nx; ++i) cmp(w.x(k, i), sol.solution[ix(k, i)]);
   for (std::size_t a = 0; a < is.size(); ++a)
     if (is[a] >= 0) cmp(v.s[a], sol.solution[is[a]]);
+  for (std::size_t a = 0; a < isg.size(); ++a)
+    if (isg[a] >= 0) cmp(a % 2 == 0 ? v.sl[a / 2] : v.su[a / 2], sol.solution[isg[a]]);
   out.max_solution_diff = diff / scale;
   return out;
 }

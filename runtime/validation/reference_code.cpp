@@ -4,8 +4,10 @@
 
 #include "codegen/c_emitter.hpp"
 #include "models/quadrotor.hpp"
+#include "ocp/constraint_functions.hpp"
 #include "ocp/nlp_functions.hpp"
 #include "ocp/stage_functions.hpp"
+#include "symbolic/ad.hpp"
 
 namespace loong::validation {
 namespace {
@@ -65,6 +67,30 @@ ReferenceCode build_reference(const airframe::Airframe& af, const std::filesyste
       ref.nlp_terminal_hess = f.output_sparsity[ocp::kNlpTermHess];
     }
   }
+  const ocp::OcpProblem& problem = ref.mpcc.problem;
+  if (!problem.constraints.empty()) {
+    // The rows of the description itself (the generator's), emitted under the reference's own
+    // names so that the two sides never share a symbol.
+    ocp::OcpProblem renamed = problem;
+    renamed.name = name + "_ref";
+    ocp::emit_constraint_functions(renamed, nlp);
+    std::vector<sym::Expr> hv, zv = problem.x.elements();
+    for (const ocp::StageConstraint& c : problem.constraints) hv.push_back(c.h);
+    zv.insert(zv.end(), problem.u.elements().begin(), problem.u.elements().end());
+    const sym::Mat h = sym::Mat::column(hv), z = sym::Mat::column(zv);
+    const sym::Mat cx = sym::jacobian(h, problem.x), du = sym::jacobian(h, problem.u);
+    for (int i = 0; i < h.size(); ++i) {
+      ref.constr_x_cols.emplace_back();
+      ref.constr_u_cols.emplace_back();
+      for (int j = 0; j < problem.nx(); ++j)
+        if (!cx(i, j).is_const(0.0)) ref.constr_x_cols.back().push_back(j);
+      for (int j = 0; j < problem.nu(); ++j)
+        if (!du(i, j).is_const(0.0)) ref.constr_u_cols.back().push_back(j);
+    }
+    const sym::Mat mu = sym::Mat::symbols(name + "_ref_pattern_mu", h.size());
+    ref.constr_hess_pattern =
+        sym::Sparsity::of_lower(sym::hessian_lagrangian(sym::Expr(0.0), h, z, sym::Expr(0.0), mu));
+  }
   nlp.write(src);
   ref.generation_seconds = seconds_since(t0);
 
@@ -81,6 +107,10 @@ ReferenceCode build_reference(const airframe::Airframe& af, const std::filesyste
                    ref.code.function(name + "_nlp_stage_cost"), pb.nx(), pb.nu(),
                    pb.integrator_steps};
   ref.nlp_terminal = ref.code.function(name + "_nlp_terminal");
+  if (!pb.constraints.empty()) {
+    ref.constr = ref.code.function(name + "_ref_constr");
+    ref.constr_hess = ref.code.function(name + "_ref_constr_hess");
+  }
   return ref;
 }
 

@@ -9,7 +9,12 @@
 //                                    exact NLP derivatives (ocp/nlp_functions.hpp) of the MPCC with
 //                                    the airframe's own integrator (the Ipopt reference); the
 //                                    stage's sub-steps composed at run time (nlp_stage)
+//   <name>_ref_constr, _ref_constr_hess
+//                                    the general constraints of the same OcpProblem the generator
+//                                    builds (ocp/constraint_functions.hpp: h, C, D; Hessian of
+//                                    mu'h), emitted again from the description: Ipopt's rows
 #include <filesystem>
+#include <vector>
 
 #include "airframe/airframe.hpp"
 #include "ocp/quadrotor_mpcc.hpp"
@@ -29,6 +34,13 @@ struct ReferenceCode {
   ComposedNlpStage nlp_stage;        // cost, grad, F, J, H of one stage over its sub-steps
   CFunction nlp_terminal;
   sym::Sparsity nlp_jac, nlp_hess, nlp_terminal_hess;  // the composed stage's (lower H)
+  // General constraints (mpcc.problem.constraints; none: the functions stay empty). constr:
+  // in {x, u, p}, out {h (nc), C (nc x nx row-major), D (nc x nu)}; constr_hess: in {x, u, p, mu},
+  // out {Q, S, R} of mu'h, dense row-major. Structural patterns: the columns of x and u each row
+  // depends on, and the lower triangle of d2(mu'h)/dz2 over z = [x; u] (nz x nz) for any mu.
+  CFunction constr, constr_hess;
+  std::vector<std::vector<int>> constr_x_cols, constr_u_cols;
+  sym::Sparsity constr_hess_pattern;
   double generation_seconds = 0.0, compile_seconds = 0.0;
 };
 

@@ -21,7 +21,30 @@ struct SqpRun {
   double reported_cost = 0.0;
   int sqp_iter = 0;
   std::vector<QpKktCheck> qps;  // first linearisation, and at the converged point
+  // General rows of the QP at the converged point with a multiplier above 1e-6 (lam_lg or
+  // lam_ug), the largest multiplier, and per row of the description how many stages.
+  int general_active = 0;
+  double general_max_multiplier = 0.0;
+  std::vector<int> general_active_per_row;
 };
+
+// Counts the active general rows of the view's solution (multiplier above 1e-6).
+void count_general(const lrti_qp_view& v, SqpRun& r) {
+  r.general_active = 0;
+  r.general_max_multiplier = 0.0;
+  r.general_active_per_row.assign(static_cast<std::size_t>(std::max(0, v.ngen)), 0);
+  for (int k = 0; k <= v.n; ++k)
+    for (int i = 0; i < v.ngen; ++i) {
+      const int e = k * v.ngen_a + i;
+      const double lam =
+          std::max(v.mask_lg[e] ? v.lam_lg[e] : 0.0, v.mask_ug[e] ? v.lam_ug[e] : 0.0);
+      r.general_max_multiplier = std::max(r.general_max_multiplier, lam);
+      if (lam > 1e-6) {
+        ++r.general_active;
+        ++r.general_active_per_row[static_cast<std::size_t>(i)];
+      }
+    }
+}
 
 std::string dimension_mismatch(const loong_solver_interface& i, const ocp::OcpProblem& pb) {
   const ocp::SoftRows& sr = pb.soft_rows;
@@ -40,10 +63,14 @@ std::string dimension_mismatch(const loong_solver_interface& i, const ocp::OcpPr
   return {};
 }
 
-QpKktCheck qp_of(const solver::MpccSolver& s) {
+lrti_qp_view view_of(const solver::MpccSolver& s) {
   lrti_qp_view view{};
   s.iface().qp_view(const_cast<solver::MpccSolver&>(s).raw(), &view);
-  return check_qp(view);
+  return view;
+}
+
+QpKktCheck qp_of(const solver::MpccSolver& s) {
+  return check_qp(view_of(s));
 }
 
 SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& pb,
@@ -116,6 +143,7 @@ SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& 
     const solver::SolverStatus last = s.feedback();
     if (last == solver::SolverStatus::kSolved || last == solver::SolverStatus::kSoftened) {
       r.qps.push_back(qp_of(s));
+      count_general(view_of(s), r);
     }
   }
   r.ok = true;
@@ -188,10 +216,21 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     return;
   }
   solver::MpccSolver sqp(iface);  // `under` keeps the code loaded
+  const int nc = static_cast<int>(pb.constraints.size());
+  if (const lrti_qp_view v = view_of(sqp); v.ngen != nc) {
+    fail_all(
+        fmt::format("the generated solver's QP has {} general rows per stage, the airframe's "
+                    "description {}",
+                    v.ngen, nc));
+    return;
+  }
 
   double dx = 0.0, du = 0.0, gap = 0.0, kkt = 0.0, qp_diff = 0.0, qp_diff_converged = 0.0;
   std::string nlp_failures, qp_failures;
   nlohmann::json nlp_cases = nlohmann::json::object(), qp_cases = nlohmann::json::object();
+  nlohmann::json general_cases = nlohmann::json::object();
+  int general_active_total = 0;
+  std::string general_detail;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const MpccCase& c = cases[i];
     const SqpRun run = run_sqp(sqp, c, pb, o);
@@ -226,6 +265,32 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
     dx = std::max(dx, cx);
     du = std::max(du, cu);
     gap = std::max(gap, cgap);
+    int ip_active = 0;
+    std::vector<int> ip_per_row(static_cast<std::size_t>(nc), 0);
+    double ip_max_slack = 0.0;
+    for (const GeneralRowState& g : ip.general) {
+      if (!g.active) continue;
+      ++ip_active;
+      ++ip_per_row[static_cast<std::size_t>(g.row)];
+      ip_max_slack = std::max(ip_max_slack, g.slack);
+    }
+    if (nc > 0) {
+      std::string rows;
+      for (int i = 0; i < nc; ++i)
+        if (ip_per_row[static_cast<std::size_t>(i)] > 0)
+          rows += fmt::format("{}{} on {} stage(s)", rows.empty() ? "" : ", ",
+                              pb.constraints[static_cast<std::size_t>(i)].name,
+                              ip_per_row[static_cast<std::size_t>(i)]);
+      general_cases[c.name] = {{"active_ipopt", ip_active},
+                               {"active_sqp", run.general_active},
+                               {"max_multiplier_ipopt", ip.general_max_multiplier},
+                               {"max_multiplier_sqp", run.general_max_multiplier},
+                               {"max_slack_ipopt", ip.general_max_slack},
+                               {"rows", rows}};
+      general_active_total += ip_active;
+      if (ip_active > 0)
+        general_detail += fmt::format("{}{}: {}", general_detail.empty() ? "" : "; ", c.name, rows);
+    }
     nlp_cases[c.name] = {{"max_abs_diff_x", cx},
                          {"max_abs_diff_u", cu},
                          {"rel_cost_gap", cgap},
@@ -304,6 +369,15 @@ void solver_checks(const airframe::Airframe& af, const ReferenceCode& ref,
   // At the converged point many bounds are weakly active (multiplier and slack both ~ sqrt of
   // the IPM's complementarity), so "active" is ambiguous and the fixed-active-set solution is not
   // unique in its choice: reported, the residuals above are the gated measure there.
+  if (nc > 0) {
+    // Reported: where the description's general rows bind (Ipopt's multiplier above 1e-6 with
+    // the row at its bound), so a pass of the nlp.* checks is known to cover active rows.
+    Check& g = r.add("nlp.general_rows_active", general_active_total, 0.0, false,
+                     general_active_total > 0
+                         ? "active (stage, row) pairs at Ipopt's solutions: " + general_detail
+                         : fmt::format("none of the {} general rows is active in any case", nc));
+    g.extra = general_cases;
+  }
   r.add("qp.solution_diff_at_optimum", qp_diff_converged, 0.0, false,
         "as qp.max_solution_diff on the QP at the converged SQP point (degenerate active set)");
 }

@@ -13,7 +13,7 @@
 
 #include <stddef.h>
 
-#define LOONG_SOLVER_ABI_VERSION 2
+#define LOONG_SOLVER_ABI_VERSION 3
 
 #ifdef __cplusplus
 extern "C" {
@@ -79,6 +79,15 @@ typedef struct {
   /* solution */
   const double *x, *u, *pi;          /* [n+1][nx], [n][nu], [n][nx] */
   const double *lam_lbu, *lam_ubu, *lam_lbx, *lam_ubx, *lam_g, *s, *lam_s;
+  /* General rows lg - sl <= Cg x + Dg u <= ug + su of every stage k = 0..n (ngen rows per stage,
+   * 0: none; ngen_a = max(1, ngen); Dg of stage n unused, sl = su = 0 for a hard row), each side
+   * enabled by its mask, soft rows with slack weights zl_gen s + 1/2 Zl_gen s^2 per side: */
+  int ngen, ngen_a;
+  const double *Cg, *Dg, *lg, *ug; /* [n+1][ngen_a][nx], [n+1][ngen_a][nu], [n+1][ngen_a] x2 */
+  const unsigned char *mask_lg, *mask_ug, *soft_gen; /* [n+1][ngen_a] */
+  const double *zl_gen, *Zl_gen;                     /* [n+1][ngen_a] */
+  /* and their solution (multipliers >= 0, ocp_qp.h's sign convention) */
+  const double *lam_lg, *lam_ug, *sl, *su, *lam_sl, *lam_su; /* [n+1][ngen_a] */
 } lrti_qp_view;
 
 typedef int (*loong_generated_fn)(const double* const* in, double* const* out, double* work);

@@ -870,6 +870,40 @@ static double lrti_polish_row_value(const LQP_FN(data) * d, const LQP_FN(solutio
   return v; /* d - D x: the row's value at s = 0 */
 }
 
+#if RNGEN > 0
+/* Cg x_k + Dg u_k of general row i at the solution m (stage N: no input). */
+static double lrti_polish_gen_value(const LQP_FN(data) * d, const LQP_FN(solution) * m, int k,
+                                    int i) {
+  double v = 0.0;
+  int j;
+  for (j = 0; j < RNX; ++j) v += d->Cg[k][i][j] * m->x[k][j];
+  if (k < RN)
+    for (j = 0; j < RNU; ++j) v += d->Dg[k][i][j] * m->u[k][j];
+  return v;
+}
+
+/* Adds w/2 (g'z)^2 + lin g'z to stage k's cost, g = [Dg_i; Cg_i] over z = [u; x] (S_0 acts on
+ * the fixed x_0 in the QP's gradient, Q_0 is unused). */
+static void lrti_polish_gen_term(LQP_FN(data) * d, const LQP_FN(data) * o, int k, int i, double w,
+                                 double lin) {
+  int a, b;
+  for (a = 0; a < RNX; ++a) {
+    const double ca = o->Cg[k][i][a];
+    if (ca == 0.0) continue;
+    d->q[k][a] += lin * ca;
+    for (b = 0; b < RNX; ++b) d->Q[k][a][b] += w * ca * o->Cg[k][i][b];
+  }
+  if (k >= RN) return;
+  for (a = 0; a < RNU; ++a) {
+    const double da = o->Dg[k][i][a];
+    if (da == 0.0) continue;
+    d->r[k][a] += lin * da;
+    for (b = 0; b < RNU; ++b) d->R[k][a][b] += w * da * o->Dg[k][i][b];
+    for (b = 0; b < RNX; ++b) d->S[k][a][b] += w * da * o->Cg[k][i][b];
+  }
+}
+#endif
+
 /* Builds the equality-constrained QP for the active set s->pa_* around the saved data. */
 static void lrti_polish_build(LRTI_FN(solver) * s) {
   LQP_FN(data)* d = &s->qp.data;
@@ -913,6 +947,29 @@ static void lrti_polish_build(LRTI_FN(solver) * s) {
         for (l = 0; l < RNGC; ++l) d->Q[k + RGF][j][l] += w * o->D[k][i][j] * o->D[k][i][l];
       }
     }
+#if RNGEN > 0
+  /* General rows (the same two kinds of terms, on g'z = Cg x + Dg u): a soft side active with a
+   * positive slack has it substituted (lower: sl = lg - g'z, upper: su = g'z - ug); a side
+   * active at slack 0 (or a hard row) is an equality, -y c + rho/2 c^2 with c = g'z - lg
+   * (lower) or ug - g'z (upper). */
+  memset(d->mask_lg, 0, sizeof(d->mask_lg));
+  memset(d->mask_ug, 0, sizeof(d->mask_ug));
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      const unsigned char lo = s->pa_gen[k][i][0], hi = s->pa_gen[k][i][1];
+      const double zl = o->zl_gen[k][i], Zl = o->Zl_gen[k][i];
+      if (lo == 1)
+        lrti_polish_gen_term(d, o, k, i, Zl, -zl - Zl * o->lg[k][i]);
+      else if (lo == 2)
+        lrti_polish_gen_term(d, o, k, i, LRTI_POLISH_RHO,
+                             -s->py_gen[k][i][0] - LRTI_POLISH_RHO * o->lg[k][i]);
+      if (hi == 1)
+        lrti_polish_gen_term(d, o, k, i, Zl, zl - Zl * o->ug[k][i]);
+      else if (hi == 2)
+        lrti_polish_gen_term(d, o, k, i, LRTI_POLISH_RHO,
+                             s->py_gen[k][i][1] - LRTI_POLISH_RHO * o->ug[k][i]);
+    }
+#endif
 }
 
 /* One solve of the polish QP (no inequalities: Newton steps on a linear system). */
@@ -937,13 +994,6 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
   const LQP_FN(data)* o = &s->polish_data;
   double viol = 0.0, neg = 0.0, tol;
   int k, i, j, round, ok = 1;
-#if RNGEN > 0
-  /* The polish does not know the general rows yet: with any of them enabled, keep the IPM's
-   * solution (documented limitation). */
-  for (k = 0; k <= RN; ++k)
-    for (i = 0; i < RNGEN; ++i)
-      if (d->mask_lg[k][i] || d->mask_ug[k][i]) return 0;
-#endif
   memcpy(&s->polish_data, d, sizeof(*d));
   memcpy(&s->polish_sol, m, sizeof(*m));
   /* Active set and first multiplier estimates from the IPM solution. */
@@ -970,6 +1020,24 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
       if (!o->mask_g[k][i] || !(m->lam_g[k][i] > row)) continue;
       s->pa_g[k][i] = m->s[k][i] > m->lam_s[k][i] ? 1 : 2;
     }
+#if RNGEN > 0
+  /* General rows: a side is active when its multiplier exceeds its value (the oracle's rule);
+   * a soft side then with a positive slack when the slack exceeds its multiplier. */
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      const double g = lrti_polish_gen_value(o, m, k, i);
+      const int soft = o->soft_gen[k][i];
+      const double vlo = g - o->lg[k][i] + (soft ? m->sl[k][i] : 0.0);
+      const double vhi = o->ug[k][i] - g + (soft ? m->su[k][i] : 0.0);
+      s->py_gen[k][i][0] = m->lam_lg[k][i];
+      s->py_gen[k][i][1] = m->lam_ug[k][i];
+      s->pa_gen[k][i][0] = s->pa_gen[k][i][1] = 0;
+      if (o->mask_lg[k][i] && m->lam_lg[k][i] > vlo)
+        s->pa_gen[k][i][0] = soft && m->sl[k][i] > m->lam_sl[k][i] ? 1 : 2;
+      if (o->mask_ug[k][i] && m->lam_ug[k][i] > vhi)
+        s->pa_gen[k][i][1] = soft && m->su[k][i] > m->lam_su[k][i] ? 1 : 2;
+    }
+#endif
   for (round = 0; round < LRTI_POLISH_ROUNDS && ok; ++round) {
     double cmax = 0.0;
     lrti_polish_build(s);
@@ -1014,6 +1082,22 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
           s->py_g[k][i] -= LRTI_POLISH_RHO * c;
           cmax = lrti_fmax(cmax, fabs(c));
         }
+#if RNGEN > 0
+    for (k = 0; k <= RN; ++k)
+      for (i = 0; i < RNGEN; ++i) {
+        const double g = lrti_polish_gen_value(o, m, k, i);
+        if (s->pa_gen[k][i][0] == 2) {
+          const double c = g - o->lg[k][i];
+          s->py_gen[k][i][0] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+        if (s->pa_gen[k][i][1] == 2) {
+          const double c = o->ug[k][i] - g;
+          s->py_gen[k][i][1] -= LRTI_POLISH_RHO * c;
+          cmax = lrti_fmax(cmax, fabs(c));
+        }
+      }
+#endif
     if (cmax <= 1e-13) break;
   }
   memcpy(d, &s->polish_data, sizeof(*d)); /* the QP as it was (qp_view, the KKT measure) */
@@ -1066,6 +1150,42 @@ static int lrti_qp_polish(LRTI_FN(solver) * s) {
         viol = lrti_fmax(viol, -row);
       }
     }
+#if RNGEN > 0
+  for (k = 0; k <= RN; ++k)
+    for (i = 0; i < RNGEN; ++i) {
+      const double g = lrti_polish_gen_value(o, m, k, i);
+      const int soft = o->soft_gen[k][i];
+      int side;
+      for (side = 0; side < 2; ++side) {
+        const int on = side == 0 ? o->mask_lg[k][i] : o->mask_ug[k][i];
+        const int st = s->pa_gen[k][i][side];
+        /* the row's value without its slack: >= 0 when it holds */
+        const double row = side == 0 ? g - o->lg[k][i] : o->ug[k][i] - g;
+        double lam = 0.0, sv = 0.0, lam_s = 0.0;
+        if (on && st == 1) {
+          sv = -row;
+          lam = o->zl_gen[k][i] + o->Zl_gen[k][i] * sv;
+          viol = lrti_fmax(viol, row);
+        } else if (on && st == 2) {
+          lam = s->py_gen[k][i][side];
+          lam_s = soft ? o->zl_gen[k][i] - lam : 0.0;
+          neg = lrti_fmax(neg, lrti_fmax(-lam, -lam_s));
+        } else if (on) {
+          lam_s = soft ? o->zl_gen[k][i] : 0.0;
+          viol = lrti_fmax(viol, -row);
+        }
+        if (side == 0) {
+          m->lam_lg[k][i] = lam;
+          m->sl[k][i] = soft ? sv : 0.0;
+          m->lam_sl[k][i] = soft ? lam_s : 0.0;
+        } else {
+          m->lam_ug[k][i] = lam;
+          m->su[k][i] = soft ? sv : 0.0;
+          m->lam_su[k][i] = soft ? lam_s : 0.0;
+        }
+      }
+    }
+#endif
   /* A multiplier below -tol_stat (cost units, like the stationarity residual it would leave)
    * means the active set was wrong: keep the IPM's solution. */
   if (viol > tol || neg > s->qp.opts.tol_stat) {
@@ -1340,6 +1460,23 @@ void LRTI_FN(qp_view)(const LRTI_FN(solver) * s, lrti_qp_view* v) {
   v->lam_g = &m->lam_g[0][0];
   v->s = &m->s[0][0];
   v->lam_s = &m->lam_s[0][0];
+  v->ngen = RNGEN;
+  v->ngen_a = LQP_NGEN_A;
+  v->Cg = &d->Cg[0][0][0];
+  v->Dg = &d->Dg[0][0][0];
+  v->lg = &d->lg[0][0];
+  v->ug = &d->ug[0][0];
+  v->mask_lg = &d->mask_lg[0][0];
+  v->mask_ug = &d->mask_ug[0][0];
+  v->soft_gen = &d->soft_gen[0][0];
+  v->zl_gen = &d->zl_gen[0][0];
+  v->Zl_gen = &d->Zl_gen[0][0];
+  v->lam_lg = &m->lam_lg[0][0];
+  v->lam_ug = &m->lam_ug[0][0];
+  v->sl = &m->sl[0][0];
+  v->su = &m->su[0][0];
+  v->lam_sl = &m->lam_sl[0][0];
+  v->lam_su = &m->lam_su[0][0];
 }
 
 static void lrti_if_qp_view(const void* s, lrti_qp_view* v) {
