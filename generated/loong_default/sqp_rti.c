@@ -127,6 +127,8 @@ static void lrti_clear_multipliers(LRTI_FN(solver) * s) {
   memset(s->slack, 0, sizeof(s->slack));
   memset(s->gen_sl, 0, sizeof(s->gen_sl));
   memset(s->gen_su, 0, sizeof(s->gen_su));
+  memset(s->gen_kl, 0, sizeof(s->gen_kl));
+  memset(s->gen_ku, 0, sizeof(s->gen_ku));
   s->have_multipliers = 0;
 }
 
@@ -332,11 +334,17 @@ static void lrti_kkt(LRTI_FN(solver) * s) {
     for (i = 0; i < RNX; ++i) st = lrti_fmax(st, fabs(g[i]));
   }
 #if RNGEN > 0
-  /* General rows at dz = 0: lg - sl <= 0 <= ug + su (delta form), the iterate's slacks. */
+  /* General rows at dz = 0: lg - sl <= 0 <= ug + su (delta form), with the iterate's slacks as
+   * the last step left them, not the smallest ones preparation() resets them to for the merit:
+   * a soft row active at slack 0 whose h the step met to round-off (h - hi ~ 1e-11) would show
+   * the reset slack 1e-11 times its multiplier lam_su ~ l1 = 1e6 as complementarity and
+   * l2 * 1e-11 as stationarity (1.5e-9 relative, above kkt_tol, on every iteration: measured on
+   * a hexarotor's 'curved' case with a 25 deg tilt bound), where it is an absolute row violation
+   * of 1e-11 in the row's units. */
   for (k = 0; k <= RN; ++k)
     for (i = 0; i < RNGEN; ++i) {
-      const double sl = lrti_gen_soft[i] ? s->gen_sl[k][i] : 0.0;
-      const double su = lrti_gen_soft[i] ? s->gen_su[k][i] : 0.0;
+      const double sl = lrti_gen_soft[i] ? s->gen_kl[k][i] : 0.0;
+      const double su = lrti_gen_soft[i] ? s->gen_ku[k][i] : 0.0;
       if (d->mask_lg[k][i]) {
         in = lrti_fmax(in, d->lg[k][i] - sl);
         cp = lrti_fmax(cp, fabs(m->lam_lg[k][i] * (sl - d->lg[k][i])));
@@ -520,8 +528,8 @@ static int lrti_apply_step(LRTI_FN(solver) * s, double alpha, int project) {
       const int on = lrti_gen_soft[i] && lrti_gen_on(k, i);
       const double vl = on ? s->gen_sl[k][i] + alpha * (sol->sl[k][i] - s->gen_sl[k][i]) : 0.0;
       const double vu = on ? s->gen_su[k][i] + alpha * (sol->su[k][i] - s->gen_su[k][i]) : 0.0;
-      s->gen_sl[k][i] = vl;
-      s->gen_su[k][i] = vu;
+      s->gen_sl[k][i] = s->gen_kl[k][i] = vl;
+      s->gen_su[k][i] = s->gen_ku[k][i] = vu;
       max_slack = lrti_fmax(max_slack, lrti_fmax(vl, vu));
       if (vl > s->opts.slack_tol || vu > s->opts.slack_tol) ++active;
     }
@@ -1364,6 +1372,8 @@ void LRTI_FN(shift)(LRTI_FN(solver) * s) {
     memcpy(s->gen_hi[k], s->gen_hi[k + 1], sizeof(s->gen_hi[k]));
     memcpy(s->gen_sl[k], s->gen_sl[k + 1], sizeof(s->gen_sl[k]));
     memcpy(s->gen_su[k], s->gen_su[k + 1], sizeof(s->gen_su[k]));
+    memcpy(s->gen_kl[k], s->gen_kl[k + 1], sizeof(s->gen_kl[k]));
+    memcpy(s->gen_ku[k], s->gen_ku[k + 1], sizeof(s->gen_ku[k]));
     memcpy(m->lam_lg[k], m->lam_lg[k + 1], sizeof(m->lam_lg[k]));
     memcpy(m->lam_ug[k], m->lam_ug[k + 1], sizeof(m->lam_ug[k]));
     memcpy(m->sl[k], m->sl[k + 1], sizeof(m->sl[k]));

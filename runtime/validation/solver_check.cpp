@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "models/quadrotor.hpp"
 #include "solver/mpcc_solver.hpp"
@@ -116,8 +118,39 @@ SqpRun run_sqp(solver::MpccSolver& s, const MpccCase& c, const ocp::OcpProblem& 
     return fail("first feedback", first);
   }
   r.qps.push_back(qp_of(s));
-  const solver::SolverStatus st = s.solve(max_iter);
-  r.sqp_iter = s.stats().sqp_iter;
+  // LOONG_VALIDATE_TRACE=1: one SQP iteration per solve() call, each iteration's statistics on
+  // stderr (a diagnostic; the iterates are those of solve(max_iter) up to its stopping test).
+  solver::SolverStatus st = solver::SolverStatus::kMaxIter;
+  if (std::getenv("LOONG_VALIDATE_TRACE") != nullptr) {
+    int total = 0;
+    for (int it = 0; it < max_iter; ++it) {
+      st = s.solve(1);
+      const lrti_stats& q = s.stats();
+      total += q.sqp_iter;
+      std::fprintf(stderr,
+                   "trace %s it %d: status %d qp %d (%d it) polished %d hess_reg %.2g step %.2e "
+                   "kkt stat %.2e eq %.2e ineq %.2e comp %.2e cost %.12g\n",
+                   c.name.c_str(), it, static_cast<int>(st), q.qp_status, q.qp_iter, q.qp_polished,
+                   q.hess_reg, q.step_inf, q.kkt_stat, q.kkt_eq, q.kkt_ineq, q.kkt_comp, q.cost);
+      if (st != solver::SolverStatus::kMaxIter) break;  // converged (or failed)
+    }
+    r.sqp_iter = total;
+    const lrti_qp_view v = view_of(s);
+    for (int k = 0; k <= v.n; ++k)
+      for (int i = 0; i < v.ngen; ++i) {
+        const int e = k * v.ngen_a + i;
+        if (!(v.mask_lg[e] || v.mask_ug[e])) continue;
+        if (v.lam_lg[e] == 0.0 && v.lam_ug[e] == 0.0 && v.sl[e] == 0.0 && v.su[e] == 0.0) continue;
+        std::fprintf(stderr,
+                     "trace %s general k %d row %d: lg %.3e ug %.3e sl %.3e su %.3e lam_lg %.6e "
+                     "lam_ug %.6e lam_sl %.3e lam_su %.3e\n",
+                     c.name.c_str(), k, i, v.lg[e], v.ug[e], v.sl[e], v.su[e], v.lam_lg[e],
+                     v.lam_ug[e], v.lam_sl[e], v.lam_su[e]);
+      }
+  } else {
+    st = s.solve(max_iter);
+    r.sqp_iter = s.stats().sqp_iter;
+  }
   if (st != solver::SolverStatus::kSolved && st != solver::SolverStatus::kSoftened) {
     return fail(fmt::format("solve after {} SQP iterations (KKT stat {:.1e}, eq {:.1e}, ineq "
                             "{:.1e}, comp {:.1e})",

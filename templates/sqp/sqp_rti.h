@@ -159,6 +159,9 @@ typedef struct {
    * slacks of soft rows, h at the linearisation point, scratch of the Hessian term. */
   double gen_lo[LRTI_N + 1][LRTI_NGEN_A], gen_hi[LRTI_N + 1][LRTI_NGEN_A];
   double gen_sl[LRTI_N + 1][LRTI_NGEN_A], gen_su[LRTI_N + 1][LRTI_NGEN_A];
+  /* The slacks as the last step left them (before preparation() resets them to the smallest that
+   * hold the rows): the iterate's, which the KKT measure uses. */
+  double gen_kl[LRTI_N + 1][LRTI_NGEN_A], gen_ku[LRTI_N + 1][LRTI_NGEN_A];
   double gen_h[LRTI_N + 1][LRTI_NGEN_A];
   double gen_mu[LRTI_NGEN_A];
   double gen_hq[LRTI_NX][LRTI_NX], gen_hs[LRTI_NU][LRTI_NX], gen_hr[LRTI_NU][LRTI_NU];
