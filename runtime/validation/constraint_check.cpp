@@ -42,7 +42,7 @@ std::string constraint_checks(const ocp::OcpProblem& pb, const CompiledCode& und
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> U(-0.2, 0.2);
   double h_err = 0.0, j_err = 0.0;
-  std::string worst_row;
+  std::string worst_row, worst_entry;
   for (const FlightState& s : states) {
     for (int variant = 0; variant < 2; ++variant) {
       std::vector<double> x(s.x.data(), s.x.data() + nx), u(s.u.data(), s.u.data() + nu);
@@ -78,7 +78,13 @@ std::string constraint_checks(const ocp::OcpProblem& pb, const CompiledCode& und
         for (int i = 0; i < nc; ++i) {
           const double fd = (hp[i] - hm[i]) / (2.0 * step);
           const double an = j < nx ? C[i * nx + j] : D[i * nu + j - nx];
-          j_err = std::max(j_err, std::abs(fd - an) / std::max(1.0, std::abs(an)));
+          const double e = std::abs(fd - an) / std::max(1.0, std::abs(an));
+          if (e > j_err) {
+            j_err = e;
+            worst_entry = fmt::format("row {} (constraints[{}]), d/d{}[{}]: {:.10g} vs {:.10g}",
+                                      pb.constraints[static_cast<std::size_t>(i)].name, i,
+                                      j < nx ? "x" : "u", j < nx ? j : j - nx, an, fd);
+          }
         }
       }
     }
@@ -89,7 +95,8 @@ std::string constraint_checks(const ocp::OcpProblem& pb, const CompiledCode& und
                          fn_name, nc, worst_row.empty() ? "-" : worst_row));
   report.add(
       "constraints.jacobian_max_err", j_err, tol.jacobian, true,
-      fmt::format("{} C, D vs central differences of its own h (step 1e-6, relative)", fn_name));
+      fmt::format("{} C, D vs central differences of its own h (step 1e-6, relative); worst: {}",
+                  fn_name, worst_entry.empty() ? "-" : worst_entry));
   return fmt::format("general constraints: {} rows checked at {} states", nc, 2 * states.size());
 }
 

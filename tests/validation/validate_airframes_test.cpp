@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -109,6 +111,81 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
                                            AirframeCase{"hexa_heavy", 1e-7},
                                            AirframeCase{"quad_plus_7inch", 1e-7}),
                          [](const auto& info) { return info.param.stem; });
+
+// Airframes with the optional constraint keys, none of them shipped: the case (the
+// default airframe + collective_thrust [3, 30] + tilt_max_deg 60, which failed with the rows
+// missing from the Ipopt NLP and the QP oracle: nlp x 11, QP KKT 29.7) and two fixtures of other
+// frames (tests/validation/fixtures: an X hexarotor, a 4.2 kg RK4 quad with N = 25) whose limits
+// bind. Every gate holds, and the rows are active where it matters: in some case a collective-
+// thrust row (hard) and a tilt row (soft) bind at Ipopt's solution, and the generated SQP's
+// converged QP has as many active rows as Ipopt's solution in every case.
+struct ConstrainedCase {
+  std::string name;
+  std::string fixture;  // file in tests/validation/fixtures; empty: default.yaml + the keys
+};
+
+void PrintTo(const ConstrainedCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class ValidateConstrained : public ::testing::TestWithParam<ConstrainedCase> {};
+
+fs::path constrained_airframe(const ConstrainedCase& c) {
+  if (!c.fixture.empty())
+    return fs::path(LOONG_SOURCE_DIR) / "tests/validation/fixtures" / c.fixture;
+  std::ifstream in(airframe_file("default"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find("\nlimits:\n");
+  EXPECT_NE(at, std::string::npos);
+  yaml.insert(at + 9, "  collective_thrust: [3.0, 30.0]\n  tilt_max_deg: 60\n");
+  const fs::path dir = fs::path(LOONG_BINARY_DIR) / "validation_constrained";
+  fs::create_directories(dir);
+  const fs::path f = dir / "default_with_limits.yaml";
+  std::ofstream(f) << yaml;
+  return f;
+}
+
+TEST_P(ValidateConstrained, GeneralRowsBindAndEveryGateHolds) {
+  ValidateOptions o;
+  o.airframe = constrained_airframe(GetParam());
+  o.under_test_optimisation = "-O1";
+  const ValidationResult r = validate(o);
+  print(r);
+  for (const Check& c : r.report.checks()) {
+    if (c.gated) {
+      EXPECT_TRUE(c.pass) << c.key << " = " << c.value << ": " << c.detail;
+    }
+  }
+  EXPECT_TRUE(r.report.pass());
+  EXPECT_LE(r.report.find("nlp.max_abs_diff_x")->value, 1e-5);
+  EXPECT_LE(r.report.find("nlp.max_abs_diff_u")->value, 1e-5);
+  EXPECT_LE(r.report.find("qp.max_kkt_residual")->value, 1e-8);
+  EXPECT_LE(r.report.find("qp.max_solution_diff")->value, 1e-8);
+  const Check* active = r.report.find("nlp.general_rows_active");
+  ASSERT_NE(active, nullptr);
+  EXPECT_GT(active->value, 0.0);
+  bool collective = false, tilt = false;
+  for (const auto& [name, per_case] : active->extra.items()) {
+    const std::string rows = per_case["rows"].get<std::string>();
+    collective |= rows.find("collective_thrust") != std::string::npos;
+    tilt |= rows.find("tilt_") != std::string::npos;
+    EXPECT_EQ(per_case["active_sqp"].get<int>(), per_case["active_ipopt"].get<int>()) << name;
+  }
+  EXPECT_TRUE(collective) << active->detail;
+  EXPECT_TRUE(tilt) << active->detail;
+  for (const auto& [name, per_case] : r.report.find("nlp.max_abs_diff_x")->extra.items()) {
+    EXPECT_LE(per_case["sqp_iterations"].get<int>(), 20) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Unseen, ValidateConstrained,
+                         ::testing::Values(ConstrainedCase{"default_with_limits", ""},
+                                           ConstrainedCase{"hexa_x_limits", "hexa_x_limits.yaml"},
+                                           ConstrainedCase{"quad_heavy_limits",
+                                                           "quad_heavy_limits.yaml"}),
+                         [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace loong::validation

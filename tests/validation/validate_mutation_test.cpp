@@ -5,6 +5,7 @@
 // carrying the solver's own status text, never a crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -198,6 +199,76 @@ TEST(ValidateMutation, SeededConstraintJacobianBugIsCaught) {
   EXPECT_TRUE(check(bad, "constraints.h_max_err").pass);
   EXPECT_FALSE(check(bad, "constraints.jacobian_max_err").pass);
   EXPECT_NEAR(check(bad, "constraints.jacobian_max_err").value, 0.01 * 0.6451612903225806, 1e-6);
+}
+
+// The case (default airframe + collective_thrust [3, 30] + tilt_max_deg 60), where both
+// kinds of general row bind in the MPCC cases: a 1 % error in one Jacobian entry of a hard row
+// (collective_thrust's d/df_1) and a 2 % error in one of a soft row (tilt_3's d/dq_x) each fail
+// constraints.jacobian_max_err, which names the row and the entry, and -- through the SQP's wrong
+// linearisation of an active row -- the SQP-vs-Ipopt comparison, whose NLP builds its rows from
+// the description, not from the folder; the untouched copy passes every check. (A row with one
+// nonzero, such as tilt_2 = q_y, scaled by 2 % only rescales its multiplier: the primal optimum
+// is the same, and only the difference check sees it.)
+TEST(ValidateMutation, SeededJacobianBugsInActiveRowsFailTheIpoptComparison) {
+  const fs::path dir = scratch("active_constraint_jacobian");
+  std::string yaml = read(fs::path(LOONG_SOURCE_DIR) / "airframes" / "default.yaml");
+  ASSERT_EQ(replace_all(yaml, "\nlimits:\n",
+                        "\nlimits:\n  collective_thrust: [3.0, 30.0]\n  tilt_max_deg: 60\n"),
+            1);
+  const fs::path af = dir / "constrained.yaml";
+  write(af, yaml);
+  const fs::path clean_dir = dir / "clean";
+  generate_folder(airframe::load_airframe(af.string()), clean_dir);
+  ValidateOptions o;
+  o.airframe = af;
+  o.under_test_optimisation = "-O1";
+  o.generated_dir = clean_dir;
+  const ValidationResult clean = validate(o);
+  print(clean);
+  EXPECT_TRUE(clean.report.pass());
+  const Check& active = check(clean, "nlp.general_rows_active");
+  EXPECT_GT(active.value, 0.0);
+  EXPECT_NE(active.detail.find("collective_thrust"), std::string::npos) << active.detail;
+  EXPECT_NE(active.detail.find("tilt_3"), std::string::npos) << active.detail;
+
+  struct Seed {
+    std::string entry, replacement, row, column;
+  };
+  // C is row-major nc x nx (nx = 19): row 0 collective_thrust (f_1 = x[13]), row 4 tilt_3
+  // (-q_x cos(pi/4) + q_y sin(pi/4); q_x = x[4]): entries 0 * 19 + 13 and 4 * 19 + 4.
+  const Seed seeds[] = {
+      {"out[1][13] = 0.6451612903225806;", "out[1][13] = 0.6451612903225806 * 1.01;",
+       "collective_thrust", "d/dx[13]"},
+      {"out[1][80] = (-0.7071067811865475);", "out[1][80] = (-0.7071067811865475 * 1.02);",
+       "tilt_3", "d/dx[4]"}};
+  for (const Seed& seed : seeds) {
+    SCOPED_TRACE(seed.row);
+    const fs::path gen = dir / seed.row;
+    fs::remove_all(gen);
+    fs::copy(clean_dir, gen, fs::copy_options::recursive);
+    std::string c = read(gen / "loong_default_ocp.c");
+    const std::size_t fn = c.find("int loong_default_constr(");
+    ASSERT_NE(fn, std::string::npos);
+    const std::size_t at = c.find(seed.entry, fn);
+    ASSERT_NE(at, std::string::npos) << seed.entry << " not found: the mutation did nothing";
+    c.replace(at, seed.entry.size(), seed.replacement);
+    write(gen / "loong_default_ocp.c", c);
+    o.generated_dir = gen;
+    const ValidationResult bad = validate(o);
+    print(bad);
+    EXPECT_FALSE(bad.report.pass());
+    EXPECT_TRUE(check(bad, "constraints.h_max_err").pass);
+    const Check& jac = check(bad, "constraints.jacobian_max_err");
+    EXPECT_FALSE(jac.pass);
+    EXPECT_NE(jac.detail.find("row " + seed.row + " "), std::string::npos) << jac.detail;
+    EXPECT_NE(jac.detail.find(seed.column), std::string::npos) << jac.detail;
+    // The SQP converges to the KKT point of the wrong linearisation: off Ipopt's by far more than
+    // the 1e-5 gate (measured with the CLI: collective_thrust 5.5e-3 in x, 0.12 in u).
+    EXPECT_FALSE(check(bad, "nlp.max_abs_diff_x").pass && check(bad, "nlp.max_abs_diff_u").pass);
+    EXPECT_GT(
+        std::max(check(bad, "nlp.max_abs_diff_x").value, check(bad, "nlp.max_abs_diff_u").value),
+        1e-4);
+  }
 }
 
 }  // namespace
