@@ -24,6 +24,8 @@ struct ValidateArgs {
   bool qp_tol_absolute = validation::ValidateOptions{}.sqp_qp_tol_absolute;
   double sqp_qp_tol = validation::ValidateOptions{}.sqp_qp_tol;
   double sqp_kkt_tol = validation::ValidateOptions{}.sqp_kkt_tol;
+  std::vector<double> slack_drifts;
+  int sqp_max_iter = validation::ValidateOptions{}.sqp_max_iter;
 };
 
 int run_validate(const ValidateArgs& a) {
@@ -37,6 +39,8 @@ int run_validate(const ValidateArgs& a) {
   o.sqp_qp_tol = a.sqp_qp_tol;
   o.sqp_qp_tol_absolute = a.qp_tol_absolute;
   o.sqp_kkt_tol = a.sqp_kkt_tol;
+  o.extra_slack_drifts = a.slack_drifts;
+  o.sqp_max_iter = a.sqp_max_iter;
   const validation::ValidationResult r = validation::validate(o);
   std::cout << fmt::format("loong validate: {} ({}, integrator {} x{})\n", r.airframe_name,
                            r.airframe_source, r.integrator, r.integrator_steps);
@@ -87,6 +91,12 @@ void register_validate(CLI::App& app, CommandList& commands) {
                   "1: that QP tolerance is absolute, 0: stationarity and complementarity relative "
                   "to the gradient scale");
   sub->add_option("--sqp-kkt-tol", args->sqp_kkt_tol, "KKT stopping tolerance of that SQP")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--slack-drift", args->slack_drifts,
+                  "extra corridor_slack cases with these sideways drifts in m/s (0: the "
+                  "mirror-symmetric case with a saddle between two optima)");
+  sub->add_option("--sqp-max-iter", args->sqp_max_iter,
+                  "SQP iteration cap of that SQP (default 30)")
       ->check(CLI::PositiveNumber);
   commands.emplace_back(sub, [args] { return run_validate(*args); });
 }
