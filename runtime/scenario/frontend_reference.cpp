@@ -107,10 +107,12 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
                                const Eigen::Vector3d& p_G) {
   const Eigen::VectorXd& x = *in.state;
   // The window follows the vehicle every cycle, frame or not: without frames (no LiDAR) the A*
-  // goal stayed clamped to the first window's edge and the vehicle stopped there.
+  // goal stayed clamped to the first window's edge and the vehicle stopped there. With the
+  // mapping thread, map() moves it after the step (the cycle plans in a window centred where the
+  // vehicle was a cycle ago: 0.5 m at 50 m/s, in a window of 90 m).
   {
     const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
-    map_->recenter(window_centre(x.segment<3>(0)));
+    if (!config_.mapping_thread) map_->recenter(window_centre(x.segment<3>(0)));
     if (in.frame && !config_.mapping_thread) {
       map_->stage(in.frame->points);
       map_spread_left_ = std::max(config_.map_spread_cycles, 1);
@@ -165,9 +167,11 @@ bool FrontEndReference::update(const ControllerInput& in, double theta_0,
 }
 
 void FrontEndReference::map(const ControllerInput& in) {
-  if (!config_.mapping_thread || !in.frame || !map_) return;
+  if (!config_.mapping_thread || !map_) return;
   {
     const frontend::PhaseScope timed(frontend::CyclePhase::kMapInsert);
+    if (in.state != nullptr) map_->recenter(window_centre(in.state->segment<3>(0)));
+    if (!in.frame) return;
     map_->insert(in.frame->points);
   }
   if (config_.limit_to_observed) {
