@@ -5,7 +5,8 @@
 #   SENSORS="generic360 mid360" bash scripts/campaigns.sh   also the real vehicle's Mid-360
 #   CONFIG=FILE bash scripts/campaigns.sh                   every row with `--config FILE`
 #   ROWS="empty forest_high_speed" bash scripts/campaigns.sh only these rows (default: all)
-#   SEED=2 bash scripts/campaigns.sh                        SUPER-map and time-critical seed
+#   SEED=2 bash scripts/campaigns.sh                        trial seed of every row (forests
+#                                                           (SEED - 1) * 100 + 1 + trial)
 #   LOONG=path/to/loong bash scripts/campaigns.sh           that binary instead of building one
 # Rows: empty world (front end vs straight reference; empty_unseen: four other heights,
 # directions and a climb), SUPER map on the default (f_max 33) and
@@ -16,7 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/campaigns}
 trials=${2:-10}
-seed=${SEED:-1}  # trial seed of the SUPER-map and time-critical rows (and the field's layout)
+seed=${SEED:-1}  # trial seed of every row (the field's layout, the forests' seeds)
 sensors=${SENSORS:-generic360}
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 if [ -n "${LOONG:-}" ]; then
@@ -46,7 +47,7 @@ forest() {  # name, airframe, trials: each trial its own seed, start and goal on
   for ((i = 0; i < n; i++)); do
     # Golden-angle headings: opposite points 32 m from the centre of the 60 x 60 m forest.
     read -r sx sy < <(awk -v i="$i" 'BEGIN { a = i * 2.39996323; printf "%.2f %.2f\n", 32 * cos(a), 32 * sin(a) }')
-    run "$name/trial_$i" --world "forest:seed=$((i + 1)),size=60x60,height=4.5-5" \
+    run "$name/trial_$i" --world "forest:seed=$(((seed - 1) * 100 + i + 1)),size=60x60,height=4.5-5" \
       --start "$sx,$sy,1.5" --goal "$(awk -v x="$sx" 'BEGIN{printf "%.2f", -x}'),$(awk -v y="$sy" 'BEGIN{printf "%.2f", -y}'),1.5" \
       --reference frontend --airframe "$af" --lidar "$sensor" --time-limit 30 || true
   done

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -184,11 +185,17 @@ TEST_P(ValidateConstrained, GeneralRowsBindAndEveryGateHolds) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Unseen, ValidateConstrained,
-                         ::testing::Values(ConstrainedCase{"default_with_limits", ""},
-                                           ConstrainedCase{"hexa_x_limits", "hexa_x_limits.yaml"},
-                                           ConstrainedCase{"quad_heavy_limits",
-                                                           "quad_heavy_limits.yaml"}),
+// The 4.2 kg RK4 quad (N = 25) takes 235 s under ASan, so the default test run leaves it out;
+// scripts/long-tests.sh runs it (LOONG_LONG_TESTS=1, a Release build).
+std::vector<ConstrainedCase> constrained_cases() {
+  std::vector<ConstrainedCase> cases = {{"default_with_limits", ""},
+                                        {"hexa_x_limits", "hexa_x_limits.yaml"}};
+  if (std::getenv("LOONG_LONG_TESTS") != nullptr)
+    cases.push_back({"quad_heavy_limits", "quad_heavy_limits.yaml"});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Unseen, ValidateConstrained, ::testing::ValuesIn(constrained_cases()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace
