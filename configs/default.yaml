@@ -12,7 +12,7 @@ frontend:
   flight_band: [1.0, 3.5]    # m, [z_min, z_max], z_min < z_max: height band of the robot centre (--flight-band)
   observed_limit: true       # the path ends before unobserved space (false: --no-observed-limit)
   path_visibility: true      # path samples the sensor saw through to count as observed
-  mapping_thread: false      # map insertion off the control cycle, used from the next cycle
+  mapping_thread: true       # map insertion off the control cycle, used from the next cycle
   search_nodes: 20000        # [100, 1e6] A* nodes per cycle (past it: the path to the voxel nearest the goal)
   time_allocation: heuristic # heuristic | mlp (the shipped network; plan: --weights FILE)
   allocation:

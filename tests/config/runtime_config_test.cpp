@@ -121,7 +121,7 @@ std::vector<KeyCase> key_cases() {
        [](C c) { return double(c.frontend.observed_limit); }, bool_bads()},
       {"frontend.path_visibility", "false", 0.0,
        [](C c) { return double(c.frontend.path_visibility); }, bool_bads()},
-      {"frontend.mapping_thread", "true", 1.0,
+      {"frontend.mapping_thread", "false", 0.0,
        [](C c) { return double(c.frontend.mapping_thread); }, bool_bads()},
       {"frontend.search_nodes",
        "5000",
