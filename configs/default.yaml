@@ -15,6 +15,8 @@ frontend:
   mapping_thread: false      # map insertion off the control cycle, used from the next cycle
   search_nodes: 20000        # [100, 1e6] A* nodes per cycle (past it: the path to the voxel nearest the goal)
   time_allocation: heuristic # heuristic | mlp (the shipped network; plan: --weights FILE)
+  trajectory_reuse: true     # A* starts from p_G of the last MPCC solution (false: Table II ablation)
+  waypoints: chebyshev_center # chebyshev_center (of the corridor overlap) | seed_overlap_midpoint (ablation)
   allocation:
     max_speed: 20.0          # m/s, (0, 100]: heuristic segment durations
     max_acceleration: 15.0   # m/s^2, (0, 100]: heuristic segment durations

@@ -68,6 +68,10 @@ scenario::FrontEndReferenceConfig frontend_config(const RuntimeConfig& config,
       static_cast<int>(std::lround(f.path_clearance_distance / fc.map.resolution));
   fc.front_end.astar.clearance_penalty = f.path_clearance_penalty;
   fc.front_end.astar.node_budget = static_cast<std::size_t>(f.search_nodes);
+  fc.front_end.trajectory_reuse = f.trajectory_reuse;
+  fc.front_end.waypoint_mode = f.waypoints == WaypointPlacement::seed_overlap_midpoint
+                                   ? corridor::WaypointMode::kSeedOverlapMidpoint
+                                   : corridor::WaypointMode::kChebyshevCenter;
   if (f.time_allocation == TimeAllocation::mlp) fc.front_end.time_allocation_weights = mlp_weights;
   // The path the MPCC may use ends before space no LiDAR ray has crossed (observed_space.hpp);
   // the frames' ray pattern comes from the same LiDAR model as the runner's.

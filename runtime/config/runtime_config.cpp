@@ -15,6 +15,7 @@ const std::vector<const char*> kLidarNames = {"generic360", "mid360", "uniform",
 const std::vector<const char*> kAllocationNames = {"heuristic", "mlp"};
 const std::vector<const char*> kControllerNames = {"mpcc", "tracking"};
 const std::vector<const char*> kReferenceNames = {"straight", "frontend"};
+const std::vector<const char*> kWaypointNames = {"chebyshev_center", "seed_overlap_midpoint"};
 
 constexpr bool kOpen = true, kClosed = false;
 
@@ -73,6 +74,8 @@ void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
     f.search_nodes = static_cast<int>(v);
   }
   s.choice("time_allocation", f.time_allocation, kAllocationNames);
+  s.boolean("trajectory_reuse", f.trajectory_reuse);
+  s.choice("waypoints", f.waypoints, kWaypointNames);
   if (const YAML::Node* a = s.find("allocation")) {
     const Section al{r, s.key("allocation"),
                      r.entries(*a, s.key("allocation"), {"max_speed", "max_acceleration"})};
@@ -111,6 +114,9 @@ bool from_string(std::string_view name, ControllerKind& out) {
 bool from_string(std::string_view name, ReferenceKind& out) {
   return from_name(name, out, kReferenceNames);
 }
+bool from_string(std::string_view name, WaypointPlacement& out) {
+  return from_name(name, out, kWaypointNames);
+}
 
 const char* to_string(LidarKind k) {
   return kLidarNames[static_cast<std::size_t>(k)];
@@ -124,8 +130,13 @@ const char* to_string(ControllerKind k) {
 const char* to_string(ReferenceKind k) {
   return kReferenceNames[static_cast<std::size_t>(k)];
 }
+const char* to_string(WaypointPlacement w) {
+  return kWaypointNames[static_cast<std::size_t>(w)];
+}
 
 namespace {
+
+RuntimeConfig read_node(const YamlReader& r, const YAML::Node& root, RuntimeConfig c);
 
 RuntimeConfig read_runtime_config(const std::string& yaml_text, const std::string& origin) {
   const YamlReader r(origin);
@@ -143,6 +154,10 @@ RuntimeConfig read_runtime_config(const std::string& yaml_text, const std::strin
   c.source = origin;
   // An empty file (or one of comments only) is the defaults.
   if (!root || root.IsNull()) return c;
+  return read_node(r, root, c);
+}
+
+RuntimeConfig read_node(const YamlReader& r, const YAML::Node& root, RuntimeConfig c) {
   const auto top = r.entries(root, "", {"vehicle", "sensor", "frontend", "controller", "trial"});
 
   section(r, top, "vehicle", {"robot_radius"})
@@ -152,12 +167,12 @@ RuntimeConfig read_runtime_config(const std::string& yaml_text, const std::strin
   sensor.choice("lidar", c.sensor.lidar, kLidarNames);
   sensor.number("resolution_deg", c.sensor.resolution_deg, 0.1, 10.0, kClosed);
 
-  read_frontend(
-      r,
-      section(r, top, "frontend",
-              {"window", "clearance_margin", "flight_band", "observed_limit", "path_visibility",
-               "mapping_thread", "search_nodes", "time_allocation", "allocation", "path_clearance"}),
-      c.frontend);
+  read_frontend(r,
+                section(r, top, "frontend",
+                        {"window", "clearance_margin", "flight_band", "observed_limit",
+                         "path_visibility", "mapping_thread", "search_nodes", "time_allocation",
+                         "allocation", "path_clearance", "trajectory_reuse", "waypoints"}),
+                c.frontend);
 
   const Section ctl = section(r, top, "controller",
                               {"kind", "reference", "braking_eta", "tilt_max_deg", "cruise_speed"});
@@ -184,6 +199,46 @@ RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::stri
   } catch (const YAML::Exception& e) {
     throw RuntimeConfigError(fmt::format("{}:{}: {}", origin, e.mark.line + 1, e.msg));
   }
+}
+
+RuntimeConfig runtime_config_from_node(const YAML::Node& root, const std::string& origin,
+                                       const RuntimeConfig& base) {
+  try {
+    RuntimeConfig c = base;
+    if (!root || root.IsNull()) return c;
+    return read_node(YamlReader(origin), root, c);
+  } catch (const YAML::Exception& e) {
+    throw RuntimeConfigError(fmt::format("{}:{}: {}", origin, e.mark.line + 1, e.msg));
+  }
+}
+
+std::string runtime_config_yaml(const RuntimeConfig& c) {
+  const FrontEndSettings& f = c.frontend;
+  const auto b = [](bool v) { return v ? "true" : "false"; };
+  std::string s;
+  s += fmt::format("vehicle:\n  robot_radius: {}\n", c.vehicle.robot_radius);
+  s += fmt::format("sensor:\n  lidar: {}\n  resolution_deg: {}\n", to_string(c.sensor.lidar),
+                   c.sensor.resolution_deg);
+  s += fmt::format("frontend:\n  window: {}\n  clearance_margin: {}\n  flight_band: [{}, {}]\n",
+                   f.window, f.clearance_margin, f.z_min, f.z_max);
+  s += fmt::format("  observed_limit: {}\n  path_visibility: {}\n  mapping_thread: {}\n",
+                   b(f.observed_limit), b(f.path_visibility), b(f.mapping_thread));
+  s += fmt::format("  search_nodes: {}\n  time_allocation: {}\n", f.search_nodes,
+                   to_string(f.time_allocation));
+  s += fmt::format("  trajectory_reuse: {}\n  waypoints: {}\n", b(f.trajectory_reuse),
+                   to_string(f.waypoints));
+  s += fmt::format("  allocation:\n    max_speed: {}\n    max_acceleration: {}\n",
+                   f.allocation_max_speed, f.allocation_max_acceleration);
+  s += fmt::format("  path_clearance:\n    distance: {}\n    penalty: {}\n",
+                   f.path_clearance_distance, f.path_clearance_penalty);
+  const ControllerSettings& k = c.controller;
+  s += fmt::format(
+      "controller:\n  kind: {}\n  reference: {}\n  braking_eta: {}\n  tilt_max_deg: {}\n"
+      "  cruise_speed: {}\n",
+      to_string(k.kind), to_string(k.reference), k.braking_eta, k.tilt_max_deg, k.cruise_speed);
+  s += fmt::format("trial:\n  time_limit: {}\n  goal_radius: {}\n  goal_speed: {}\n",
+                   c.trial.time_limit, c.trial.goal_radius, c.trial.goal_speed);
+  return s;
 }
 
 RuntimeConfig load_runtime_config(const std::string& path) {

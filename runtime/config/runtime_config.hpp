@@ -12,6 +12,10 @@
 #include <string>
 #include <string_view>
 
+namespace YAML {
+class Node;
+}
+
 namespace loong::config {
 
 // The largest runtime config file read (the shipped default is ~3 KB).
@@ -25,16 +29,22 @@ enum class LidarKind { generic360, mid360, uniform, off };
 enum class TimeAllocation { heuristic, mlp };
 enum class ControllerKind { mpcc, tracking };
 enum class ReferenceKind { straight, frontend };
+// Where the front end puts the waypoints between adjacent corridors: the Chebyshev centre of
+// their intersection (the paper's default), or the midpoint of the seed path's chord inside the
+// overlap (the paper's Table II ablation "w.o. passing SFC intersection").
+enum class WaypointPlacement { chebyshev_center, seed_overlap_midpoint };
 
 const char* to_string(LidarKind k);
 const char* to_string(TimeAllocation a);
 const char* to_string(ControllerKind k);
 const char* to_string(ReferenceKind k);
+const char* to_string(WaypointPlacement w);
 // The value of a name as in the file; false (out unchanged) for any other text.
 bool from_string(std::string_view name, LidarKind& out);
 bool from_string(std::string_view name, TimeAllocation& out);
 bool from_string(std::string_view name, ControllerKind& out);
 bool from_string(std::string_view name, ReferenceKind& out);
+bool from_string(std::string_view name, WaypointPlacement& out);
 
 // The defaults are `loong sim`'s flag defaults (cli/cmd_sim.cpp), so a flight without a file is
 // the flight it was before the file existed.
@@ -68,6 +78,10 @@ struct FrontEndSettings {
   double path_clearance_penalty = 0.5;
   // A* search nodes per cycle: past it the path leads to the expanded voxel closest to the goal.
   int search_nodes = 20000;
+  // A* starts from p_G of the previous MPCC solution (the paper's trajectory reuse; false: the
+  // Table II ablation "w.o. trajectory reuse", every cycle plans from the vehicle).
+  bool trajectory_reuse = true;
+  WaypointPlacement waypoints = WaypointPlacement::chebyshev_center;
   bool operator==(const FrontEndSettings&) const = default;
 };
 
@@ -105,5 +119,12 @@ struct RuntimeConfig {
 // `origin` names the text in error messages (a file path).
 RuntimeConfig parse_runtime_config(const std::string& yaml_text, const std::string& origin);
 RuntimeConfig load_runtime_config(const std::string& path);
+// The settings of `root` (a mapping read from a larger file, e.g. a campaign's inline `runtime:`
+// keys) on top of `base`: the same checks, errors name `origin` and the node's own line.
+RuntimeConfig runtime_config_from_node(const YAML::Node& root, const std::string& origin,
+                                       const RuntimeConfig& base);
+// Every key of `config` as a runtime config file (numbers in their shortest exact form), which
+// parse_runtime_config reads back to an equal RuntimeConfig.
+std::string runtime_config_yaml(const RuntimeConfig& config);
 
 }  // namespace loong::config
