@@ -58,6 +58,9 @@ struct SimArgs {
   double lidar_resolution = 0.3;        // deg, generic360 only
   std::string flight_band = "1.0,3.5";  // frontend reference: z_min,z_max of the robot centre
   int trials = 1;
+  // >= 0: fly only this trial (0-based) of the --trials N campaign of --seed S (the same start
+  // perturbation as trial I of the whole campaign): one job of `loong campaign`.
+  int trial_index = -1;
   std::uint64_t seed = 1;
   double time_limit = 30.0, goal_radius = 1.0, goal_speed = 1.0, robot_radius = 0.2;
   double cruise_speed = 5.0;      // tracking controller only
@@ -208,10 +211,46 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   return c;
 }
 
+// Trial args.trial_index of the args.trials-trial campaign (make_trials: the same perturbed start
+// as in the whole campaign), as a campaign result of one trial.
+scenario::CampaignResult one_trial(const scenario::ScenarioRunner& runner,
+                                   scenario::Controller& controller,
+                                   const scenario::Mission& nominal, const SimArgs& args,
+                                   const sim::World& world) {
+  const std::vector<scenario::Mission> missions =
+      scenario::make_trials(nominal, args.trials, args.seed, {}, world, args.robot_radius);
+  scenario::CampaignResult c;
+  c.trials.push_back(runner.run_trial(controller, missions.at(std::size_t(args.trial_index))));
+  const scenario::TrialResult& t = c.trials.back();
+  c.metrics = scenario::aggregate({t.log}, {t.metrics});
+  c.wall_seconds = t.wall_seconds;
+  c.cpu_seconds = t.cpu_seconds;
+  if (c.wall_seconds > 0.0) c.real_time_ratio = c.metrics.simulated_time / c.wall_seconds;
+  if (c.cpu_seconds > 0.0) c.real_time_ratio_cpu = c.metrics.simulated_time / c.cpu_seconds;
+  return c;
+}
+
+// The flown path at 10 Hz (every 10th control tick and the last sample) as [t, x, y, z, speed]
+// rows in mm / ms precision: what a campaign's overlay picture draws.
+nlohmann::json track_json(const scenario::TrialResult& t) {
+  nlohmann::json rows = nlohmann::json::array();
+  const auto& s = t.log.samples;
+  const auto r3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i % 10 != 0 && i + 1 != s.size()) continue;
+    rows.push_back({r3(s[i].time), r3(s[i].position.x()), r3(s[i].position.y()),
+                    r3(s[i].position.z()), r3(s[i].velocity.norm())});
+  }
+  return rows;
+}
+
 int run_sim(const SimArgs& args) {
   const Eigen::Vector3d start = parse_point(args.start, "--start");
   const Eigen::Vector3d goal = parse_point(args.goal, "--goal");
   if (args.trials < 1) throw std::runtime_error("--trials must be >= 1");
+  if (args.trial_index < -1 || args.trial_index >= args.trials)
+    throw std::runtime_error(fmt::format("--trial-index must be in 0..{} (--trials {}), got {}",
+                                         args.trials - 1, args.trials, args.trial_index));
   if (!(args.time_limit > 0.0)) throw std::runtime_error("--time-limit must be > 0");
   if (args.lidar != "generic360" && args.lidar != "mid360" && args.lidar != "uniform" &&
       args.lidar != "off")
@@ -271,12 +310,16 @@ int run_sim(const SimArgs& args) {
   const scenario::ScenarioRunner runner(*world, rc);
 
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
-  const scenario::CampaignResult result = runner.run_campaign(
-      controller, nominal, args.trials, args.seed, {}, [&](int i, const scenario::TrialResult& t) {
-        if (progress)
-          fmt::print(stderr, "trial {}/{}: {} after {:.2f} s\n", i + 1, args.trials,
-                     scenario::to_string(t.log.outcome), t.log.end_time);
-      });
+  const scenario::CampaignResult result =
+      args.trial_index >= 0
+          ? one_trial(runner, controller, nominal, args, *world)
+          : runner.run_campaign(controller, nominal, args.trials, args.seed, {},
+                                [&](int i, const scenario::TrialResult& t) {
+                                  if (progress)
+                                    fmt::print(stderr, "trial {}/{}: {} after {:.2f} s\n", i + 1,
+                                               args.trials, scenario::to_string(t.log.outcome),
+                                               t.log.end_time);
+                                });
 
   scenario::ReportContext ctx;
   ctx.world_spec = args.world;
@@ -315,6 +358,11 @@ int run_sim(const SimArgs& args) {
   if (!args.json.empty()) {
     nlohmann::json j = scenario::campaign_json(result, ctx);
     if (setup.frontend) j["frontend_config"] = config::frontend_config_json(*setup.frontend);
+    if (args.trial_index >= 0) {
+      j["trial_index"] = args.trial_index;
+      j["per_trial"][0]["index"] = args.trial_index;
+      j["track"] = track_json(result.trials.front());
+    }
     if (args.fcu != "rotor-thrust" || args.sitl) {  // the default run's JSON stays as it was
       j["fcu"] = {{"kind", args.fcu},
                   {"delay_ticks", args.fcu_delay_ticks},
@@ -463,6 +511,9 @@ void register_sim(CLI::App& app, CommandList& commands) {
   sub->add_option("--trials", args->trials, "trials; > 1 perturbs the start (2 m, 10 deg)")
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "seed of the start perturbation")->capture_default_str();
+  sub->add_option("--trial-index", args->trial_index,
+                  "fly only trial I (0-based) of the --trials campaign (a `loong campaign` job); "
+                  "the JSON then has trial_index and the flown track");
   sub->add_option("--airframe", args->airframe, "airframe file (default: airframes/default.yaml)");
   sub->add_option("--controller", args->controller,
                   "mpcc (generated solver on the straight segment or --waypoints) | tracking "
