@@ -7,6 +7,7 @@ add_library(loong_plot
   axes.cpp
   line_plot.cpp
   top_view_plot.cpp
+  bar_chart.cpp
 )
 target_include_directories(loong_plot PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 loong_warnings(loong_plot)

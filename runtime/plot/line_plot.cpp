@@ -53,7 +53,14 @@ SvgDocument LinePlot::render() const {
   doc.end_group();
   // Legend: top right inside the plot area, one row per series.
   doc.begin_group("id=\"legend\"");
-  const double row = 18.0, box_w = 160.0;
+  // The box fits the longest name (about 6.8 px per character at 12 px) and stays inside the
+  // plot area: names longer than the area allows are cut with an ellipsis.
+  const double row = 18.0, char_w = 6.8;
+  const double max_w = std::max(60.0, axes.right() - axes.left() - 16.0);
+  std::size_t longest = 0;
+  for (const Series& s : series) longest = std::max(longest, s.name.size());
+  const double box_w = std::min(max_w, 44.0 + char_w * static_cast<double>(longest));
+  const std::size_t max_chars = static_cast<std::size_t>((box_w - 44.0) / char_w);
   const double x0 = axes.right() - box_w - 8.0, y0 = axes.top() + 8.0;
   doc.rect({x0, y0}, box_w, row * static_cast<double>(series.size()) + 6.0,
            "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999\"");
@@ -62,7 +69,9 @@ SvgDocument LinePlot::render() const {
     const std::string& c = series[k].colour.empty() ? palette_colour(k) : series[k].colour;
     doc.line({x0 + 6, y}, {x0 + 30, y},
              "stroke=\"" + SvgDocument::escape(c) + "\" stroke-width=\"2\"");
-    doc.text({x0 + 36, y + 4}, series[k].name, "font-size=\"12\" class=\"legend\"");
+    std::string name = series[k].name;
+    if (name.size() > max_chars && max_chars > 3) name = name.substr(0, max_chars - 3) + "...";
+    doc.text({x0 + 36, y + 4}, name, "font-size=\"12\" class=\"legend\"");
   }
   doc.end_group();
   return doc;

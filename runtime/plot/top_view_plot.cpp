@@ -1,6 +1,7 @@
 #include "plot/top_view_plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -15,6 +16,25 @@ namespace {
 void require_finite(Point2 p, const std::string& what) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y))
     throw std::invalid_argument("TopViewPlot: " + what + " has a non-finite coordinate");
+}
+
+void draw_marker(SvgDocument& doc, Point2 p, MarkerShape shape, const std::string& colour) {
+  const std::string c = SvgDocument::escape(colour);
+  switch (shape) {
+    case MarkerShape::circle:
+      doc.circle(p, 5.0, "fill=\"" + c + "\" stroke=\"#000\" stroke-width=\"1\"");
+      break;
+    case MarkerShape::square:
+      doc.rect({p.x - 5.0, p.y - 5.0}, 10.0, 10.0,
+               "fill=\"" + c + "\" stroke=\"#000\" stroke-width=\"1\"");
+      break;
+    case MarkerShape::cross:
+      doc.line({p.x - 5.0, p.y - 5.0}, {p.x + 5.0, p.y + 5.0},
+               "stroke=\"" + c + "\" stroke-width=\"2.5\"");
+      doc.line({p.x - 5.0, p.y + 5.0}, {p.x + 5.0, p.y - 5.0},
+               "stroke=\"" + c + "\" stroke-width=\"2.5\"");
+      break;
+  }
 }
 
 }  // namespace
@@ -55,6 +75,16 @@ SvgDocument TopViewPlot::render() const {
       v_hi = std::max(v_hi, paths[k].values[i]);
     }
   }
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    require_finite(markers[i].at, "marker " + std::to_string(i));
+    extend(markers[i].at);
+  }
+  if (view) {
+    if (!std::isfinite(view->x_lo) || !std::isfinite(view->x_hi) || !std::isfinite(view->y_lo) ||
+        !std::isfinite(view->y_hi) || !(view->x_lo < view->x_hi) || !(view->y_lo < view->y_hi))
+      throw std::invalid_argument("TopViewPlot: the view box must be finite and non-empty");
+    r = *view;
+  }
   if (!(r.x_lo <= r.x_hi)) r = Range2{};
   const bool has_bar = v_lo <= v_hi;
   SvgDocument doc(width, height);
@@ -71,7 +101,11 @@ SvgDocument TopViewPlot::render() const {
   doc.end_group();
 
   doc.begin_group("id=\"scatter\" clip-path=\"url(#plot-area)\" fill=\"#555555\"");
-  for (Point2 p : scatter) doc.circle(axes.to_pixel(p.x, p.y), scatter_radius_px, "");
+  const double sx0 = axes.x_ticks().lo, sx1 = axes.x_ticks().hi;
+  const double sy0 = axes.y_ticks().lo, sy1 = axes.y_ticks().hi;
+  for (Point2 p : scatter)
+    if (!view || (p.x >= sx0 && p.x <= sx1 && p.y >= sy0 && p.y <= sy1))
+      doc.circle(axes.to_pixel(p.x, p.y), scatter_radius_px, "");
   doc.end_group();
 
   // A path is drawn as one short line per segment so each can carry its own colour (SVG has no
@@ -89,6 +123,48 @@ SvgDocument TopViewPlot::render() const {
     }
   }
   doc.end_group();
+
+  doc.begin_group("id=\"markers\" clip-path=\"url(#plot-area)\"");
+  for (const Marker& m : markers)
+    draw_marker(doc, axes.to_pixel(m.at.x, m.at.y), m.shape, m.colour);
+  doc.end_group();
+
+  if (!legend.empty()) {
+    // The corner of the plot area whose legend-sized box covers the fewest drawn points.
+    std::size_t longest = 0;
+    for (const LegendEntry& e : legend) longest = std::max(longest, e.label.size());
+    const double row = 18.0, box_w = 34.0 + 6.8 * static_cast<double>(longest),
+                 box_h = row * static_cast<double>(legend.size()) + 8.0, pad = 8.0;
+    const std::array<Point2, 4> corners = {
+        Point2{axes.left() + pad, axes.top() + pad},
+        Point2{axes.right() - pad - box_w, axes.top() + pad},
+        Point2{axes.left() + pad, axes.bottom() - pad - box_h},
+        Point2{axes.right() - pad - box_w, axes.bottom() - pad - box_h}};
+    std::size_t best = 0;
+    long best_count = -1;
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+      long count = 0;
+      const auto under = [&](Point2 d) {
+        const Point2 q = axes.to_pixel(d.x, d.y);
+        return q.x >= corners[c].x && q.x <= corners[c].x + box_w && q.y >= corners[c].y &&
+               q.y <= corners[c].y + box_h;
+      };
+      for (const auto& path : paths)
+        for (Point2 p : path.points) count += under(p) ? 20 : 0;  // paths matter most
+      for (const Marker& mk : markers) count += under(mk.at) ? 20 : 0;
+      for (Point2 p : scatter) count += under(p) ? 1 : 0;
+      if (best_count < 0 || count < best_count) best = c, best_count = count;
+    }
+    const Point2 o = corners[best];
+    doc.begin_group("id=\"legend\"");
+    doc.rect(o, box_w, box_h, "fill=\"#ffffff\" fill-opacity=\"0.9\" stroke=\"#999\"");
+    for (std::size_t k = 0; k < legend.size(); ++k) {
+      const double y = o.y + 4.0 + row * (static_cast<double>(k) + 0.5);
+      draw_marker(doc, {o.x + 14.0, y}, legend[k].shape, legend[k].colour);
+      doc.text({o.x + 28.0, y + 4.0}, legend[k].label, "font-size=\"12\" class=\"legend\"");
+    }
+    doc.end_group();
+  }
 
   if (has_bar) {
     doc.begin_group("id=\"colour-bar\"");

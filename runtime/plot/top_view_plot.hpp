@@ -3,9 +3,11 @@
 // translucent polygons.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "plot/axes.hpp"
 #include "plot/svg.hpp"
 
 namespace loong::plot {
@@ -15,15 +17,35 @@ struct ScalarPath {
   std::vector<double> values;  // one per point, e.g. speed
 };
 
+// A point symbol: start, goal, the end of a failed trial.
+enum class MarkerShape { circle, square, cross };
+struct Marker {
+  Point2 at;
+  MarkerShape shape = MarkerShape::circle;
+  std::string colour = "#000000";
+};
+struct LegendEntry {
+  std::string label;
+  MarkerShape shape = MarkerShape::circle;
+  std::string colour = "#000000";
+};
+
 struct TopViewPlot {
   std::string title, x_label = "x [m]", y_label = "y [m]", colour_bar_label;
   std::vector<Point2> scatter;  // obstacles, drawn as small grey dots
   double scatter_radius_px = 1.0;
   std::vector<std::vector<Point2>> polygons;  // corridor slices (at least 3 vertices each)
   std::vector<ScalarPath> paths;
+  std::vector<Marker> markers;
+  // Drawn in a box inside the plot area, in the corner with the fewest drawn points under it.
+  std::vector<LegendEntry> legend;
+  // The region shown (zoom to the mission); empty: every element's range. Elements outside are
+  // clipped, scatter points outside are not drawn at all (smaller files).
+  std::optional<Range2> view;
   double width = 900, height = 700;
 
-  // The data range covers every element; the colour bar spans the min..max of all path values.
+  // The data range covers every element (or is `view`); the colour bar spans the min..max of all
+  // path values.
   // Throws std::invalid_argument naming the element with a non-finite value, a polygon with
   // fewer than 3 vertices or a path whose values do not match its points.
   SvgDocument render() const;
