@@ -16,8 +16,9 @@ add_executable(loong main.cpp commands.cpp shipped_files.cpp
   cmd_sim.cpp
   cmd_validate.cpp
   cmd_fcu_bridge.cpp
+  cmd_campaign.cpp
 )
-target_link_libraries(loong PRIVATE loong_cli_io loong_runtime_config loong_generator loong_solver_codegen loong_solver loong_corridor loong_frontend loong_trajectory loong_sim loong_scenario loong_validation loong_airframe CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(loong PRIVATE loong_campaign loong_cli_io loong_runtime_config loong_generator loong_solver_codegen loong_solver loong_corridor loong_frontend loong_trajectory loong_sim loong_scenario loong_validation loong_airframe CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 loong_warnings(loong)
 # The build tree's fallback for the shipped data files (cli/shipped_files.cpp); an installed
 # executable uses <prefix>/share/loong instead.

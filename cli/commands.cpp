@@ -15,6 +15,7 @@ void register_all(CLI::App& app, CommandList& commands) {
   register_sim(app, commands);
   register_validate(app, commands);
   register_fcu_bridge(app, commands);
+  register_campaign(app, commands);
 }
 
 int run_selected(CLI::App& app, const CommandList& commands) {
@@ -29,6 +30,21 @@ int run_selected(CLI::App& app, const CommandList& commands) {
   }
   std::cerr << app.help();
   return 1;
+}
+
+int run_command_line(const std::vector<std::string>& argv) {
+  CLI::App app{"loong"};
+  app.require_subcommand(1);
+  CommandList commands;
+  register_all(app, commands);
+  std::vector<const char*> cargv;
+  for (const std::string& a : argv) cargv.push_back(a.c_str());
+  try {
+    app.parse(static_cast<int>(cargv.size()), cargv.data());
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return run_selected(app, commands);
 }
 
 }  // namespace loong::cli

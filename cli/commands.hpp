@@ -45,7 +45,14 @@ struct SitlMission {
 };
 int run_sitl_mission(const SitlMission& mission);
 
+void register_campaign(CLI::App& app, CommandList& commands);
+
 // Runs the runner of the subcommand the user chose; errors become a message and exit code 1.
 int run_selected(CLI::App& app, const CommandList& commands);
+
+// A whole `loong` command line (argv[0] is the program's name) parsed and run in this process by
+// a fresh app, as main() would: `loong campaign run --workers 1` runs each trial's printed
+// command this way. Returns the exit code (a parse error: its message and 1).
+int run_command_line(const std::vector<std::string>& argv);
 
 }  // namespace loong::cli
