@@ -35,7 +35,7 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
-// Two configurations (the second arrives within 0.5 m instead of 1 m) x 2 perturbed starts.
+// Two configurations (the second must arrive below 0.3 m/s instead of 1 m/s) x 2 perturbed starts.
 const char* kCampaign = R"(campaign: small
 title: "Four short flights"
 scenarios:
@@ -53,10 +53,10 @@ configurations:
       sensor: {lidar: off}
       controller: {reference: straight}
   - name: tight
-    label: "goal radius 0.5"
+    label: "arrival below 0.3 m/s"
     runtime:
       sensor: {lidar: off}
-      trial: {goal_radius: 0.5}
+      trial: {goal_speed: 0.3}
 rows:
   - {scenario: line, configuration: wide, paper: {successes: 10, trials: 10, avg_speed: 5.0}}
   - {scenario: line, configuration: tight}
@@ -93,7 +93,7 @@ TEST_F(CampaignCli, OneProcessTwoWorkersAndGnuParallelMergeByteForByte) {
   const std::string table = read(dir_ / "one" / "tables.md");
   // Both rows flew both trials; the table has the paper's numbers beside ours.
   EXPECT_NE(table.find("| wide | 2/2 | 10/10 |"), std::string::npos) << table;
-  EXPECT_NE(table.find("| goal radius 0.5 | 2/2 | – |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| arrival below 0.3 m/s | 2/2 | – |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 5.00 |"), std::string::npos) << table;
   // Each trial's result is the `loong sim` record of its one trial, with the track.
   const auto j = nlohmann::json::parse(read(dir_ / "one" / "trials" / "line.tight-01.json"));
