@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include "campaign/campaign_results.hpp"
 #include "commands.hpp"
 #include "shipped_files.hpp"
+#include "solver/mpcc_solver.hpp"
 
 extern char** environ;
 
@@ -173,6 +175,17 @@ int run(const CampaignArgs& a) {
       finished(*job, rc == 0);
     }
   } else {
+    // Each airframe's solver is generated and compiled once here, into the cache the workers
+    // load from, rather than by every worker that starts at the same time.
+    std::vector<std::string> airframes;
+    for (const json* job : todo) {
+      const json& sa = job->at("sim_args");
+      for (std::size_t i = 0; i + 1 < sa.size(); ++i)
+        if (sa[i] == "--airframe" &&
+            std::find(airframes.begin(), airframes.end(), sa[i + 1]) == airframes.end())
+          airframes.push_back(sa[i + 1]);
+    }
+    for (const std::string& af : airframes) solver::MpccSolver::from_airframe(af);
     std::map<pid_t, const json*> running;
     std::size_t next = 0;
     while (next < todo.size() || !running.empty()) {

@@ -82,7 +82,10 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
       z_hi = std::max(z_hi, p.z());
     }
     if (path.points.size() >= 2) view.paths.push_back(std::move(path));
-    view.markers.push_back({{t.start.x(), t.start.y()}, plot::MarkerShape::circle, "#59a14f"});
+    // The trial's own start (perturbed starts differ from the nominal one).
+    const Eigen::Vector2d s0 =
+        t.points.empty() ? t.start : Eigen::Vector2d(t.points.front().x(), t.points.front().y());
+    view.markers.push_back({{s0.x(), s0.y()}, plot::MarkerShape::circle, "#59a14f"});
     view.markers.push_back({{t.goal.x(), t.goal.y()}, plot::MarkerShape::square, "#e15759"});
     if (!t.success && !t.points.empty()) {
       view.markers.push_back(
@@ -122,7 +125,8 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
         view.polygons.push_back(std::move(ring));
       }
     }
-    obstacles = fmt::format("obstacles at z {:.1f}-{:.1f} m", lo, hi);
+    if (!view.scatter.empty() || !view.polygons.empty())
+      obstacles = fmt::format("obstacles at z {:.1f}-{:.1f} m", lo, hi);
   } else if (pic.worlds.size() > 1) {
     obstacles = "each trial its own world: obstacles not drawn";
   }

@@ -135,6 +135,28 @@ void write_folder_contents(const std::filesystem::path& dir, const CampaignResul
   };
   overlay(ctx.bound_profile, "point-mass bound (horizontal drag)");
   overlay(ctx.body_drag_bound, "point-mass bound (body drag)");
+  // Zoom to the mission (the flown paths, start and goal, 10 % margin, at least 3 m), start and
+  // goal marked, the legend inside the frame.
+  {
+    plot::Range2 box{ctx.start.x(), ctx.start.x(), ctx.start.y(), ctx.start.y()};
+    const auto extend = [&box](double x, double y) {
+      box.x_lo = std::min(box.x_lo, x), box.x_hi = std::max(box.x_hi, x);
+      box.y_lo = std::min(box.y_lo, y), box.y_hi = std::max(box.y_hi, y);
+    };
+    extend(ctx.goal.x(), ctx.goal.y());
+    for (const plot::ScalarPath& p : view.paths)
+      for (const plot::Point2& q : p.points) extend(q.x, q.y);
+    const double m = std::max(3.0, 0.1 * std::max(box.x_hi - box.x_lo, box.y_hi - box.y_lo));
+    view.view = plot::Range2{box.x_lo - m, box.x_hi + m, box.y_lo - m, box.y_hi + m};
+    view.markers.push_back({{ctx.start.x(), ctx.start.y()}, plot::MarkerShape::circle, "#59a14f"});
+    view.markers.push_back({{ctx.goal.x(), ctx.goal.y()}, plot::MarkerShape::square, "#e15759"});
+    view.legend = {
+        {r.trials.size() > 1 ? "nominal start" : "start", plot::MarkerShape::circle, "#59a14f"},
+        {"goal", plot::MarkerShape::square, "#e15759"}};
+    if (!view.scatter.empty() || !view.polygons.empty())
+      view.legend.push_back({fmt::format("obstacles at z {:.1f}-{:.1f} m", z_lo - 0.3, z_hi + 0.3),
+                             plot::MarkerShape::circle, "#555555"});
+  }
   view.save((dir / "top_view.svg").string());
   speed.save((dir / "speed.svg").string());
   thrust.save((dir / "thrust.svg").string());

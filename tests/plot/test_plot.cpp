@@ -9,12 +9,17 @@
 #include <sstream>
 
 #include "mini_xml.hpp"
+#include "plot/bar_chart.hpp"
 #include "plot/colormap.hpp"
 #include "plot/line_plot.hpp"
 #include "plot/ticks.hpp"
 #include "plot/top_view_plot.hpp"
 
 namespace {
+
+struct XmlElementRect {
+  double x, y, w, h;
+};
 
 using namespace loong::plot;
 using loong::plot::testing::elements_named;
@@ -212,6 +217,114 @@ TEST(TopViewPlot, ElementsCountsColoursAndEqualScale) {
   bool bar_label = false;
   for (const auto& t : elements_named(xml, "text")) bar_label |= t.text == "speed [m/s]";
   EXPECT_TRUE(bar_label);
+}
+
+// The group id of each element (elements follow their <g> start in document order).
+std::vector<std::pair<std::string, loong::plot::testing::XmlElement>> by_group(
+    const std::vector<loong::plot::testing::XmlElement>& xml) {
+  std::vector<std::pair<std::string, loong::plot::testing::XmlElement>> out;
+  std::string group;
+  for (const auto& e : xml) {
+    if (e.name == "g") {
+      group = e.attributes.count("id") ? e.attributes.at("id") : "";
+      continue;
+    }
+    out.emplace_back(group, e);
+  }
+  return out;
+}
+
+TEST(TopViewPlot, ViewBoxZoomsMarkersAndLegendStayInsideTheFrame) {
+  TopViewPlot p;
+  p.scatter = {{0, 0}, {1, 1}, {500, 500}};  // the last one is far outside the mission
+  ScalarPath path{.points = {{0, 0}, {10, 10}}, .values = {1, 2}};
+  p.paths.push_back(path);
+  p.markers = {{{0, 0}, MarkerShape::circle, "#00ff00"}, {{10, 10}, MarkerShape::cross, "#000"}};
+  p.legend = {
+      {"start", MarkerShape::circle, "#00ff00"},
+      {"a rather long legend entry for the end of a failed trial", MarkerShape::cross, "#000"}};
+  p.view = Range2{-2, 12, -2, 12};
+  const auto xml = parse_xml(p.render().str());
+  std::size_t scatter = 0, marker_circles = 0, marker_lines = 0;
+  double frame_left = 0, frame_right = 0, frame_top = 0, frame_bottom = 0;
+  std::vector<XmlElementRect> legend_boxes;
+  for (const auto& [group, e] : by_group(xml)) {
+    if (group == "scatter" && e.name == "circle") ++scatter;
+    if (group == "markers" && e.name == "circle") ++marker_circles;
+    if (group == "markers" && e.name == "line") ++marker_lines;
+    if (group == "axes" && e.name == "rect" && e.attributes.count("fill") &&
+        e.attributes.at("fill") == "none") {
+      frame_left = std::stod(e.attributes.at("x"));
+      frame_top = std::stod(e.attributes.at("y"));
+      frame_right = frame_left + std::stod(e.attributes.at("width"));
+      frame_bottom = frame_top + std::stod(e.attributes.at("height"));
+    }
+    if (group == "legend" && e.name == "rect")
+      legend_boxes.push_back({std::stod(e.attributes.at("x")), std::stod(e.attributes.at("y")),
+                              std::stod(e.attributes.at("width")),
+                              std::stod(e.attributes.at("height"))});
+  }
+  EXPECT_EQ(scatter, 2u);  // the point outside the view box is not drawn at all
+  EXPECT_EQ(marker_circles, 1u);
+  EXPECT_EQ(marker_lines, 2u);  // a cross
+  ASSERT_EQ(legend_boxes.size(), 1u);
+  const XmlElementRect& b = legend_boxes.front();
+  EXPECT_GT(b.w, 6.0 * 50);  // sized to the long entry
+  EXPECT_GE(b.x, frame_left);
+  EXPECT_LE(b.x + b.w, frame_right);
+  EXPECT_GE(b.y, frame_top);
+  EXPECT_LE(b.y + b.h, frame_bottom);
+  // The path runs corner to corner (bottom left to top right): the legend avoids both corners.
+  const bool top_left =
+      b.x < 0.5 * (frame_left + frame_right) && b.y < 0.5 * (frame_top + frame_bottom);
+  const bool bottom_right =
+      b.x > 0.5 * (frame_left + frame_right) && b.y > 0.5 * (frame_top + frame_bottom);
+  EXPECT_TRUE(top_left || bottom_right);
+  p.view = Range2{1, 1, 0, 1};
+  EXPECT_THROW(p.render(), std::invalid_argument);
+}
+
+TEST(LinePlot, LegendFitsItsLongestNameInsideThePlotArea) {
+  LinePlot p;
+  p.series = {{.name = "short", .x = {0, 1}, .y = {0, 1}, .colour = ""},
+              {.name = "point-mass bound (horizontal drag) with a long name",
+               .x = {0, 1},
+               .y = {1, 0},
+               .colour = ""}};
+  const auto xml = parse_xml(p.render().str());
+  for (const auto& [group, e] : by_group(xml))
+    if (group == "legend" && e.name == "rect") {
+      const double x = std::stod(e.attributes.at("x")), w = std::stod(e.attributes.at("width"));
+      EXPECT_GT(w, 6.0 * 50);  // about 6.8 px per character at 12 px
+      EXPECT_GE(x, 70.0);      // the plot area's left edge
+      EXPECT_LE(x + w, p.width - 30.0);
+    }
+}
+
+TEST(BarChart, OneBarPerValueLegendAndBadInput) {
+  BarChart c;
+  c.title = "success";
+  c.categories = {"Default (G=10)", "G=1", "w.o. passing SFC intersection"};
+  c.series = {{.name = "ours", .values = {10, 6, std::nullopt}, .colour = "", .hatched = false},
+              {.name = "paper", .values = {10, 6, 1}, .colour = "", .hatched = true}};
+  const auto xml = parse_xml(c.render().str());
+  std::size_t bars = 0, categories = 0;
+  std::vector<double> heights;
+  for (const auto& [group, e] : by_group(xml)) {
+    if (group == "bars" && e.name == "rect") {
+      ++bars;
+      heights.push_back(std::stod(e.attributes.at("height")));
+    }
+    if (group == "categories" && e.name == "text") ++categories;
+  }
+  EXPECT_EQ(bars, 5u);  // the missing value draws no bar
+  ASSERT_EQ(heights.size(), 5u);
+  EXPECT_NEAR(heights[0] / heights[1], 10.0 / 6.0, 1e-3);  // bars scale with the values
+  EXPECT_GE(categories, 3u);                               // long labels wrap onto more lines
+  c.series[0].values.pop_back();
+  EXPECT_THROW(c.render(), std::invalid_argument);
+  c.series[0].values = {1, -1, 2};
+  EXPECT_THROW(c.render(), std::invalid_argument);
 }
 
 TEST(TopViewPlot, BadInputIsRejected) {
