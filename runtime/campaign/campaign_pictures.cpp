@@ -98,12 +98,15 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
     const double m = std::max(3.0, 0.1 * std::max(box.x_hi - box.x_lo, box.y_hi - box.y_lo));
     box = {box.x_lo - m, box.x_hi + m, box.y_lo - m, box.y_hi + m};
     view.view = box;
+    view.fit_width = true;
   }
   std::string obstacles;
-  if (pic.worlds.size() == 1 && z_lo <= z_hi) {
-    // The obstacles of the flight band (the tracks' heights +- 0.3 m), one dot per 0.2 m cell.
+  (void)z_lo;
+  (void)z_hi;
+  if (pic.worlds.size() == 1) {
+    // The obstacles of the flight band, one dot per 0.2 m cell.
     const std::unique_ptr<sim::World> world = sim::make_world(pic.worlds.front());
-    const double lo = z_lo - 0.3, hi = z_hi + 0.3;
+    const double lo = pic.z_lo, hi = pic.z_hi;
     if (const auto* pc = dynamic_cast<const sim::PointCloudWorld*>(world.get())) {
       std::set<std::pair<long, long>> seen;
       for (const Eigen::Vector3d& c : pc->occupied_centres()) {

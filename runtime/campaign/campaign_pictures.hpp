@@ -1,7 +1,8 @@
 #pragma once
 // The pictures of a merged campaign: success.svg and speed.svg (per row, ours beside the
 // paper's) and top_<row>.svg, one top view per row overlaying every trial's flown path coloured
-// by speed, zoomed to the missions, with the obstacles as a slice of the flight band (a row
+// by speed, zoomed to the missions, with the obstacles as the slice of the configuration's flight
+// band (frontend.flight_band: what the planner avoids; not the ground) (a row
 // whose trials fly different worlds draws none: no single slice is true for all of them).
 #include <Eigen/Core>
 #include <filesystem>
@@ -31,6 +32,7 @@ struct RowPicture {
   std::string id, title;
   std::vector<std::string> worlds;  // distinct world specs of its trials, in job order
   std::vector<TrialTrack> tracks;   // the results present, in job order
+  double z_lo = 1.0, z_hi = 3.5;    // the flight band: the obstacles drawn are its slice
 };
 
 // <out>/top_<id>.svg.

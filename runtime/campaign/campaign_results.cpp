@@ -84,6 +84,7 @@ json manifest_json(const Campaign& c, const std::vector<Job>& jobs) {
                          {"configuration", k.name},
                          {"configuration_label", k.label},
                          {"trials", s.trials},
+                         {"flight_band", {k.runtime.frontend.z_min, k.runtime.frontend.z_max}},
                          {"paper",
                           {{"successes", opt_json(row.paper.successes)},
                            {"trials", opt_json(row.paper.trials)},
@@ -163,6 +164,9 @@ MergeSummary merge_results(const fs::path& out) {
   MergeSummary summary;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     pictures[r].id = rows[r]["id"];
+    const json band = rows[r].value("flight_band", json::array({1.0, 3.5}));
+    pictures[r].z_lo = band[0];
+    pictures[r].z_hi = band[1];
     pictures[r].title = fmt::format("{}: {}", m["campaign"].get<std::string>(),
                                     rows[r]["label"].get<std::string>());
   }

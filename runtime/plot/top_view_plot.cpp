@@ -87,8 +87,15 @@ SvgDocument TopViewPlot::render() const {
   }
   if (!(r.x_lo <= r.x_hi)) r = Range2{};
   const bool has_bar = v_lo <= v_hi;
-  SvgDocument doc(width, height);
-  const Axes axes(doc, r, true, 70, has_bar ? 110 : 30, 40, 55);
+  const double margin_right = has_bar ? 110 : 30;
+  double doc_width = width;
+  if (view && fit_width) {
+    const double plot_h = height - 40 - 55;
+    const double plot_w = plot_h * (r.x_hi - r.x_lo) / (r.y_hi - r.y_lo);
+    doc_width = std::clamp(plot_w + 70 + margin_right, std::min(min_width, width), width);
+  }
+  SvgDocument doc(doc_width, height);
+  const Axes axes(doc, r, true, 70, margin_right, 40, 55);
   axes.draw(doc, title, x_label, y_label);
 
   doc.begin_group("id=\"corridors\" clip-path=\"url(#plot-area)\"");

@@ -42,6 +42,10 @@ struct TopViewPlot {
   // The region shown (zoom to the mission); empty: every element's range. Elements outside are
   // clipped, scatter points outside are not drawn at all (smaller files).
   std::optional<Range2> view;
+  // With `view`: the document is narrowed (down to min_width) so a tall view box fills the
+  // height instead of leaving empty space beside it (equal scale on both axes either way).
+  bool fit_width = false;
+  double min_width = 560;
   double width = 900, height = 700;
 
   // The data range covers every element (or is `view`); the colour bar spans the min..max of all
