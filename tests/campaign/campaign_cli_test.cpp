@@ -1,4 +1,4 @@
-// `loong campaign` end to end on a 4-trial campaign of short flights (empty world, 6 m, straight
+// `loong campaign` end to end on a 4-trial campaign of short flights (empty world, 4 m, straight
 // reference, no LiDAR: a second or so per trial): one process, 2 local worker processes and GNU
 // parallel over `loong campaign jobs` give byte-identical merged tables and pictures; a run killed
 // half-way and started again runs only the missing trials; a bad file is named, exits non-zero
@@ -40,10 +40,10 @@ const char* kCampaign = R"(campaign: small
 title: "Four short flights"
 scenarios:
   - name: line
-    label: "empty 6 m"
+    label: "empty 4 m"
     world: empty
     start: [0, 0, 1.5]
-    goal: [0, 6, 1.5]
+    goal: [0, 4, 1.5]
     trials: 2
     seed: 3
     time_limit: 6

@@ -71,8 +71,12 @@ TEST(ClosedLoopConfig, NonDefaultSettingsReachTheFrontEnd) {
   rc.frontend.path_clearance_penalty = 3.0;
   rc.frontend.time_allocation = loong::config::TimeAllocation::mlp;
   rc.sensor.lidar = loong::config::LidarKind::uniform;
+  rc.frontend.trajectory_reuse = false;
+  rc.frontend.waypoints = loong::config::WaypointPlacement::seed_overlap_midpoint;
   const loong::config::SolverShape shape{.horizon = 30, .dt = 0.02, .corridor_last = 7, .rows = 9};
   const auto fc = loong::config::frontend_config(rc, shape, "/w/mlp.bin");
+  EXPECT_FALSE(fc.front_end.trajectory_reuse);
+  EXPECT_EQ(fc.front_end.waypoint_mode, loong::corridor::WaypointMode::kSeedOverlapMidpoint);
   EXPECT_NEAR(fc.front_end.corridor.robot_radius, 0.3 + 0.05 * std::sqrt(3.0) + 0.25, 1e-12);
   EXPECT_NEAR(fc.map.inflation_radius, 0.55 + 0.15 * std::sqrt(3.0), 1e-12);
   EXPECT_DOUBLE_EQ(fc.map.window_size.x(), 60.0);
@@ -97,6 +101,8 @@ TEST(ClosedLoopConfig, NonDefaultSettingsReachTheFrontEnd) {
                    fc.front_end.corridor.robot_radius);
   EXPECT_EQ(j["front_end"]["time_allocation_weights"], "/w/mlp.bin");
   EXPECT_EQ(j["lidar"]["pattern"], "uniform360");
+  EXPECT_EQ(j["front_end"]["trajectory_reuse"], false);
+  EXPECT_EQ(j["front_end"]["waypoint_mode"], "seed_overlap_midpoint");
 }
 
 TEST(ClosedLoopConfig, ObservedLimitNeedsALidarAndTheSetting) {

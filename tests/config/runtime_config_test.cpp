@@ -133,6 +133,10 @@ std::vector<KeyCase> key_cases() {
         {"many", "expected a number"}}},
       {"frontend.time_allocation", "mlp", 1.0,
        [](C c) { return double(int(c.frontend.time_allocation)); }, choice_bads()},
+      {"frontend.trajectory_reuse", "false", 0.0,
+       [](C c) { return double(c.frontend.trajectory_reuse); }, bool_bads()},
+      {"frontend.waypoints", "seed_overlap_midpoint", 1.0,
+       [](C c) { return double(int(c.frontend.waypoints)); }, choice_bads()},
       {"frontend.allocation.max_speed", "12.5", 12.5,
        [](C c) { return c.frontend.allocation_max_speed; }, number_bads("0", "101")},
       {"frontend.allocation.max_acceleration", "8", 8.0,
@@ -205,7 +209,7 @@ TEST(RuntimeConfig, ShippedDefaultFileListsEveryKey) {
   std::set<std::string> known;
   for (const KeyCase& k : key_cases()) known.insert(k.path);
   EXPECT_EQ(in_file, known);
-  EXPECT_EQ(known.size(), 23u);
+  EXPECT_EQ(known.size(), 25u);
 }
 
 TEST(RuntimeConfig, EmptyFileIsTheDefaults) {
