@@ -6,6 +6,7 @@ pkgs=(build-essential cmake pkg-config ccache
       libeigen3-dev libsundials-dev coinor-libipopt-dev libsuitesparse-dev
       libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libnanoflann-dev
       libgtest-dev libgmock-dev googletest libbenchmark-dev
+      parallel  # GNU parallel: the campaign ctest distributes its trials with it too
       clang libclang-rt-14-dev)  # clang + libFuzzer: the fuzz build (tests/fuzz)
 missing=()
 for p in "${pkgs[@]}"; do
