@@ -131,7 +131,7 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
     if (!view.scatter.empty() || !view.polygons.empty())
       obstacles = fmt::format("obstacles at z {:.1f}-{:.1f} m", lo, hi);
   } else if (pic.worlds.size() > 1) {
-    obstacles = "each trial its own world: obstacles not drawn";
+    view.title += " (a world per trial: no obstacles drawn)";
   }
   view.legend = {
       {fmt::format("start ({} trials)", pic.tracks.size()), plot::MarkerShape::circle, "#59a14f"},

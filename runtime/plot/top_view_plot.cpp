@@ -157,8 +157,8 @@ SvgDocument TopViewPlot::render() const {
                q.y <= corners[c].y + box_h;
       };
       for (const auto& path : paths)
-        for (Point2 p : path.points) count += under(p) ? 20 : 0;  // paths matter most
-      for (const Marker& mk : markers) count += under(mk.at) ? 20 : 0;
+        for (Point2 p : path.points) count += under(p) ? 20 : 0;         // paths matter most
+      for (const Marker& mk : markers) count += under(mk.at) ? 200 : 0;  // never hide one
       for (Point2 p : scatter) count += under(p) ? 1 : 0;
       if (best_count < 0 || count < best_count) best = c, best_count = count;
     }
