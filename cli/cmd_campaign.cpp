@@ -159,8 +159,10 @@ int run(const CampaignArgs& a) {
       successes += job_success(out, job) ? 1 : 0;
     } else {
       ++failed_to_run;
-      fmt::print(stderr, "campaign: job {} did not write its result (see logs/{}.log)\n",
-                 job["id"].get<std::string>(), job["id"].get<std::string>());
+      fmt::print(stderr, "campaign: job {} did not write its result ({})\n",
+                 job["id"].get<std::string>(),
+                 a.workers == 1 ? std::string("its error is above")
+                                : "see logs/" + job["id"].get<std::string>() + ".log");
     }
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int left = static_cast<int>(todo.size()) - ran;
