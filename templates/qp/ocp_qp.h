@@ -73,7 +73,10 @@
  * s only as far as lam_s * s >= that squared), and if the warm run has not
  * converged after 2*max_iter/5 iterations the solver restarts cold (stats.iter counts both) --
  * unless it has come 1e3 times closer to convergence by then (largest residual in units of its
- * tolerance), in which case it goes on with the rest of the budget.
+ * tolerance), in which case it goes on with the rest of the budget. A warm run that does not
+ * progress restarts cold sooner (first two steps both < 0.05, or the distance from convergence
+ * not down 5x over 5 iterations). Soft rows whose warm multipliers miss the slack weight
+ * (lam_g + lam_s far from zl + Zl s: a row newly enabled or changed) get the missing weight first.
  * Tolerances: inf-norms of stationarity, dynamics, inequality residual and max lam*t; the
  * default 1e-10 (absolute) is for validation; an RTI loop runs with 1e-6..1e-8:
  * LQP_FN(rti_options) sets all four to LQP_RTI_TOL, turns the warm start on and makes the two

@@ -552,6 +552,38 @@ static void lqp_write_solution(LQP_FN(solver) * qp) {
   }
 }
 
+/* Soft rows whose warm multipliers do not add up: at a solution lam_g + lam_s = zl + Zl s (the
+ * slack's stationarity), but a row that the shift or the caller's new corridor enabled, or whose
+ * data changed, arrives with (nearly) zero multipliers, and the row's stationarity residual is
+ * then the full slack weight (1e6 in the MPCC). Started there, the interior point has to climb six
+ * decades in short steps: half of the closed loop's warm solves took more iterations than a cold
+ * start. The missing weight goes to the side the point says is slack: to lam_s (s >= 0 active)
+ * when the row has room (t_g >= s), else to lam_g. The shift then floors s (or t_g) by the
+ * product, so the pair starts near the central path. */
+#ifndef LQP_WARM_REPAIR_FRAC
+#define LQP_WARM_REPAIR_FRAC 0.1
+#endif
+static void lqp_warm_repair_soft_rows(LQP_FN(solver) * qp) {
+  LQP_FN(workspace)* w = &qp->ws;
+  const LQP_FN(data)* d = &qp->data;
+  int k, i;
+  for (k = GF; k <= GL; ++k) {
+    if (!lqp_in_g(k)) continue;
+    for (i = 0; i < NG; ++i) {
+      const int ig = OFF_G + i, is = OFF_S + i;
+      double z, rs;
+      if (w->m[k][is] == 0.0) continue;
+      z = d->zl[k - GF][i] + d->Zl[k - GF][i] * w->t[k][is];
+      rs = z - w->lam[k][ig] - w->lam[k][is];
+      if (!(fabs(rs) > LQP_WARM_REPAIR_FRAC * z)) continue;
+      if (w->t[k][ig] >= w->t[k][is])
+        w->lam[k][is] = lqp_max(z - w->lam[k][ig], w->lam[k][is]);
+      else
+        w->lam[k][ig] = lqp_max(z - w->lam[k][is], w->lam[k][ig]);
+    }
+  }
+}
+
 /* Push every enabled slack and multiplier to at least the size of the residuals at a warm
  * point (capped at LQP_WARM_SHIFT_MAX): a warm point of a changed QP sits on the boundary of the
  * old active set, and this gives the Newton steps room to change it, while a warm start from an
@@ -601,14 +633,33 @@ static double lqp_distance(const LQP_FN(options) * o, const lqp_residuals* r, do
                  lqp_max(r->ineq / o->tol_ineq, r->comp / tol_comp));
 }
 
+/* A warm run that does not progress is given up early (the caller restarts cold): when its
+ * first two steps are both shorter than LQP_WARM_STALL_ALPHA (the warm point is far off the
+ * central path: a changed corridor whose rows carry multipliers of 1e6), or when its distance
+ * from convergence has not fallen by LQP_WARM_PROGRESS over the last LQP_WARM_PERIOD iterations
+ * (the late cycling of one pair). Warm solves that converge shrink it by 5 to 10 per iteration;
+ * in the recorded circle and SUPER-map sequences the ones given up took 20 iterations before
+ * the cold restart and 14 after it. */
+#ifndef LQP_WARM_STALL_ALPHA
+#define LQP_WARM_STALL_ALPHA 0.05
+#endif
+#ifndef LQP_WARM_PERIOD
+#define LQP_WARM_PERIOD 5
+#endif
+#ifndef LQP_WARM_PROGRESS
+#define LQP_WARM_PROGRESS 0.2
+#endif
+
 /* Interior-point iterations from the current point; returns the status, *iter the count,
  * *res the residuals and *dist0, *dist (optional) the distance from convergence at the first
- * and the last iterate. */
+ * and the last iterate. With dist0 (a warm run) the run stops early when it does not progress,
+ * with status MAX_ITER and *dist = *dist0. */
 static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out,
                        double* dist0, double* dist) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(options)* o = &qp->opts;
-  int status = LQP_STATUS_MAX_ITER, iter = 0, k, i;
+  int status = LQP_STATUS_MAX_ITER, iter = 0, n_short = 0, k, i;
+  double dist_prev = 0.0;
   lqp_residuals res;
   for (;;) {
     double alpha, alpha_aff, mu_aff, sigma, tau, target, refine_tol, sum = 0.0;
@@ -620,13 +671,25 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
     }
     lqp_effective_tolerances(qp, &tol_stat, &tol_comp);
     if (dist) *dist = lqp_distance(o, &res, tol_stat, tol_comp);
-    if (dist0 && iter == 0) *dist0 = lqp_distance(o, &res, tol_stat, tol_comp);
+    if (dist0 && iter == 0) *dist0 = dist_prev = lqp_distance(o, &res, tol_stat, tol_comp);
     if (res.stat <= tol_stat && res.eq <= o->tol_eq && res.ineq <= o->tol_ineq &&
         res.comp <= tol_comp) {
       status = LQP_STATUS_SOLVED;
       break;
     }
     if (iter >= max_iter) break;
+    if (dist0 && iter > 0) { /* a warm run: give up when it does not progress */
+      const double dnow = lqp_distance(o, &res, tol_stat, tol_comp);
+      int give_up = iter == 2 && n_short == 2;
+      if (iter % LQP_WARM_PERIOD == 0) {
+        give_up |= !(dnow <= LQP_WARM_PROGRESS * dist_prev);
+        dist_prev = dnow;
+      }
+      if (give_up) {
+        if (dist) *dist = *dist0;
+        break;
+      }
+    }
     if (lqp_factorize(qp) != 0) {
       status = LQP_STATUS_FACTORIZATION_FAILED;
       break;
@@ -676,6 +739,7 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
     }
     alpha *= tau;
     if (alpha > 1.0) alpha = 1.0;
+    if (alpha < LQP_WARM_STALL_ALPHA) ++n_short;
     for (k = 0; k <= NN; ++k) {
       for (i = 0; i < NZ; ++i) w->z[k][i] += alpha * w->dz[k][i];
       for (i = 0; i < NI; ++i) {
@@ -718,6 +782,7 @@ int LQP_FN(solve)(LQP_FN(solver) * qp) {
     int warm_iter = 0, more = 0;
     double dist0 = 0.0, dist = 0.0;
     lqp_initial_point(qp, 1);
+    lqp_warm_repair_soft_rows(qp);
     lqp_shift_warm_point(qp);
     status = lqp_iterate(qp, warm_budget, &warm_iter, &res, &dist0, &dist);
     if (status == LQP_STATUS_SOLVED) {
