@@ -26,9 +26,8 @@ static void lqp_add_state_barrier(LQP_FN(solver) * qp, int k, double (*LQP_RESTR
     Pk[ix][ix] += w->W[k][OFF_LBX + i] + w->W[k][OFF_UBX + i];
   }
   if (lqp_in_g(k)) {
-    double dd[LQP_NGC_A][LQP_NGC_A];
-    for (a = 0; a < NGC; ++a)
-      for (b = 0; b < NGC; ++b) dd[a][b] = 0.0;
+    const double(*Dp)[LQP_NGCP] = (const double(*)[LQP_NGCP])w->Dp[k - GF];
+    double wd[LQP_NG_A];
     for (i = 0; i < NG; ++i) {
       const double wg = w->W[k][OFF_G + i], ws = w->W[k][OFF_S + i];
       const double mg = w->m[k][OFF_G + i];
@@ -40,18 +39,16 @@ static void lqp_add_state_barrier(LQP_FN(solver) * qp, int k, double (*LQP_RESTR
       {
         const double aa = d->Zl[k - GF][i] + wg + ws;
         /* Eliminating ds leaves the effective weight W_g (Zl + W_s) / a on D'D. */
-        const double weff = wg * (d->Zl[k - GF][i] + ws) / aa;
-        const double* Dr = d->D[k - GF][i];
         w->ga[k - GF][i] = aa;
-        w->gw[k - GF][i] = weff;
-        for (a = 0; a < NGC; ++a) {
-          const double wa = weff * Dr[a];
-          for (b = 0; b < NGC; ++b) dd[a][b] += wa * Dr[b];
-        }
+        w->gw[k - GF][i] = wg * (d->Zl[k - GF][i] + ws) / aa;
       }
     }
-    for (a = 0; a < NGC; ++a)
-      for (b = 0; b < NGC; ++b) Pk[a][b] += dd[a][b];
+    /* Row a of D' diag(gw) D, a combination of the rows of D (padded, zero when disabled);
+     * columns NGC..NGCP of Pk get exact zeros. */
+    for (a = 0; a < NGC; ++a) {
+      for (i = 0; i < NG; ++i) wd[i] = w->gw[k - GF][i] * Dp[i][a];
+      lqp_combine_strided(Pk[a], Pk[a], &Dp[0][0], LQP_NGCP, wd, NG, LQP_NGCP);
+    }
   }
   /* General rows: gew g_x g_x' (both triangles: P_N is used as it is, not mirrored). */
   for (i = 0; i < NGEN; ++i) {
@@ -174,10 +171,18 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
   /* Ft row c = ([B A]' P)[c] = sum over column c of [B A] of a * P row (P symmetric). */
   double zero[NXP];
   for (i = 0; i < NXP; ++i) zero[i] = 0.0;
-  for (c = 0; c < ncol; ++c) {
-    const int b0 = LQP_COL_BEGIN(w, c);
-    lqp_combine(Ft[c], zero, &P1[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0, NXP);
-  }
+#ifdef LQP_BA_UNROLLED
+  if (w->ba_unrolled && k > 0) {
+    lqp_ft_unrolled(Ft, P1, v);
+    if (w->ba_empty_cols)
+      for (c = 0; c < NZ; ++c) /* columns without entries */
+        if (w->ba_ptr[c] == w->ba_ptr[c + 1]) memcpy(Ft[c], zero, sizeof(zero));
+  } else
+#endif
+    for (c = 0; c < ncol; ++c) {
+      const int b0 = LQP_COL_BEGIN(w, c);
+      lqp_combine(Ft[c], zero, &P1[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0, NXP);
+    }
   for (i = 0; i < NX; ++i)
     for (c = 0; c < NU; ++c) w->Fu[i][c] = Ft[c][i];
   /* M_uu = R + W_u + B' (P B). */
@@ -216,13 +221,23 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
     /* M_ux = S + B' (P A) and M_xx = Q + A' (P A), row by row over the columns of [B A]. M_xx
      * and P_k are symmetric: their rows are formed only up to the diagonal (in blocks of 4) and
      * mirrored once at the end, which saves about a quarter of the stage's flops. */
-    for (c = 0; c < NZ; ++c) {
-      const int b0 = LQP_COL_BEGIN(w, c);
-      const double* h0 = c < NU ? w->Hux[k][c] : w->Hxx[k][c - NU];
-      double* out = c < NU ? Lx[c] : Pk[c - NU];
-      lqp_combine(out, h0, &Fx[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0,
-                  c < NU ? NXP : LQP_TRI_LEN(c - NU));
-    }
+#ifdef LQP_BA_UNROLLED
+    if (w->ba_unrolled) { /* full rows; the strict upper triangle is overwritten below */
+      lqp_m_unrolled(Lx, Pk, (const double(*)[NXP])w->Hux[k], (const double(*)[NXP])w->Hxx[k],
+                     (const double(*)[NXP])Fx, v);
+      for (c = 0; w->ba_empty_cols && c < NZ; ++c) /* columns without entries: M = H */
+        if (w->ba_ptr[c] == w->ba_ptr[c + 1])
+          memcpy(c < NU ? Lx[c] : Pk[c - NU], c < NU ? w->Hux[k][c] : w->Hxx[k][c - NU],
+                 sizeof(double) * NXP);
+    } else
+#endif
+      for (c = 0; c < NZ; ++c) {
+        const int b0 = LQP_COL_BEGIN(w, c);
+        const double* h0 = c < NU ? w->Hux[k][c] : w->Hxx[k][c - NU];
+        double* out = c < NU ? Lx[c] : Pk[c - NU];
+        lqp_combine(out, h0, &Fx[0][0], LQP_COL_IDX(w, c), v + b0, LQP_COL_END(w, c) - b0,
+                    c < NU ? NXP : LQP_TRI_LEN(c - NU));
+      }
     for (n = 0; n < NGEN; ++n) { /* general rows: gew g_u g_x' into M_ux */
       const double* g = w->gz[k][n];
       const double wt = w->gew[k][n];
@@ -238,20 +253,10 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
       }
     }
     lqp_add_state_barrier(qp, k, Pk);
-    /* L21' rows: Lx[c] = (M_ux[c] - sum_{j<c} L[c][j] Lx[j]) / L[c][c]. */
-    for (c = 0; c < NU; ++c) {
-      double coef[NU];
-      for (j = 0; j < c; ++j) coef[j] = -L[c][j];
-      if (c > 0) lqp_combine_rows(Lx[c], Lx[c], &Lx[0][0], coef, c, NXP);
-      for (i = 0; i < NXP; ++i) Lx[c][i] *= dinv[c];
-    }
-    /* P_k = M_xx - L21 L21' on the lower triangle, then mirrored to full rows (the next stage
-     * and the solves read P by rows; the padding columns stay zero). */
-    for (i = 0; i < NX; ++i) {
-      double coef[NU];
-      for (c = 0; c < NU; ++c) coef[c] = -Lx[c][i];
-      lqp_combine_rows(Pk[i], Pk[i], &Lx[0][0], coef, NU, LQP_TRI_LEN(i));
-    }
+    /* L21' rows: Lx[c] = (M_ux[c] - sum_{j<c} L[c][j] Lx[j]) / L[c][c], and P_k = M_xx -
+     * L21 L21' on the lower triangle, then mirrored to full rows (the next stage and the solves
+     * read P by rows; the padding columns stay zero). */
+    lqp_schur(Lx, Pk, (const double(*)[NU])L, dinv);
     lqp_mirror_lower(Pk);
     for (i = 0; i < NX; ++i)
       for (j = NX; j < NXP; ++j) Pk[i][j] = 0.0;
@@ -262,11 +267,15 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
 static int lqp_factorize(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
   int k, i;
-  for (k = 0; k <= NN; ++k)
-    for (i = 0; i < NI; ++i) {
-      w->tinv[k][i] = 1.0 / w->t[k][i];
-      w->W[k][i] = w->m[k][i] * w->lam[k][i] * w->tinv[k][i];
+  {
+    double *LQP_RESTRICT ti = &w->tinv[0][0], *LQP_RESTRICT W = &w->W[0][0];
+    const double *LQP_RESTRICT t = &w->t[0][0], *LQP_RESTRICT m = &w->m[0][0];
+    const double* LQP_RESTRICT lam = &w->lam[0][0];
+    for (i = 0; i < (NN + 1) * NI; ++i) {
+      ti[i] = 1.0 / t[i];
+      W[i] = m[i] * lam[i] * ti[i];
     }
+  }
   if (NGEN > 0)
     for (k = 0; k <= NN; ++k) lqp_gen_weights(qp, k);
   memcpy(w->P[NN], w->Hxx[NN], sizeof(w->P[NN]));
@@ -351,7 +360,6 @@ static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e
 static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double (*e)[NX],
                                    double (*dz)[NZ], double (*pi)[NX]) {
   LQP_FN(workspace)* w = &qp->ws;
-  const LQP_FN(data)* d = &qp->data;
   double nrm = 0.0;
   int k, i, j;
   for (k = 0; k <= NN; ++k) {
@@ -364,14 +372,12 @@ static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double 
       const int ix = NU + lqp_idxbx[i];
       r[ix] += (W[OFF_LBX + i] + W[OFF_UBX + i]) * z[ix];
     }
-    if (lqp_in_g(k))
-      for (i = 0; i < NG; ++i) {
-        double ddx = 0.0;
-        if (w->m[k][OFF_G + i] == 0.0) continue;
-        for (j = 0; j < NGC; ++j) ddx += d->D[k - GF][i][j] * z[NU + j];
-        ddx *= w->gw[k - GF][i];
-        for (j = 0; j < NGC; ++j) r[NU + j] += d->D[k - GF][i][j] * ddx;
-      }
+    if (lqp_in_g(k)) {
+      double dx[LQP_NGP];
+      lqp_d_mv(w, k, z + NU, dx);
+      for (i = 0; i < NG; ++i) dx[i] *= w->gw[k - GF][i]; /* 0 for the disabled rows */
+      lqp_dt_mv_add(w, k, dx, r + NU);
+    }
     for (i = 0; i < NGEN; ++i) {
       const double* gr = w->gz[k][i];
       double v = 0.0;

@@ -53,6 +53,28 @@ std::string pattern_list(const std::vector<std::vector<bool>>& m, int* nnz) {
   return s + "}";
 }
 
+// The nonzeros of [B A] (columns of z = [u; x], rows ascending within a column) as an X-macro
+// E(n, row, col, first, last): n numbers them in that order, first/last mark a column's first and
+// last entry. The QP template expands it into straight-line Riccati kernels (ocp_qp_riccati.c).
+std::string ba_entries(const std::vector<std::vector<bool>>& a,
+                       const std::vector<std::vector<bool>>& b, int nx, int nu) {
+  std::string s = "#define LQP_BA_ENTRIES(E)";
+  int n = 0;
+  for (int c = 0; c < nu + nx; ++c) {
+    std::vector<int> rows;
+    for (int r = 0; r < nx; ++r) {
+      const bool on = c < nu ? b[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]
+                             : a[static_cast<std::size_t>(r)][static_cast<std::size_t>(c - nu)];
+      if (on) rows.push_back(r);
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      s += fmt::format(" \\\n  E({}, {}, {}, {}, {})", n++, rows[i], c, i == 0 ? 1 : 0,
+                       i + 1 == rows.size() ? 1 : 0);
+    }
+  }
+  return s + "\n";
+}
+
 // The hover state: level attitude, every rotor carrying an equal share of the weight.
 std::vector<double> hover_state(const airframe::Airframe& af) {
   const auto& par = af.params;
@@ -116,6 +138,8 @@ std::string config_header(const airframe::Airframe& af, const ocp::QuadrotorMpcc
   h += fmt::format("/* Structural nonzeros of A_k = dF/dx ({}) and B_k = dF/du ({}). */\n", a_nnz,
                    b_nnz);
   h += fmt::format("#define LQP_A_PATTERN {}\n#define LQP_B_PATTERN {}\n", a_pattern, b_pattern);
+  h += "/* The same nonzeros of [B A] by columns of z = [u; x]: E(n, row, col, first, last). */\n";
+  h += ba_entries(ab.a, ab.b, pb.nx(), pb.nu());
   const int nc = static_cast<int>(pb.constraints.size());
   if (nc > 0) {
     // Columns of z = [u; x] that any general row touches: the QP's rank-one updates and

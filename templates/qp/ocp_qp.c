@@ -115,6 +115,15 @@ static const int lqp_b_pattern[][2] = LQP_B_PATTERN;
 #define LQP_B_NNZ ((int)(sizeof(lqp_b_pattern) / sizeof(lqp_b_pattern[0])))
 #endif
 
+/* With both patterns, a generated config may also list the nonzeros of [B A] as the X-macro
+ * LQP_BA_ENTRIES(E), E(n, row, col, first, last) in column order: the Riccati products are then
+ * straight-line code over them (ocp_qp_kernels.c), vectorised over the padded rows. The list is
+ * checked once against the patterns; on any difference the column-list kernels are used. */
+#if defined(LQP_A_PATTERN) && defined(LQP_B_PATTERN) && defined(LQP_BA_ENTRIES) && \
+    !defined(LQP_NO_UNROLLED_BA)
+#define LQP_BA_UNROLLED 1
+#endif
+
 /* Entries n of column c of [B A] and their rows. Dense: column-major, every row. */
 #ifdef LQP_SPARSE_BA
 #define LQP_COL_BEGIN(w, c) ((w)->ba_ptr[c])
@@ -209,5 +218,6 @@ void LQP_FN(init)(LQP_FN(solver) * qp) {
 #undef LQP_SIMD_SSE2
 #undef LQP_DISPATCH_AVX2
 #undef LQP_SPARSE_BA
+#undef LQP_BA_UNROLLED
 #undef LQP_A_NNZ
 #undef LQP_B_NNZ

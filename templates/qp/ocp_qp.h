@@ -30,6 +30,10 @@
  * Optional sparsity (what a code generator knows, e.g. A = I + dt*J for an Euler step):
  *   #define LQP_A_PATTERN { {0, 0}, {0, 3}, ... }   (row, col) of every nonzero of A_k
  *   #define LQP_B_PATTERN { {13, 0}, ... }          (row, col) of every nonzero of B_k
+ *   #define LQP_BA_ENTRIES(E) E(0, 13, 0, 1, 1) ...  optional, with both patterns: the same
+ *                                  nonzeros of [B A] (z = [u; x]) in column order, E(n, row,
+ *                                  col, first_in_col, last_in_col); the Riccati products become
+ *                                  straight-line code over them (what loong generate emits)
  * The same pattern holds on every stage; the Riccati products then cost O(nnz) per stage
  * instead of O(NX^2 (NX + NU)). Either macro may be given alone (the other matrix stays dense).
  * A nonzero data entry outside the pattern, or a pattern index out of range, makes solve return
@@ -224,6 +228,8 @@ typedef struct {
  * without remainder and vectorises. */
 #define LQP_NXP (((LQP_NX) + 3) / 4 * 4)
 #define LQP_NZP (((LQP_NZ) + 3) / 4 * 4)
+#define LQP_NGCP ((LQP_NGC_A + 3) / 4 * 4)
+#define LQP_NGP ((LQP_NG_A + 3) / 4 * 4)
 typedef struct {
   double Huu[LQP_N][LQP_NU][LQP_NU];      /* R_k, full symmetric */
   double Hux[LQP_N][LQP_NU][LQP_NXP];     /* S_k (stage 0 too: S_0 x_0 enters the gradient) */
@@ -264,10 +270,16 @@ typedef struct {
   double cst[LQP_N + 1][LQP_NI]; /* constant part of each constraint value c_i */
   double W[LQP_N + 1][LQP_NI];
   double tinv[LQP_N + 1][LQP_NI]; /* 1/t of the current iterate */
+  double y[LQP_N + 1][LQP_NI];    /* Newton solve: lam + rc/t - W rp (masked) */
   double rp[LQP_N + 1][LQP_NI];
   double rc[LQP_N + 1][LQP_NI];
   double dt[LQP_N + 1][LQP_NI];
   double dlam[LQP_N + 1][LQP_NI];
+  /* The soft rows' D_k of the enabled rows (zero rows for the disabled ones, so that products
+   * over all rows need no test and never touch their data), padded to LQP_NGCP columns, and its
+   * transpose padded to LQP_NGP rows: D' y and D x as SIMD row combinations. */
+  double Dp[LQP_NGS][LQP_NG_A][LQP_NGCP];
+  double Dt[LQP_NGS][LQP_NGC_A][LQP_NGP];
   double ga[LQP_NGS][LQP_NG_A]; /* soft-row elimination: a = Zl + W_g + W_s */
   double gb[LQP_NGS][LQP_NG_A]; /*                       b (see ocp_qp.c) */
   double gw[LQP_NGS][LQP_NG_A]; /*                       effective weight on D'D */
@@ -284,6 +296,8 @@ typedef struct {
   double n_active;   /* number of enabled complementarity pairs */
   double grad_scale; /* max(1, |H z + h|_inf): scale of the Newton right-hand sides */
   int ba_ready;      /* 1 once the [B A] structure (lists, zero padding) is set up */
+  int ba_unrolled;   /* 1 when LQP_BA_ENTRIES matches the patterns (straight-line kernels) */
+  int ba_empty_cols; /* 1 when some column of [B A] has no entry */
 } LQP_FN(workspace);
 
 typedef struct {

@@ -104,6 +104,23 @@ static void lqp_build_ba_columns(LQP_FN(workspace) * w) {
       if (on[i][c]) w->ba_row[n++] = i;
   }
   w->ba_ptr[NZ] = n;
+  w->ba_unrolled = 0;
+  w->ba_empty_cols = 0;
+  for (c = 0; c < NZ; ++c) w->ba_empty_cols |= w->ba_ptr[c] == w->ba_ptr[c + 1];
+#ifdef LQP_BA_UNROLLED
+  {
+    /* The generated entry list must be these columns exactly (numbering, rows, first/last). */
+    int ok = 1, count = 0;
+#define LQP_CHECK_ENTRY(n_, r_, c_, f_, l_)                                                       \
+  ok &= (n_) == count && (n_) < n && (c_) >= 0 && (c_) < NZ && (n_) >= w->ba_ptr[c_] &&           \
+        (n_) < w->ba_ptr[(c_) + 1] && w->ba_row[n_] == (r_) && (f_) == ((n_) == w->ba_ptr[c_]) && \
+        (l_) == ((n_) == w->ba_ptr[(c_) + 1] - 1);                                                \
+  ++count;
+    LQP_BA_ENTRIES(LQP_CHECK_ENTRY)
+#undef LQP_CHECK_ENTRY
+    w->ba_unrolled = ok && count == n;
+  }
+#endif
 }
 #endif
 

@@ -77,11 +77,17 @@ static void lqp_setup(LQP_FN(solver) * qp) {
       }
     }
     if (lqp_in_g(k)) {
+      double(*Dp)[LQP_NGCP] = w->Dp[k - GF];
+      double(*Dt)[LQP_NGP] = w->Dt[k - GF];
+      memset(Dp, 0, sizeof(w->Dp[0]));
+      memset(Dt, 0, sizeof(w->Dt[0]));
       for (i = 0; i < NG; ++i) {
         const double mg = d->mask_g[k - GF][i] ? 1.0 : 0.0;
         w->m[k][OFF_G + i] = mg;
         w->m[k][OFF_S + i] = mg;
         w->cst[k][OFF_G + i] = mg > 0.0 ? d->d[k - GF][i] : 0.0;
+        if (mg > 0.0)
+          for (j = 0; j < NGC; ++j) Dp[i][j] = Dt[j][i] = d->D[k - GF][i][j];
       }
     }
   }
@@ -124,12 +130,18 @@ static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) 
     cv[OFF_LBX + i] = z[NU + lqp_idxbx[i]] + w->cst[k][OFF_LBX + i];
     cv[OFF_UBX + i] = -z[NU + lqp_idxbx[i]] + w->cst[k][OFF_UBX + i];
   }
-  for (i = 0; i < NG; ++i) {
-    double v = w->cst[k][OFF_G + i] + w->t[k][OFF_S + i];
-    if (lqp_in_g(k) && w->m[k][OFF_G + i] > 0.0)
-      for (j = 0; j < NGC; ++j) v -= qp->data.D[k - GF][i][j] * z[NU + j];
-    cv[OFF_G + i] = v;
-    cv[OFF_S + i] = w->t[k][OFF_S + i];
+  if (lqp_in_g(k)) {
+    double dx[LQP_NGP];
+    lqp_d_mv(w, k, z + NU, dx);
+    for (i = 0; i < NG; ++i) {
+      cv[OFF_G + i] = w->cst[k][OFF_G + i] + w->t[k][OFF_S + i] - dx[i];
+      cv[OFF_S + i] = w->t[k][OFF_S + i];
+    }
+  } else {
+    for (i = 0; i < NG; ++i) {
+      cv[OFF_G + i] = w->cst[k][OFF_G + i] + w->t[k][OFF_S + i];
+      cv[OFF_S + i] = w->t[k][OFF_S + i];
+    }
   }
   for (i = 0; i < NGEN; ++i) {
     const double* g = w->gz[k][i];
@@ -267,7 +279,7 @@ static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   lqp_residuals res = {0.0, 0.0, 0.0, 0.0, 0.0};
-  double rd[NZ], cv[NI], sum_comp = 0.0;
+  double rd[NZ], sum_comp = 0.0;
   int k, i, j;
   for (k = 0; k <= NN; ++k) {
     const double* z = w->z[k];
@@ -286,11 +298,14 @@ static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
     for (i = 0; i < NU; ++i) rd[i] += w->lam[k][OFF_UBU + i] - w->lam[k][OFF_LBU + i];
     for (i = 0; i < NBX; ++i)
       rd[NU + lqp_idxbx[i]] += w->lam[k][OFF_UBX + i] - w->lam[k][OFF_LBX + i];
+    if (lqp_in_g(k)) {
+      double lg[LQP_NG_A];
+      for (i = 0; i < NG; ++i) lg[i] = w->m[k][OFF_G + i] * w->lam[k][OFF_G + i];
+      lqp_dt_mv_add(w, k, lg, rd + NU);
+    }
     if (lqp_in_g(k))
       for (i = 0; i < NG; ++i) {
-        const double lg = w->lam[k][OFF_G + i];
         if (w->m[k][OFF_G + i] == 0.0) continue;
-        for (j = 0; j < NGC; ++j) rd[NU + j] += d->D[k - GF][i][j] * lg;
         if (w->m[k][OFF_S + i] > 0.0) {
           const double rs = d->zl[k - GF][i] + d->Zl[k - GF][i] * w->t[k][OFF_S + i] -
                             w->lam[k][OFF_G + i] - w->lam[k][OFF_S + i];
@@ -317,12 +332,18 @@ static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
       for (i = 0; i < NU; ++i) res.stat = lqp_max(res.stat, fabs(rd[i]));
     if (k >= 1)
       for (i = 0; i < NX; ++i) res.stat = lqp_max(res.stat, fabs(rd[NU + i]));
-    /* Inequalities and complementarity. */
-    lqp_constraint_values(qp, k, cv);
-    for (i = 0; i < NI; ++i) {
-      const double c = w->lam[k][i] * w->t[k][i] * w->m[k][i];
-      w->rp[k][i] = (cv[i] - w->t[k][i]) * w->m[k][i];
-      res.ineq = lqp_max(res.ineq, fabs(w->rp[k][i]));
+    /* Inequalities and complementarity: the values here, the residuals below in one pass. */
+    lqp_constraint_values(qp, k, w->rp[k]);
+  }
+  {
+    double* LQP_RESTRICT rp = &w->rp[0][0];
+    const double* LQP_RESTRICT lam = &w->lam[0][0];
+    const double* LQP_RESTRICT t = &w->t[0][0];
+    const double* LQP_RESTRICT m = &w->m[0][0];
+    for (i = 0; i < (NN + 1) * NI; ++i) {
+      const double c = lam[i] * t[i] * m[i];
+      rp[i] = (rp[i] - t[i]) * m[i];
+      res.ineq = lqp_max(res.ineq, fabs(rp[i]));
       res.comp = lqp_max(res.comp, fabs(c));
       sum_comp += c;
     }
@@ -343,29 +364,38 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
   const LQP_FN(data)* d = &qp->data;
   int k, i, j;
   /* Gradient of the Newton QP: H z + h - sum grad(c_i) (lam + rc/t - W rp). */
+  {
+    double* LQP_RESTRICT y = &w->y[0][0];
+    const double *LQP_RESTRICT lam = &w->lam[0][0], *LQP_RESTRICT rc = &w->rc[0][0];
+    const double *LQP_RESTRICT rp = &w->rp[0][0], *LQP_RESTRICT W = &w->W[0][0];
+    const double *LQP_RESTRICT m = &w->m[0][0], *LQP_RESTRICT ti = &w->tinv[0][0];
+    for (i = 0; i < (NN + 1) * NI; ++i) y[i] = m[i] * (lam[i] + rc[i] * ti[i] - W[i] * rp[i]);
+  }
   for (k = 0; k <= NN; ++k) {
     double* g = w->grad[k];
     const double *lam = w->lam[k], *t = w->t[k], *rc = w->rc[k], *rp = w->rp[k];
     const double *W = w->W[k], *m = w->m[k], *ti = w->tinv[k];
-    double y[NI];
-    for (i = 0; i < NI; ++i) y[i] = m[i] * (lam[i] + rc[i] * ti[i] - W[i] * rp[i]);
+    const double* y = w->y[k];
     for (i = 0; i < NZ; ++i) g[i] = w->hx[k][i];
     for (i = 0; i < NU; ++i) g[i] += y[OFF_UBU + i] - y[OFF_LBU + i];
     for (i = 0; i < NBX; ++i) g[NU + lqp_idxbx[i]] += y[OFF_UBX + i] - y[OFF_LBX + i];
-    if (lqp_in_g(k))
+    if (lqp_in_g(k)) {
+      double gam[LQP_NG_A];
       for (i = 0; i < NG; ++i) {
         const int ig = OFF_G + i, is = OFF_S + i;
+        gam[i] = 0.0;
         if (m[ig] == 0.0) {
           w->gb[k - GF][i] = 0.0;
           continue;
         }
         const double s = t[is], rs = d->Zl[k - GF][i] * s + d->zl[k - GF][i] - lam[ig] - lam[is];
         const double b = m[ig] * (-rs + rc[ig] * ti[ig] - W[ig] * rp[ig] + rc[is] * ti[is]);
-        const double gam =
+        gam[i] =
             m[ig] * (lam[ig] + rc[ig] * ti[ig] - W[ig] * rp[ig] - W[ig] * b / w->ga[k - GF][i]);
         w->gb[k - GF][i] = b;
-        for (j = 0; j < NGC; ++j) g[NU + j] += d->D[k - GF][i][j] * gam;
       }
+      lqp_dt_mv_add(w, k, gam, g + NU);
+    }
   }
 #if NGEN > 0
   /* General rows: per side, the slack step eliminated as for the soft rows (a = Zl + W + W_s
@@ -431,14 +461,18 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
       dt[OFF_LBX + i] = m[OFF_LBX + i] * (rp[OFF_LBX + i] + dv);
       dt[OFF_UBX + i] = m[OFF_UBX + i] * (rp[OFF_UBX + i] - dv);
     }
-    for (i = 0; i < LQP_NG_A; ++i) {
-      double ds = 0.0, ddx = 0.0;
-      if (lqp_in_g(k) && i < NG && m[OFF_G + i] > 0.0) {
-        for (j = 0; j < NGC; ++j) ddx += d->D[k - GF][i][j] * dz[NU + j];
-        ds = (w->gb[k - GF][i] + w->W[k][OFF_G + i] * ddx) / w->ga[k - GF][i];
+    {
+      double dx[LQP_NGP];
+      if (lqp_in_g(k)) lqp_d_mv(w, k, dz + NU, dx);
+      for (i = 0; i < LQP_NG_A; ++i) {
+        double ds = 0.0, ddx = 0.0;
+        if (lqp_in_g(k) && i < NG && m[OFF_G + i] > 0.0) {
+          ddx = dx[i];
+          ds = (w->gb[k - GF][i] + w->W[k][OFF_G + i] * ddx) / w->ga[k - GF][i];
+        }
+        dt[OFF_G + i] = m[OFF_G + i] * (rp[OFF_G + i] - ddx + ds);
+        dt[OFF_S + i] = m[OFF_S + i] * ds;
       }
-      dt[OFF_G + i] = m[OFF_G + i] * (rp[OFF_G + i] - ddx + ds);
-      dt[OFF_S + i] = m[OFF_S + i] * ds;
     }
     for (i = 0; i < NGEN; ++i) {
       const int il = OFF_GLO + i, iu = OFF_GUP + i, sl = OFF_SL + i, su = OFF_SU + i;
@@ -454,8 +488,13 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
       dt[sl] = m[sl] * dsl;
       dt[su] = m[su] * dsu;
     }
-    for (i = 0; i < NI; ++i)
-      w->dlam[k][i] = m[i] * (w->rc[k][i] * w->tinv[k][i] - w->W[k][i] * dt[i]);
+  }
+  {
+    double* LQP_RESTRICT dlam = &w->dlam[0][0];
+    const double *LQP_RESTRICT dt = &w->dt[0][0], *LQP_RESTRICT rc = &w->rc[0][0];
+    const double *LQP_RESTRICT W = &w->W[0][0], *LQP_RESTRICT m = &w->m[0][0];
+    const double* LQP_RESTRICT ti = &w->tinv[0][0];
+    for (i = 0; i < (NN + 1) * NI; ++i) dlam[i] = m[i] * (rc[i] * ti[i] - W[i] * dt[i]);
   }
 }
 
@@ -633,6 +672,24 @@ static double lqp_distance(const LQP_FN(options) * o, const lqp_residuals* r, do
                  lqp_max(r->ineq / o->tol_ineq, r->comp / tol_comp));
 }
 
+/* The complementarity right-hand side of a Newton solve, all stages in one pass: kind 0 the
+ * predictor's -lam t, 1 the corrector's target - lam t - dlam dt (affine steps), 2 the centred
+ * target - lam t. */
+static void lqp_set_rc(LQP_FN(workspace) * w, double target, int kind) {
+  double* LQP_RESTRICT rc = &w->rc[0][0];
+  const double *LQP_RESTRICT m = &w->m[0][0], *LQP_RESTRICT lam = &w->lam[0][0];
+  const double* LQP_RESTRICT t = &w->t[0][0];
+  int i;
+  if (kind == 0) {
+    for (i = 0; i < (NN + 1) * NI; ++i) rc[i] = -m[i] * lam[i] * t[i];
+  } else if (kind == 1) {
+    const double *LQP_RESTRICT dlam = &w->dlam[0][0], *LQP_RESTRICT dt = &w->dt[0][0];
+    for (i = 0; i < (NN + 1) * NI; ++i) rc[i] = m[i] * (target - lam[i] * t[i] - dlam[i] * dt[i]);
+  } else {
+    for (i = 0; i < (NN + 1) * NI; ++i) rc[i] = m[i] * (target - lam[i] * t[i]);
+  }
+}
+
 /* A warm run that does not progress is given up early (the caller restarts cold): when its
  * first two steps are both shorter than LQP_WARM_STALL_ALPHA (the warm point is far off the
  * central path: a changed corridor whose rows carry multipliers of 1e6), or when its distance
@@ -695,8 +752,7 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
       break;
     }
     /* Predictor (affine scaling): rc = -lam t. */
-    for (k = 0; k <= NN; ++k)
-      for (i = 0; i < NI; ++i) w->rc[k][i] = -w->m[k][i] * w->lam[k][i] * w->t[k][i];
+    lqp_set_rc(w, 0.0, 0);
     lqp_newton_solve(qp, 0, 0.0);
     alpha = lqp_max_step(w);
     for (k = 0; k <= NN; ++k)
@@ -715,10 +771,7 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
     refine_tol = 1e-2 * lqp_max(res.stat, tol_stat);
     target = sigma * res.mu;
     if (target < 0.1 * tol_comp && res.mu > 0.1 * tol_comp) target = 0.1 * tol_comp;
-    for (k = 0; k <= NN; ++k)
-      for (i = 0; i < NI; ++i)
-        w->rc[k][i] =
-            w->m[k][i] * (target - w->lam[k][i] * w->t[k][i] - w->dlam[k][i] * w->dt[k][i]);
+    lqp_set_rc(w, target, 1);
     lqp_newton_solve(qp, LQP_REFINE_STEPS, refine_tol);
     /* tau -> 1 as mu -> 0 for fast local convergence, but never so close to 1 that one step
      * can collapse a slack by more than 1e4 (which would blow up W in the next iteration). */
@@ -732,20 +785,23 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
        * second-order term can point into the boundary and the iterates cycle with tiny steps.
        * Take a plain centred Newton step instead. */
       target = lqp_max(sigma, 0.1) * res.mu;
-      for (k = 0; k <= NN; ++k)
-        for (i = 0; i < NI; ++i) w->rc[k][i] = w->m[k][i] * (target - w->lam[k][i] * w->t[k][i]);
+      lqp_set_rc(w, target, 2);
       lqp_newton_solve(qp, LQP_REFINE_STEPS, refine_tol);
       alpha = lqp_max_step(w);
     }
     alpha *= tau;
     if (alpha > 1.0) alpha = 1.0;
     if (alpha < LQP_WARM_STALL_ALPHA) ++n_short;
+    {
+      double *LQP_RESTRICT t = &w->t[0][0], *LQP_RESTRICT lam = &w->lam[0][0];
+      const double *LQP_RESTRICT dt = &w->dt[0][0], *LQP_RESTRICT dlam = &w->dlam[0][0];
+      for (i = 0; i < (NN + 1) * NI; ++i) {
+        t[i] += alpha * dt[i];
+        lam[i] += alpha * dlam[i];
+      }
+    }
     for (k = 0; k <= NN; ++k) {
       for (i = 0; i < NZ; ++i) w->z[k][i] += alpha * w->dz[k][i];
-      for (i = 0; i < NI; ++i) {
-        w->t[k][i] += alpha * w->dt[k][i];
-        w->lam[k][i] += alpha * w->dlam[k][i];
-      }
       if (k < NN)
         for (i = 0; i < NX; ++i) w->pi[k][i] += alpha * (w->pi_new[k][i] - w->pi[k][i]);
     }

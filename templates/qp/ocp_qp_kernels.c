@@ -317,6 +317,24 @@ static inline void lqp_bat_mv_add(const LQP_FN(workspace) * w, int k, const doub
   for (i = 0; i < nc; ++i) y[i] = acc[i];
 }
 
+/* The soft rows of stage k (lqp_in_g(k)): y[0..NGC) += D_k' c (c: one coefficient per row,
+ * LQP_NG_A entries, zero or finite for the disabled rows, whose D rows are zero). */
+static inline void lqp_dt_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT c,
+                                 double* LQP_RESTRICT y) {
+  double acc[LQP_NGCP];
+  int j;
+  for (j = 0; j < LQP_NGCP; ++j) acc[j] = 0.0;
+  lqp_combine_strided(acc, acc, &w->Dp[k - LQP_G_FIRST][0][0], LQP_NGCP, c, LQP_NG, LQP_NGCP);
+  for (j = 0; j < LQP_NG_COLS; ++j) y[j] += acc[j];
+}
+/* out[0..NGP) = D_k x[0..NGC) (zero for the disabled rows). */
+static inline void lqp_d_mv(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
+                            double* LQP_RESTRICT out) {
+  int i;
+  for (i = 0; i < LQP_NGP; ++i) out[i] = 0.0;
+  lqp_combine_strided(out, out, &w->Dt[k - LQP_G_FIRST][0][0], LQP_NGP, x, LQP_NG_COLS, LQP_NGP);
+}
+
 /* y += H_k z, H_k = [R S; S' Q] (stage N: Q only; stage 0: Q_0 does not exist). */
 static void lqp_hess_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
                             double* LQP_RESTRICT y) {
@@ -337,3 +355,133 @@ static void lqp_hess_mv_add(const LQP_FN(workspace) * w, int k, const double* LQ
   if (k > 0) lqp_sym_mv_add((const double(*)[NXP])w->Hxx[k], zx, yx);
   for (i = 0; i < NX; ++i) y[NU + i] += yx[i];
 }
+
+#ifdef LQP_BA_UNROLLED
+/* Straight-line Riccati products over the generated nonzeros of [B A] (LQP_BA_ENTRIES): one
+ * loop over the padded row index with every entry of every column in its body, so each entry is
+ * one load and one multiply-add per lane and each column one store, with no index lists, calls
+ * or loop set-up per column. The loop vectorises over the row index (no reassociation: every
+ * lane sums the same entries in the same order), with SSE2 in a baseline build and AVX2 in the
+ * copy the CPU dispatch picks. Padding lanes read and write zeros.
+ *   ft:  Ft[c][i] = sum over column c of [B A] of v[n] * P[row][i]       (([B A]' P) by rows)
+ *   m:   out_c[j] = H_c[j] + sum over column c of v[n] * Fx[row][j]      (M_ux rows into Lx,
+ *        M_xx rows into Pk; Fx = P A by rows), for the columns with entries. */
+#define LQP_FT_ENTRY(n_, r_, c_, f_, l_)                  \
+  acc = (f_) ? v[n_] * P[r_][i] : acc + v[n_] * P[r_][i]; \
+  if (l_) Ft[c_][i] = acc;
+#define LQP_FT_BODY              \
+  int i;                         \
+  for (i = 0; i < NXP; ++i) {    \
+    double acc = 0.0;            \
+    LQP_BA_ENTRIES(LQP_FT_ENTRY) \
+    (void)acc;                   \
+  }
+/* Column c's output row and first term (c is a constant in every expansion). */
+#define LQP_M_OUT(c_) ((c_) < NU ? Lx[(c_) < NU ? (c_) : 0] : Pk[(c_) >= NU ? (c_)-NU : 0])
+#define LQP_M_H(c_) ((c_) < NU ? Hux[(c_) < NU ? (c_) : 0] : Hxx[(c_) >= NU ? (c_)-NU : 0])
+#define LQP_M_ENTRY(n_, r_, c_, f_, l_)                                      \
+  acc = (f_) ? LQP_M_H(c_)[j] + v[n_] * Fx[r_][j] : acc + v[n_] * Fx[r_][j]; \
+  if (l_) LQP_M_OUT(c_)[j] = acc;
+#define LQP_M_BODY              \
+  int j;                        \
+  for (j = 0; j < NXP; ++j) {   \
+    double acc = 0.0;           \
+    LQP_BA_ENTRIES(LQP_M_ENTRY) \
+    (void)acc;                  \
+  }
+#define LQP_FT_ARGS \
+  double(*LQP_RESTRICT Ft)[NXP], const double(*LQP_RESTRICT P)[NXP], const double* LQP_RESTRICT v
+#define LQP_M_ARGS                                                                \
+  double(*LQP_RESTRICT Lx)[NXP], double(*LQP_RESTRICT Pk)[NXP],                   \
+      const double(*LQP_RESTRICT Hux)[NXP], const double(*LQP_RESTRICT Hxx)[NXP], \
+      const double(*LQP_RESTRICT Fx)[NXP], const double* LQP_RESTRICT v
+static void lqp_ft_unrolled_base(LQP_FT_ARGS) {
+  LQP_FT_BODY
+}
+static void lqp_m_unrolled_base(LQP_M_ARGS) {
+  LQP_M_BODY
+}
+#ifdef LQP_DISPATCH_AVX2
+__attribute__((target("avx2,fma"))) static void lqp_ft_unrolled_avx2(LQP_FT_ARGS) {
+  LQP_FT_BODY
+}
+__attribute__((target("avx2,fma"))) static void lqp_m_unrolled_avx2(LQP_M_ARGS) {
+  LQP_M_BODY
+}
+#endif
+static void lqp_ft_unrolled(LQP_FT_ARGS) {
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_ft_unrolled_avx2(Ft, P, v);
+    return;
+  }
+#endif
+  lqp_ft_unrolled_base(Ft, P, v);
+}
+static void lqp_m_unrolled(LQP_M_ARGS) {
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_m_unrolled_avx2(Lx, Pk, Hux, Hxx, Fx, v);
+    return;
+  }
+#endif
+  lqp_m_unrolled_base(Lx, Pk, Hux, Hxx, Fx, v);
+}
+#undef LQP_FT_ENTRY
+#undef LQP_FT_BODY
+#undef LQP_M_OUT
+#undef LQP_M_H
+#undef LQP_M_ENTRY
+#undef LQP_M_BODY
+#undef LQP_FT_ARGS
+#undef LQP_M_ARGS
+#endif
+
+/* The end of a stage's factorisation, fused: the rows of L21' from those of M_ux (in Lx, in
+ * place: Lx[c] = (M_ux[c] - sum_{j<c} L[c][j] Lx[j]) / L[c][c]) and the Schur complement
+ * P_k = M_xx - L21 L21' on the lower triangle of Pk (rows rounded up to the SIMD block of 4;
+ * lqp_factor_stage mirrors it). Both are loops over the padded row index with the NU-term sums
+ * unrolled inside, which vectorise; the column-list kernel would take NU + NX calls. */
+#define LQP_SCHUR_BODY                                \
+  int i, j, c, q;                                     \
+  for (i = 0; i < NXP; ++i) {                         \
+    double x[NU];                                     \
+    for (c = 0; c < NU; ++c) {                        \
+      double s = Lx[c][i];                            \
+      for (q = 0; q < c; ++q) s -= L[c][q] * x[q];    \
+      x[c] = s * dinv[c];                             \
+      Lx[c][i] = x[c];                                \
+    }                                                 \
+  }                                                   \
+  for (i = 0; i < NX; ++i) {                          \
+    const int len = ((i) + 4) / 4 * 4;                \
+    double co[NU];                                    \
+    for (c = 0; c < NU; ++c) co[c] = Lx[c][i];        \
+    for (j = 0; j < len; ++j) {                       \
+      double s = Pk[i][j];                            \
+      for (c = 0; c < NU; ++c) s -= co[c] * Lx[c][j]; \
+      Pk[i][j] = s;                                   \
+    }                                                 \
+  }
+#define LQP_SCHUR_ARGS                                                                             \
+  double(*LQP_RESTRICT Lx)[NXP], double(*LQP_RESTRICT Pk)[NXP], const double(*LQP_RESTRICT L)[NU], \
+      const double* LQP_RESTRICT dinv
+static void lqp_schur_base(LQP_SCHUR_ARGS) {
+  LQP_SCHUR_BODY
+}
+#ifdef LQP_DISPATCH_AVX2
+__attribute__((target("avx2,fma"))) static void lqp_schur_avx2(LQP_SCHUR_ARGS) {
+  LQP_SCHUR_BODY
+}
+#endif
+static void lqp_schur(LQP_SCHUR_ARGS) {
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) {
+    lqp_schur_avx2(Lx, Pk, L, dinv);
+    return;
+  }
+#endif
+  lqp_schur_base(Lx, Pk, L, dinv);
+}
+#undef LQP_SCHUR_BODY
+#undef LQP_SCHUR_ARGS
