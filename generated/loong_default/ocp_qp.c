@@ -48,6 +48,15 @@
 #include <immintrin.h>
 #endif
 
+/* With the dispatch, the interior-point iteration is compiled twice, for the baseline ISA and for
+ * AVX2 (lqp_iterate in ocp_qp_ipm.c); the functions it calls are inlined into both copies
+ * (LQP_HOT), so that all its loops, not only the row kernels, use the CPU's vector width. */
+#ifdef LQP_DISPATCH_AVX2
+#define LQP_HOT __attribute__((always_inline)) inline
+#else
+#define LQP_HOT
+#endif
+
 #define NX LQP_NX
 #define NU LQP_NU
 #define NN LQP_N
@@ -217,6 +226,7 @@ void LQP_FN(init)(LQP_FN(solver) * qp) {
 #undef LQP_SIMD_AVX
 #undef LQP_SIMD_SSE2
 #undef LQP_DISPATCH_AVX2
+#undef LQP_HOT
 #undef LQP_SPARSE_BA
 #undef LQP_BA_UNROLLED
 #undef LQP_A_NNZ

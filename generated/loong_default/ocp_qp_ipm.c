@@ -118,7 +118,7 @@ static void lqp_setup(LQP_FN(solver) * qp) {
 }
 
 /* Constraint values c_i(z) of stage k (masked); s is read from t[OFF_S..]. */
-static void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) {
+static LQP_HOT void lqp_constraint_values(const LQP_FN(solver) * qp, int k, double* cv) {
   const LQP_FN(workspace)* w = &qp->ws;
   const double* z = w->z[k];
   int i, j;
@@ -275,7 +275,7 @@ typedef struct {
   double stat, eq, ineq, comp, mu;
 } lqp_residuals;
 
-static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
+static LQP_HOT lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   lqp_residuals res = {0.0, 0.0, 0.0, 0.0, 0.0};
@@ -359,7 +359,7 @@ static lqp_residuals lqp_compute_residuals(LQP_FN(solver) * qp) {
  * One Newton solve with the current factorisation and complementarity target rc:
  * fills dz, pi_new, dt, dlam. Up to `refine` iterative-refinement steps while the residual of
  * the linear system exceeds refine_tol. */
-static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol) {
+static LQP_HOT void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   int k, i, j;
@@ -502,7 +502,7 @@ static void lqp_newton_solve(LQP_FN(solver) * qp, int refine, double refine_tol)
  * division-free pass first asks whether any entry would cross zero at the current alpha; only
  * such stages (few, once alpha has shrunk) pay for the ratios. Disabled entries (t = 1, lam = 0,
  * zero steps) never cross. */
-static double lqp_max_step(const LQP_FN(workspace) * w) {
+static LQP_HOT double lqp_max_step(const LQP_FN(workspace) * w) {
   double alpha = 1.0;
   int k, i;
 #if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
@@ -658,16 +658,16 @@ static void lqp_shift_warm_point(LQP_FN(solver) * qp) {
  * gradient, max(1, |H z + h|_inf), so that a QP with weights of 1e4 is not asked for 1e-12
  * relative accuracy. Dynamics and inequality residuals are in the units of the states and
  * stay absolute (a bound is never violated by more than tol_ineq). */
-static void lqp_effective_tolerances(const LQP_FN(solver) * qp, double* tol_stat,
-                                     double* tol_comp) {
+static LQP_HOT void lqp_effective_tolerances(const LQP_FN(solver) * qp, double* tol_stat,
+                                             double* tol_comp) {
   const double scale = qp->opts.tol_scaled ? qp->ws.grad_scale : 1.0;
   *tol_stat = qp->opts.tol_stat * scale;
   *tol_comp = qp->opts.tol_comp * scale;
 }
 
 /* Distance from convergence: the largest residual in units of its tolerance. */
-static double lqp_distance(const LQP_FN(options) * o, const lqp_residuals* r, double tol_stat,
-                           double tol_comp) {
+static LQP_HOT double lqp_distance(const LQP_FN(options) * o, const lqp_residuals* r,
+                                   double tol_stat, double tol_comp) {
   return lqp_max(lqp_max(r->stat / tol_stat, r->eq / o->tol_eq),
                  lqp_max(r->ineq / o->tol_ineq, r->comp / tol_comp));
 }
@@ -675,7 +675,7 @@ static double lqp_distance(const LQP_FN(options) * o, const lqp_residuals* r, do
 /* The complementarity right-hand side of a Newton solve, all stages in one pass: kind 0 the
  * predictor's -lam t, 1 the corrector's target - lam t - dlam dt (affine steps), 2 the centred
  * target - lam t. */
-static void lqp_set_rc(LQP_FN(workspace) * w, double target, int kind) {
+static LQP_HOT void lqp_set_rc(LQP_FN(workspace) * w, double target, int kind) {
   double* LQP_RESTRICT rc = &w->rc[0][0];
   const double *LQP_RESTRICT m = &w->m[0][0], *LQP_RESTRICT lam = &w->lam[0][0];
   const double* LQP_RESTRICT t = &w->t[0][0];
@@ -711,8 +711,8 @@ static void lqp_set_rc(LQP_FN(workspace) * w, double target, int kind) {
  * *res the residuals and *dist0, *dist (optional) the distance from convergence at the first
  * and the last iterate. With dist0 (a warm run) the run stops early when it does not progress,
  * with status MAX_ITER and *dist = *dist0. */
-static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out,
-                       double* dist0, double* dist) {
+static LQP_HOT int lqp_iterate_body(LQP_FN(solver) * qp, int max_iter, int* iter_out,
+                                    lqp_residuals* res_out, double* dist0, double* dist) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(options)* o = &qp->opts;
   int status = LQP_STATUS_MAX_ITER, iter = 0, n_short = 0, k, i;
@@ -810,6 +810,22 @@ static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_res
   *iter_out = iter;
   *res_out = res;
   return status;
+}
+
+#ifdef LQP_DISPATCH_AVX2
+__attribute__((target("avx2,fma"))) static int lqp_iterate_avx2(LQP_FN(solver) * qp, int max_iter,
+                                                                int* iter_out,
+                                                                lqp_residuals* res_out,
+                                                                double* dist0, double* dist) {
+  return lqp_iterate_body(qp, max_iter, iter_out, res_out, dist0, dist);
+}
+#endif
+static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out,
+                       double* dist0, double* dist) {
+#ifdef LQP_DISPATCH_AVX2
+  if (lqp_cpu_has_avx2_fma()) return lqp_iterate_avx2(qp, max_iter, iter_out, res_out, dist0, dist);
+#endif
+  return lqp_iterate_body(qp, max_iter, iter_out, res_out, dist0, dist);
 }
 
 int LQP_FN(solve)(LQP_FN(solver) * qp) {

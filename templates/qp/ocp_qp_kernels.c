@@ -245,9 +245,9 @@ static void lqp_combine_strided(double* out, const double* init, const double* L
 }
 
 #undef LQP_ROW_OFFSET
-static inline void lqp_combine_rows(double* out, const double* init,
-                                    const double* LQP_RESTRICT base,
-                                    const double* LQP_RESTRICT coef, int cnt, int len) {
+static LQP_HOT void lqp_combine_rows(double* out, const double* init,
+                                     const double* LQP_RESTRICT base,
+                                     const double* LQP_RESTRICT coef, int cnt, int len) {
   lqp_combine_strided(out, init, base, NXP, coef, cnt, len);
 }
 
@@ -266,7 +266,7 @@ static void lqp_combine(double* out, const double* init, const double* LQP_RESTR
 
 /* a[0..NX) . b[0..NX). Under strict IEEE semantics the compiler keeps a dot product scalar (one
  * dependent add per entry); two SSE2 lanes halve the chain. */
-static inline double lqp_dot_nx(const double* LQP_RESTRICT a, const double* LQP_RESTRICT b) {
+static LQP_HOT double lqp_dot_nx(const double* LQP_RESTRICT a, const double* LQP_RESTRICT b) {
 #if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
   __m128d acc0 = _mm_setzero_pd(), acc1 = _mm_setzero_pd();
   double r;
@@ -290,14 +290,14 @@ static inline double lqp_dot_nx(const double* LQP_RESTRICT a, const double* LQP_
 }
 
 /* y[0..NXP) += P x for a full symmetric padded P (row j of P = column j). */
-static inline void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP], const double* LQP_RESTRICT x,
-                                  double* y) {
+static LQP_HOT void lqp_sym_mv_add(const double (*LQP_RESTRICT P)[NXP],
+                                   const double* LQP_RESTRICT x, double* y) {
   lqp_combine_rows(y, y, &P[0][0], x, NX, NXP);
 }
 
 /* y[0..NX) += [B A]_k z, a combination of the columns of [B A]. */
-static inline void lqp_ba_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
-                                 double* LQP_RESTRICT y) {
+static LQP_HOT void lqp_ba_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
+                                  double* LQP_RESTRICT y) {
   double acc[NXP];
   int i;
   for (i = 0; i < NX; ++i) acc[i] = y[i];
@@ -307,8 +307,8 @@ static inline void lqp_ba_mv_add(const LQP_FN(workspace) * w, int k, const doubl
 }
 
 /* y[0..nc) += ([B A]_k' x)[0..nc), a combination of the rows of [B A]. */
-static inline void lqp_bat_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
-                                  double* LQP_RESTRICT y, int nc) {
+static LQP_HOT void lqp_bat_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
+                                   double* LQP_RESTRICT y, int nc) {
   double acc[LQP_NZP];
   int i;
   for (i = 0; i < nc; ++i) acc[i] = y[i];
@@ -319,8 +319,8 @@ static inline void lqp_bat_mv_add(const LQP_FN(workspace) * w, int k, const doub
 
 /* The soft rows of stage k (lqp_in_g(k)): y[0..NGC) += D_k' c (c: one coefficient per row,
  * LQP_NG_A entries, zero or finite for the disabled rows, whose D rows are zero). */
-static inline void lqp_dt_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT c,
-                                 double* LQP_RESTRICT y) {
+static LQP_HOT void lqp_dt_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT c,
+                                  double* LQP_RESTRICT y) {
   double acc[LQP_NGCP];
   int j;
   for (j = 0; j < LQP_NGCP; ++j) acc[j] = 0.0;
@@ -328,16 +328,16 @@ static inline void lqp_dt_mv_add(const LQP_FN(workspace) * w, int k, const doubl
   for (j = 0; j < LQP_NG_COLS; ++j) y[j] += acc[j];
 }
 /* out[0..NGP) = D_k x[0..NGC) (zero for the disabled rows). */
-static inline void lqp_d_mv(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
-                            double* LQP_RESTRICT out) {
+static LQP_HOT void lqp_d_mv(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT x,
+                             double* LQP_RESTRICT out) {
   int i;
   for (i = 0; i < LQP_NGP; ++i) out[i] = 0.0;
   lqp_combine_strided(out, out, &w->Dt[k - LQP_G_FIRST][0][0], LQP_NGP, x, LQP_NG_COLS, LQP_NGP);
 }
 
 /* y += H_k z, H_k = [R S; S' Q] (stage N: Q only; stage 0: Q_0 does not exist). */
-static void lqp_hess_mv_add(const LQP_FN(workspace) * w, int k, const double* LQP_RESTRICT z,
-                            double* LQP_RESTRICT y) {
+static LQP_HOT void lqp_hess_mv_add(const LQP_FN(workspace) * w, int k,
+                                    const double* LQP_RESTRICT z, double* LQP_RESTRICT y) {
   const double* LQP_RESTRICT zx = z + NU;
   double yx[NXP];
   int i, j;
@@ -437,31 +437,30 @@ static void lqp_m_unrolled(LQP_M_ARGS) {
 #undef LQP_M_ARGS
 #endif
 
-/* The end of a stage's factorisation, fused: the rows of L21' from those of M_ux (in Lx, in
- * place: Lx[c] = (M_ux[c] - sum_{j<c} L[c][j] Lx[j]) / L[c][c]) and the Schur complement
- * P_k = M_xx - L21 L21' on the lower triangle of Pk (rows rounded up to the SIMD block of 4;
- * lqp_factor_stage mirrors it). Both are loops over the padded row index with the NU-term sums
- * unrolled inside, which vectorise; the column-list kernel would take NU + NX calls. */
-#define LQP_SCHUR_BODY                                \
-  int i, j, c, q;                                     \
-  for (i = 0; i < NXP; ++i) {                         \
-    double x[NU];                                     \
-    for (c = 0; c < NU; ++c) {                        \
-      double s = Lx[c][i];                            \
-      for (q = 0; q < c; ++q) s -= L[c][q] * x[q];    \
-      x[c] = s * dinv[c];                             \
-      Lx[c][i] = x[c];                                \
-    }                                                 \
-  }                                                   \
-  for (i = 0; i < NX; ++i) {                          \
-    const int len = ((i) + 4) / 4 * 4;                \
-    double co[NU];                                    \
-    for (c = 0; c < NU; ++c) co[c] = Lx[c][i];        \
-    for (j = 0; j < len; ++j) {                       \
-      double s = Pk[i][j];                            \
-      for (c = 0; c < NU; ++c) s -= co[c] * Lx[c][j]; \
-      Pk[i][j] = s;                                   \
-    }                                                 \
+/* The end of a stage's factorisation in one call: the rows of L21' from those of M_ux (in Lx,
+ * in place: Lx[c] = (M_ux[c] - sum_{j<c} L[c][j] Lx[j]) / L[c][c]) and the Schur complement
+ * P_k = M_xx - L21 L21' over whole padded rows (lqp_factor_stage then mirrors the lower
+ * triangle, so P stays exactly symmetric). Every loop has a compile-time trip count and
+ * vectorises; the triangle-only rows (variable length) and a fused loop over the row index
+ * with the NU-term recurrences inside took fewer instructions but more time. The column-list
+ * kernel took NU + NX calls. */
+#define LQP_SCHUR_BODY                                    \
+  int i, j, c, q;                                         \
+  for (c = 0; c < NU; ++c) {                              \
+    for (q = 0; q < c; ++q) {                             \
+      const double l = L[c][q];                           \
+      for (i = 0; i < NXP; ++i) Lx[c][i] -= l * Lx[q][i]; \
+    }                                                     \
+    for (i = 0; i < NXP; ++i) Lx[c][i] *= dinv[c];        \
+  }                                                       \
+  for (i = 0; i < NX; ++i) {                              \
+    double co[NU];                                        \
+    for (c = 0; c < NU; ++c) co[c] = Lx[c][i];            \
+    for (j = 0; j < NXP; ++j) {                           \
+      double s = Pk[i][j];                                \
+      for (c = 0; c < NU; ++c) s -= co[c] * Lx[c][j];     \
+      Pk[i][j] = s;                                       \
+    }                                                     \
   }
 #define LQP_SCHUR_ARGS                                                                             \
   double(*LQP_RESTRICT Lx)[NXP], double(*LQP_RESTRICT Pk)[NXP], const double(*LQP_RESTRICT L)[NU], \

@@ -17,7 +17,8 @@
 
 /* Barrier and soft-row terms of the x block: diagonal box weights and the eliminated slack
  * weight on D'D. Also stores the per-row elimination coefficients a (ga) and weight (gw). */
-static void lqp_add_state_barrier(LQP_FN(solver) * qp, int k, double (*LQP_RESTRICT Pk)[NXP]) {
+static LQP_HOT void lqp_add_state_barrier(LQP_FN(solver) * qp, int k,
+                                          double (*LQP_RESTRICT Pk)[NXP]) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   int i, a, b;
@@ -69,7 +70,7 @@ static void lqp_add_state_barrier(LQP_FN(solver) * qp, int k, double (*LQP_RESTR
 
 /* General rows of stage k: per side the slack elimination's a = Zl + W + W_s (soft) and the
  * effective weight on g g' (soft: W (Zl + W_s) / a, hard: W), summed over both sides. */
-static void lqp_gen_weights(LQP_FN(solver) * qp, int k) {
+static LQP_HOT void lqp_gen_weights(LQP_FN(solver) * qp, int k) {
   LQP_FN(workspace)* w = &qp->ws;
   const LQP_FN(data)* d = &qp->data;
   int i, side;
@@ -94,8 +95,8 @@ static void lqp_gen_weights(LQP_FN(solver) * qp, int k) {
 
 /* dst[dr..dr+1][dc..dc+1] = transpose of src[sr..sr+1][sc..sc+1] (padded rows). Strided scalar
  * copies cost about five instructions each; the SSE2 2x2 block takes six for four. */
-static inline void lqp_transpose_2x2(double (*dst)[NXP], int dr, int dc, const double (*src)[NXP],
-                                     int sr, int sc) {
+static LQP_HOT void lqp_transpose_2x2(double (*dst)[NXP], int dr, int dc, const double (*src)[NXP],
+                                      int sr, int sc) {
 #if defined(LQP_SIMD_AVX) || defined(LQP_SIMD_SSE2)
   const __m128d a = _mm_loadu_pd(&src[sr][sc]), b = _mm_loadu_pd(&src[sr + 1][sc]);
   _mm_storeu_pd(&dst[dr][dc], _mm_unpacklo_pd(a, b));
@@ -109,8 +110,8 @@ static inline void lqp_transpose_2x2(double (*dst)[NXP], int dr, int dc, const d
 }
 
 /* dst[i][j] = src[j][i] for i, j < NX (src and dst distinct). */
-static void lqp_transpose_x(double (*LQP_RESTRICT dst)[NXP],
-                            const double (*LQP_RESTRICT src)[NXP]) {
+static LQP_HOT void lqp_transpose_x(double (*LQP_RESTRICT dst)[NXP],
+                                    const double (*LQP_RESTRICT src)[NXP]) {
   int i, j;
   for (i = 0; i + 1 < NX; i += 2) {
     for (j = 0; j + 1 < NX; j += 2) lqp_transpose_2x2(dst, i, j, src, j, i);
@@ -124,7 +125,7 @@ static void lqp_transpose_x(double (*LQP_RESTRICT dst)[NXP],
 }
 
 /* P[i][j] = P[j][i] for j > i: the strict upper triangle from the lower one. */
-static void lqp_mirror_lower(double (*P)[NXP]) {
+static LQP_HOT void lqp_mirror_lower(double (*P)[NXP]) {
   int i, j;
   for (i = 0; i + 1 < NX; i += 2) {
     P[i][i + 1] = P[i + 1][i];
@@ -137,7 +138,7 @@ static void lqp_mirror_lower(double (*P)[NXP]) {
 }
 
 /* Cholesky of the NU x NU block in Luu (lower, full rows on entry). Returns 0 on success. */
-static int lqp_input_cholesky(double (*LQP_RESTRICT L)[NU], double* LQP_RESTRICT dinv) {
+static LQP_HOT int lqp_input_cholesky(double (*LQP_RESTRICT L)[NU], double* LQP_RESTRICT dinv) {
   int c, i, j;
   for (c = 0; c < NU; ++c) {
     double piv = L[c][c];
@@ -159,7 +160,7 @@ static int lqp_input_cholesky(double (*LQP_RESTRICT L)[NU], double* LQP_RESTRICT
 /* Columns 0..r of a padded row, rounded up to the SIMD block of 4. */
 #define LQP_TRI_LEN(r) (((r) + 4) / 4 * 4)
 
-static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
+static LQP_HOT int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
   LQP_FN(workspace)* w = &qp->ws;
   const double(*LQP_RESTRICT P1)[NXP] = (const double(*)[NXP])w->P[k + 1];
   const double* LQP_RESTRICT v = w->ba_val[k];
@@ -264,7 +265,7 @@ static int lqp_factor_stage(LQP_FN(solver) * qp, int k) {
   return 0;
 }
 
-static int lqp_factorize(LQP_FN(solver) * qp) {
+static LQP_HOT int lqp_factorize(LQP_FN(solver) * qp) {
   LQP_FN(workspace)* w = &qp->ws;
   int k, i;
   {
@@ -294,8 +295,8 @@ static int lqp_factorize(LQP_FN(solver) * qp) {
  *   Hbar dz + G' pi = -g,   dx_{k+1} = [B A] dz_k + e_k,   dx_0 = 0,
  * i.e. the Newton system after eliminating the inequalities. pi is the dynamics multiplier.
  * Pe = P_{k+1} e_k when e is the iterate's dynamics residual, or NULL to compute it. */
-static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e)[NX],
-                              double (*Pe)[NXP], double (*dz)[NZ], double (*pi)[NX]) {
+static LQP_HOT void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e)[NX],
+                                      double (*Pe)[NXP], double (*dz)[NZ], double (*pi)[NX]) {
   int k, i, j;
   for (i = 0; i < NX; ++i) w->pv[NN][i] = g[NN][NU + i];
   for (i = NX; i < NXP; ++i) w->pv[NN][i] = 0.0;
@@ -357,8 +358,8 @@ static void lqp_riccati_solve(LQP_FN(workspace) * w, double (*g)[NZ], double (*e
 /* Residual of that linear system at (dz, pi), computed from the unfactored stage matrices.
  * With large barrier weights the Riccati recursion loses digits to cancellation; this residual
  * does not, so one refinement step restores the accuracy. Returns its inf-norm. */
-static double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double (*e)[NX],
-                                   double (*dz)[NZ], double (*pi)[NX]) {
+static LQP_HOT double lqp_reduced_residual(LQP_FN(solver) * qp, double (*g)[NZ], double (*e)[NX],
+                                           double (*dz)[NZ], double (*pi)[NX]) {
   LQP_FN(workspace)* w = &qp->ws;
   double nrm = 0.0;
   int k, i, j;
