@@ -50,8 +50,11 @@
 
 /* With the dispatch, the interior-point iteration is compiled twice, for the baseline ISA and for
  * AVX2 (lqp_iterate in ocp_qp_ipm.c); the functions it calls are inlined into both copies
- * (LQP_HOT), so that all its loops, not only the row kernels, use the CPU's vector width. */
-#ifdef LQP_DISPATCH_AVX2
+ * (LQP_HOT), so that all its loops, not only the row kernels, use the CPU's vector width. Only
+ * in optimised builds: at -O0 (Debug, sanitizers) the forced inlining multiplied the compile
+ * time of each instance by 15 and bought nothing. */
+#if defined(LQP_DISPATCH_AVX2) && defined(__OPTIMIZE__)
+#define LQP_IPM_AVX2 1
 #define LQP_HOT __attribute__((always_inline)) inline
 #else
 #define LQP_HOT
@@ -227,6 +230,7 @@ void LQP_FN(init)(LQP_FN(solver) * qp) {
 #undef LQP_SIMD_SSE2
 #undef LQP_DISPATCH_AVX2
 #undef LQP_HOT
+#undef LQP_IPM_AVX2
 #undef LQP_SPARSE_BA
 #undef LQP_BA_UNROLLED
 #undef LQP_A_NNZ

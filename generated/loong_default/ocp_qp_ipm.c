@@ -812,7 +812,7 @@ static LQP_HOT int lqp_iterate_body(LQP_FN(solver) * qp, int max_iter, int* iter
   return status;
 }
 
-#ifdef LQP_DISPATCH_AVX2
+#ifdef LQP_IPM_AVX2
 __attribute__((target("avx2,fma"))) static int lqp_iterate_avx2(LQP_FN(solver) * qp, int max_iter,
                                                                 int* iter_out,
                                                                 lqp_residuals* res_out,
@@ -822,7 +822,7 @@ __attribute__((target("avx2,fma"))) static int lqp_iterate_avx2(LQP_FN(solver) *
 #endif
 static int lqp_iterate(LQP_FN(solver) * qp, int max_iter, int* iter_out, lqp_residuals* res_out,
                        double* dist0, double* dist) {
-#ifdef LQP_DISPATCH_AVX2
+#ifdef LQP_IPM_AVX2
   if (lqp_cpu_has_avx2_fma()) return lqp_iterate_avx2(qp, max_iter, iter_out, res_out, dist0, dist);
 #endif
   return lqp_iterate_body(qp, max_iter, iter_out, res_out, dist0, dist);
