@@ -48,6 +48,18 @@
 #include <immintrin.h>
 #endif
 
+/* With the dispatch, the interior-point iteration is compiled twice, for the baseline ISA and for
+ * AVX2 (lqp_iterate in ocp_qp_ipm.c); the functions it calls are inlined into both copies
+ * (LQP_HOT), so that all its loops, not only the row kernels, use the CPU's vector width. Only
+ * in optimised builds: at -O0 (Debug, sanitizers) the forced inlining multiplied the compile
+ * time of each instance by 15 and bought nothing. */
+#if defined(LQP_DISPATCH_AVX2) && defined(__OPTIMIZE__)
+#define LQP_IPM_AVX2 1
+#define LQP_HOT __attribute__((always_inline)) inline
+#else
+#define LQP_HOT
+#endif
+
 #define NX LQP_NX
 #define NU LQP_NU
 #define NN LQP_N
@@ -113,6 +125,15 @@ static const int lqp_a_pattern[][2] = LQP_A_PATTERN;
 #ifdef LQP_B_PATTERN
 static const int lqp_b_pattern[][2] = LQP_B_PATTERN;
 #define LQP_B_NNZ ((int)(sizeof(lqp_b_pattern) / sizeof(lqp_b_pattern[0])))
+#endif
+
+/* With both patterns, a generated config may also list the nonzeros of [B A] as the X-macro
+ * LQP_BA_ENTRIES(E), E(n, row, col, first, last) in column order: the Riccati products are then
+ * straight-line code over them (ocp_qp_kernels.c), vectorised over the padded rows. The list is
+ * checked once against the patterns; on any difference the column-list kernels are used. */
+#if defined(LQP_A_PATTERN) && defined(LQP_B_PATTERN) && defined(LQP_BA_ENTRIES) && \
+    !defined(LQP_NO_UNROLLED_BA)
+#define LQP_BA_UNROLLED 1
 #endif
 
 /* Entries n of column c of [B A] and their rows. Dense: column-major, every row. */
@@ -208,6 +229,9 @@ void LQP_FN(init)(LQP_FN(solver) * qp) {
 #undef LQP_SIMD_AVX
 #undef LQP_SIMD_SSE2
 #undef LQP_DISPATCH_AVX2
+#undef LQP_HOT
+#undef LQP_IPM_AVX2
 #undef LQP_SPARSE_BA
+#undef LQP_BA_UNROLLED
 #undef LQP_A_NNZ
 #undef LQP_B_NNZ
