@@ -130,11 +130,14 @@ void write_folder_contents(const std::filesystem::path& dir, const CampaignResul
     thrust.series.push_back(std::move(st));
   }
   // The yardsticks' optimal speed profiles, for where the flight loses time against them.
-  const auto overlay = [&](const std::optional<LevelFlightBound>& b, const std::string& name) {
-    if (b) speed.series.push_back(plot::Series{.name = name, .x = b->t, .y = b->v});
+  // Black and grey: the palette's first colours are the first trials'.
+  const auto overlay = [&](const std::optional<LevelFlightBound>& b, const std::string& name,
+                           const char* colour) {
+    if (b)
+      speed.series.push_back(plot::Series{.name = name, .x = b->t, .y = b->v, .colour = colour});
   };
-  overlay(ctx.bound_profile, "point-mass bound (horizontal drag)");
-  overlay(ctx.body_drag_bound, "point-mass bound (body drag)");
+  overlay(ctx.bound_profile, "point-mass bound (horizontal drag)", "#000000");
+  overlay(ctx.body_drag_bound, "point-mass bound (body drag)", "#8c8c8c");
   // Zoom to the mission (the flown paths, start and goal, 10 % margin, at least 3 m), start and
   // goal marked, the legend inside the frame.
   {
