@@ -270,6 +270,20 @@ std::vector<std::size_t> plan_snapshots(const SnapshotRing& ring) {
   return idx;
 }
 
+// The plans of plan_snapshots and the newest cycle's stage references, projected by `to_view`
+// (finite points only).
+template <class Projection>
+void add_plans_and_reference(const SnapshotRing& ring, const Projection& to_view, MapView& v) {
+  const auto projected = [&](const std::vector<Eigen::Vector3d>& points) {
+    std::vector<Point2> line;
+    for (const Eigen::Vector3d& p : points)
+      if (p.allFinite()) line.push_back(to_view(p));
+    return line;
+  };
+  for (std::size_t i : plan_snapshots(ring)) v.plans.push_back(projected(ring[i].plan));
+  if (ring.size() > 0) v.reference = projected(ring[ring.size() - 1].reference);
+}
+
 // Horizontal direction of the last second of flight (the mission's if the vehicle hardly moved).
 Eigen::Vector2d track_direction(const TrialResult& t) {
   const auto& s = t.log.samples;
@@ -342,15 +356,7 @@ void write_top(const std::filesystem::path& file, int index, const TrialResult& 
     if (!poly.empty()) v.corridors.push_back(std::move(poly));
   }
   if (moved) v.title += "; corridor slices at the nearest height it exists";
-  for (std::size_t i : plan_snapshots(log.recent)) {
-    std::vector<Point2> line;
-    for (const Eigen::Vector3d& p : log.recent[i].plan)
-      if (p.allFinite()) line.push_back(xy(p));
-    v.plans.push_back(std::move(line));
-  }
-  if (log.recent.size() > 0)
-    for (const Eigen::Vector3d& p : log.recent[log.recent.size() - 1].reference)
-      if (p.allFinite()) v.reference.push_back(xy(p));
+  add_plans_and_reference(log.recent, xy, v);
   for (const TrialSample& s : log.samples)
     if (inside(v.range, xy(s.position), 5.0)) {
       v.path.push_back(xy(s.position));
@@ -429,15 +435,7 @@ void write_side(const std::filesystem::path& file, int index, const TrialResult&
     auto poly = clip_box(lo, hi, hs);
     if (!poly.empty()) v.corridors.push_back(std::move(poly));
   }
-  for (std::size_t i : plan_snapshots(log.recent)) {
-    std::vector<Point2> line;
-    for (const Eigen::Vector3d& p : log.recent[i].plan)
-      if (p.allFinite()) line.push_back(sz(p));
-    v.plans.push_back(std::move(line));
-  }
-  if (log.recent.size() > 0)
-    for (const Eigen::Vector3d& p : log.recent[log.recent.size() - 1].reference)
-      if (p.allFinite()) v.reference.push_back(sz(p));
+  add_plans_and_reference(log.recent, sz, v);
   for (const TrialSample& s : log.samples)
     if (std::abs(sz(s.position).x) <= kHalfView + 5.0) {
       v.path.push_back(sz(s.position));
