@@ -60,7 +60,8 @@ SvgDocument LinePlot::render() const {
   std::size_t longest = 0;
   for (const Series& s : series) longest = std::max(longest, s.name.size());
   const double box_w = std::min(max_w, 44.0 + char_w * static_cast<double>(longest));
-  const std::size_t max_chars = static_cast<std::size_t>((box_w - 44.0) / char_w);
+  // (+1e-9: a box sized for the longest name gives back exactly its length, not one less.)
+  const std::size_t max_chars = static_cast<std::size_t>((box_w - 44.0) / char_w + 1e-9);
   const double x0 = axes.right() - box_w - 8.0, y0 = axes.top() + 8.0;
   doc.rect({x0, y0}, box_w, row * static_cast<double>(series.size()) + 6.0,
            "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999\"");

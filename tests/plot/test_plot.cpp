@@ -132,6 +132,21 @@ TEST(LinePlot, ParsesBackWithOnePolylinePerSeriesInsideThePlotArea) {
   EXPECT_EQ(titles[0], p.title);
 }
 
+// The legend box is sized for the longest name: that name is drawn in full at every length the
+// plot area fits (a rounding of the box's width had cut "trial 9 (goal)" to "trial 0 (g...").
+TEST(LinePlot, LegendNamesThatFitAreDrawnInFull) {
+  for (std::size_t n = 1; n <= 60; ++n) {
+    LinePlot p = three_series();
+    p.series[2].name = std::string(n, 'x');
+    std::vector<std::string> legend;
+    for (const auto& t : elements_named(parse_xml(p.render().str()), "text"))
+      if (t.attributes.count("class") && t.attributes.at("class") == "legend")
+        legend.push_back(t.text);
+    ASSERT_EQ(legend.size(), 3u);
+    EXPECT_EQ(legend[2], p.series[2].name) << n << " characters";
+  }
+}
+
 TEST(LinePlot, TickLabelsAreEvenlySpacedNumbersCoveringTheData) {
   const auto xml = parse_xml(three_series().render().str());
   std::vector<std::pair<double, double>> xticks;  // (value, pixel x)
