@@ -75,7 +75,8 @@ struct SimArgs {
   std::string config;
   config::RuntimeConfig file;
   int map_spread = 1;           // frontend reference: cycles a frame's map insertion spans
-  bool map_keep_first = false;  // frontend reference: a voxel keeps its first point
+  bool map_keep_first = false;   // frontend reference: a voxel keeps its first point (config's default)
+  bool map_keep_latest = false;  // frontend reference: a voxel keeps its latest point
 };
 
 // The settings this run flies: the file's, with the flag-backed ones as the flags now hold them.
@@ -190,7 +191,10 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
                                          timealloc_weights_path());
     if (args.map_spread < 1) throw std::runtime_error("--map-spread must be >= 1");
     c.frontend->map_spread_cycles = args.map_spread;
-    c.frontend->map.keep_first_point = args.map_keep_first;
+    if (args.map_keep_first && args.map_keep_latest)
+      throw std::runtime_error("--map-keep-first and --map-keep-latest exclude each other");
+    if (args.map_keep_first) c.frontend->map.keep_first_point = true;
+    if (args.map_keep_latest) c.frontend->map.keep_first_point = false;
     const scenario::FrontEndReferenceConfig& fc = *c.frontend;
     c.reference = std::make_unique<scenario::FrontEndReference>(fc);
   } else if (args.reference == "straight") {
@@ -576,7 +580,10 @@ void register_sim(CLI::App& app, CommandList& commands) {
                   "frontend: insert each LiDAR frame into the map over N cycles (compute spread)")
       ->capture_default_str();
   sub->add_flag("--map-keep-first", args->map_keep_first,
-                "frontend: a map voxel keeps its first point (fewer corridor re-builds)");
+                "frontend: a map voxel keeps its first point (frontend.map_keep_first, default)");
+  sub->add_flag("--map-keep-latest", args->map_keep_latest,
+                "frontend: a map voxel keeps its latest point (its stored point wanders as the "
+                "viewpoint moves: more corridor re-builds)");
   sub->add_flag("--no-observed-limit", args->no_observed_limit,
                 "frontend reference: let the path run into space no LiDAR ray has crossed");
   sub->add_option("--config", args->config,

@@ -13,6 +13,7 @@ frontend:
   observed_limit: true       # the path ends before unobserved space (false: --no-observed-limit)
   path_visibility: true      # path samples the sensor saw through to count as observed
   mapping_thread: true       # map insertion off the control cycle, used from the next cycle
+  map_keep_first: true       # a map voxel keeps its first return (false: the latest; --map-keep-latest)
   search_nodes: 20000        # [100, 1e6] A* nodes per cycle (past it: the path to the voxel nearest the goal)
   time_allocation: heuristic # heuristic | mlp (the shipped network; plan: --weights FILE)
   trajectory_reuse: true     # A* starts from p_G of the last MPCC solution (false: Table II ablation)

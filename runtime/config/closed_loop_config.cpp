@@ -78,6 +78,7 @@ scenario::FrontEndReferenceConfig frontend_config(const RuntimeConfig& config,
   fc.limit_to_observed = config.sensor.lidar != LidarKind::off && f.observed_limit;
   fc.path_visibility = f.path_visibility;
   fc.mapping_thread = f.mapping_thread;
+  fc.map.keep_first_point = f.map_keep_first;
   if (fc.limit_to_observed) {
     fc.lidar = lidar_config(config.sensor);
     // A ray without a return saw free space up to the sensor's range: the plan reaches 45 m.

@@ -68,6 +68,7 @@ void read_frontend(const YamlReader& r, const Section& s, FrontEndSettings& f) {
   s.boolean("observed_limit", f.observed_limit);
   s.boolean("path_visibility", f.path_visibility);
   s.boolean("mapping_thread", f.mapping_thread);
+  s.boolean("map_keep_first", f.map_keep_first);
   if (const YAML::Node* n = s.find("search_nodes")) {
     const double v = r.number(*n, s.key("search_nodes"), 100.0, 1000000.0, kClosed);
     if (v != std::floor(v)) r.fail(*n, s.key("search_nodes"), "expected a whole number of nodes");
@@ -170,7 +171,7 @@ RuntimeConfig read_node(const YamlReader& r, const YAML::Node& root, RuntimeConf
   read_frontend(r,
                 section(r, top, "frontend",
                         {"window", "clearance_margin", "flight_band", "observed_limit",
-                         "path_visibility", "mapping_thread", "search_nodes", "time_allocation",
+                         "path_visibility", "mapping_thread", "map_keep_first", "search_nodes", "time_allocation",
                          "allocation", "path_clearance", "trajectory_reuse", "waypoints"}),
                 c.frontend);
 
@@ -223,6 +224,7 @@ std::string runtime_config_yaml(const RuntimeConfig& c) {
                    f.window, f.clearance_margin, f.z_min, f.z_max);
   s += fmt::format("  observed_limit: {}\n  path_visibility: {}\n  mapping_thread: {}\n",
                    b(f.observed_limit), b(f.path_visibility), b(f.mapping_thread));
+  s += fmt::format("  map_keep_first: {}\n", b(f.map_keep_first));
   s += fmt::format("  search_nodes: {}\n  time_allocation: {}\n", f.search_nodes,
                    to_string(f.time_allocation));
   s += fmt::format("  trajectory_reuse: {}\n  waypoints: {}\n", b(f.trajectory_reuse),

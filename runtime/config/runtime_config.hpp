@@ -70,6 +70,8 @@ struct FrontEndSettings {
   // Map insertion and observed-space rays on the mapping thread, off the control cycle
   // (FrontEndReferenceConfig::mapping_thread).
   bool mapping_thread = true;
+  // A map voxel keeps its first return, not the latest (LocalMapConfig::keep_first_point).
+  bool map_keep_first = true;
   double allocation_max_speed = 20.0;         // m/s, heuristic segment durations
   double allocation_max_acceleration = 15.0;  // m/s^2
   TimeAllocation time_allocation = TimeAllocation::heuristic;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "frontend/cpu_timer.hpp"
 #include "frontend/cycle_profile.hpp"
@@ -91,6 +93,30 @@ namespace {
 bool reuse_failed(FrontEndStatus s) {
   return s == FrontEndStatus::kCorridorFailed || s == FrontEndStatus::kNoPath ||
          s == FrontEndStatus::kStartOutsideWindow;
+}
+
+// Distance from the segment a -> b to the nearest of `points` (+infinity for none).
+double segment_clearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const std::vector<Eigen::Vector3d>& points) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& o : points) {
+    const double t = len2 > 0.0 ? std::clamp((o - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - o).norm());
+  }
+  return best;
+}
+
+// Below this clearance of the vehicle's own seed no corridor is rebuilt from where it is.
+constexpr double kMinRebuildClearance = 0.02;  // m
+
+// The vehicle stops, at the front end's own acceleration bound, within the clearance margin
+// (corridor radius less the fallback radius): the distance the margin keeps for tracking error.
+bool can_stop_within_margin(const FrontEndConfig& c, const Eigen::Vector3d& velocity) {
+  const double margin = c.corridor.robot_radius - c.fallback_robot_radius;
+  const double a = c.allocation.max_acceleration;
+  return a > 0.0 && velocity.squaredNorm() <= 2.0 * a * margin;
 }
 
 // The per-module lap times of FrontEndTimings (total_ms is the cycle's own clock).
@@ -209,11 +235,32 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
         build_corridor(plan.path[i], plan.path[i + 1], plan.corridors[i], plan.corridor_boxes[i],
                        plan.corridor_stamps[i], &plan.reused_corridors);
     if (!corridor::usable(st) && i == 0 && config_.fallback_robot_radius > 0.0) {
+      const bool at_rest = can_stop_within_margin(config_, in.velocity);
       const double r = config_.corridor.robot_radius;
       config_.corridor.robot_radius = config_.fallback_robot_radius;
       const corridor::CorridorStatus retry =
           build_corridor(plan.path[0], plan.path[1], plan.corridors[0], plan.corridor_boxes[0],
                          plan.corridor_stamps[0]);
+      if (!corridor::usable(retry) && at_rest) {
+        // A vehicle at rest closer to a point than even the fallback radius allows (a start
+        // beside a trunk): the corridor is rebuilt from where it is, at 90 % of the seed's own
+        // clearance, so that the plan can only move away. Without it the first segment failed
+        // every cycle and the vehicle, holding a plan made before the first LiDAR frame, flew
+        // into the trunk. Only at rest: in flight the tracking error at speed eats what the
+        // smaller radius gives away (between poles the plan then skimmed them).
+        const double d = segment_clearance(plan.path[0], plan.path[1], crop_);
+        if (d > kMinRebuildClearance && d < config_.fallback_robot_radius) {
+          config_.corridor.robot_radius = 0.9 * d;
+          const corridor::CorridorStatus from_here =
+              build_corridor(plan.path[0], plan.path[1], plan.corridors[0], plan.corridor_boxes[0],
+                             plan.corridor_stamps[0]);
+          config_.corridor.robot_radius = r;
+          if (corridor::usable(from_here)) {
+            plan.corridor_stamps[0] = 0;
+            continue;
+          }
+        }
+      }
       config_.corridor.robot_radius = r;
       if (corridor::usable(retry)) {
         // Certified at the smaller radius only: stamp 0 makes a reuse re-check every point of

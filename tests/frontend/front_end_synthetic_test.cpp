@@ -130,6 +130,50 @@ TEST_F(Fixture, ReuseSeedThroughAnObstaclePlansFromTheVehicle) {
     EXPECT_LE((p.plan->path[i] - r.plan->path[i]).norm(), 1e-12) << i;
 }
 
+// A vehicle closer to an obstacle than even the fallback radius (a start beside a trunk): the
+// first corridor is rebuilt from where the vehicle is, at 90 % of its own clearance, instead of
+// "corridor failed" every cycle. The plan starts at the vehicle, the corridor contains it, and
+// every point of the pillar is outside the corridor by at least that radius.
+TEST_F(Fixture, VehicleInsideTheFallbackRadiusGetsACorridorFromWhereItIs) {
+  cfg.corridor.robot_radius = 0.35;
+  cfg.fallback_robot_radius = 0.3;
+  cfg.trajectory_reuse = false;
+  FrontEnd fe(map, cfg);
+  FrontEndInput in = input();
+  in.position = Eigen::Vector3d(1.0 - 0.3 - 0.25, -2.5, 1.5);  // 0.25 m from the pillar's surface
+  const FrontEndResult r = fe.cycle(in);
+  ASSERT_EQ(r.status, FrontEndStatus::kOk) << to_string(r.status);
+  EXPECT_FALSE(r.plan->braking);
+  const corridor::Polytope& first = r.plan->corridors[0].mpcc;
+  ASSERT_GT(first.size(), 0);
+  EXPECT_LE(first.max_excess(in.position), 1e-9);
+  // The pillar's points (radius 0.3 about (1, -2.5)), each separated by some face by at least
+  // 0.9 of the vehicle's clearance (0.25 m, less the points' 0.047 m spacing on the ring).
+  for (int k = 0; k < 40; ++k)
+    for (double z = 1.0; z <= 2.0; z += 0.05) {
+      const double a = 2.0 * M_PI * k / 40.0;
+      const Eigen::Vector3d o(1.0 + 0.3 * std::cos(a), -2.5 + 0.3 * std::sin(a), z);
+      EXPECT_GE(first.max_excess(o), 0.9 * 0.24) << o.transpose();
+    }
+}
+
+// The same vehicle in flight (faster than it can stop within the clearance margin at the
+// allocation's acceleration): no corridor from where it is; the smaller radius is for a start.
+TEST_F(Fixture, VehicleInsideTheFallbackRadiusInFlightGetsNoCorridorFromWhereItIs) {
+  cfg.corridor.robot_radius = 0.35;
+  cfg.fallback_robot_radius = 0.3;
+  cfg.trajectory_reuse = false;
+  cfg.allocation.max_acceleration = 10.0;  // stops within 0.05 m from below 1 m/s
+  FrontEnd fe(map, cfg);
+  FrontEndInput in = input();
+  in.position = Eigen::Vector3d(1.0 - 0.3 - 0.25, -2.5, 1.5);
+  in.velocity = Eigen::Vector3d(0.0, 0.9, 0.0);
+  EXPECT_EQ(fe.cycle(in).status, FrontEndStatus::kOk);
+  FrontEnd moving(map, cfg);
+  in.velocity = Eigen::Vector3d(0.0, 1.1, 0.0);
+  EXPECT_EQ(moving.cycle(in).status, FrontEndStatus::kCorridorFailed);
+}
+
 TEST_F(Fixture, NanPositionHoldsPreviousPlan) {
   FrontEnd fe(map, cfg);
   const FrontEndResult good = fe.cycle(input());

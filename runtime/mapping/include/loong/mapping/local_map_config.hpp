@@ -13,14 +13,13 @@ struct LocalMapConfig {
   // A voxel is "inflated" (blocked for search) when its centre lies within this distance of the
   // centre of an occupied voxel. Usually the robot radius; 0 inflates nothing.
   double inflation_radius = 0.2;
-  // Which return a voxel keeps as its point: the first one (a voxel's point then never moves, so
-  // a certificate computed from a box's points stays valid until a voxel of the box becomes
-  // occupied), or the latest one (the point wanders over the voxel's surface as the vehicle's
-  // viewpoint changes: on the SUPER map the front end re-certified and rebuilt a median 4
-  // corridors per LiDAR-frame cycle, 2 with first points; map insertion 1.1 -> 0.74 ms).
-  // Both are returns inside the voxel; the corridor radius covers a voxel either way. Off by
-  // default: it changes the corridors, hence the flights (not yet shown to keep their success).
-  bool keep_first_point = false;
+  // Which return a voxel keeps as its point: the first one (the default: a voxel's point then
+  // never moves, so a certificate computed from a box's points stays valid until a voxel of the
+  // box becomes occupied), or the latest one (the point wanders over the voxel's surface as the
+  // viewpoint moves, and every LiDAR frame invalidates the certificates of most corridors near
+  // an obstacle: the front end re-builds them all in one cycle). Both are returns inside the
+  // voxel; the corridor radius covers a voxel either way.
+  bool keep_first_point = true;
   // Points SlidingVoxelMap::stage() can hold for insertStaged() (memory reserved up front, 24 B
   // each); 0 = no staging (stage() inserts at once).
   std::size_t staging_capacity = 0;
