@@ -20,11 +20,6 @@ limits:
   thrust_rate_max: 200.0             # N/s per rotor, symmetric: 0 -> f_max in 64 ms, well above motor bandwidth needs at 100 Hz
   progress_speed_max: 50.0           # m/s, v_theta upper bound (the paper's flights peak at 42.8 m/s)
   progress_accel_max: 60.0           # m/s^2, symmetric; above the 33 m/s^2 thrust limit so thrust, not this, binds
-  # Collective floor: the collective at which two rotors of a side can still stop the largest
-  # roll rate within the horizon, w_max J_x / (N dt (l / sqrt 2) m) = 10 * 0.050 / (0.6 * 0.0795 * 1.55)
-  # = 6.76 m/s^2. Below it a plan could idle every rotor: no torque is left to turn the thrust
-  # back, the attitude keeps rolling and the vehicle falls while it waits.
-  collective_thrust: [6.8, 25.0]       # m/s^2, [min, max] of sum(f) / m
 mpcc:
   horizon: 20                        # N (paper)
   dt: 0.03                           # s (paper)

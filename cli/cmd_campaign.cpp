@@ -19,9 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "airframe/airframe.hpp"
 #include "campaign/campaign_file.hpp"
 #include "campaign/campaign_results.hpp"
 #include "commands.hpp"
+#include "scenario/collective_floor.hpp"
 #include "shipped_files.hpp"
 #include "solver/mpcc_solver.hpp"
 
@@ -187,7 +189,11 @@ int run(const CampaignArgs& a) {
             std::find(airframes.begin(), airframes.end(), sa[i + 1]) == airframes.end())
           airframes.push_back(sa[i + 1]);
     }
-    for (const std::string& af : airframes) solver::MpccSolver::from_airframe(af);
+    // As `loong sim` flies them (the default runtime configuration's collective floor); a job
+    // whose configuration turns the floor off compiles its own.
+    for (const std::string& af : airframes)
+      solver::MpccSolver::from_airframe(
+          scenario::with_collective_floor(airframe::load_airframe(af)));
     std::map<pid_t, const json*> running;
     std::size_t next = 0;
     while (next < todo.size() || !running.empty()) {

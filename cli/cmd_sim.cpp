@@ -23,6 +23,7 @@
 #include "config/runtime_config.hpp"
 #include "plant/sitl_fcu.hpp"
 #include "plot/atomic_file.hpp"
+#include "scenario/collective_floor.hpp"
 #include "scenario/cycle_profile_csv.hpp"
 #include "scenario/flight_report.hpp"
 #include "scenario/frontend_reference.hpp"
@@ -74,8 +75,9 @@ struct SimArgs {
   // flag defaults above). apply_config_file fills every flag not given from it.
   std::string config;
   config::RuntimeConfig file;
-  int map_spread = 1;           // frontend reference: cycles a frame's map insertion spans
-  bool map_keep_first = false;   // frontend reference: a voxel keeps its first point (config's default)
+  int map_spread = 1;  // frontend reference: cycles a frame's map insertion spans
+  bool map_keep_first =
+      false;  // frontend reference: a voxel keeps its first point (config's default)
   bool map_keep_latest = false;  // frontend reference: a voxel keeps its latest point
 };
 
@@ -163,8 +165,7 @@ scenario::RateLoopModel rate_loop_model(const SimArgs& args) {
   return m;
 }
 
-ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af,
-                                const std::string& airframe_path) {
+ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& af) {
   ControllerSetup c;
   if (args.controller == "tracking") {
     if (af.params.name != "loong_default")
@@ -181,7 +182,11 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
   if (args.controller != "mpcc")
     throw std::runtime_error("--controller must be 'mpcc' or 'tracking', got '" + args.controller +
                              "'");
-  c.solver = std::make_unique<solver::MpccSolver>(solver::MpccSolver::from_airframe(airframe_path));
+  // The airframe as the closed loop flies it: with the collective floor of the runtime
+  // configuration unless the file sets its own collective range.
+  const airframe::Airframe flown =
+      settings_of(args).controller.collective_floor ? scenario::with_collective_floor(af) : af;
+  c.solver = std::make_unique<solver::MpccSolver>(solver::MpccSolver::from_airframe(flown));
   scenario::PolylineReferenceConfig prc;
   prc.corridor.robot_radius = args.robot_radius;
   prc.corridor.max_faces = std::max(1, c.solver->iface().ng - 1);  // one row: the tilt bound
@@ -287,7 +292,7 @@ int run_sim(const SimArgs& args) {
   }
   const std::string airframe_path = args.airframe.empty() ? default_airframe_path() : args.airframe;
   const airframe::Airframe af = airframe::load_airframe(airframe_path);
-  ControllerSetup setup = make_controller(args, af, airframe_path);
+  ControllerSetup setup = make_controller(args, af);
   scenario::Controller& controller = *setup.controller;
 
   scenario::RunnerConfig rc;

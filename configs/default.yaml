@@ -29,6 +29,7 @@ controller:
   reference: straight        # straight | frontend (--reference)
   braking_eta: 0.95          # (0, 1]: fraction of the level-flight deceleration braking plans with (--braking-eta)
   tilt_max_deg: 85.0         # deg, (0, 180]: MPCC tilt bound on the soft-row stages, 180 none (--tilt-max)
+  collective_floor: true     # MPCC collective >= what stops the largest roll/pitch rate within its horizon (airframes without limits.collective_thrust)
   cruise_speed: 5.0          # m/s, (0, 100]: tracking controller only (--cruise-speed)
 trial:
   time_limit: 30.0           # s, (0, 3600]: per trial (--time-limit)

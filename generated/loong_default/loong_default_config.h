@@ -129,10 +129,6 @@
   E(97, 17, 22, 1, 1) \
   E(98, 17, 23, 1, 0) \
   E(99, 18, 23, 0, 1)
-/* General rows lg <= C x + D u <= ug (the problem's constraints, one row each). */
-#define LQP_NGEN 1
-#define LQP_GEN_NZCOLS 4
-#define LQP_GEN_ZCOLS {18, 19, 20, 21} /* of z = [u; x] */
 
 /* SQP-RTI instance (sqp_rti.h). */
 #define LRTI_FN(name) loong_default_##name
@@ -165,23 +161,6 @@
 #define LRTI_SLACK_L1 1000000.0
 #define LRTI_SLACK_L2 1000000.0
 #define LRTI_X_INIT {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.801375, 3.801375, 3.801375, 3.801375, 0.0, 0.0} /* hover */
-
-/* General constraints lo <= h(x, u, p) <= hi, rows: collective_thrust. */
-#define LRTI_NGEN 1
-#define LRTI_GEN_EVAL loong_default_constr
-#define LRTI_GEN_WORK LOONG_DEFAULT_CONSTR_WORK_SIZE
-#define LRTI_GEN_HESS_EVAL loong_default_constr_hess
-#define LRTI_GEN_HESS_WORK LOONG_DEFAULT_CONSTR_HESS_WORK_SIZE
-#define LRTI_GEN_FIRST {1}
-#define LRTI_GEN_LAST {20}
-#define LRTI_GEN_HAS_LO {1}
-#define LRTI_GEN_LO {6.8}
-#define LRTI_GEN_HAS_HI {1}
-#define LRTI_GEN_HI {33.0}
-#define LRTI_GEN_SOFT {0}
-#define LRTI_GEN_L1 {0.0}
-#define LRTI_GEN_L2 {0.0}
-#define LRTI_GEN_RUNTIME_BOUNDS {0}
 
 /* MPCC layout (x = [p q v w f theta v_theta], u = [df dv_theta]). */
 #define LRTI_N_ROTORS 4

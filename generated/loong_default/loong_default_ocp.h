@@ -138,35 +138,6 @@ int loong_default_terminal_hess(const double* const* LOONG_RESTRICT in, double* 
 /* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
 const int* loong_default_terminal_hess_sparsity_out(int k);
 
-/* loong_default_constr: 3 inputs, 3 outputs; 4 operations (4 without sharing). */
-#define LOONG_DEFAULT_CONSTR_N_IN 3
-#define LOONG_DEFAULT_CONSTR_N_OUT 3
-#define LOONG_DEFAULT_CONSTR_WORK_SIZE 0
-#define LOONG_DEFAULT_CONSTR_IN0_SIZE 19 /* x */
-#define LOONG_DEFAULT_CONSTR_IN1_SIZE 5 /* u */
-#define LOONG_DEFAULT_CONSTR_IN2_SIZE 7 /* p */
-#define LOONG_DEFAULT_CONSTR_OUT0_NNZ 1 /* h: 1x1 */
-#define LOONG_DEFAULT_CONSTR_OUT1_NNZ 19 /* C: 19x1 */
-#define LOONG_DEFAULT_CONSTR_OUT2_NNZ 5 /* D: 5x1 */
-int loong_default_constr(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
-/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
-const int* loong_default_constr_sparsity_out(int k);
-
-/* loong_default_constr_hess: 4 inputs, 3 outputs; 0 operations (0 without sharing). */
-#define LOONG_DEFAULT_CONSTR_HESS_N_IN 4
-#define LOONG_DEFAULT_CONSTR_HESS_N_OUT 3
-#define LOONG_DEFAULT_CONSTR_HESS_WORK_SIZE 0
-#define LOONG_DEFAULT_CONSTR_HESS_IN0_SIZE 19 /* x */
-#define LOONG_DEFAULT_CONSTR_HESS_IN1_SIZE 5 /* u */
-#define LOONG_DEFAULT_CONSTR_HESS_IN2_SIZE 7 /* p */
-#define LOONG_DEFAULT_CONSTR_HESS_IN3_SIZE 1 /* mu */
-#define LOONG_DEFAULT_CONSTR_HESS_OUT0_NNZ 361 /* Q: 19x19 */
-#define LOONG_DEFAULT_CONSTR_HESS_OUT1_NNZ 95 /* S: 19x5 */
-#define LOONG_DEFAULT_CONSTR_HESS_OUT2_NNZ 25 /* R: 5x5 */
-int loong_default_constr_hess(const double* const* LOONG_RESTRICT in, double* const* LOONG_RESTRICT out, double* LOONG_RESTRICT work);
-/* Sparsity of output k: {rows, cols, colptr[cols + 1], rowind[nnz]} (CSC); NULL if k is out of range. */
-const int* loong_default_constr_hess_sparsity_out(int k);
-
 #ifdef __cplusplus
 }
 #endif

@@ -168,19 +168,22 @@ RuntimeConfig read_node(const YamlReader& r, const YAML::Node& root, RuntimeConf
   sensor.choice("lidar", c.sensor.lidar, kLidarNames);
   sensor.number("resolution_deg", c.sensor.resolution_deg, 0.1, 10.0, kClosed);
 
-  read_frontend(r,
-                section(r, top, "frontend",
-                        {"window", "clearance_margin", "flight_band", "observed_limit",
-                         "path_visibility", "mapping_thread", "map_keep_first", "search_nodes", "time_allocation",
-                         "allocation", "path_clearance", "trajectory_reuse", "waypoints"}),
-                c.frontend);
+  read_frontend(
+      r,
+      section(r, top, "frontend",
+              {"window", "clearance_margin", "flight_band", "observed_limit", "path_visibility",
+               "mapping_thread", "map_keep_first", "search_nodes", "time_allocation", "allocation",
+               "path_clearance", "trajectory_reuse", "waypoints"}),
+      c.frontend);
 
-  const Section ctl = section(r, top, "controller",
-                              {"kind", "reference", "braking_eta", "tilt_max_deg", "cruise_speed"});
+  const Section ctl = section(
+      r, top, "controller",
+      {"kind", "reference", "braking_eta", "tilt_max_deg", "collective_floor", "cruise_speed"});
   ctl.choice("kind", c.controller.kind, kControllerNames);
   ctl.choice("reference", c.controller.reference, kReferenceNames);
   ctl.number("braking_eta", c.controller.braking_eta, 0.0, 1.0, kOpen);
   ctl.number("tilt_max_deg", c.controller.tilt_max_deg, 0.0, 180.0, kOpen);
+  ctl.boolean("collective_floor", c.controller.collective_floor);
   ctl.number("cruise_speed", c.controller.cruise_speed, 0.0, 100.0, kOpen);
 
   const Section trial = section(r, top, "trial", {"time_limit", "goal_radius", "goal_speed"});
@@ -236,8 +239,9 @@ std::string runtime_config_yaml(const RuntimeConfig& c) {
   const ControllerSettings& k = c.controller;
   s += fmt::format(
       "controller:\n  kind: {}\n  reference: {}\n  braking_eta: {}\n  tilt_max_deg: {}\n"
-      "  cruise_speed: {}\n",
-      to_string(k.kind), to_string(k.reference), k.braking_eta, k.tilt_max_deg, k.cruise_speed);
+      "  collective_floor: {}\n  cruise_speed: {}\n",
+      to_string(k.kind), to_string(k.reference), k.braking_eta, k.tilt_max_deg,
+      b(k.collective_floor), k.cruise_speed);
   s += fmt::format("trial:\n  time_limit: {}\n  goal_radius: {}\n  goal_speed: {}\n",
                    c.trial.time_limit, c.trial.goal_radius, c.trial.goal_speed);
   return s;

@@ -92,7 +92,10 @@ struct ControllerSettings {
   ReferenceKind reference = ReferenceKind::straight;
   double braking_eta = 0.95;   // fraction of the level-flight deceleration braking plans with
   double tilt_max_deg = 85.0;  // MPCC tilt bound on the soft-row stages (180: none)
-  double cruise_speed = 5.0;   // m/s, tracking controller only
+  // The MPCC keeps the collective where the rotors can stop the largest roll/pitch rate within
+  // its horizon (scenario/collective_floor.hpp), on airframes without limits.collective_thrust.
+  bool collective_floor = true;
+  double cruise_speed = 5.0;  // m/s, tracking controller only
   bool operator==(const ControllerSettings&) const = default;
 };
 

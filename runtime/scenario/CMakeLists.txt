@@ -14,6 +14,7 @@ add_library(loong_scenario
   failure_analysis.cpp
   failure_report.cpp
   polyline_reference.cpp
+  collective_floor.cpp
   mpcc_controller.cpp
   terminal_braking.cpp
   attitude_agility.cpp

@@ -175,7 +175,12 @@ MpccSolver MpccSolver::from_generated_dir(const std::filesystem::path& dir, cons
 MpccSolver MpccSolver::from_airframe(const std::filesystem::path& airframe_yaml,
                                      const std::filesystem::path& work_dir,
                                      const std::string& arch_flags) {
-  const airframe::Airframe af = airframe::load_airframe(airframe_yaml.string());
+  return from_airframe(airframe::load_airframe(airframe_yaml.string()), work_dir, arch_flags);
+}
+
+MpccSolver MpccSolver::from_airframe(const airframe::Airframe& af,
+                                     const std::filesystem::path& work_dir,
+                                     const std::string& arch_flags) {
   const SolverCodegenResult code = generate_solver_code(af);
   // Key the folder by the generated text: a changed airframe or generator gets a fresh build.
   std::size_t h = std::hash<std::string>{}(code.model.module.source() + code.ocp.source());

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "airframe/airframe.hpp"
 #include "loong_solver_interface.h"
 
 namespace loong::jit {
@@ -44,6 +45,11 @@ class MpccSolver {
   // arch_flags: extra target flags for the C compiler (e.g. "-march=native" to benchmark for
   // this machine's ISA); empty is the baseline ISA. Each flag set gets its own shared object.
   static MpccSolver from_airframe(const std::filesystem::path& airframe_yaml,
+                                  const std::filesystem::path& work_dir = {},
+                                  const std::string& arch_flags = {});
+  // The same for an airframe already loaded (and possibly adjusted, e.g. with a closed-loop
+  // collective floor): the cache folder is keyed by the generated code.
+  static MpccSolver from_airframe(const airframe::Airframe& airframe,
                                   const std::filesystem::path& work_dir = {},
                                   const std::string& arch_flags = {});
   // Loads an already generated solver folder (<dir>/<name>_solver.c etc.), compiling it first.

@@ -123,6 +123,8 @@ std::vector<KeyCase> key_cases() {
        [](C c) { return double(c.frontend.path_visibility); }, bool_bads()},
       {"frontend.mapping_thread", "false", 0.0,
        [](C c) { return double(c.frontend.mapping_thread); }, bool_bads()},
+      {"frontend.map_keep_first", "false", 0.0,
+       [](C c) { return double(c.frontend.map_keep_first); }, bool_bads()},
       {"frontend.search_nodes",
        "5000",
        5000.0,
@@ -153,6 +155,8 @@ std::vector<KeyCase> key_cases() {
        number_bads("0", "1.01")},
       {"controller.tilt_max_deg", "60", 60.0, [](C c) { return c.controller.tilt_max_deg; },
        number_bads("0", "181")},
+      {"controller.collective_floor", "false", 0.0,
+       [](C c) { return double(c.controller.collective_floor); }, bool_bads()},
       {"controller.cruise_speed", "7", 7.0, [](C c) { return c.controller.cruise_speed; },
        number_bads("0", "200")},
       {"trial.time_limit", "12", 12.0, [](C c) { return c.trial.time_limit; },
@@ -197,6 +201,8 @@ TEST(RuntimeConfig, ShippedDefaultFileIsTheBuiltInDefaults) {
   EXPECT_EQ(c.controller.reference, loong::config::ReferenceKind::straight);
   EXPECT_DOUBLE_EQ(c.controller.braking_eta, 0.95);
   EXPECT_DOUBLE_EQ(c.controller.tilt_max_deg, 85.0);
+  EXPECT_TRUE(c.controller.collective_floor);
+  EXPECT_TRUE(c.frontend.map_keep_first);
   EXPECT_DOUBLE_EQ(c.controller.cruise_speed, 5.0);
   EXPECT_DOUBLE_EQ(c.trial.time_limit, 30.0);
   EXPECT_DOUBLE_EQ(c.trial.goal_radius, 1.0);
@@ -209,7 +215,7 @@ TEST(RuntimeConfig, ShippedDefaultFileListsEveryKey) {
   std::set<std::string> known;
   for (const KeyCase& k : key_cases()) known.insert(k.path);
   EXPECT_EQ(in_file, known);
-  EXPECT_EQ(known.size(), 25u);
+  EXPECT_EQ(known.size(), 27u);
 }
 
 TEST(RuntimeConfig, EmptyFileIsTheDefaults) {

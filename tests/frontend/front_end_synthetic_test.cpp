@@ -141,6 +141,7 @@ TEST_F(Fixture, VehicleInsideTheFallbackRadiusGetsACorridorFromWhereItIs) {
   FrontEnd fe(map, cfg);
   FrontEndInput in = input();
   in.position = Eigen::Vector3d(1.0 - 0.3 - 0.25, -2.5, 1.5);  // 0.25 m from the pillar's surface
+  in.velocity.setZero();                                       // at rest (a start)
   const FrontEndResult r = fe.cycle(in);
   ASSERT_EQ(r.status, FrontEndStatus::kOk) << to_string(r.status);
   EXPECT_FALSE(r.plan->braking);

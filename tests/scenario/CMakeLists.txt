@@ -1,6 +1,6 @@
 # Scenario runner: point-mass bound, flight metrics, trial endings, mission checks, sensed cloud.
 loong_add_test(scenario_bound_test SOURCES point_mass_bound_test.cpp level_flight_bound_test.cpp
-  terminal_braking_test.cpp attitude_agility_test.cpp
+  terminal_braking_test.cpp attitude_agility_test.cpp collective_floor_test.cpp
   LIBS loong_scenario
   LABELS scenario)
 loong_add_test(scenario_metrics_test SOURCES flight_metrics_test.cpp cycle_profile_csv_test.cpp
