@@ -5,7 +5,7 @@
 namespace loong::plot {
 
 Axes::Axes(const SvgDocument& doc, Range2 d, bool equal_aspect, double ml, double mr, double mt,
-           double mb)
+           double mb, bool exact_range)
     : left_(ml), right_(doc.width() - mr), top_(mt), bottom_(doc.height() - mb) {
   if (right_ - left_ < 10.0 || bottom_ - top_ < 10.0) {
     left_ = 0.0;
@@ -15,6 +15,15 @@ Axes::Axes(const SvgDocument& doc, Range2 d, bool equal_aspect, double ml, doubl
   }
   xt_ = nice_ticks(d.x_lo, d.x_hi);
   yt_ = nice_ticks(d.y_lo, d.y_hi);
+  auto inside = [](Ticks& t) {
+    std::erase_if(t.values, [&](double v) { return v < t.lo - 1e-9 || v > t.hi + 1e-9; });
+  };
+  if (exact_range && d.x_lo < d.x_hi && d.y_lo < d.y_hi) {
+    xt_.lo = d.x_lo, xt_.hi = d.x_hi;
+    yt_.lo = d.y_lo, yt_.hi = d.y_hi;
+    inside(xt_);
+    inside(yt_);
+  }
   if (equal_aspect) {
     // Widen the axis with fewer metres per pixel around its centre, then re-tick it; the tick
     // range may only grow, so the scales stay equal to within one tick rounding.
@@ -27,9 +36,6 @@ Axes::Axes(const SvgDocument& doc, Range2 d, bool equal_aspect, double ml, doubl
     yt_ = nice_ticks(cy - hy, cy + hy);
     xt_.lo = cx - hx, xt_.hi = cx + hx;
     yt_.lo = cy - hy, yt_.hi = cy + hy;
-    auto inside = [](Ticks& t) {
-      std::erase_if(t.values, [&](double v) { return v < t.lo - 1e-9 || v > t.hi + 1e-9; });
-    };
     inside(xt_);
     inside(yt_);
   }

@@ -17,8 +17,11 @@ class Axes {
  public:
   // The plot area is the document minus margins (left, right, top, bottom pixels). With
   // `equal_aspect` the data ranges are widened so one metre is the same length on both axes.
+  // `exact_range`: the axes start from the data range itself, not from it rounded out to whole
+  // ticks (a zoom box stays the box; equal_aspect may still widen one axis).
   Axes(const SvgDocument& doc, Range2 data, bool equal_aspect, double margin_left = 70,
-       double margin_right = 30, double margin_top = 40, double margin_bottom = 55);
+       double margin_right = 30, double margin_top = 40, double margin_bottom = 55,
+       bool exact_range = false);
 
   Point2 to_pixel(double x, double y) const;
   const Ticks& x_ticks() const { return xt_; }

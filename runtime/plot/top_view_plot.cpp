@@ -28,6 +28,17 @@ void draw_marker(SvgDocument& doc, Point2 p, MarkerShape shape, const std::strin
       doc.rect({p.x - 5.0, p.y - 5.0}, 10.0, 10.0,
                "fill=\"" + c + "\" stroke=\"#000\" stroke-width=\"1\"");
       break;
+    case MarkerShape::outline:
+      doc.rect({p.x - 6.0, p.y - 5.0}, 12.0, 10.0,
+               "fill=\"none\" stroke=\"" + c + "\" stroke-width=\"1.2\"");
+      break;
+    case MarkerShape::dot:
+      doc.circle(p, 2.5, "fill=\"" + c + "\"");
+      break;
+    case MarkerShape::block:
+      doc.rect({p.x - 5.0, p.y - 5.0}, 10.0, 10.0,
+               "fill=\"" + c + "\" stroke=\"#555\" stroke-width=\"0.8\"");
+      break;
     case MarkerShape::cross:
       doc.line({p.x - 5.0, p.y - 5.0}, {p.x + 5.0, p.y + 5.0},
                "stroke=\"" + c + "\" stroke-width=\"2.5\"");
@@ -35,6 +46,35 @@ void draw_marker(SvgDocument& doc, Point2 p, MarkerShape shape, const std::strin
                "stroke=\"" + c + "\" stroke-width=\"2.5\"");
       break;
   }
+}
+
+struct LegendPlace {
+  Point2 corner;
+  long count = 0;  // what its box covers: 200 per marker, 20 per path point, 1 per scatter point
+};
+
+// The corner of the plot area whose legend-sized box covers the fewest drawn points.
+LegendPlace legend_place(const TopViewPlot& p, const Axes& axes, double box_w, double box_h,
+                         double pad) {
+  const std::array<Point2, 4> corners = {
+      Point2{axes.left() + pad, axes.top() + pad},
+      Point2{axes.right() - pad - box_w, axes.top() + pad},
+      Point2{axes.left() + pad, axes.bottom() - pad - box_h},
+      Point2{axes.right() - pad - box_w, axes.bottom() - pad - box_h}};
+  LegendPlace best{corners[0], -1};
+  for (const Point2& c : corners) {
+    long count = 0;
+    const auto under = [&](Point2 d) {
+      const Point2 q = axes.to_pixel(d.x, d.y);
+      return q.x >= c.x && q.x <= c.x + box_w && q.y >= c.y && q.y <= c.y + box_h;
+    };
+    for (const auto& path : p.paths)
+      for (Point2 q : path.points) count += under(q) ? 20 : 0;           // paths matter most
+    for (const Marker& mk : p.markers) count += under(mk.at) ? 200 : 0;  // never hide one
+    for (Point2 q : p.scatter) count += under(q) ? 1 : 0;
+    if (best.count < 0 || count < best.count) best = {c, count};
+  }
+  return best;
 }
 
 }  // namespace
@@ -49,6 +89,15 @@ SvgDocument TopViewPlot::render() const {
   for (std::size_t i = 0; i < scatter.size(); ++i) {
     require_finite(scatter[i], "scatter point " + std::to_string(i));
     extend(scatter[i]);
+  }
+  for (std::size_t k = 0; k < obstacle_polygons.size(); ++k) {
+    if (obstacle_polygons[k].size() < 3)
+      throw std::invalid_argument("TopViewPlot: obstacle polygon " + std::to_string(k) +
+                                  " has fewer than 3 vertices");
+    for (Point2 p : obstacle_polygons[k]) {
+      require_finite(p, "obstacle polygon " + std::to_string(k));
+      extend(p);
+    }
   }
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     if (polygons[k].size() < 3)
@@ -88,23 +137,45 @@ SvgDocument TopViewPlot::render() const {
   if (!(r.x_lo <= r.x_hi)) r = Range2{};
   const bool has_bar = v_lo <= v_hi;
   const double margin_right = has_bar ? 110 : 30;
-  double doc_width = width;
-  if (view && fit_width) {
+  const auto doc_width_for = [&](const Range2& range) {
+    if (!view || !fit_width) return width;
     const double plot_h = height - 40 - 55;
-    const double plot_w = plot_h * (r.x_hi - r.x_lo) / (r.y_hi - r.y_lo);
-    doc_width = std::clamp(plot_w + 70 + margin_right, std::min(min_width, width), width);
+    const double plot_w = plot_h * (range.x_hi - range.x_lo) / (range.y_hi - range.y_lo);
+    return std::clamp(plot_w + 70 + margin_right, std::min(min_width, width), width);
+  };
+  const bool exact = view.has_value() && exact_view;
+  std::size_t longest = 0;
+  for (const LegendEntry& e : legend) longest = std::max(longest, e.label.size());
+  const double row = 18.0, box_w = 34.0 + 6.8 * static_cast<double>(longest),
+               box_h = row * static_cast<double>(legend.size()) + 8.0, pad = 8.0;
+  if (view && legend_room && !legend.empty()) {
+    // Grow the view upward by the legend's height while its best corner still covers a marker
+    // or a path point (twice at most: the equal scale may shrink as the view grows).
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const SvgDocument probe(doc_width_for(r), height);
+      const Axes a(probe, r, true, 70, margin_right, 40, 55, exact);
+      if (legend_place(*this, a, box_w, box_h, pad).count < 20 || attempt == 2) break;
+      r.y_hi += (box_h + 2.0 * pad) * (a.y_ticks().hi - a.y_ticks().lo) / (a.bottom() - a.top());
+    }
   }
-  SvgDocument doc(doc_width, height);
-  const Axes axes(doc, r, true, 70, margin_right, 40, 55);
+  SvgDocument doc(doc_width_for(r), height);
+  const Axes axes(doc, r, true, 70, margin_right, 40, 55, exact);
   axes.draw(doc, title, x_label, y_label);
 
-  doc.begin_group("id=\"corridors\" clip-path=\"url(#plot-area)\"");
-  for (const auto& poly : polygons) {
+  const auto pixels = [&](const std::vector<Point2>& poly) {
     std::vector<Point2> px;
     for (Point2 p : poly) px.push_back(axes.to_pixel(p.x, p.y));
-    doc.polygon(px,
-                "fill=\"#4e79a7\" fill-opacity=\"0.15\" stroke=\"#4e79a7\" stroke-width=\"0.8\"");
+    return px;
+  };
+  if (!obstacle_polygons.empty()) {
+    doc.begin_group(
+        "id=\"obstacles\" clip-path=\"url(#plot-area)\" fill=\"#9a9a9a\" stroke=\"#666\" "
+        "stroke-width=\"0.6\"");
+    for (const auto& poly : obstacle_polygons) doc.polygon(pixels(poly), "");
+    doc.end_group();
   }
+  doc.begin_group("id=\"corridors\" clip-path=\"url(#plot-area)\"");
+  for (const auto& poly : polygons) doc.polygon(pixels(poly), polygon_style);
   doc.end_group();
 
   doc.begin_group("id=\"scatter\" clip-path=\"url(#plot-area)\" fill=\"#555555\"");
@@ -132,37 +203,41 @@ SvgDocument TopViewPlot::render() const {
   doc.end_group();
 
   doc.begin_group("id=\"markers\" clip-path=\"url(#plot-area)\"");
-  for (const Marker& m : markers)
-    draw_marker(doc, axes.to_pixel(m.at.x, m.at.y), m.shape, m.colour);
+  // Labels beside their marker: the first of eight places (right above, right below, left
+  // above, left below, then further out) whose box overlaps no label placed before.
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
+  for (const Marker& m : markers) {
+    const Point2 q = axes.to_pixel(m.at.x, m.at.y);
+    draw_marker(doc, q, m.shape, m.colour);
+    if (m.label.empty()) continue;
+    const double w = 6.2 * static_cast<double>(m.label.size()), h = 12.0;
+    const std::array<Point2, 8> at = {Point2{q.x + 7, q.y - 6},      Point2{q.x + 7, q.y + 15},
+                                      Point2{q.x - 7 - w, q.y - 6},  Point2{q.x - 7 - w, q.y + 15},
+                                      Point2{q.x + 7, q.y - 20},     Point2{q.x + 7, q.y + 29},
+                                      Point2{q.x - 7 - w, q.y - 20}, Point2{q.x - 7 - w, q.y + 29}};
+    Point2 best = at[0];
+    for (Point2 a : at) {
+      const Box b{a.x, a.y - h + 2, a.x + w, a.y + 2};
+      bool clear = true;
+      for (const Box& o : placed)
+        clear = clear && (b.x1 < o.x0 || b.x0 > o.x1 || b.y1 < o.y0 || b.y0 > o.y1);
+      if (clear) {
+        best = a;
+        break;
+      }
+    }
+    placed.push_back({best.x, best.y - h + 2, best.x + w, best.y + 2});
+    doc.text(best, m.label,
+             "font-size=\"11\" class=\"marker-label\" stroke=\"#fff\" stroke-width=\"3\" "
+             "paint-order=\"stroke\"");
+  }
   doc.end_group();
 
   if (!legend.empty()) {
-    // The corner of the plot area whose legend-sized box covers the fewest drawn points.
-    std::size_t longest = 0;
-    for (const LegendEntry& e : legend) longest = std::max(longest, e.label.size());
-    const double row = 18.0, box_w = 34.0 + 6.8 * static_cast<double>(longest),
-                 box_h = row * static_cast<double>(legend.size()) + 8.0, pad = 8.0;
-    const std::array<Point2, 4> corners = {
-        Point2{axes.left() + pad, axes.top() + pad},
-        Point2{axes.right() - pad - box_w, axes.top() + pad},
-        Point2{axes.left() + pad, axes.bottom() - pad - box_h},
-        Point2{axes.right() - pad - box_w, axes.bottom() - pad - box_h}};
-    std::size_t best = 0;
-    long best_count = -1;
-    for (std::size_t c = 0; c < corners.size(); ++c) {
-      long count = 0;
-      const auto under = [&](Point2 d) {
-        const Point2 q = axes.to_pixel(d.x, d.y);
-        return q.x >= corners[c].x && q.x <= corners[c].x + box_w && q.y >= corners[c].y &&
-               q.y <= corners[c].y + box_h;
-      };
-      for (const auto& path : paths)
-        for (Point2 p : path.points) count += under(p) ? 20 : 0;         // paths matter most
-      for (const Marker& mk : markers) count += under(mk.at) ? 200 : 0;  // never hide one
-      for (Point2 p : scatter) count += under(p) ? 1 : 0;
-      if (best_count < 0 || count < best_count) best = c, best_count = count;
-    }
-    const Point2 o = corners[best];
+    const Point2 o = legend_place(*this, axes, box_w, box_h, pad).corner;
     doc.begin_group("id=\"legend\"");
     doc.rect(o, box_w, box_h, "fill=\"#ffffff\" fill-opacity=\"0.9\" stroke=\"#999\"");
     for (std::size_t k = 0; k < legend.size(); ++k) {

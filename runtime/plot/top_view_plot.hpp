@@ -18,11 +18,14 @@ struct ScalarPath {
 };
 
 // A point symbol: start, goal, the end of a failed trial.
-enum class MarkerShape { circle, square, cross };
+// In legends also: outline (a corridor's unfilled square in the colour), dot (a small filled
+// dot without a rim, an obstacle sample), block (a filled grey square with a rim, an obstacle).
+enum class MarkerShape { circle, square, cross, outline, dot, block };
 struct Marker {
   Point2 at;
   MarkerShape shape = MarkerShape::circle;
   std::string colour = "#000000";
+  std::string label;  // optional text beside the marker (e.g. a failed trial's number)
 };
 struct LegendEntry {
   std::string label;
@@ -35,6 +38,11 @@ struct TopViewPlot {
   std::vector<Point2> scatter;  // obstacles, drawn as small grey dots
   double scatter_radius_px = 1.0;
   std::vector<std::vector<Point2>> polygons;  // corridor slices (at least 3 vertices each)
+  // SVG attributes of every polygon (default: translucent blue fill and outline).
+  std::string polygon_style =
+      "fill=\"#4e79a7\" fill-opacity=\"0.15\" stroke=\"#4e79a7\" stroke-width=\"0.8\"";
+  // Obstacles as filled grey polygons (e.g. tree trunks), drawn under the corridors.
+  std::vector<std::vector<Point2>> obstacle_polygons;
   std::vector<ScalarPath> paths;
   std::vector<Marker> markers;
   // Drawn in a box inside the plot area, in the corner with the fewest drawn points under it.
@@ -45,6 +53,12 @@ struct TopViewPlot {
   // With `view`: the document is narrowed (down to min_width) so a tall view box fills the
   // height instead of leaving empty space beside it (equal scale on both axes either way).
   bool fit_width = false;
+  // With `view`: the axes span the view box itself (widened only for the equal scale), not the
+  // box rounded out to whole ticks, which can add half a picture of empty margin.
+  bool exact_view = false;
+  // With `view`: when the legend's best corner would still cover a marker or a path, the view
+  // grows upward by the legend's height so that it covers none (a narrow, tall mission).
+  bool legend_room = false;
   double min_width = 560;
   double width = 900, height = 700;
 

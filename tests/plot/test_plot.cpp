@@ -356,6 +356,88 @@ TEST(TopViewPlot, BadInputIsRejected) {
   EXPECT_THROW(p.render(), std::invalid_argument);
 }
 
+TEST(TopViewPlot, ObstaclePolygonsCorridorStyleAndMarkerLabels) {
+  TopViewPlot p;
+  p.obstacle_polygons = {{{0, 0}, {1, 0}, {1, 1}}};
+  p.polygons = {{{2, 2}, {4, 2}, {4, 4}}, {{5, 5}, {6, 5}, {6, 6}}};
+  p.polygon_style = "fill=\"none\" stroke=\"#123456\"";
+  p.markers = {{{3, 3}, MarkerShape::cross, "#d62728", "7: obstacle"}};
+  p.legend = {{"corridor", MarkerShape::outline, "#123456"},
+              {"tree", MarkerShape::block, "#9a9a9a"},
+              {"map point", MarkerShape::dot, "#9a9a9a"}};
+  const auto xml = parse_xml(p.render().str());
+  std::size_t obstacles = 0, corridors = 0, legend_rects = 0, legend_dots = 0;
+  bool label = false;
+  for (const auto& [group, e] : by_group(xml)) {
+    if (group == "obstacles" && e.name == "polygon") ++obstacles;
+    if (group == "corridors" && e.name == "polygon") {
+      ++corridors;
+      EXPECT_EQ(e.attributes.at("stroke"), "#123456");
+      EXPECT_EQ(e.attributes.at("fill"), "none");
+    }
+    if (group == "markers" && e.name == "text") label |= e.text == "7: obstacle";
+    if (group == "legend" && e.name == "rect") ++legend_rects;
+    if (group == "legend" && e.name == "circle") ++legend_dots;
+  }
+  EXPECT_EQ(obstacles, 1u);
+  EXPECT_EQ(corridors, 2u);
+  EXPECT_TRUE(label);
+  EXPECT_EQ(legend_rects, 3u);  // the box, the outline, the block
+  EXPECT_EQ(legend_dots, 1u);
+  p.obstacle_polygons = {{{0, 0}, {1, 0}}};
+  EXPECT_THROW(p.render(), std::invalid_argument);
+}
+
+// The frame of a rendered top view in pixels (the axes group's unfilled rect).
+XmlElementRect frame_of(const std::vector<loong::plot::testing::XmlElement>& xml) {
+  for (const auto& [group, e] : by_group(xml))
+    if (group == "axes" && e.name == "rect" && e.attributes.count("fill") &&
+        e.attributes.at("fill") == "none")
+      return {std::stod(e.attributes.at("x")), std::stod(e.attributes.at("y")),
+              std::stod(e.attributes.at("width")), std::stod(e.attributes.at("height"))};
+  return {0, 0, 0, 0};
+}
+
+TEST(TopViewPlot, ExactViewKeepsTheBoxAndLegendRoomUncoversATallMission) {
+  // A narrow mission 124 m long: rounded out to whole ticks of 50 m its box would be -100..100.
+  TopViewPlot p;
+  ScalarPath path{.points = {{0, -50}, {0.5, 0}, {0, 50}}, .values = {1, 2, 3}};
+  p.paths.push_back(path);
+  p.markers = {{{0, -50}, MarkerShape::circle, "#0f0"}, {{0, 50}, MarkerShape::square, "#f00"}};
+  p.legend = {{"a legend entry as wide as the whole narrow plot", MarkerShape::circle, "#0f0"},
+              {"goal", MarkerShape::square, "#f00"}};
+  p.view = Range2{-12, 12, -62, 62};
+  p.fit_width = true;
+  p.height = 1000;
+  const auto scale_of = [](const TopViewPlot& q) {
+    const auto xml = parse_xml(q.render().str());
+    double y_goal = 0;
+    for (const auto& [group, e] : by_group(xml))
+      if (group == "markers" && e.name == "rect") y_goal = std::stod(e.attributes.at("y")) + 5;
+    const XmlElementRect f = frame_of(xml);
+    return std::pair<double, double>(f.h, y_goal - f.y);  // frame height, goal below its top
+  };
+  const auto rounded = scale_of(p);
+  p.exact_view = true;
+  const auto exact = scale_of(p);
+  // 124 m fill the frame's height: the goal sits 12 m below the top (rounded out to whole
+  // ticks and re-centred for the equal scale, the frame spans 160 m, the goal 30 m below its top).
+  EXPECT_NEAR(exact.second / exact.first, 12.0 / 124.0, 1e-3);
+  EXPECT_NEAR(rounded.second / rounded.first, 30.0 / 160.0, 1e-3);
+  // With the legend on top of the goal, legend_room grows the view until it covers no marker.
+  p.legend_room = true;
+  const auto xml = parse_xml(p.render().str());
+  double legend_bottom = 0, goal_top = 0;
+  for (const auto& [group, e] : by_group(xml)) {
+    if (group == "legend" && e.name == "rect" && legend_bottom == 0)
+      legend_bottom = std::stod(e.attributes.at("y")) + std::stod(e.attributes.at("height"));
+    if (group == "markers" && e.name == "rect") goal_top = std::stod(e.attributes.at("y"));
+  }
+  EXPECT_GT(goal_top, legend_bottom);
+  const XmlElementRect f = frame_of(xml);
+  EXPECT_LE(legend_bottom, f.y + f.h);
+}
+
 TEST(SvgFile, SavedAtomicallyAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "loong_test_plot";
   std::filesystem::create_directories(dir);
