@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "airframe/airframe.hpp"
+#include "campaign/corridor_slice.hpp"
 #include "cli_io.hpp"
 #include "commands.hpp"
 #include "config/closed_loop_config.hpp"
@@ -362,6 +363,10 @@ int run_sim(const SimArgs& args) {
       j["trial_index"] = args.trial_index;
       j["per_trial"][0]["index"] = args.trial_index;
       j["track"] = track_json(result.trials.front());
+      // The corridors flown through, as height slices (campaign/corridor_slice.hpp).
+      const scenario::CorridorTrace& trace = result.trials.front().log.corridors;
+      j["corridors"] =
+          campaign::slices_json(campaign::trace_slices(trace.items()), trace.spacing());
     }
     if (args.fcu != "rotor-thrust" || args.sitl) {  // the default run's JSON stays as it was
       j["fcu"] = {{"kind", args.fcu},

@@ -186,6 +186,8 @@ MergeSummary merge_results(const fs::path& out) {
     const json& t = j["per_trial"][0];
     const bool ok = t.value("success", false);
     TrialTrack track;
+    track.trial = job["trial"];
+    track.world = job["world"];
     track.success = ok;
     track.start = Eigen::Vector2d(job["start"][0].get<double>(), job["start"][1].get<double>());
     track.goal = Eigen::Vector2d(job["goal"][0].get<double>(), job["goal"][1].get<double>());
@@ -193,6 +195,10 @@ MergeSummary merge_results(const fs::path& out) {
       for (const json& row : j["track"])
         track.points.emplace_back(row[1].get<double>(), row[2].get<double>(), row[3].get<double>(),
                                   row[4].get<double>());
+    if (j.contains("corridors")) {
+      track.corridors = read_slices(j["corridors"]);
+      track.corridor_spacing = j["corridors"].value("spacing", 0.0);
+    }
     pic.tracks.push_back(std::move(track));
     if (ok) {
       ++st.successes;
@@ -204,6 +210,7 @@ MergeSummary merge_results(const fs::path& out) {
       if (t.contains("failure") && t["failure"].is_object() && t["failure"].contains("cause"))
         cause = t["failure"]["cause"].get<std::string>();
       ++st.failures[cause];
+      pic.tracks.back().cause = cause;
     }
     st.compute_mean_sum += t.value("compute_ms_mean", 0.0);
     st.compute_p99_max = std::max(st.compute_p99_max, t.value("compute_ms_p99", 0.0));

@@ -135,6 +135,8 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
   log.samples.reserve(static_cast<std::size_t>(max_ticks) + 1);
   log.samples.push_back(sample_of(x0, n_rotors, mass, 0.0, clearance));
   log.recent = SnapshotRing(config_.snapshot_cycles);
+  log.corridors = CorridorTrace(config_.corridor_trace_spacing, config_.corridor_trace_capacity);
+  double flown = 0.0;  // m, path length so far (for the corridor trace)
   bool collided = false;
   ControllerOutput out;
   frontend::CycleProfile profile;  // the step's phases (frontend/cycle_profile.hpp)
@@ -237,6 +239,8 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     snap.plan = out.diagnostics.plan;
     snap.reference = out.diagnostics.reference;
     snap.corridor.faces = out.corridor.faces;
+    flown += (p - p_prev).norm();
+    log.corridors.offer(t, flown, p, out.corridor);
     clearance = clear_new;
     estimate = step.measured_state;
     if (sweep.collision) {

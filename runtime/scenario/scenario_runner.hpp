@@ -49,6 +49,10 @@ struct RunnerConfig {
   FailureConfig failure;             // the cause rule of a failed trial (failure_analysis.hpp)
   std::size_t snapshot_cycles = 50;  // last cycles whose plan and corridor the log keeps
   double failure_sensed_box = 16.0;  // m, half side of the sensed points kept around a failure
+  // The log's corridor trace (corridor_trace.hpp): one issued corridor per this many metres
+  // flown (0: none), at most this many (the spacing doubles when full).
+  double corridor_trace_spacing = 2.0;
+  std::size_t corridor_trace_capacity = 64;
 };
 
 struct TrialResult {

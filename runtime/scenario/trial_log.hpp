@@ -10,6 +10,7 @@
 
 #include "corridor/polytope.hpp"
 #include "frontend/cycle_profile.hpp"
+#include "scenario/corridor_trace.hpp"
 
 namespace loong::scenario {
 
@@ -91,7 +92,8 @@ struct TrialLog {
   Eigen::Vector3d end_position = Eigen::Vector3d::Zero();
   // The controller's diagnostics of the last cycle ("" when it reports none).
   std::string last_solver_status, last_frontend_status;
-  SnapshotRing recent;  // the last cycles' plans and corridors
+  SnapshotRing recent;      // the last cycles' plans and corridors
+  CorridorTrace corridors;  // the corridors flown through, one per few metres (corridor_trace.hpp)
 };
 
 }  // namespace loong::scenario

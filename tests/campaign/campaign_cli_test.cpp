@@ -101,6 +101,22 @@ TEST_F(CampaignCli, OneProcessTwoWorkersAndGnuParallelMergeByteForByte) {
   EXPECT_EQ(j["trials"], 1);
   EXPECT_EQ(j["per_trial"][0]["index"], 1);
   EXPECT_GT(j["track"].size(), 5u);
+  // ... and the corridors it flew through as height slices (campaign/corridor_slice.hpp): the
+  // 4 m flight keeps the first and one per 2 m flown, each slice around the vehicle's track.
+  ASSERT_TRUE(j.contains("corridors"));
+  EXPECT_EQ(j["corridors"]["spacing"], 2.0);
+  EXPECT_GE(j["corridors"]["slices"].size(), 2u);
+  EXPECT_LE(j["corridors"]["slices"].size(), 4u);
+  for (const auto& s : j["corridors"]["slices"]) {
+    EXPECT_GE(s["xy"].size(), 6u);
+    EXPECT_NEAR(s["z"].get<double>(), 1.5, 0.5);
+  }
+  // The row's top view draws them (thin outlines in the corridors group).
+  const std::string top = read(dir_ / "one" / "top_line.tight.svg");
+  const std::size_t group = top.find("<g id=\"corridors\"");
+  ASSERT_NE(group, std::string::npos);
+  EXPECT_NE(top.find("<polygon", group), std::string::npos);
+  EXPECT_NE(top.find("corridor at flight height, 1 per 2 m flown"), std::string::npos);
   EXPECT_TRUE(j["per_trial"][0]["success"].get<bool>());
 
   const CliRun jobs = loong("campaign jobs " + file() + " --out " + (dir_ / "par").string());
