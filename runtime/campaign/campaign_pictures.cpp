@@ -121,6 +121,7 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
     box = {box.x_lo - m, box.x_hi + m, box.y_lo - m, box.y_hi + m};
     view.view = box;
     view.fit_width = true;
+    view.fit_height = true;
     view.exact_view = true;
     view.legend_room = true;
   }
@@ -136,10 +137,18 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
     view.obstacle_polygons.push_back(std::move(ring));
   };
   const double lo = pic.z_lo, hi = pic.z_hi;
+  // The obstacles of a square around the view box: the equal scale widens the shorter side,
+  // and what the picture shows beside the missions should not look like free space.
+  plot::Range2 obox = box;
+  if (box.x_lo <= box.x_hi) {
+    const double half = 0.5 * std::max(box.x_hi - box.x_lo, box.y_hi - box.y_lo);
+    const double cx = 0.5 * (box.x_lo + box.x_hi), cy = 0.5 * (box.y_lo + box.y_hi);
+    obox = {cx - half, cx + half, cy - half, cy + half};
+  }
   const auto in_band_and_box = [&](const sim::Cylinder& c) {
-    return c.z_max >= lo && c.z_min <= hi && c.center.x() + c.radius >= box.x_lo &&
-           c.center.x() - c.radius <= box.x_hi && c.center.y() + c.radius >= box.y_lo &&
-           c.center.y() - c.radius <= box.y_hi;
+    return c.z_max >= lo && c.z_min <= hi && c.center.x() + c.radius >= obox.x_lo &&
+           c.center.x() - c.radius <= obox.x_hi && c.center.y() + c.radius >= obox.y_lo &&
+           c.center.y() - c.radius <= obox.y_hi;
   };
   if (pic.worlds.size() == 1) {
     // The obstacles of the flight band: one dot per 0.2 m cell, or the trunks' discs.
@@ -147,8 +156,8 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
     if (const auto* pc = dynamic_cast<const sim::PointCloudWorld*>(world.get())) {
       std::set<std::pair<long, long>> seen;
       for (const Eigen::Vector3d& c : pc->occupied_centres()) {
-        if (c.z() < lo || c.z() > hi || c.x() < box.x_lo || c.x() > box.x_hi || c.y() < box.y_lo ||
-            c.y() > box.y_hi)
+        if (c.z() < lo || c.z() > hi || c.x() < obox.x_lo || c.x() > obox.x_hi ||
+            c.y() < obox.y_lo || c.y() > obox.y_hi)
           continue;
         if (seen.emplace(long(std::floor(c.x() / 0.2)), long(std::floor(c.y() / 0.2))).second)
           view.scatter.push_back({c.x(), c.y()});

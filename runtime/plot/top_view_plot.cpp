@@ -137,11 +137,18 @@ SvgDocument TopViewPlot::render() const {
   if (!(r.x_lo <= r.x_hi)) r = Range2{};
   const bool has_bar = v_lo <= v_hi;
   const double margin_right = has_bar ? 110 : 30;
-  const auto doc_width_for = [&](const Range2& range) {
-    if (!view || !fit_width) return width;
-    const double plot_h = height - 40 - 55;
-    const double plot_w = plot_h * (range.x_hi - range.x_lo) / (range.y_hi - range.y_lo);
-    return std::clamp(plot_w + 70 + margin_right, std::min(min_width, width), width);
+  // The document's size for a view box: narrowed for a tall box (fit_width), lowered for a wide
+  // one (fit_height), so the equal scale leaves little empty space beside or above the data.
+  const auto doc_size_for = [&](const Range2& range) {
+    Point2 size{width, height};
+    const double dx = range.x_hi - range.x_lo, dy = range.y_hi - range.y_lo;
+    if (view && fit_width)
+      size.x = std::clamp((height - 40 - 55) * dx / dy + 70 + margin_right,
+                          std::min(min_width, width), width);
+    if (view && fit_height)
+      size.y = std::clamp((size.x - 70 - margin_right) * dy / dx + 40 + 55,
+                          std::min(min_height, height), height);
+    return size;
   };
   const bool exact = view.has_value() && exact_view;
   std::size_t longest = 0;
@@ -152,13 +159,15 @@ SvgDocument TopViewPlot::render() const {
     // Grow the view upward by the legend's height while its best corner still covers a marker
     // or a path point (twice at most: the equal scale may shrink as the view grows).
     for (int attempt = 0; attempt < 3; ++attempt) {
-      const SvgDocument probe(doc_width_for(r), height);
+      const Point2 size = doc_size_for(r);
+      const SvgDocument probe(size.x, size.y);
       const Axes a(probe, r, true, 70, margin_right, 40, 55, exact);
       if (legend_place(*this, a, box_w, box_h, pad).count < 20 || attempt == 2) break;
       r.y_hi += (box_h + 2.0 * pad) * (a.y_ticks().hi - a.y_ticks().lo) / (a.bottom() - a.top());
     }
   }
-  SvgDocument doc(doc_width_for(r), height);
+  const Point2 size = doc_size_for(r);
+  SvgDocument doc(size.x, size.y);
   const Axes axes(doc, r, true, 70, margin_right, 40, 55, exact);
   axes.draw(doc, title, x_label, y_label);
 
@@ -171,7 +180,14 @@ SvgDocument TopViewPlot::render() const {
     doc.begin_group(
         "id=\"obstacles\" clip-path=\"url(#plot-area)\" fill=\"#9a9a9a\" stroke=\"#666\" "
         "stroke-width=\"0.6\"");
-    for (const auto& poly : obstacle_polygons) doc.polygon(pixels(poly), "");
+    for (const auto& poly : obstacle_polygons) {
+      // With a view, like the scatter: a polygon wholly outside the axes is not written.
+      bool outside = view.has_value();
+      for (Point2 p : poly)
+        outside = outside && !(p.x >= axes.x_ticks().lo && p.x <= axes.x_ticks().hi &&
+                               p.y >= axes.y_ticks().lo && p.y <= axes.y_ticks().hi);
+      if (!outside) doc.polygon(pixels(poly), "");
+    }
     doc.end_group();
   }
   doc.begin_group("id=\"corridors\" clip-path=\"url(#plot-area)\"");
@@ -209,6 +225,11 @@ SvgDocument TopViewPlot::render() const {
     double x0, y0, x1, y1;
   };
   std::vector<Box> placed;
+  for (const Marker& m : markers)
+    if (!m.label.empty()) {  // a label never covers a labelled marker (a failure's cross)
+      const Point2 q = axes.to_pixel(m.at.x, m.at.y);
+      placed.push_back({q.x - 5, q.y - 5, q.x + 5, q.y + 5});
+    }
   for (const Marker& m : markers) {
     const Point2 q = axes.to_pixel(m.at.x, m.at.y);
     draw_marker(doc, q, m.shape, m.colour);

@@ -41,7 +41,8 @@ struct TopViewPlot {
   // SVG attributes of every polygon (default: translucent blue fill and outline).
   std::string polygon_style =
       "fill=\"#4e79a7\" fill-opacity=\"0.15\" stroke=\"#4e79a7\" stroke-width=\"0.8\"";
-  // Obstacles as filled grey polygons (e.g. tree trunks), drawn under the corridors.
+  // Obstacles as filled grey polygons (e.g. tree trunks), drawn under the corridors; with `view`
+  // those with no vertex inside the axes are not written.
   std::vector<std::vector<Point2>> obstacle_polygons;
   std::vector<ScalarPath> paths;
   std::vector<Marker> markers;
@@ -60,6 +61,10 @@ struct TopViewPlot {
   // grows upward by the legend's height so that it covers none (a narrow, tall mission).
   bool legend_room = false;
   double min_width = 560;
+  // With `view`: the document is lowered (down to min_height) so a wide view box fills the width
+  // without empty bands above and below it.
+  bool fit_height = false;
+  double min_height = 420;
   double width = 900, height = 700;
 
   // The data range covers every element (or is `view`); the colour bar spans the min..max of all

@@ -438,6 +438,21 @@ TEST(TopViewPlot, ExactViewKeepsTheBoxAndLegendRoomUncoversATallMission) {
   EXPECT_LE(legend_bottom, f.y + f.h);
 }
 
+TEST(TopViewPlot, FitHeightLowersAWideView) {
+  TopViewPlot p;
+  p.paths.push_back(ScalarPath{.points = {{-40, 0}, {40, 1}}, .values = {1, 2}});
+  p.view = Range2{-40, 40, -5, 5};
+  p.fit_width = true;
+  EXPECT_EQ(p.render().height(), 700);
+  p.fit_height = true;
+  EXPECT_EQ(p.render().height(), 420);  // 80 x 10 m would need 90 px: at least min_height
+  p.view = Range2{-40, 40, -20, 20};
+  EXPECT_NEAR(p.render().height(), (900 - 70 - 110) * 0.5 + 95, 1e-9);  // 455 px
+  p.view = Range2{-10, 10, -20, 20};
+  EXPECT_EQ(p.render().height(), 700);  // a tall box keeps the height (fit_width narrows it)
+  EXPECT_LT(p.render().width(), 900);
+}
+
 TEST(SvgFile, SavedAtomicallyAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "loong_test_plot";
   std::filesystem::create_directories(dir);
