@@ -90,7 +90,11 @@ void write_row_picture(const fs::path& out, const RowPicture& pic) {
       extend(p.x(), p.y());
     }
     if (path.points.size() >= 2) view.paths.push_back(std::move(path));
-    for (std::size_t i : decimate_by_distance(t.corridors, corridor_spacing)) {
+    std::vector<std::size_t> drawn = decimate_by_distance(t.corridors, corridor_spacing);
+    // A failed trial's last corridor too: where the vehicle was when it failed.
+    if (!t.success && !t.corridors.empty() && drawn.back() + 1 != t.corridors.size())
+      drawn.push_back(t.corridors.size() - 1);
+    for (std::size_t i : drawn) {
       std::vector<plot::Point2> poly;
       for (const Eigen::Vector2d& q : t.corridors[i].polygon) poly.push_back({q.x(), q.y()});
       view.polygons.push_back(std::move(poly));

@@ -6,7 +6,8 @@
 // flown at least `spacing` metres since the last kept one and the corridor differs from it.
 // When `capacity` entries are held, every second one is dropped (entries 1, 3, 5, ... of the
 // kept order, the first stays) and the spacing doubles, so the trace stays evenly spread over
-// the whole flight and never holds more than `capacity` corridors.
+// the whole flight. close() at the end of the trial adds the last corridor offered when it differs
+// from the last one kept (the corridor at a failure), so the trace holds at most capacity + 1.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +37,9 @@ class CorridorTrace {
   bool offer(double time, double flown, const Eigen::Vector3d& position,
              const corridor::Polytope& c) {
     if (!(spacing_ > 0.0) || c.size() == 0) return false;
+    last_.time = time, last_.flown = flown, last_.position = position;
+    last_.corridor.faces = c.faces;  // keeps its capacity: no allocation once warm
+    has_last_ = true;
     if (!items_.empty()) {
       const TracedCorridor& last = items_.back();
       if (flown < last.flown + spacing_ || same(last.corridor, c)) return false;
@@ -49,6 +53,14 @@ class CorridorTrace {
     }
     items_.push_back({time, flown, position, c});
     return true;
+  }
+
+  // Adds the last corridor offered unless it equals the last one kept (call once, at the end).
+  void close() {
+    if (has_last_ && (items_.empty() || (items_.back().time != last_.time &&
+                                         !same(items_.back().corridor, last_.corridor))))
+      items_.push_back(last_);
+    has_last_ = false;
   }
 
   const std::vector<TracedCorridor>& items() const { return items_; }
@@ -67,6 +79,8 @@ class CorridorTrace {
   double spacing_ = 0.0;
   std::size_t capacity_ = 64;
   std::vector<TracedCorridor> items_;
+  TracedCorridor last_;  // the last corridor offered
+  bool has_last_ = false;
 };
 
 }  // namespace loong::scenario

@@ -259,6 +259,7 @@ TrialResult ScenarioRunner::run_trial(Controller& controller, const Mission& mis
     }
   }
   if (!collided) log.end_position = log.samples.back().position;
+  log.corridors.close();  // the trace ends with the last corridor issued
   result.failure = analyse_failure(log, config_.robot_radius, sensed, config_.failure, &world_);
   if (result.failure) {
     const Eigen::Vector3d h = Eigen::Vector3d::Constant(config_.failure_sensed_box);

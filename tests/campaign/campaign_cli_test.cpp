@@ -102,11 +102,11 @@ TEST_F(CampaignCli, OneProcessTwoWorkersAndGnuParallelMergeByteForByte) {
   EXPECT_EQ(j["per_trial"][0]["index"], 1);
   EXPECT_GT(j["track"].size(), 5u);
   // ... and the corridors it flew through as height slices (campaign/corridor_slice.hpp): the
-  // 4 m flight keeps the first and one per 2 m flown, each slice around the vehicle's track.
+  // 4 m flight keeps the first, one per 2 m flown and the last one, each at the flight height.
   ASSERT_TRUE(j.contains("corridors"));
   EXPECT_EQ(j["corridors"]["spacing"], 2.0);
   EXPECT_GE(j["corridors"]["slices"].size(), 2u);
-  EXPECT_LE(j["corridors"]["slices"].size(), 4u);
+  EXPECT_LE(j["corridors"]["slices"].size(), 5u);
   for (const auto& s : j["corridors"]["slices"]) {
     EXPECT_GE(s["xy"].size(), 6u);
     EXPECT_NEAR(s["z"].get<double>(), 1.5, 0.5);

@@ -149,12 +149,21 @@ TEST(CorridorTrace, OnePerSpacingFlownAndBoundedByDoubling) {
   }
   EXPECT_GT(items.back().flown, 300.0 - 8.1);  // reaches the end of the flight
   EXPECT_EQ(items.size(), 38u);                // 0.1, 8.1, ..., 296.1
+  // The end of the flight: the last corridor offered is added (one more than the capacity at
+  // most), once.
+  trace.close();
+  ASSERT_EQ(trace.items().size(), 39u);
+  EXPECT_NEAR(trace.items().back().flown, 300.0, 1e-9);
+  trace.close();
+  EXPECT_EQ(trace.items().size(), 39u);
 }
 
 TEST(CorridorTrace, SameCorridorIsKeptOnceAndEmptyOrOffKeepsNone) {
   loong::scenario::CorridorTrace trace(1.0, 8);
   const Polytope same = moving_box(0.0);
   for (int k = 0; k < 100; ++k) trace.offer(0.01 * k, 0.5 * k, V3(0, 0.5 * k, 1), same);
+  EXPECT_EQ(trace.items().size(), 1u);
+  trace.close();  // the last one offered is the same corridor: not added
   EXPECT_EQ(trace.items().size(), 1u);
   EXPECT_FALSE(trace.offer(2.0, 60.0, V3::Zero(), Polytope{}));
   loong::scenario::CorridorTrace off(0.0, 8);
