@@ -12,7 +12,7 @@
 //                "xy": [x0, y0, x1, y1, ...]}, ...]}  // the slice's vertices, counter-clockwise
 // Coordinates are rounded to 1 cm; at most kMaxSliceVertices vertices per slice (a larger slice
 // loses its flattest vertices: the polygon drawn lies inside the true slice) and at most the
-// trace's capacity (64) slices, so one trial's corridors stay below about 52 kB of JSON as
+// trace's capacity + 1 (65) slices, so one trial's corridors stay below about 52 kB of JSON as
 // `loong sim` writes it (indented; 21 kB compact).
 // A corridor whose slice at the vehicle's height is empty (the vehicle below its floor or above
 // its ceiling) is kept at the nearest height with a slice, 0.1 m steps up to 1 m away; beyond
