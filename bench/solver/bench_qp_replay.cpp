@@ -62,6 +62,10 @@ loong::solver::QpDims instance_dims() {
   m.ngc_a = LQP_NGC_A;
   m.g_first = LQP_G_FIRST;
   m.g_last = LQP_G_LAST;
+#ifdef LQP_NGEN_A
+  m.ngen = LQP_NGEN;
+  m.ngen_a = LQP_NGEN_A;
+#endif
   const int idx[LQP_NBX_A] = LQP_IDXBX;
   m.idxbx.assign(idx, idx + LQP_NBX_A);
   return m;
@@ -96,6 +100,23 @@ void load(Qp& qp, const RecordedQp& r, bool warm) {
   put_flat(d.mask_lbx, r.mask_lbx);
   put_flat(d.mask_ubx, r.mask_ubx);
   put_flat(d.mask_g, r.mask_g);
+#ifdef LQP_NGEN_A /* a baseline template may predate the general rows */
+  put_flat(d.Cg, r.Cg);
+  put_flat(d.Dg, r.Dg);
+  put_flat(d.lg, r.lg);
+  put_flat(d.ug, r.ug);
+  put_flat(d.zl_gen, r.zl_gen);
+  put_flat(d.Zl_gen, r.Zl_gen);
+  put_flat(d.mask_lg, r.mask_lg);
+  put_flat(d.mask_ug, r.mask_ug);
+  put_flat(d.soft_gen, r.soft_gen);
+  put_flat(qp.sol.lam_lg, r.lam_lg);
+  put_flat(qp.sol.lam_ug, r.lam_ug);
+  put_flat(qp.sol.sl, r.sl);
+  put_flat(qp.sol.su, r.su);
+  put_flat(qp.sol.lam_sl, r.lam_sl);
+  put_flat(qp.sol.lam_su, r.lam_su);
+#endif
   auto& s = qp.sol;
   put_flat(s.x, r.x);
   put_flat(s.u, r.u);

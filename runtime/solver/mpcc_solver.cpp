@@ -262,9 +262,16 @@ SolverStatus MpccSolver::feedback() {
       qp.lam_g = w.lam_g;
       qp.s = w.s;
       qp.lam_s = w.lam_s;
+      qp.lam_lg = w.lam_lg;
+      qp.lam_ug = w.lam_ug;
+      qp.sl = w.sl;
+      qp.su = w.su;
+      qp.lam_sl = w.lam_sl;
+      qp.lam_su = w.lam_su;
       // The loop warm-starts when it has multipliers (sqp_rti.c: cleared to zero otherwise).
       bool have_multipliers = false;
-      for (const auto* v : {&w.lam_lbu, &w.lam_ubu, &w.lam_lbx, &w.lam_ubx, &w.lam_g, &w.lam_s})
+      for (const auto* v : {&w.lam_lbu, &w.lam_ubu, &w.lam_lbx, &w.lam_ubx, &w.lam_g, &w.lam_s,
+                            &w.lam_lg, &w.lam_ug, &w.lam_sl, &w.lam_su})
         for (double l : *v) have_multipliers = have_multipliers || l != 0.0;
       const lrti_options& o = *iface_->options(raw());
       qp.warm = o.qp_warm_start && have_multipliers ? 1 : 0;

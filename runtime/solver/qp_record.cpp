@@ -11,7 +11,7 @@ namespace loong::solver {
 namespace {
 
 constexpr char kMagic[8] = {'L', 'O', 'O', 'N', 'G', 'Q', 'P', 1};
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 constexpr int kHeaderInts = 16;
 
 // Visits every array of the record in file order: f(vector<double>&, size) for the doubles,
@@ -56,11 +56,43 @@ void for_each_array(R& qp, F&& f, G&& g) {
   g(qp.mask_g, ngs * ng);
 }
 
-std::size_t payload_bytes(const RecordedQp& qp) {
+// The general rows' arrays (version 2), in file order, as for_each_array.
+template <class R, class F, class G>
+void for_each_gen_array(R& qp, F&& f, G&& g) {
+  const QpDims& m = qp.dims;
+  const std::size_t nx = m.nx, nu = m.nu, n = m.n, ne = m.ngen_a;
+  f(qp.Cg, (n + 1) * ne * nx);
+  f(qp.Dg, (n + 1) * ne * nu);
+  f(qp.lg, (n + 1) * ne);
+  f(qp.ug, (n + 1) * ne);
+  f(qp.zl_gen, (n + 1) * ne);
+  f(qp.Zl_gen, (n + 1) * ne);
+  f(qp.lam_lg, (n + 1) * ne);
+  f(qp.lam_ug, (n + 1) * ne);
+  f(qp.sl, (n + 1) * ne);
+  f(qp.su, (n + 1) * ne);
+  f(qp.lam_sl, (n + 1) * ne);
+  f(qp.lam_su, (n + 1) * ne);
+  g(qp.mask_lg, (n + 1) * ne);
+  g(qp.mask_ug, (n + 1) * ne);
+  g(qp.soft_gen, (n + 1) * ne);
+}
+
+// Every array of the record (version 2 order).
+template <class R, class F, class G>
+void for_each_array_v2(R& qp, F&& f, G&& g) {
+  for_each_array(qp, f, g);
+  for_each_gen_array(qp, f, g);
+}
+
+std::size_t payload_bytes(const RecordedQp& qp, int version) {
   std::size_t bytes = 0;
-  for_each_array(
-      qp, [&](const std::vector<double>&, std::size_t n) { bytes += n * sizeof(double); },
-      [&](const std::vector<unsigned char>&, std::size_t n) { bytes += n; });
+  auto f = [&](const std::vector<double>&, std::size_t n) { bytes += n * sizeof(double); };
+  auto g = [&](const std::vector<unsigned char>&, std::size_t n) { bytes += n; };
+  if (version >= 2)
+    for_each_array_v2(qp, f, g);
+  else
+    for_each_array(qp, f, g);
   return bytes;
 }
 
@@ -73,6 +105,8 @@ void check_dims(const QpDims& m, const std::string& where) {
   if (m.nbx_a != std::max(1, m.nbx) || m.ng_a != std::max(1, m.ng) || m.ngc_a != std::max(1, m.ngc))
     bad("allocated sizes nbx_a, ng_a, ngc_a are not max(1, nbx / ng / ngc)");
   if (m.ngc > m.nx) bad("ng_cols exceeds nx");
+  if (m.ngen < 0 || m.ngen > kMax || m.ngen_a != std::max(1, m.ngen))
+    bad("general rows: ngen out of range or ngen_a is not max(1, ngen)");
   if (!(1 <= m.g_first && m.g_first <= m.g_last && m.g_last <= m.n)) bad("bad g_first..g_last");
   if (static_cast<int>(m.idxbx.size()) != m.nbx_a) bad("idxbx has the wrong length");
   for (int i = 0; i < m.nbx; ++i)
@@ -99,6 +133,8 @@ QpDims qp_dims_of(const lrti_qp_view& v) {
   m.ngc_a = v.ngc_a;
   m.g_first = v.g_first;
   m.g_last = v.g_last;
+  m.ngen = v.ngen;
+  m.ngen_a = v.ngen_a;
   m.idxbx.assign(static_cast<std::size_t>(m.nbx_a), 0);
   for (int i = 0; i < m.nbx; ++i) m.idxbx[i] = v.idxbx[i];
   return m;
@@ -121,6 +157,14 @@ RecordedQp record_from_views(const lrti_qp_view& data, const lrti_qp_view& warm)
   for_each_array(
       qp, [&](std::vector<double>& v, std::size_t n) { v = copy_of(dsrc[di++], n); },
       [&](std::vector<unsigned char>& v, std::size_t n) { v = copy_of(bsrc[bi++], n); });
+  // The general rows: data from `data`, their multipliers and slacks from `warm`.
+  const double* gsrc[] = {data.Cg,     data.Dg,     data.lg, data.ug, data.zl_gen, data.Zl_gen,
+                          warm.lam_lg, warm.lam_ug, warm.sl, warm.su, warm.lam_sl, warm.lam_su};
+  const unsigned char* gbsrc[] = {data.mask_lg, data.mask_ug, data.soft_gen};
+  di = bi = 0;
+  for_each_gen_array(
+      qp, [&](std::vector<double>& v, std::size_t n) { v = copy_of(gsrc[di++], n); },
+      [&](std::vector<unsigned char>& v, std::size_t n) { v = copy_of(gbsrc[bi++], n); });
   return qp;
 }
 
@@ -138,11 +182,13 @@ void write_qp_record(const std::filesystem::path& file, const RecordedQp& qp) {
   out.write(kMagic, sizeof(kMagic));
   out.write(reinterpret_cast<const char*>(head), sizeof(head));
   out.write(reinterpret_cast<const char*>(tol), sizeof(tol));
+  const std::int32_t gen[2] = {m.ngen, m.ngen_a};
+  out.write(reinterpret_cast<const char*>(gen), sizeof(gen));
   for (int i = 0; i < m.nbx_a; ++i) {
     const std::int32_t v = m.idxbx[i];
     out.write(reinterpret_cast<const char*>(&v), sizeof(v));
   }
-  for_each_array(
+  for_each_array_v2(
       qp,
       [&](const std::vector<double>& v, std::size_t n) {
         if (v.size() != n) throw std::runtime_error(file.string() + ": array of wrong size");
@@ -173,7 +219,8 @@ RecordedQp read_qp_record(const std::filesystem::path& file) {
     throw std::runtime_error(where + ": not a loong QP record (bad magic)");
   std::int32_t head[kHeaderInts];
   take(head, sizeof(head));
-  if (head[0] != kVersion)
+  const int version = head[0];
+  if (version != 1 && version != kVersion)
     throw std::runtime_error(where + ": unsupported version " + std::to_string(head[0]));
   RecordedQp qp;
   QpDims& m = qp.dims;
@@ -198,6 +245,12 @@ RecordedQp read_qp_record(const std::filesystem::path& file) {
   qp.tol_eq = tol[1];
   qp.tol_ineq = tol[2];
   qp.tol_comp = tol[3];
+  if (version >= 2) {
+    std::int32_t gen[2];
+    take(gen, sizeof(gen));
+    m.ngen = gen[0];
+    m.ngen_a = gen[1];
+  }
   if (m.nbx_a < 1 || m.nbx_a > 4096) throw std::runtime_error(where + ": bad nbx_a");
   m.idxbx.resize(static_cast<std::size_t>(m.nbx_a));
   for (int i = 0; i < m.nbx_a; ++i) {
@@ -206,21 +259,28 @@ RecordedQp read_qp_record(const std::filesystem::path& file) {
     m.idxbx[i] = v;
   }
   check_dims(m, where);
-  if (bytes.size() - pos != payload_bytes(qp)) {
+  if (bytes.size() - pos != payload_bytes(qp, version)) {
     throw std::runtime_error(where + ": " + std::to_string(bytes.size() - pos) +
                              " bytes of arrays, the dimensions need " +
-                             std::to_string(payload_bytes(qp)));
+                             std::to_string(payload_bytes(qp, version)));
   }
-  for_each_array(
-      qp,
-      [&](std::vector<double>& v, std::size_t n) {
-        v.resize(n);
-        take(v.data(), n * sizeof(double));
-      },
-      [&](std::vector<unsigned char>& v, std::size_t n) {
-        v.resize(n);
-        take(v.data(), n);
-      });
+  auto f = [&](std::vector<double>& v, std::size_t n) {
+    v.resize(n);
+    take(v.data(), n * sizeof(double));
+  };
+  auto g = [&](std::vector<unsigned char>& v, std::size_t n) {
+    v.resize(n);
+    take(v.data(), n);
+  };
+  if (version >= 2) {
+    for_each_array_v2(qp, f, g);
+  } else {
+    for_each_array(qp, f, g);
+    // No general rows in a version-1 file: every array sized for ngen = 0, all rows off.
+    for_each_gen_array(
+        qp, [](std::vector<double>& v, std::size_t n) { v.assign(n, 0.0); },
+        [](std::vector<unsigned char>& v, std::size_t n) { v.assign(n, 0); });
+  }
   return qp;
 }
 

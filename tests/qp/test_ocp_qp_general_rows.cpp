@@ -7,17 +7,22 @@
 //    equals the box on u[0]: the same QP written both ways has the same solution;
 //  * a soft row whose bounds no point can meet: the slacks carry the violation at the L1 cost;
 //  * an entry outside LQP_GEN_ZCOLS is rejected (LQP_STATUS_INVALID_DATA), NaN in a disabled
-//    row is never read.
+//    row is never read;
+//  * a QP recorded with its rows (runtime/solver/qp_record.hpp, format version 2) replays to the
+//    same status, iterations and solution, and the rows it carries are ones that bind.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "cfg_gen.h"
 #include "ocp_qp.h"
+#include "solver/qp_record.hpp"
 
 namespace {
 
@@ -313,6 +318,214 @@ TEST(OcpQpGeneralRows, DataChecks) {
   qp->data.zl_gen[3][0] = 1.0;
   qp->data.Dg[3][0][kSkippedCol] = 0.1;
   EXPECT_EQ(qp_gen_solve(qp.get()), LQP_STATUS_INVALID_DATA);
+}
+
+// The QP recorder's view of an instance (what lrti_qp_view gives for a generated solver).
+lrti_qp_view view_of(const Qp& qp) {
+  static const int idxbx[LQP_NBX_A] = LQP_IDXBX;
+  const auto& d = qp.data;
+  const auto& m = qp.sol;
+  lrti_qp_view v{};
+  v.nx = NX;
+  v.nu = NU;
+  v.n = N;
+  v.nbx = LQP_NBX;
+  v.nbx_a = LQP_NBX_A;
+  v.ng = LQP_NG;
+  v.ng_a = LQP_NG_A;
+  v.ngc = LQP_NG_COLS;
+  v.ngc_a = LQP_NGC_A;
+  v.g_first = LQP_G_FIRST;
+  v.g_last = LQP_G_LAST;
+  v.idxbx = idxbx;
+  v.x0 = d.x0;
+  v.A = &d.A[0][0][0];
+  v.B = &d.B[0][0][0];
+  v.c = &d.c[0][0];
+  v.Q = &d.Q[0][0][0];
+  v.S = &d.S[0][0][0];
+  v.R = &d.R[0][0][0];
+  v.q = &d.q[0][0];
+  v.r = &d.r[0][0];
+  v.lbu = &d.lbu[0][0];
+  v.ubu = &d.ubu[0][0];
+  v.mask_lbu = &d.mask_lbu[0][0];
+  v.mask_ubu = &d.mask_ubu[0][0];
+  v.lbx = &d.lbx[0][0];
+  v.ubx = &d.ubx[0][0];
+  v.mask_lbx = &d.mask_lbx[0][0];
+  v.mask_ubx = &d.mask_ubx[0][0];
+  v.D = &d.D[0][0][0];
+  v.d = &d.d[0][0];
+  v.zl = &d.zl[0][0];
+  v.Zl = &d.Zl[0][0];
+  v.mask_g = &d.mask_g[0][0];
+  v.x = &m.x[0][0];
+  v.u = &m.u[0][0];
+  v.pi = &m.pi[0][0];
+  v.lam_lbu = &m.lam_lbu[0][0];
+  v.lam_ubu = &m.lam_ubu[0][0];
+  v.lam_lbx = &m.lam_lbx[0][0];
+  v.lam_ubx = &m.lam_ubx[0][0];
+  v.lam_g = &m.lam_g[0][0];
+  v.s = &m.s[0][0];
+  v.lam_s = &m.lam_s[0][0];
+  v.ngen = NGEN;
+  v.ngen_a = LQP_NGEN_A;
+  v.Cg = &d.Cg[0][0][0];
+  v.Dg = &d.Dg[0][0][0];
+  v.lg = &d.lg[0][0];
+  v.ug = &d.ug[0][0];
+  v.mask_lg = &d.mask_lg[0][0];
+  v.mask_ug = &d.mask_ug[0][0];
+  v.soft_gen = &d.soft_gen[0][0];
+  v.zl_gen = &d.zl_gen[0][0];
+  v.Zl_gen = &d.Zl_gen[0][0];
+  v.lam_lg = &m.lam_lg[0][0];
+  v.lam_ug = &m.lam_ug[0][0];
+  v.sl = &m.sl[0][0];
+  v.su = &m.su[0][0];
+  v.lam_sl = &m.lam_sl[0][0];
+  v.lam_su = &m.lam_su[0][0];
+  return v;
+}
+
+template <class A>
+void put(A& dst, const std::vector<std::remove_all_extents_t<A>>& v) {
+  ASSERT_EQ(v.size() * sizeof(v[0]), sizeof(dst));
+  std::memcpy(&dst, v.data(), sizeof(dst));
+}
+
+// A recorded QP into an instance, as the replay bench loads it (general rows included).
+void load(Qp& qp, const loong::solver::RecordedQp& r) {
+  auto& d = qp.data;
+  auto& m = qp.sol;
+  put(d.x0, r.x0);
+  put(d.A, r.A);
+  put(d.B, r.B);
+  put(d.c, r.c);
+  put(d.Q, r.Q);
+  put(d.S, r.S);
+  put(d.R, r.R);
+  put(d.q, r.q);
+  put(d.r, r.r);
+  put(d.lbu, r.lbu);
+  put(d.ubu, r.ubu);
+  put(d.lbx, r.lbx);
+  put(d.ubx, r.ubx);
+  put(d.D, r.D);
+  put(d.d, r.d);
+  put(d.zl, r.zl);
+  put(d.Zl, r.Zl);
+  put(d.mask_lbu, r.mask_lbu);
+  put(d.mask_ubu, r.mask_ubu);
+  put(d.mask_lbx, r.mask_lbx);
+  put(d.mask_ubx, r.mask_ubx);
+  put(d.mask_g, r.mask_g);
+  put(d.Cg, r.Cg);
+  put(d.Dg, r.Dg);
+  put(d.lg, r.lg);
+  put(d.ug, r.ug);
+  put(d.zl_gen, r.zl_gen);
+  put(d.Zl_gen, r.Zl_gen);
+  put(d.mask_lg, r.mask_lg);
+  put(d.mask_ug, r.mask_ug);
+  put(d.soft_gen, r.soft_gen);
+  put(m.x, r.x);
+  put(m.u, r.u);
+  put(m.pi, r.pi);
+  put(m.lam_lbu, r.lam_lbu);
+  put(m.lam_ubu, r.lam_ubu);
+  put(m.lam_lbx, r.lam_lbx);
+  put(m.lam_ubx, r.lam_ubx);
+  put(m.lam_g, r.lam_g);
+  put(m.s, r.s);
+  put(m.lam_s, r.lam_s);
+  put(m.lam_lg, r.lam_lg);
+  put(m.lam_ug, r.lam_ug);
+  put(m.sl, r.sl);
+  put(m.su, r.su);
+  put(m.lam_sl, r.lam_sl);
+  put(m.lam_su, r.lam_su);
+  qp_gen_default_options(&qp.opts);
+  qp.opts.max_iter = r.max_iter;
+  qp.opts.tol_stat = r.tol_stat;
+  qp.opts.tol_eq = r.tol_eq;
+  qp.opts.tol_ineq = r.tol_ineq;
+  qp.opts.tol_comp = r.tol_comp;
+  qp.opts.tol_scaled = 0;
+  qp.opts.warm_start = r.warm;
+}
+
+// issue 14 (left open by item 6): the recorder wrote the QP without its general rows, so a
+// constrained airframe's QP replayed as a different problem. Recorded now with the rows (and
+// their warm-start multipliers and slacks), written and read back, the QP replays cold and warm
+// to the loop's status and iterations and to its solution bit for bit; the rows bind (the same
+// QP without them has another solution), so a replay that dropped them would be caught.
+TEST(OcpQpGeneralRows, RecordedWithTheRowsReplaysExactly) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(LOONG_BINARY_DIR) / "test-scratch" / "qp_gen_record";
+  fs::create_directories(dir);
+  std::mt19937 rng(11);
+  for (int warm = 0; warm < 2; ++warm) {
+    SCOPED_TRACE(warm ? "warm" : "cold");
+    auto a = make_qp();
+    random_qp(*a, rng, true);
+    a->opts.tol_scaled = 0;
+    if (warm) {  // a warm-start point: the solution of a perturbed copy of the QP
+      for (int k = 1; k <= N; ++k)
+        for (int i = 0; i < NX; ++i) a->data.q[k][i] += 0.2;
+      ASSERT_EQ(qp_gen_solve(a.get()), LQP_STATUS_SOLVED);
+      for (int k = 1; k <= N; ++k)
+        for (int i = 0; i < NX; ++i) a->data.q[k][i] -= 0.2;
+      a->opts.warm_start = 1;
+    }
+    const lrti_qp_view before = view_of(*a);
+    loong::solver::RecordedQp rec = loong::solver::record_from_views(before, before);
+    rec.warm = a->opts.warm_start;
+    rec.max_iter = a->opts.max_iter;
+    rec.tol_stat = a->opts.tol_stat;
+    rec.tol_eq = a->opts.tol_eq;
+    rec.tol_ineq = a->opts.tol_ineq;
+    rec.tol_comp = a->opts.tol_comp;
+    const int st = qp_gen_solve(a.get());
+    ASSERT_EQ(st, LQP_STATUS_SOLVED);
+    EXPECT_LE(kkt(*a).max(), 1e-8);
+    rec.recorded_status = st;
+    rec.recorded_iter = a->stats.iter;
+    double lam_rows = 0.0;
+    for (int k = 0; k <= N; ++k)
+      for (int r = 0; r < NGEN; ++r)
+        lam_rows = std::max({lam_rows, a->sol.lam_lg[k][r], a->sol.lam_ug[k][r]});
+    EXPECT_GT(lam_rows, 1e-3) << "no general row binds: the test would not see them dropped";
+
+    const fs::path file = dir / (warm ? "warm.lqp" : "cold.lqp");
+    loong::solver::write_qp_record(file, rec);
+    const loong::solver::RecordedQp back = loong::solver::read_qp_record(file);
+    EXPECT_EQ(back.dims.ngen, NGEN);
+    EXPECT_EQ(back.warm, warm);
+    auto b = make_qp();
+    load(*b, back);
+    EXPECT_EQ(qp_gen_solve(b.get()), back.recorded_status);
+    EXPECT_EQ(b->stats.iter, back.recorded_iter);
+    EXPECT_EQ(std::memcmp(&b->sol.x, &a->sol.x, sizeof(a->sol.x)), 0);
+    EXPECT_EQ(std::memcmp(&b->sol.u, &a->sol.u, sizeof(a->sol.u)), 0);
+    EXPECT_EQ(std::memcmp(&b->sol.lam_lg, &a->sol.lam_lg, sizeof(a->sol.lam_lg)), 0);
+    EXPECT_EQ(std::memcmp(&b->sol.su, &a->sol.su, sizeof(a->sol.su)), 0);
+
+    // Without the rows (what a version-1 record replayed): another solution.
+    auto c = make_qp();
+    load(*c, back);
+    std::memset(c->data.mask_lg, 0, sizeof(c->data.mask_lg));
+    std::memset(c->data.mask_ug, 0, sizeof(c->data.mask_ug));
+    c->opts.warm_start = 0;
+    ASSERT_EQ(qp_gen_solve(c.get()), LQP_STATUS_SOLVED);
+    double diff = 0.0;
+    for (int k = 0; k < N; ++k)
+      for (int j = 0; j < NU; ++j)
+        diff = std::max(diff, std::fabs(c->sol.u[k][j] - a->sol.u[k][j]));
+    EXPECT_GT(diff, 1e-3);
+  }
 }
 
 }  // namespace
