@@ -113,6 +113,110 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ValidateAirframe,
                                            AirframeCase{"quad_plus_7inch", 1e-7}),
                          [](const auto& info) { return info.param.stem; });
 
+// issue 14, item 7: the exact-Hessian solve() on the racer's mirror-symmetric corridor_slack
+// (`loong validate --airframe airframes/racer_5inch.yaml --slack-drift 0`). Path, wall, start
+// and the X rotor layout are symmetric in y; the two optima are mirror images and the symmetric
+// point between them is a saddle (runtime/validation/README.md, "Closer to the saddle"). Main
+// stops there after 30 SQP iterations (stationarity 0.155, the exact QP not convex and the step on
+// the Gauss-Newton fallback on 28 of them): the case is absent from nlp.max_abs_diff_x's
+// per-case results and the three nlp gates fail. Disabled until solve() leaves the saddle
+// (docs/notes/2026-12-22-sqp-globalisation.md: what was tried, with numbers); run it with
+// --gtest_also_run_disabled_tests. A fix that converges to the other mirror image than Ipopt's
+// would fail max_abs_diff_x (|x| differences of ~24) although it found a minimum: then compare
+// the cost and the KKT residuals instead.
+TEST(ValidateSaddle, DISABLED_RacerMirrorSymmetricCorridorSlackConverges) {
+  ValidateOptions o;
+  o.airframe = airframe_file("racer_5inch");
+  o.under_test_optimisation = "-O1";
+  o.extra_slack_drifts = {0.0};
+  const ValidationResult r = validate(o);
+  print(r);
+  const Check* dx = r.report.find("nlp.max_abs_diff_x");
+  ASSERT_NE(dx, nullptr);
+  ASSERT_TRUE(dx->extra.contains("corridor_slack_drift_0")) << dx->detail;
+  const auto& c = dx->extra["corridor_slack_drift_0"];
+  EXPECT_LE(c["max_abs_diff_x"].get<double>(), 1e-5);
+  EXPECT_LE(c["max_abs_diff_u"].get<double>(), 1e-5);
+  EXPECT_LE(c["rel_cost_gap"].get<double>(), 1e-7);
+  EXPECT_LE(c["where"]["kkt_stat"].get<double>(), 1e-9);
+  EXPECT_LE(c["sqp_iterations"].get<int>(), 30);
+  for (const char* key : {"nlp.max_abs_diff_x", "nlp.max_abs_diff_u", "nlp.rel_cost_gap"})
+    EXPECT_TRUE(r.report.find(key)->pass) << key << ": " << r.report.find(key)->detail;
+}
+
+// An airframe no other test names, derived here: hexa_heavy scaled down to a 1.6 kg X hexarotor
+// (inertia 0.025/0.027/0.045 kg m^2, 8 N rotors, 9 rad/s roll and pitch rates).
+fs::path scaled_hexarotor() {
+  std::ifstream in(airframe_file("hexa_heavy"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::size_t at = 0;
+    int n = 0;
+    while ((at = yaml.find(from, at)) != std::string::npos) {
+      yaml.replace(at, from.size(), to);
+      at += to.size();
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(replace("name: hexa_heavy", "name: hexa_light_test"), 1);
+  EXPECT_EQ(replace("mass: 2.5 ", "mass: 1.6 "), 1);
+  EXPECT_EQ(replace("inertia: [0.09, 0.09, 0.16]", "inertia: [0.025, 0.027, 0.045]"), 1);
+  EXPECT_EQ(replace("thrust_max: 10.0", "thrust_max: 8.0"), 6);
+  EXPECT_EQ(replace("body_rate_max: [6.0, 6.0, 1.0]", "body_rate_max: [9.0, 9.0, 1.0]"), 1);
+  const fs::path dir = fs::path(LOONG_BINARY_DIR) / "validation_unseen";
+  fs::create_directories(dir);
+  const fs::path f = dir / "hexa_light_test.yaml";
+  std::ofstream(f) << yaml;
+  return f;
+}
+
+// Validates F with the extra corridor_slack drifts; every gate holds, every case (the extra ones
+// named corridor_slack_drift_<v>) converged and was compared with Ipopt, in <= 20 iterations.
+void expect_every_case_matches_ipopt(const fs::path& f, const std::vector<double>& drifts) {
+  ValidateOptions o;
+  o.airframe = f;
+  o.under_test_optimisation = "-O1";
+  o.extra_slack_drifts = drifts;
+  const ValidationResult r = validate(o);
+  print(r);
+  for (const Check& c : r.report.checks()) {
+    if (c.gated) {
+      EXPECT_TRUE(c.pass) << c.key << " = " << c.value << ": " << c.detail;
+    }
+  }
+  const Check* dx = r.report.find("nlp.max_abs_diff_x");
+  ASSERT_NE(dx, nullptr);
+  EXPECT_LE(dx->value, 1e-5);
+  EXPECT_LE(r.report.find("nlp.max_abs_diff_u")->value, 1e-5);
+  EXPECT_LE(r.report.find("qp.max_kkt_residual")->value, 1e-8);
+  std::vector<std::string> names = {"hover_start", "straight", "curved", "corridor_active",
+                                    "corridor_slack"};
+  for (const double v : drifts) names.push_back("corridor_slack_drift_" + fmt::format("{}", v));
+  for (const std::string& name : names) {
+    ASSERT_TRUE(dx->extra.contains(name)) << name << " did not converge: " << dx->detail;
+    EXPECT_LE(dx->extra[name]["sqp_iterations"].get<int>(), 20) << name;
+  }
+}
+
+// The scaled hexarotor with a near-symmetric corridor_slack (0.25 m/s drift) added: every gate
+// holds on main (measured: SQP vs Ipopt x 1.4e-11, u 3.1e-10 on that case, 6 SQP iterations).
+TEST(ValidateUnseenAirframe, ScaledHexarotorMatchesIpoptOnEveryCase) {
+  expect_every_case_matches_ipopt(scaled_hexarotor(), {0.25});
+}
+
+// The same airframe's exactly symmetric corridor_slack (drift 0): solve() converges (6 SQP
+// iterations, stationarity 5.7e-13) but to a point 1.4e-5 (x: rotor 1's thrust at stage 20) and
+// 4.7e-4 (u: its rate at stage 19) from Ipopt's, above the 1e-5 gates: the six rotors' thrust
+// split is fixed only by the small thrust-rate weight there (a hexarotor's mixer has a
+// two-dimensional null space), so either solver's end point may be off along it. Disabled (it
+// fails on main); docs/notes/2026-12-22-sqp-globalisation.md.
+TEST(ValidateUnseenAirframe, DISABLED_ScaledHexarotorMirrorSymmetricCaseMatchesIpopt) {
+  expect_every_case_matches_ipopt(scaled_hexarotor(), {0.0});
+}
+
 // Airframes with the optional constraint keys, none of them shipped: the issue's case (the
 // default airframe + collective_thrust [3, 30] + tilt_max_deg 60, which failed with the rows
 // missing from the Ipopt NLP and the QP oracle: nlp x 11, QP KKT 29.7) and two fixtures of other
