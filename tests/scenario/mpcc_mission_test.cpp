@@ -15,6 +15,7 @@
 #include <string>
 
 #include "airframe/airframe.hpp"
+#include "scenario/collective_floor.hpp"
 #include "scenario/frontend_reference.hpp"
 #include "scenario/level_flight_bound.hpp"
 #include "scenario/mpcc_controller.hpp"
@@ -153,7 +154,8 @@ namespace {
 TEST(MpccMission, SuperMapPoleTangleIsFlownWithClearance) {
   const std::string airframe = LOONG_SOURCE_DIR "/airframes/default.yaml";
   const airframe::Airframe af = airframe::load_airframe(airframe);
-  solver::MpccSolver solver = solver::MpccSolver::from_airframe(airframe);
+  // With the collective floor, as `loong sim` flies it (controller.collective_floor).
+  solver::MpccSolver solver = solver::MpccSolver::from_airframe(with_collective_floor(af));
   const std::unique_ptr<sim::World> world =
       sim::make_world("map:" LOONG_SOURCE_DIR "/../shared/data/maps/super_random_map_24_6635.pcd");
   RunnerConfig rc;
