@@ -185,15 +185,16 @@ ControllerSetup make_controller(const SimArgs& args, const airframe::Airframe& a
                              "'");
   // The airframe as the closed loop flies it: with the collective floor of the runtime
   // configuration unless the file sets its own collective range.
+  const config::RuntimeConfig settings = settings_of(args);
   const airframe::Airframe flown =
-      settings_of(args).controller.collective_floor ? scenario::with_collective_floor(af) : af;
+      settings.controller.collective_floor ? scenario::with_collective_floor(af) : af;
   c.solver = std::make_unique<solver::MpccSolver>(solver::MpccSolver::from_airframe(flown));
   scenario::PolylineReferenceConfig prc;
   prc.corridor.robot_radius = args.robot_radius;
   prc.corridor.max_faces = std::max(1, c.solver->iface().ng - 1);  // one row: the tilt bound
   if (args.reference == "frontend") {
     // The same function builds `loong plan`'s front end (config/closed_loop_config.hpp).
-    c.frontend = config::frontend_config(settings_of(args), config::shape_of(c.solver->iface()),
+    c.frontend = config::frontend_config(settings, config::shape_of(c.solver->iface()),
                                          timealloc_weights_path());
     if (args.map_spread < 1) throw std::runtime_error("--map-spread must be >= 1");
     c.frontend->map_spread_cycles = args.map_spread;

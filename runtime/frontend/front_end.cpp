@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "corridor/segment_clearance.hpp"
 #include "frontend/cpu_timer.hpp"
 #include "frontend/cycle_profile.hpp"
 #include "trajectory/heuristic_time_allocation.hpp"
@@ -93,19 +94,6 @@ namespace {
 bool reuse_failed(FrontEndStatus s) {
   return s == FrontEndStatus::kCorridorFailed || s == FrontEndStatus::kNoPath ||
          s == FrontEndStatus::kStartOutsideWindow;
-}
-
-// Distance from the segment a -> b to the nearest of `points` (+infinity for none).
-double segment_clearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const std::vector<Eigen::Vector3d>& points) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double best = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& o : points) {
-    const double t = len2 > 0.0 ? std::clamp((o - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * ab - o).norm());
-  }
-  return best;
 }
 
 // Below this clearance of the vehicle's own seed no corridor is rebuilt from where it is.
@@ -248,7 +236,7 @@ FrontEndStatus FrontEnd::plan_into(const FrontEndInput& in, FrontEndPlan& plan, 
         // every cycle and the vehicle, holding a plan made before the first LiDAR frame, flew
         // into the trunk. Only at rest: in flight the tracking error at speed eats what the
         // smaller radius gives away (between poles the plan then skimmed them).
-        const double d = segment_clearance(plan.path[0], plan.path[1], crop_);
+        const double d = corridor::segment_clearance(crop_, plan.path[0], plan.path[1]);
         if (d > kMinRebuildClearance && d < config_.fallback_robot_radius) {
           config_.corridor.robot_radius = 0.9 * d;
           const corridor::CorridorStatus from_here =
